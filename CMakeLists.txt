@@ -1,0 +1,43 @@
+# fuzzysmc: design, identify, tune and benchmark sliding-mode controllers (classic and fuzzy).
+cmake_minimum_required(VERSION 3.25)
+project(fuzzysmc VERSION 0.1.0 DESCRIPTION "Sliding-mode control toolkit" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FSMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FSMC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# While one unit of core is being developed, a build may take just that unit:
+#   -DFSMC_CORE_ONLY=ON -DFSMC_CORE_SOURCES="fuzzy*.cpp" -DFSMC_CORE_TESTS="test_fuzzy*.cpp"
+option(FSMC_CORE_ONLY "Build only fsmc::core and its tests" OFF)
+set(FSMC_CORE_SOURCES "*.cpp" CACHE STRING "Glob patterns (in core/src) of the core sources to build")
+set(FSMC_CORE_TESTS "*.cpp" CACHE STRING "Glob patterns (in tests/core) of the core tests to build")
+
+# Every dependency is a Debian package found through its own CMake config.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+
+include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
+
+# The executables land in build/ itself, so that `build/fuzzysmc` is the command the README names.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(core)
+if(NOT FSMC_CORE_ONLY)
+  add_subdirectory(io)
+  add_subdirectory(cli)
+endif()
+
+if(FSMC_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

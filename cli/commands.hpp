@@ -1,0 +1,12 @@
+// The subcommands of `fuzzysmc`. Each add_*_command registers its options on the app and a
+// callback that does the work; errors propagate as exceptions that main() turns into one line on
+// stderr and an exit code (2: bad input or a diverging run; 3: a solver that failed; 1: a bug).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace fsmc::cli {
+
+void add_simulate_command(CLI::App& app);
+
+}  // namespace fsmc::cli

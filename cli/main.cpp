@@ -1,0 +1,37 @@
+// fuzzysmc: design, identify, tune and benchmark sliding-mode controllers for servo mechanisms.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fsmc/core/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"fuzzysmc: simulate, identify, tune and benchmark classic and fuzzy sliding-mode "
+               "control of servo-driven mechanisms"};
+  app.require_subcommand(1);
+  fsmc::cli::add_simulate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::ParseError& error) {
+    // CLI11 formats subcommand help itself; everything else is a usage error.
+    if (error.get_exit_code() == 0) return app.exit(error);
+    std::cerr << "fuzzysmc: " << error.what() << " (see --help)\n";
+    return 2;
+  } catch (const fsmc::InputError& error) {
+    std::cerr << "fuzzysmc: " << error.what() << '\n';
+    return 2;
+  } catch (const fsmc::SimulationDiverged& error) {
+    std::cerr << "fuzzysmc: " << error.what() << '\n';
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "fuzzysmc: " << error.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

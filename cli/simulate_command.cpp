@@ -1,0 +1,94 @@
+// `fuzzysmc simulate`: one scenario under one controller; writes trace.csv and metrics.json and
+// prints the metrics as a table.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/scenario.hpp"
+#include "fsmc/io/results.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/io/text_file.hpp"
+
+namespace fsmc::cli {
+
+namespace {
+
+struct SimulateArguments {
+  std::string scenario = "scenarios/paper.yaml";
+  std::string controller = "fuzzy";
+  std::string gains;
+  std::string plant;
+  std::string out;
+  std::size_t trace_every = 1;
+  bool quiet = false;
+};
+
+void print_table(const Scenario& scenario, ControllerKind kind, const Metrics& m) {
+  std::printf("%s, %s controller, %.3f s at %.0f Hz\n", scenario.name.c_str(), std::string(to_string(kind)).c_str(),
+              scenario.motion.total_time_s(), 1.0 / scenario.simulation.sample_time_s);
+  std::printf("%-6s %12s %12s %12s %14s %12s %10s %8s\n", "", "iae", "rms", "max|e|", "chattering", "energy",
+              "peak|u|", "at limit");
+  std::printf("%-6s %12s %12s %12s %14s %12s %10s %8s\n", "", "rad s", "rad", "rad", "V/s", "V^2 s", "V", "%");
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const LegMetrics& l = m.legs[i];
+    std::printf("leg %-2zu %12.4e %12.4e %12.4e %14.4e %12.4e %10.4f %8.2f\n", i + 1, l.error.iae, l.error.rms,
+                l.error.max_abs_error, l.chattering, l.energy, l.peak_u, 100.0 * l.saturated_fraction);
+  }
+  std::printf("%-6s %12s %12s %12s\n", "", "mm s", "mm", "mm");
+  std::printf("%-6s %12.4e %12.4e %12.4e\n", "C", m.task_mm.iae, m.task_mm.rms, m.task_mm.max_abs_error);
+}
+
+void run_simulate(const SimulateArguments& args) {
+  const auto kind = parse_controller_kind(args.controller);
+  if (!kind) throw InputError("--controller: expected classic, boundary, fuzzy or pid, got '" + args.controller + "'");
+  Scenario scenario = io::load_scenario(args.scenario);
+  if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains);
+  if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
+
+  const RunResult result = [&] {
+    try {
+      return run(scenario, *kind);
+    } catch (const SimulationDiverged& error) {
+      throw SimulationDiverged(args.scenario + ": " + error.what(), error.time_s(), error.leg());
+    }
+  }();
+
+  nlohmann::json metrics = io::to_json(result.metrics);
+  metrics["scenario"] = scenario.name;
+  metrics["controller"] = std::string(to_string(*kind));
+  metrics["sample_time_s"] = scenario.simulation.sample_time_s;
+  metrics["duration_s"] = result.trace.time_s.back();
+
+  io::StagedOutput output(args.out);
+  output.add("trace.csv", io::trace_to_csv(result.trace, args.trace_every));
+  output.add("metrics.json", metrics.dump(2) + "\n");
+  output.commit();
+  if (!args.quiet) {
+    print_table(scenario, *kind, result.metrics);
+    std::printf("wrote %s/trace.csv and %s/metrics.json\n", args.out.c_str(), args.out.c_str());
+  }
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  CLI::App* command = app.add_subcommand("simulate", "Simulate the robot under one controller; write trace.csv and metrics.json");
+  command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
+  command->add_option("--controller", args->controller, "classic | boundary | fuzzy | pid")->capture_default_str();
+  command->add_option("--gains", args->gains, "Gains YAML (as `tune` writes) overriding the scenario's")
+      ->check(CLI::ExistingFile);
+  command->add_option("--plant", args->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
+      ->check(CLI::ExistingFile);
+  command->add_option("--out", args->out, "Output folder for trace.csv and metrics.json")->required();
+  command->add_option("--trace-every", args->trace_every, "Write every N-th sample to trace.csv (long runs)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--quiet", args->quiet, "Print nothing on success");
+  command->callback([args] { run_simulate(*args); });
+}
+
+}  // namespace fsmc::cli

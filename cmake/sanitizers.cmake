@@ -1,0 +1,6 @@
+# FSMC_SANITIZE=ON builds every target with ASan + UBSan; any report aborts the process,
+# so a test that triggers one fails.
+if(FSMC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -1,0 +1,9 @@
+# Strict warnings for our own targets only: link `fsmc_warnings` privately.
+# Third-party headers come in through imported targets, whose include
+# directories are SYSTEM, so their warnings do not fail our build.
+#
+# -Wno-missing-field-initializers: our aggregates give every member a default, and designated
+# initialisers ({.k = 0.2}) leave the rest at those defaults on purpose; GCC 12 still warns.
+add_library(fsmc_warnings INTERFACE)
+target_compile_options(fsmc_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Werror -Wno-missing-field-initializers)

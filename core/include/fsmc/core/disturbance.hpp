@@ -1,0 +1,90 @@
+// The equivalent disturbance d(t) of eq. (2), in rad/s^3, the units of y''': it lumps load torque,
+// friction and model error into one signal added to b0 u. The paper only assumes it bounded,
+// |d(t)| < D, and the sliding-mode laws of eq. (4) and (6) need that D: bound() returns it.
+//
+// A Disturbance is a sum of components (constant, step, sinusoid, band-limited random). At
+// construction every component is turned into plain terms (an offset, steps, sinusoids), so that
+// evaluating d(t) in the simulation loop is a short allocation-free sum.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace fsmc {
+
+//! \f$ d(t) = value \f$.
+struct ConstantDisturbance {
+  double value = 0.0;
+};
+
+//! \f$ d(t) = amplitude \f$ for \f$ t \ge time\_s \f$, 0 before: a load applied at time_s.
+struct StepDisturbance {
+  double amplitude = 0.0;
+  double time_s = 0.0;
+};
+
+//! \f$ d(t) = amplitude \sin(2\pi f t + phase) \f$; amplitude >= 0, f >= 0 in Hz.
+struct SinusoidDisturbance {
+  double amplitude = 0.0;
+  double frequency_hz = 0.0;
+  double phase_rad = 0.0;
+};
+
+//! Sum of `components` sinusoids, random frequencies in (0, max_frequency_hz], random phases,
+//! weights that sum to amplitude: so |d| <= amplitude exactly, smooth, band-limited, reproducible
+//! from the seed (on every platform: no std distribution is used), evaluable at any t.
+struct BandLimitedRandomDisturbance {
+  double amplitude = 0.0;         //!< >= 0, rad/s^3
+  double max_frequency_hz = 1.0;  //!< > 0
+  std::uint64_t seed = 0;
+  int components = 32;  //!< 1..4096
+};
+
+using DisturbanceComponent =
+    std::variant<ConstantDisturbance, StepDisturbance, SinusoidDisturbance, BandLimitedRandomDisturbance>;
+
+//! Validates one component; messages name `field` (e.g. "disturbance.components[2]") and the member.
+void validate(const DisturbanceComponent& component, const std::string& field);
+
+//! The bound of one component alone: |value|, |amplitude| or amplitude.
+[[nodiscard]] double bound(const DisturbanceComponent& component) noexcept;
+
+class Disturbance {
+public:
+  Disturbance() = default;  //!< d = 0
+  //! Validates every component: InputError naming "`field`.components[<index>].<member>".
+  explicit Disturbance(std::vector<DisturbanceComponent> components,
+                       const std::string& field = "disturbance");
+
+  //! d(t) in rad/s^3. Allocation-free.
+  [[nodiscard]] double operator()(double t) const noexcept;
+  //! \f$ D = \sum_k \bar d_k \f$, the sum of the components' bounds, so \f$ |d(t)| \le D \f$ for all t.
+  [[nodiscard]] double bound() const noexcept { return bound_; }
+  [[nodiscard]] const std::vector<DisturbanceComponent>& components() const { return components_; }
+
+  //! The default of the paper scenario (the paper only says a disturbance acts on every leg):
+  //! a 1 Hz sinusoid of 1000, a load step of 600 at 1 s and a random part of 400 up to 10 Hz,
+  //! D = 2000 rad/s^3 (about 0.67 V of u on the paper's servo). Reasoning in disturbance.cpp.
+  [[nodiscard]] static Disturbance paper_default();
+
+private:
+  struct Sinusoid {
+    double amplitude;
+    double angular_frequency;  // rad/s
+    double phase;              // rad
+  };
+  struct Step {
+    double amplitude;
+    double time_s;
+  };
+
+  std::vector<DisturbanceComponent> components_;
+  double offset_ = 0.0;
+  std::vector<Step> steps_;
+  std::vector<Sinusoid> sinusoids_;
+  double bound_ = 0.0;
+};
+
+}  // namespace fsmc

@@ -1,0 +1,33 @@
+// The paper's "diagonal" fuzzy controller: the one-input Mamdani map that replaces the switching
+// term of the sliding-mode law, u_fuzz = -K_fuzz(S) sign(S) (paper eq. 5, used in eq. 6).
+//
+// Input S and output U are normalised to [-3, 3] (the caller scales S in and U out). Seven terms
+// each (Figs. 4-5): SMB, SMM, SMS, SZ, SPS, SPM, SPB and UMB, UMM, UMS, UZ, UPS, UPM, UPB, with
+// the anti-diagonal rule table IF S = SMB THEN U = UPB ... IF S = SPB THEN U = UMB, defuzzified
+// by the centre of gravity. The resulting map is odd, zero at zero, non-increasing and bounded
+// (|U| <= 2 + c_2/3 < 3, i.e. 8/3 for evenly spaced terms): conditions c and d under eq. 5.
+#pragma once
+
+#include <array>
+
+#include "fsmc/core/fuzzy_rule_base.hpp"
+
+namespace fsmc::fuzzy {
+
+//! Centres \f$ c_k = 3\,\mathrm{sign}(k)\,(|k|/3)^{\alpha} \f$, k = -3..3 (index k + 3).
+//! alpha = 1 spaces them evenly; alpha > 1 packs them near 0 (finer control near S = 0),
+//! alpha < 1 spreads them out. Throws InputError unless alpha is finite and > 0 and the seven
+//! centres come out strictly increasing (a huge alpha underflows the inner ones to 0).
+[[nodiscard]] std::array<double, 7> diagonal_term_centres(double spread_alpha = 1.0);
+
+//! Seven terms SMB, SMM, SMS, SZ, SPS, SPM, SPB on [-3, 3] (output UMB ... UPB), triangles
+//! centred at 3 sign(k) (|k|/3)^spread_alpha for k = -3..3 (alpha = 1: centres -3..3, neighbours
+//! cross at 0.5), each triangle's feet at its neighbours' centres, left/right shoulders at the two
+//! ends (cut at the universe); rules SMB->UPB, SMM->UPM, SMS->UPS, SZ->UZ, SPS->UMS, SPM->UMM,
+//! SPB->UMB.
+//! The end terms are true shoulders (SMB = left_shoulder(-3, c_-2), 1 for every S <= -3); inside
+//! the universe they coincide with a shoulder cut there. Variables are named "S" and "U".
+//! Throws InputError as diagonal_term_centres() does.
+[[nodiscard]] MamdaniRuleBase diagonal_rule_base(double spread_alpha = 1.0);
+
+}  // namespace fsmc::fuzzy

@@ -1,0 +1,78 @@
+// A complete, self-contained description of one study case: the robot, the motion, the servo of
+// every leg, the disturbance, the sampling and the gains of every controller. `Scenario::paper()`
+// is the paper's case; scenarios/paper.yaml spells out the same values for users to edit.
+//
+// The simulated plant and the controllers' model of it are kept apart on purpose: robustness
+// studies perturb one and not the other.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <ostream>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "fsmc/core/disturbance.hpp"
+#include "fsmc/core/kinematics.hpp"
+#include "fsmc/core/metrics.hpp"
+#include "fsmc/core/pid.hpp"
+#include "fsmc/core/plant.hpp"
+#include "fsmc/core/servo_motor.hpp"
+#include "fsmc/core/simulation.hpp"
+#include "fsmc/core/sliding_mode.hpp"
+#include "fsmc/core/trajectory.hpp"
+
+namespace fsmc {
+
+enum class ControllerKind { classic, boundary, fuzzy, pid };
+
+inline constexpr std::array<ControllerKind, 4> all_controller_kinds{
+    ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy, ControllerKind::pid};
+
+[[nodiscard]] std::string_view to_string(ControllerKind kind) noexcept;
+//! For test output.
+inline void PrintTo(ControllerKind kind, std::ostream* os) { *os << to_string(kind); }
+//! "classic", "boundary", "fuzzy" or "pid"; empty for anything else.
+[[nodiscard]] std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexcept;
+
+//! The gains of every controller, so that one file can carry them all.
+struct ControllerGains {
+  ClassicSmcGains classic;
+  BoundaryLayerSmcGains boundary;
+  FuzzySmcGains fuzzy;
+  PidGains pid;
+};
+
+struct Scenario {
+  std::string name = "paper";
+  RobotGeometry geometry = RobotGeometry::paper();
+  PointToPointMotion motion;
+  ServoMotorParameters motor;
+  //! The simulated servo of every leg; by default the reduced plant of `motor`.
+  ThirdOrderPlant plant = reduced_plant(motor);
+  //! What the controllers believe the plant is; empty means they know it exactly.
+  std::optional<ThirdOrderPlant> controller_model;
+  Disturbance disturbance = Disturbance::paper_default();
+  SimulationOptions simulation;
+  ControllerGains gains;
+
+  [[nodiscard]] static Scenario paper();
+  [[nodiscard]] ThirdOrderPlant model() const { return controller_model.value_or(plant); }
+};
+
+//! Every part of the scenario; InputError names the field.
+void validate(const Scenario& scenario);
+
+//! The controller of `kind` with the scenario's gains and model.
+[[nodiscard]] std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario& scenario);
+
+struct RunResult {
+  Trace trace;
+  Metrics metrics;
+};
+
+//! References, simulation and metrics of the scenario under one controller.
+[[nodiscard]] RunResult run(const Scenario& scenario, ControllerKind kind);
+
+}  // namespace fsmc

@@ -1,0 +1,98 @@
+#include "fsmc/core/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fsmc/core/errors.hpp"
+#include "validation.hpp"
+
+namespace fsmc {
+
+void validate(const SimulationOptions& options, const std::string& field) {
+  detail::require_positive(options.sample_time_s, field + ".sample_time_s");
+  detail::require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
+  detail::require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
+  for (int i = 0; i < 3; ++i) detail::require_finite(options.initial_error[i], field + ".initial_error");
+}
+
+namespace {
+
+[[noreturn]] void report_divergence(int leg_number, double t, const Eigen::Vector3d& x, double error,
+                                    double limit) {
+  std::ostringstream message;
+  message << (leg_number > 0 ? "leg " + std::to_string(leg_number) : std::string("the leg"))
+          << " diverged at t = " << t << " s: ";
+  if (!x.allFinite())
+    message << "the state is no longer finite";
+  else
+    message << "|e| = " << std::abs(error) << " rad exceeds simulation.divergence_limit_rad = " << limit;
+  throw SimulationDiverged(message.str(), t, leg_number);
+}
+
+void resize(LegTrace& trace, std::size_t n) {
+  for (auto* series : {&trace.reference, &trace.position, &trace.error, &trace.surface, &trace.u})
+    series->resize(n);
+}
+
+}  // namespace
+
+void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
+                  std::span<const JointReference> reference, const SimulationOptions& options,
+                  int leg_number, LegTrace& trace) {
+  validate(options);
+  if (reference.empty()) throw InputError("simulation: the reference has no samples");
+  const double h = plant.sample_time_s;
+  resize(trace, reference.size());
+  controller.reset();
+
+  Eigen::Vector3d x(reference[0].position, reference[0].velocity, reference[0].acceleration);
+  x += options.initial_error;
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    const double t = static_cast<double>(k) * h;
+    const JointReference& r = reference[k];
+    const ControlOutput out = controller.compute({.time_s = t, .state = x, .reference = r});
+    const double u = std::clamp(out.u, -options.u_max_v, options.u_max_v);
+    const double e = x[0] - r.position;
+    if (!std::isfinite(u) || !x.allFinite() || std::abs(e) > options.divergence_limit_rad)
+      report_divergence(leg_number, t, x, e, options.divergence_limit_rad);
+
+    trace.reference[k] = r.position;
+    trace.position[k] = x[0];
+    trace.error[k] = e;
+    trace.surface[k] = out.surface;
+    trace.u[k] = u;
+    if (k + 1 < reference.size())
+      x = plant.step(x, u, disturbance(t), disturbance(t + 0.5 * h), disturbance(t + h));
+  }
+}
+
+Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references,
+                     const ThirdOrderPlant& plant, const Disturbance& disturbance,
+                     const Controller& controller, const SimulationOptions& options) {
+  validate(options);
+  if (std::abs(references.sample_time_s - options.sample_time_s) > 1e-12 * options.sample_time_s)
+    throw InputError("simulation: the references are sampled at a different period than sample_time_s");
+  const DiscretePlant discrete = DiscretePlant::discretise(plant, options.sample_time_s);
+
+  Trace trace;
+  trace.sample_time_s = options.sample_time_s;
+  trace.time_s = references.time_s;
+  for (int leg = 0; leg < 3; ++leg) {
+    const auto own = controller.clone();
+    simulate_leg(discrete, disturbance, *own, references.legs[leg], options, leg + 1, trace.legs[leg]);
+  }
+
+  const std::size_t n = trace.size();
+  trace.task_desired_m = references.task_position_m;
+  trace.task_actual_m.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k],
+                                trace.legs[2].position[k]);
+    // The desired point is within micrometres of the actual one: the best starting guess.
+    trace.task_actual_m[k] = robot.forward(theta, trace.task_desired_m[k]).point_m;
+  }
+  return trace;
+}
+
+}  // namespace fsmc

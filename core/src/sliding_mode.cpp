@@ -1,0 +1,87 @@
+#include "fsmc/core/sliding_mode.hpp"
+
+#include "fsmc/core/fuzzy_diagonal.hpp"
+#include "validation.hpp"
+
+namespace fsmc {
+
+namespace {
+void validate_switching(double k, double epsilon, double disturbance_bound, const std::string& field) {
+  detail::require_non_negative(k, field + ".k");
+  detail::require_non_negative(epsilon, field + ".epsilon");
+  detail::require_non_negative(disturbance_bound, field + ".disturbance_bound");
+}
+}  // namespace
+
+void validate(const ClassicSmcGains& gains, const std::string& field) {
+  validate(gains.surface, field + ".surface");
+  validate_switching(gains.k, gains.epsilon, gains.disturbance_bound, field);
+}
+
+void validate(const BoundaryLayerSmcGains& gains, const std::string& field) {
+  validate(gains.surface, field + ".surface");
+  validate_switching(gains.k, gains.epsilon, gains.disturbance_bound, field);
+  detail::require_positive(gains.phi, field + ".phi");
+}
+
+void validate(const FuzzySmcGains& gains, const std::string& field) {
+  validate(gains.surface, field + ".surface");
+  detail::require_non_negative(gains.k, field + ".k");
+  detail::require_positive(gains.input_scale, field + ".input_scale");
+  detail::require_non_negative(gains.output_scale, field + ".output_scale");
+  detail::require_positive(gains.spread_alpha, field + ".spread_alpha");
+}
+
+ClassicSmc::ClassicSmc(ThirdOrderPlant model, ClassicSmcGains gains) : model_(model), gains_(gains) {
+  validate(model_, "model");
+  validate(gains_);
+}
+
+ControlOutput ClassicSmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
+  // eq. (4)
+  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s - switching * sign(s),
+          .surface = s};
+}
+
+std::unique_ptr<Controller> ClassicSmc::clone() const { return std::make_unique<ClassicSmc>(*this); }
+
+BoundaryLayerSmc::BoundaryLayerSmc(ThirdOrderPlant model, BoundaryLayerSmcGains gains)
+    : model_(model), gains_(gains) {
+  validate(model_, "model");
+  validate(gains_);
+}
+
+ControlOutput BoundaryLayerSmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
+  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s -
+               switching * saturate_unit(s / gains_.phi),
+          .surface = s};
+}
+
+std::unique_ptr<Controller> BoundaryLayerSmc::clone() const {
+  return std::make_unique<BoundaryLayerSmc>(*this);
+}
+
+FuzzySmc::FuzzySmc(ThirdOrderPlant model, FuzzySmcGains gains)
+    : model_(model), gains_(gains), flc_(fuzzy::diagonal_rule_base(gains.spread_alpha)) {
+  validate(model_, "model");
+  validate(gains_);
+}
+
+double FuzzySmc::fuzzy_term(double surface) const noexcept {
+  return gains_.output_scale * flc_.evaluate(gains_.input_scale * surface);
+}
+
+ControlOutput FuzzySmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  // eq. (6), with the optional linear term of eq. (4) kept available
+  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s + fuzzy_term(s),
+          .surface = s};
+}
+
+std::unique_ptr<Controller> FuzzySmc::clone() const { return std::make_unique<FuzzySmc>(*this); }
+
+}  // namespace fsmc

@@ -1,0 +1,36 @@
+// Internal: the checks every validator repeats, with one message format:
+//   "<field> must be <what>, got <value>"
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::detail {
+
+[[noreturn]] inline void fail(const std::string& field, const std::string& expected, double got) {
+  std::ostringstream message;
+  message << field << " must be " << expected << ", got " << got;
+  throw InputError(message.str());
+}
+
+inline void require_finite(double value, const std::string& field) {
+  if (!std::isfinite(value)) fail(field, "a finite number", value);
+}
+
+inline void require_positive(double value, const std::string& field) {
+  if (!std::isfinite(value) || value <= 0.0) fail(field, "finite and > 0", value);
+}
+
+inline void require_non_negative(double value, const std::string& field) {
+  if (!std::isfinite(value) || value < 0.0) fail(field, "finite and >= 0", value);
+}
+
+//! Positive, or +infinity for "no limit".
+inline void require_positive_or_infinite(double value, const std::string& field) {
+  if (std::isnan(value) || value <= 0.0) fail(field, "> 0 (or .inf for no limit)", value);
+}
+
+}  // namespace fsmc::detail

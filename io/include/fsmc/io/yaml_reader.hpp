@@ -1,0 +1,63 @@
+// Strict, self-explaining reading of our YAML files. A `YamlSection` is one mapping of a file; each
+// accessor takes a key, converts and checks its value, and on failure throws fsmc::InputError with
+// one line that says where and what:
+//   scenarios/paper.yaml:41: controllers.classic.k: expected a finite number, got 'fast'
+// `finish()` rejects keys nobody asked for, so a mistyped key is an error rather than a silently
+// ignored setting.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fsmc::io {
+
+//! Which numbers a key accepts.
+enum class NumberRule { finite, positive, non_negative, positive_or_infinite };
+
+class YamlSection {
+public:
+  //! The top-level mapping of `file` (read from disk); errors name the file.
+  [[nodiscard]] static YamlSection load_file(const std::string& file);
+  //! The top-level mapping of YAML text; `source_name` stands for the file in messages.
+  [[nodiscard]] static YamlSection parse(const std::string& text, const std::string& source_name);
+
+  [[nodiscard]] bool has(const std::string& key) const;
+  [[nodiscard]] double number(const std::string& key, NumberRule rule = NumberRule::finite);
+  [[nodiscard]] std::optional<double> optional_number(const std::string& key,
+                                                      NumberRule rule = NumberRule::finite);
+  [[nodiscard]] int integer(const std::string& key);
+  [[nodiscard]] std::string text(const std::string& key);
+  //! A sequence of exactly `size` finite numbers, e.g. `start_mm: [250, 250]`.
+  [[nodiscard]] std::vector<double> numbers(const std::string& key, std::size_t size);
+  [[nodiscard]] YamlSection section(const std::string& key);
+  [[nodiscard]] std::optional<YamlSection> optional_section(const std::string& key);
+  //! The mappings of a sequence, e.g. the legs.
+  [[nodiscard]] std::vector<YamlSection> sections(const std::string& key);
+  //! Marks an optional key as known without reading it.
+  void allow(const std::string& key) const { used_.insert(key); }
+  //! Throws naming the first key that was never read.
+  void finish() const;
+
+  //! "file:line: path.key: what" as an InputError.
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  [[nodiscard]] const std::string& path() const noexcept { return path_; }
+  [[nodiscard]] const std::string& source() const noexcept { return *source_; }
+
+private:
+  YamlSection(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
+  [[nodiscard]] YAML::Node require(const std::string& key);
+  [[nodiscard]] std::string key_path(const std::string& key) const;
+  [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key, const std::string& what) const;
+
+  YAML::Node node_;
+  std::string path_;                            // "controllers.classic"
+  std::shared_ptr<const std::string> source_;  // the file name, shared by every section of the file
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace fsmc::io

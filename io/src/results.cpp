@@ -1,0 +1,68 @@
+#include "fsmc/io/results.hpp"
+
+#include <array>
+#include <charconv>
+
+namespace fsmc::io {
+
+std::string format_number(double value) {
+  std::array<char, 32> buffer{};
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  (void)error;  // 32 characters always suffice for a double
+  return std::string(buffer.data(), end);
+}
+
+std::string trace_to_csv(const Trace& trace, std::size_t every) {
+  if (every == 0) every = 1;
+  std::string csv = "t_s,leg,theta_d_rad,theta_rad,e_rad,s,u_v,x_d_mm,y_d_mm,x_mm,y_mm\n";
+  csv.reserve(trace.size() / every * 3 * 160);
+  auto field = [&csv](double value) {
+    csv += ',';
+    csv += format_number(value);
+  };
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    if (k % every != 0 && k + 1 != trace.size()) continue;
+    for (int leg = 0; leg < 3; ++leg) {
+      const LegTrace& l = trace.legs[leg];
+      csv += format_number(trace.time_s[k]);
+      csv += ',';
+      csv += std::to_string(leg + 1);
+      field(l.reference[k]);
+      field(l.position[k]);
+      field(l.error[k]);
+      field(l.surface[k]);
+      field(l.u[k]);
+      field(1e3 * trace.task_desired_m[k].x());
+      field(1e3 * trace.task_desired_m[k].y());
+      field(1e3 * trace.task_actual_m[k].x());
+      field(1e3 * trace.task_actual_m[k].y());
+      csv += '\n';
+    }
+  }
+  return csv;
+}
+
+nlohmann::json to_json(const ErrorMetrics& m) {
+  return {{"iae", m.iae}, {"ise", m.ise}, {"itae", m.itae}, {"rms", m.rms}, {"max_abs_error", m.max_abs_error}};
+}
+
+nlohmann::json to_json(const LegMetrics& m) {
+  nlohmann::json j = to_json(m.error);
+  j["chattering"] = m.chattering;
+  j["energy"] = m.energy;
+  j["peak_u"] = m.peak_u;
+  j["saturated_fraction"] = m.saturated_fraction;
+  return j;
+}
+
+nlohmann::json to_json(const Metrics& m) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    nlohmann::json leg = to_json(m.legs[i]);
+    leg["leg"] = i + 1;
+    legs.push_back(std::move(leg));
+  }
+  return {{"legs", std::move(legs)}, {"task_space_mm", to_json(m.task_mm)}};
+}
+
+}  // namespace fsmc::io

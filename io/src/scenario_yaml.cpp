@@ -1,0 +1,248 @@
+#include "fsmc/io/scenario_yaml.hpp"
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/io/text_file.hpp"
+#include "fsmc/io/yaml_reader.hpp"
+
+namespace fsmc::io {
+
+namespace {
+
+constexpr double mm = 1e-3;
+
+Vec2 point_mm(YamlSection& section, const std::string& key) {
+  const auto xy = section.numbers(key, 2);
+  return {xy[0] * mm, xy[1] * mm};
+}
+
+RobotGeometry read_geometry(YamlSection section) {
+  auto legs = section.sections("legs");
+  if (legs.size() != 3) section.fail("legs", "expected 3 legs, got " + std::to_string(legs.size()));
+  RobotGeometry geometry;
+  for (std::size_t i = 0; i < 3; ++i) {
+    YamlSection& leg = legs[i];
+    LegGeometry& g = geometry.legs[i];
+    g.base_m = point_mm(leg, "base_mm");
+    g.proximal_m = leg.number("proximal_mm", NumberRule::positive) * mm;
+    g.distal_m = leg.number("distal_mm", NumberRule::positive) * mm;
+    g.elbow = leg.integer("elbow");
+    if (g.elbow != 1 && g.elbow != -1) leg.fail("elbow", "expected 1 or -1, got " + std::to_string(g.elbow));
+    leg.finish();
+  }
+  section.finish();
+  return geometry;
+}
+
+PointToPointMotion read_motion(YamlSection section) {
+  PointToPointMotion motion;
+  motion.start_m = point_mm(section, "start_mm");
+  motion.end_m = point_mm(section, "end_mm");
+  motion.duration_s = section.number("duration_s", NumberRule::positive);
+  motion.rest_before_s = section.number("rest_before_s", NumberRule::non_negative);
+  motion.rest_after_s = section.number("rest_after_s", NumberRule::non_negative);
+  const std::string scaling = section.text("time_scaling");
+  if (scaling == "minimum_jerk")
+    motion.time_scaling = TimeScaling::minimum_jerk;
+  else if (scaling == "minimum_snap")
+    motion.time_scaling = TimeScaling::minimum_snap;
+  else
+    section.fail("time_scaling", "expected minimum_jerk or minimum_snap, got '" + scaling + "'");
+  section.finish();
+  return motion;
+}
+
+ServoMotorParameters read_motor(YamlSection section) {
+  ServoMotorParameters m;
+  constexpr auto positive = NumberRule::positive;
+  m.k_pre = section.number("k_pre", positive);
+  m.k_i = section.number("k_i", NumberRule::non_negative);
+  m.k_a = section.number("k_a", positive);
+  m.k_tp = section.number("k_tp", positive);
+  m.l_p = section.number("l_p", positive);
+  m.r_p = section.number("r_p", positive);
+  m.j_motor = section.number("j_motor", positive);
+  m.gear_ratio = section.number("gear_ratio", positive);
+  m.j_load = section.number("j_load", NumberRule::non_negative);
+  m.k_v = section.number("k_v", NumberRule::non_negative);
+  m.k_e = section.number("k_e", NumberRule::non_negative);
+  section.finish();
+  return m;
+}
+
+ThirdOrderPlant read_plant(YamlSection section) {
+  ThirdOrderPlant p;
+  p.a0 = section.number("a0");
+  p.a1 = section.number("a1");
+  p.a2 = section.number("a2");
+  p.b0 = section.number("b0");
+  if (p.b0 == 0.0) section.fail("b0", "must not be 0 (the input would have no effect)");
+  section.finish();
+  return p;
+}
+
+DisturbanceComponent read_disturbance_component(YamlSection c) {
+  const std::string type = c.text("type");
+  DisturbanceComponent result;
+  if (type == "constant") {
+    result = ConstantDisturbance{.value = c.number("value")};
+  } else if (type == "step") {
+    result = StepDisturbance{.amplitude = c.number("amplitude"),
+                             .time_s = c.number("time_s", NumberRule::non_negative)};
+  } else if (type == "sinusoid") {
+    result = SinusoidDisturbance{.amplitude = c.number("amplitude"),
+                                 .frequency_hz = c.number("frequency_hz", NumberRule::non_negative),
+                                 .phase_rad = c.number("phase_rad")};
+  } else if (type == "band_limited_random") {
+    const int seed = c.integer("seed");
+    if (seed < 0) c.fail("seed", "expected a whole number >= 0");
+    const int components = c.integer("components");
+    if (components < 1) c.fail("components", "expected a whole number >= 1");
+    result = BandLimitedRandomDisturbance{
+        .amplitude = c.number("amplitude", NumberRule::non_negative),
+        .max_frequency_hz = c.number("max_frequency_hz", NumberRule::positive),
+        .seed = static_cast<std::uint64_t>(seed),
+        .components = components};
+  } else {
+    c.fail("type", "expected constant, step, sinusoid or band_limited_random, got '" + type + "'");
+  }
+  c.finish();
+  return result;
+}
+
+Disturbance read_disturbance(YamlSection& parent, const std::string& key) {
+  std::vector<DisturbanceComponent> components;
+  for (YamlSection& c : parent.sections(key)) components.push_back(read_disturbance_component(c));
+  return Disturbance(std::move(components));
+}
+
+SimulationOptions read_simulation(YamlSection section) {
+  SimulationOptions s;
+  s.sample_time_s = section.number("sample_time_s", NumberRule::positive);
+  s.u_max_v = section.number("u_max_v", NumberRule::positive_or_infinite);
+  s.divergence_limit_rad = section.number("divergence_limit_rad", NumberRule::positive);
+  if (section.has("initial_error")) {
+    const auto e = section.numbers("initial_error", 3);
+    s.initial_error = Eigen::Vector3d(e[0], e[1], e[2]);
+  } else {
+    section.allow("initial_error");
+  }
+  section.finish();
+  return s;
+}
+
+SlidingSurface read_surface(YamlSection section) {
+  SlidingSurface s{.c0 = section.number("c0", NumberRule::positive),
+                   .c1 = section.number("c1", NumberRule::positive)};
+  section.finish();
+  return s;
+}
+
+ClassicSmcGains read_classic(YamlSection s) {
+  ClassicSmcGains g{.surface = read_surface(s.section("surface")),
+                    .k = s.number("k", NumberRule::non_negative),
+                    .epsilon = s.number("epsilon", NumberRule::non_negative),
+                    .disturbance_bound = s.number("disturbance_bound", NumberRule::non_negative)};
+  s.finish();
+  return g;
+}
+
+BoundaryLayerSmcGains read_boundary(YamlSection s) {
+  BoundaryLayerSmcGains g{.surface = read_surface(s.section("surface")),
+                          .k = s.number("k", NumberRule::non_negative),
+                          .epsilon = s.number("epsilon", NumberRule::non_negative),
+                          .disturbance_bound = s.number("disturbance_bound", NumberRule::non_negative),
+                          .phi = s.number("phi", NumberRule::positive)};
+  s.finish();
+  return g;
+}
+
+FuzzySmcGains read_fuzzy(YamlSection s) {
+  FuzzySmcGains g{.surface = read_surface(s.section("surface")),
+                  .k = s.number("k", NumberRule::non_negative),
+                  .input_scale = s.number("input_scale", NumberRule::positive),
+                  .output_scale = s.number("output_scale", NumberRule::non_negative),
+                  .spread_alpha = s.number("spread_alpha", NumberRule::positive)};
+  s.finish();
+  return g;
+}
+
+PidGains read_pid(YamlSection s) {
+  PidGains g{.kp = s.number("kp", NumberRule::non_negative),
+             .ki = s.number("ki", NumberRule::non_negative),
+             .kd = s.number("kd", NumberRule::non_negative)};
+  s.finish();
+  return g;
+}
+
+//! Reads the controllers present; with `all_required` every one must be there.
+void read_controllers(YamlSection section, ControllerGains& gains, bool all_required) {
+  auto read = [&](const char* key, auto reader, auto& target) {
+    if (all_required || section.has(key))
+      target = reader(section.section(key));
+    else
+      section.allow(key);
+  };
+  read("classic", read_classic, gains.classic);
+  read("boundary", read_boundary, gains.boundary);
+  read("fuzzy", read_fuzzy, gains.fuzzy);
+  read("pid", read_pid, gains.pid);
+  section.finish();
+}
+
+//! Core validation names core fields; prefix the file so the user knows where to look.
+template <typename F>
+void with_source(const std::string& source, F&& body) {
+  try {
+    body();
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    if (message.rfind(source, 0) == 0) throw;
+    throw InputError(source + ": " + message);
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
+  Scenario scenario;
+  with_source(source_name, [&] {
+    YamlSection root = YamlSection::parse(yaml_text, source_name);
+    scenario.name = root.text("name");
+    scenario.geometry = read_geometry(root.section("geometry"));
+    scenario.motion = read_motion(root.section("motion"));
+    scenario.motor = read_motor(root.section("motor"));
+    const auto plant = root.optional_section("plant");
+    scenario.plant = plant ? read_plant(*plant) : reduced_plant(scenario.motor);
+    if (auto model = root.optional_section("controller_model")) scenario.controller_model = read_plant(*model);
+    scenario.disturbance = read_disturbance(root, "disturbance");
+    scenario.simulation = read_simulation(root.section("simulation"));
+    read_controllers(root.section("controllers"), scenario.gains, true);
+    root.finish();
+    validate(scenario);
+  });
+  return scenario;
+}
+
+Scenario load_scenario(const std::string& file) { return parse_scenario(read_text_file(file), file); }
+
+void load_gains(const std::string& file, ControllerGains& gains) {
+  with_source(file, [&] {
+    YamlSection root = YamlSection::load_file(file);
+    ControllerGains updated = gains;
+    read_controllers(root.section("controllers"), updated, false);
+    root.finish();
+    gains = updated;
+  });
+}
+
+ThirdOrderPlant load_plant(const std::string& file) {
+  ThirdOrderPlant plant;
+  with_source(file, [&] {
+    YamlSection root = YamlSection::load_file(file);
+    // Other top-level keys carry what produced the plant (fit, uncertainty) and are not needed here.
+    plant = read_plant(root.section("plant"));
+  });
+  return plant;
+}
+
+}  // namespace fsmc::io

@@ -1,0 +1,190 @@
+#include "fsmc/io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include "fsmc/core/errors.hpp"
+#include "fsmc/io/text_file.hpp"
+
+namespace fsmc::io {
+
+namespace {
+
+std::string location(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return source + ":" + std::to_string(mark.line + 1);
+}
+
+YamlSection parse_root(const std::string& text, const std::string& source, auto make) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw InputError(location(source, error.mark) + ": malformed YAML: " + error.msg);
+  }
+  if (!root.IsMap()) throw InputError(source + ": expected a YAML mapping at the top level");
+  return make(root);
+}
+
+const char* rule_text(NumberRule rule) {
+  switch (rule) {
+    case NumberRule::finite: return "a finite number";
+    case NumberRule::positive: return "a finite number > 0";
+    case NumberRule::non_negative: return "a finite number >= 0";
+    case NumberRule::positive_or_infinite: return "a number > 0 (or .inf)";
+  }
+  return "a number";
+}
+
+bool obeys(double value, NumberRule rule) {
+  switch (rule) {
+    case NumberRule::finite: return std::isfinite(value);
+    case NumberRule::positive: return std::isfinite(value) && value > 0.0;
+    case NumberRule::non_negative: return std::isfinite(value) && value >= 0.0;
+    case NumberRule::positive_or_infinite: return !std::isnan(value) && value > 0.0;
+  }
+  return false;
+}
+
+//! Levenshtein distance, to recognise a mistyped key.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string scalar_text(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace
+
+YamlSection::YamlSection(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+
+YamlSection YamlSection::parse(const std::string& text, const std::string& source_name) {
+  auto source = std::make_shared<const std::string>(source_name);
+  return parse_root(text, source_name, [&](const YAML::Node& root) { return YamlSection(root, "", source); });
+}
+
+YamlSection YamlSection::load_file(const std::string& file) { return parse(read_text_file(file), file); }
+
+std::string YamlSection::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void YamlSection::fail_at(const YAML::Node& node, const std::string& key, const std::string& what) const {
+  throw InputError(location(*source_, node.Mark()) + ": " + key_path(key) + ": " + what);
+}
+
+void YamlSection::fail(const std::string& key, const std::string& what) const {
+  const YAML::Node value = node_[key];
+  fail_at(value.IsDefined() ? value : node_, key, what);
+}
+
+bool YamlSection::has(const std::string& key) const { return node_[key].IsDefined(); }
+
+YAML::Node YamlSection::require(const std::string& key) {
+  used_.insert(key);
+  YAML::Node value = node_[key];
+  if (value.IsDefined() && !value.IsNull()) return value;
+  // A key missing next to one that is spelled almost like it is most likely a typo: say so.
+  for (const auto& entry : node_) {
+    const std::string present = entry.first.Scalar();
+    if (present != key && edit_distance(present, key) <= 2 && !used_.contains(present))
+      fail_at(entry.first, key, "missing key (is '" + present + "' a typo?)");
+  }
+  fail_at(node_, key, "missing key");
+}
+
+double YamlSection::number(const std::string& key, NumberRule rule) {
+  const YAML::Node value = require(key);
+  double result = 0.0;
+  if (!value.IsScalar() || !YAML::convert<double>::decode(value, result))
+    fail_at(value, key, std::string("expected ") + rule_text(rule) + ", got " + scalar_text(value));
+  if (!obeys(result, rule))
+    fail_at(value, key, std::string("expected ") + rule_text(rule) + ", got " + value.Scalar());
+  return result;
+}
+
+std::optional<double> YamlSection::optional_number(const std::string& key, NumberRule rule) {
+  allow(key);
+  if (!has(key)) return std::nullopt;
+  return number(key, rule);
+}
+
+int YamlSection::integer(const std::string& key) {
+  const YAML::Node value = require(key);
+  int result = 0;
+  if (!value.IsScalar() || !YAML::convert<int>::decode(value, result))
+    fail_at(value, key, "expected a whole number, got " + scalar_text(value));
+  return result;
+}
+
+std::string YamlSection::text(const std::string& key) {
+  const YAML::Node value = require(key);
+  if (!value.IsScalar()) fail_at(value, key, "expected text, got " + scalar_text(value));
+  return value.Scalar();
+}
+
+std::vector<double> YamlSection::numbers(const std::string& key, std::size_t size) {
+  const YAML::Node value = require(key);
+  if (!value.IsSequence() || value.size() != size)
+    fail_at(value, key, "expected a list of " + std::to_string(size) + " numbers");
+  std::vector<double> result(size);
+  for (std::size_t i = 0; i < size; ++i) {
+    const YAML::Node item = value[i];
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, result[i]) || !std::isfinite(result[i]))
+      fail_at(item, key, "expected finite numbers, got " + scalar_text(item));
+  }
+  return result;
+}
+
+YamlSection YamlSection::section(const std::string& key) {
+  const YAML::Node value = require(key);
+  if (!value.IsMap()) fail_at(value, key, "expected a mapping, got " + scalar_text(value));
+  return YamlSection(value, key_path(key), source_);
+}
+
+std::optional<YamlSection> YamlSection::optional_section(const std::string& key) {
+  allow(key);
+  if (!has(key)) return std::nullopt;
+  return section(key);
+}
+
+std::vector<YamlSection> YamlSection::sections(const std::string& key) {
+  const YAML::Node value = require(key);
+  if (!value.IsSequence()) fail_at(value, key, "expected a list, got " + scalar_text(value));
+  std::vector<YamlSection> result;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    const std::string item_key = key + "[" + std::to_string(i) + "]";
+    if (!item.IsMap()) fail_at(item, item_key, "expected a mapping, got " + scalar_text(item));
+    result.push_back(YamlSection(item, key_path(item_key), source_));
+  }
+  return result;
+}
+
+void YamlSection::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (used_.contains(key)) continue;
+    std::string expected;
+    for (const std::string& known : used_) expected += (expected.empty() ? "" : ", ") + known;
+    fail_at(entry.first, key, "unknown key (expected one of: " + expected + ")");
+  }
+}
+
+}  // namespace fsmc::io

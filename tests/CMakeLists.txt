@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# One test executable per library; every *.cpp in the library's folder is one test file.
+function(fsmc_add_test_suite name folder patterns)
+  list(TRANSFORM patterns PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/)
+  file(GLOB sources CONFIGURE_DEPENDS ${patterns})
+  add_executable(${name} ${sources} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gmock GTest::gtest_main fsmc_warnings)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The core suite counts heap allocations (support/allocation_counter.cpp) to prove that the
+# hot paths allocate nothing.
+fsmc_add_test_suite(fsmc_core_tests core "${FSMC_CORE_TESTS}" support/allocation_counter.cpp)
+target_link_libraries(fsmc_core_tests PRIVATE fsmc::core)
+
+if(FSMC_CORE_ONLY)
+  return()
+endif()
+
+fsmc_add_test_suite(fsmc_io_tests io "*.cpp")
+target_link_libraries(fsmc_io_tests PRIVATE fsmc::io)
+
+fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
+target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io)
+target_compile_definitions(fsmc_cli_tests PRIVATE
+  FSMC_EXECUTABLE="$<TARGET_FILE:fuzzysmc>" FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(fsmc_cli_tests fuzzysmc)

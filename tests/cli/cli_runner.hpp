@@ -1,0 +1,73 @@
+// Runs the real `fuzzysmc` executable as a user would, capturing its exit code and output.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fsmc::test {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  //!< stdout
+  std::string err;  //!< stderr
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+//! A fresh, empty folder under the temporary directory, unique to this process and `name`.
+inline std::filesystem::path scratch_folder(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("fsmc-cli-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+//! `fuzzysmc <arguments>` run from the source folder (so scenarios/ paths work).
+inline CommandResult run_fuzzysmc(const std::string& arguments) {
+  const auto scratch = scratch_folder("capture");
+  const std::string command = "cd '" FSMC_SOURCE_DIR "' && '" FSMC_EXECUTABLE "' " + arguments + " >'" +
+                              (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "'";
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(scratch / "out");
+  r.err = slurp(scratch / "err");
+  std::filesystem::remove_all(scratch);
+  return r;
+}
+
+inline std::string paper_yaml() { return slurp(FSMC_SOURCE_DIR "/scenarios/paper.yaml"); }
+
+struct Edit {
+  std::string from;  //!< text of paper.yaml (its first occurrence)...
+  std::string to;    //!< ...replaced by this
+};
+
+//! paper.yaml with `edits` applied in turn, written to `folder/name`.
+inline std::string variant_of_paper(const std::filesystem::path& folder, const std::string& name,
+                                    const std::vector<Edit>& edits) {
+  std::string text = paper_yaml();
+  for (const Edit& edit : edits) {
+    const auto at = text.find(edit.from);
+    if (at == std::string::npos) throw std::runtime_error("paper.yaml has no '" + edit.from + "'");
+    text.replace(at, edit.from.size(), edit.to);
+  }
+  const auto path = folder / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace fsmc::test

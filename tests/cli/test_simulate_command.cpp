@@ -1,0 +1,98 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace fsmc {
+namespace {
+
+using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+namespace fs = std::filesystem;
+
+TEST(SimulateCommand, HelpListsItsOptions) {
+  const auto r = test::run_fuzzysmc("simulate --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--scenario", "--controller", "--gains", "--plant", "--out"})
+    EXPECT_THAT(r.out, HasSubstr(option));
+}
+
+TEST(SimulateCommand, WritesTheTraceAndTheMetricsOfThePaperCase) {
+  const fs::path out = test::scratch_folder("simulate") / "fuzzy";
+  const auto r = test::run_fuzzysmc("simulate --scenario scenarios/paper.yaml --controller fuzzy --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("leg 3"));
+  const auto metrics = nlohmann::json::parse(test::slurp(out / "metrics.json"));
+  EXPECT_EQ(metrics["controller"], "fuzzy");
+  ASSERT_EQ(metrics["legs"].size(), 3u);
+  for (const auto& leg : metrics["legs"])
+    for (const char* key : {"iae", "ise", "itae", "rms", "max_abs_error", "chattering", "energy", "peak_u"})
+      EXPECT_TRUE(leg[key].is_number()) << key;
+  EXPECT_TRUE(metrics["task_space_mm"]["max_abs_error"].is_number());
+
+  // 11.5 s at 1 kHz: 11501 samples of three legs, plus the header.
+  const std::string csv = test::slurp(out / "trace.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3 * 11501 + 1);
+  EXPECT_THAT(csv, StartsWith("t_s,leg,theta_d_rad,theta_rad,e_rad,s,u_v,x_d_mm,y_d_mm,x_mm,y_mm\n"));
+  fs::remove_all(out.parent_path());
+}
+
+struct BadInput {
+  const char* name;
+  std::vector<test::Edit> edits;  //!< what turns paper.yaml into the bad file
+  const char* message;            //!< a regular expression the one line must contain
+};
+
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
+class SimulateCommandBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SimulateCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
+  const BadInput& bad = GetParam();
+  const fs::path folder = test::scratch_folder(bad.name);
+  const std::string file = test::variant_of_paper(folder, "bad.yaml", bad.edits);
+  const fs::path out = folder / "out";
+  const auto r = test::run_fuzzysmc("simulate --scenario " + file + " --controller classic --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_THAT(r.err, ContainsRegex(bad.message));
+  EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + file + ":")) << "the message does not name the file";
+  EXPECT_FALSE(fs::exists(out)) << "output written for a failed run";
+  fs::remove_all(folder);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, SimulateCommandBadInput,
+    ::testing::Values(
+        BadInput{"missing_key", {{"    epsilon: 0.1\n    disturbance_bound: 2000\n  boundary", "    disturbance_bound: 2000\n  boundary"}},
+                 R"(bad\.yaml:[0-9]+: controllers\.classic\.epsilon: missing key)"},
+        BadInput{"mistyped_key", {{"    epsilon: 0.1\n    disturbance_bound: 2000\n  boundary", "    epsilom: 0.1\n    disturbance_bound: 2000\n  boundary"}},
+                 R"(controllers\.classic\.epsilon: missing key \(is 'epsilom' a typo\?\))"},
+        BadInput{"not_a_number", {{"k_pre: 88", "k_pre: eighty-eight"}},
+                 R"(motor\.k_pre: expected a finite number > 0, got 'eighty-eight')"},
+        BadInput{"nan", {{"k_pre: 88", "k_pre: .nan"}}, R"(motor\.k_pre: expected a finite number > 0)"},
+        BadInput{"negative_link", {{"distal_mm: 244, elbow: 1}\n    - {base_mm: [433, 500]", "distal_mm: -244, elbow: 1}\n    - {base_mm: [433, 500]"}},
+                 R"(geometry\.legs\[1\]\.distal_mm: expected a finite number > 0, got -244)"},
+        BadInput{"unreachable", {{"end_mm: [300, 300]", "end_mm: [600, 300]"}}, R"(motion: leg 1 .*beyond its reach)"},
+        BadInput{"c0_not_positive", {{"surface: {c0: 10000, c1: 200}", "surface: {c0: 0, c1: 200}"}},
+                 R"(controllers\.classic\.surface\.c0: expected a finite number > 0, got 0)"},
+        BadInput{"diverges", {{"    k: 0.2\n    epsilon: 0.1", "    k: 5\n    epsilon: 0.1"}, {"u_max_v: 10 ", "u_max_v: .inf "}},
+                 R"(leg 1 diverged at t = [0-9.]+ s)"},
+        BadInput{"malformed", {{"motion:\n", "motion: [\n"}}, R"(malformed YAML)"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(SimulateCommand, RejectsAnUnknownControllerAndAMissingFile) {
+  auto r = test::run_fuzzysmc("simulate --controller smc --out /tmp/never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--controller"));
+  r = test::run_fuzzysmc("simulate --scenario nonexistent.yaml --out /tmp/never");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("nonexistent.yaml"));
+  EXPECT_FALSE(fs::exists("/tmp/never"));
+}
+
+}  // namespace
+}  // namespace fsmc

@@ -1,0 +1,75 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/scenario.hpp"
+
+namespace fsmc {
+namespace {
+
+TEST(ControllerKind, NamesRoundTrip) {
+  for (ControllerKind kind : all_controller_kinds) EXPECT_EQ(parse_controller_kind(to_string(kind)), kind);
+  EXPECT_FALSE(parse_controller_kind("Classic").has_value());
+  EXPECT_FALSE(parse_controller_kind("").has_value());
+}
+
+TEST(Scenario, PaperCaseUsesThePaperMotorAndTheDisturbanceBound) {
+  const Scenario s = Scenario::paper();
+  EXPECT_NEAR(s.plant.b0, 3007.48, 0.01);
+  EXPECT_DOUBLE_EQ(s.gains.classic.disturbance_bound, s.disturbance.bound());
+  EXPECT_DOUBLE_EQ(s.motion.duration_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.simulation.sample_time_s, 1e-3);
+}
+
+class PaperScenario : public ::testing::TestWithParam<ControllerKind> {};
+
+TEST_P(PaperScenario, EveryControllerTracksTheMotionStably) {
+  const RunResult r = run(Scenario::paper(), GetParam());
+  const Scenario s = Scenario::paper();
+  const std::size_t n = static_cast<std::size_t>(std::llround(s.motion.total_time_s() / s.simulation.sample_time_s)) + 1;
+  ASSERT_EQ(r.trace.size(), n);
+  for (const LegMetrics& leg : r.metrics.legs) {
+    // The whole motion sweeps ~0.2 rad per leg; hand-picked gains must track it to a small fraction.
+    EXPECT_LT(leg.error.max_abs_error, 1e-3);
+    EXPECT_LT(leg.peak_u, s.simulation.u_max_v);
+  }
+  EXPECT_LT(r.metrics.task_mm.max_abs_error, 1.0);
+  // The recovered end point ends where the motion ends.
+  EXPECT_LT((r.trace.task_actual_m.back() - s.motion.end_m).norm(), 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllControllers, PaperScenario, ::testing::ValuesIn(all_controller_kinds),
+                         [](const auto& p) { return std::string(to_string(p.param)); });
+
+TEST(Scenario, FuzzyAndBoundaryLayerChatterFarLessThanClassicOnThePaperCase) {
+  const Scenario s = Scenario::paper();
+  const double classic = run(s, ControllerKind::classic).metrics.legs[0].chattering;
+  EXPECT_LT(run(s, ControllerKind::fuzzy).metrics.legs[0].chattering, 0.1 * classic);
+  EXPECT_LT(run(s, ControllerKind::boundary).metrics.legs[0].chattering, 0.1 * classic);
+}
+
+TEST(Scenario, ControllerModelIsSeparateFromThePlant) {
+  Scenario s = Scenario::paper();
+  EXPECT_DOUBLE_EQ(s.model().b0, s.plant.b0);
+  s.controller_model = s.plant;
+  s.controller_model->b0 *= 1.2;
+  EXPECT_DOUBLE_EQ(s.model().b0, 1.2 * s.plant.b0);
+  EXPECT_NE(run(s, ControllerKind::classic).metrics.legs[0].error.iae,
+            run(Scenario::paper(), ControllerKind::classic).metrics.legs[0].error.iae);
+}
+
+TEST(Scenario, ValidationNamesTheOffendingField) {
+  Scenario s = Scenario::paper();
+  s.gains.fuzzy.surface.c0 = -1.0;
+  try {
+    validate(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("controllers.fuzzy.surface.c0"));
+  }
+}
+
+}  // namespace
+}  // namespace fsmc

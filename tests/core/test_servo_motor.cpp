@@ -1,0 +1,230 @@
+// The servo motor: the reduced plant's formulas checked against the full-order linear model's own
+// transfer function, the full-order simulation against the exact discretisation, and the extras
+// (voltage limit, friction) against what they must do physically, steady states in closed form.
+#include "support/input_error.hpp"
+#include "fsmc/core/servo_motor.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include "fsmc/core/errors.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace fsmc {
+namespace {
+
+using test::input_error_of;
+
+using ::testing::HasSubstr;
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+//! The reduced plant's response to the same held samples, by its exact discretisation.
+std::vector<Eigen::Vector3d> reduced_states(const ThirdOrderPlant& plant, const std::vector<double>& u,
+                                            double h) {
+  const DiscretePlant d = DiscretePlant::discretise(plant, h);
+  std::vector<Eigen::Vector3d> x{Eigen::Vector3d::Zero()};
+  for (double uk : u) x.push_back(d.step(x.back(), uk, 0.0, 0.0, 0.0));
+  return x;
+}
+
+//! +-1 V pseudo-random binary sequence (7-bit maximal LFSR, x^7 + x^6 + 1), each bit held `hold` samples.
+std::vector<double> prbs(std::size_t n, std::size_t hold) {
+  std::vector<double> u;
+  unsigned state = 0x5b;
+  while (u.size() < n) {
+    const unsigned bit = ((state >> 6) ^ (state >> 5)) & 1u;
+    state = ((state << 1) | bit) & 0x7fu;
+    for (std::size_t k = 0; k < hold && u.size() < n; ++k) u.push_back(bit ? 1.0 : -1.0);
+  }
+  return u;
+}
+
+TEST(ServoMotor, PaperParametersGiveThePinnedCoefficients) {
+  const ServoMotorParameters p;
+  const ThirdOrderPlant plant = reduced_plant(p);
+  EXPECT_NEAR(plant.b0, 3007.48, 5e-6 * 3007.48);
+  EXPECT_NEAR(plant.a2, 476.674, 5e-6 * 476.674);
+  EXPECT_NEAR(plant.a1, 121076.0, 5e-6 * 121076.0);
+  EXPECT_EQ(plant.a0, 0.0);
+}
+
+TEST(ServoMotor, TotalInertiaAddsTheLoadReflectedThroughTheGear) {
+  const ServoMotorParameters p;
+  EXPECT_DOUBLE_EQ(p.total_inertia(), 0.39 + 0.1 / 1600.0);
+  EXPECT_DOUBLE_EQ((ServoMotorParameters{.gear_ratio = 2.0, .j_load = 0.8}).total_inertia(), 0.39 + 0.2);
+}
+
+TEST(ServoMotor, ReducedPlantIsTheTransferFunctionOfTheFullOrderLinearModel) {
+  // For x' = A x + B u, y = C x: det(sI - A) = s^3 - tr(A) s^2 + (tr(A)^2 - tr(A^2))/2 s - det(A)
+  // and, the relative degree being three (C B = C A B = 0), the numerator is C A^2 B.
+  std::mt19937_64 random(7);
+  const auto around = [&](double nominal) {
+    return nominal * std::uniform_real_distribution<double>(0.5, 2.0)(random);
+  };
+  std::vector<ServoMotorParameters> cases{ServoMotorParameters{}};
+  for (int k = 0; k < 20; ++k)
+    cases.push_back({.k_pre = around(88.0),
+                     .k_i = around(2.2),
+                     .k_a = around(6.0),
+                     .k_tp = around(3.41),
+                     .l_p = around(0.03837),
+                     .r_p = around(5.09),
+                     .j_motor = around(0.39),
+                     .gear_ratio = around(40.0),
+                     .j_load = around(0.1),
+                     .k_v = around(1.0),
+                     .k_e = around(3.41)});
+  for (const ServoMotorParameters& p : cases) {
+    const StateSpace m = FullOrderMotor(p).linear_model();
+    const ThirdOrderPlant plant = reduced_plant(p);
+    const double trace = m.a.trace();
+    EXPECT_NEAR(-trace, plant.a2, 1e-12 * plant.a2);
+    EXPECT_NEAR((trace * trace - (m.a * m.a).trace()) / 2.0, plant.a1, 1e-12 * plant.a1);
+    EXPECT_NEAR(-m.a.determinant(), plant.a0, 1e-12 * plant.a1);
+    EXPECT_EQ((m.c * m.b).value(), 0.0);
+    EXPECT_EQ((m.c * m.a * m.b).value(), 0.0);
+    EXPECT_NEAR((m.c * m.a * m.a * m.b).value(), plant.b0, 1e-12 * plant.b0);
+  }
+}
+
+TEST(ServoMotor, ViscousFrictionInTheLinearModelAddsBOverJToA2) {
+  // (J s + b)(Lp s + Rp + Ka Ki) + Ktp (Ka Kpre Kv + Ke), over J Lp: the s^2 coefficient gains b / J.
+  const ServoMotorParameters p;
+  const double b = 0.7;
+  const StateSpace m = FullOrderMotor(p, {.viscous_friction = b}).linear_model();
+  EXPECT_NEAR(-m.a.trace(), reduced_plant(p).a2 + b / p.total_inertia(), 1e-12 * reduced_plant(p).a2);
+}
+
+TEST(FullOrderMotor, WithoutExtrasFollowsTheReducedPlantsExactStepResponse) {
+  const ServoMotorParameters p;
+  const double h = 1e-3;
+  const std::vector<double> u(500, 1.0);
+  const FullOrderMotor motor(p);
+  const std::vector<double> y = motor.simulate(u, h);
+  const std::vector<double> expected = step_response(reduced_plant(p), h, u.size());
+  ASSERT_EQ(y.size(), u.size() + 1);
+  const double peak = max_abs(expected);
+  for (std::size_t k = 0; k < y.size(); ++k) EXPECT_NEAR(y[k], expected[k], 1e-9 * peak) << "k = " << k;
+}
+
+TEST(FullOrderMotor, WithoutExtrasFollowsTheReducedPlantOnAPrbsInStateAsWellAsOutput) {
+  const ServoMotorParameters p;
+  const double h = 1e-3;
+  const std::vector<double> u = prbs(1000, 8);
+  const FullOrderMotor motor(p);
+  const std::vector<Eigen::Vector3d> expected = reduced_states(reduced_plant(p), u, h);
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (const auto& x : expected) peak = peak.cwiseMax(x.cwiseAbs());
+
+  // The output at the default 20 RK4 sub-steps (5e-5 s against poles at |s| = 348 rad/s).
+  const std::vector<double> y = motor.simulate(u, h);
+  ASSERT_EQ(y.size(), expected.size());
+  for (std::size_t k = 0; k < y.size(); ++k) EXPECT_NEAR(y[k], expected[k](0), 1e-9 * peak(0)) << "k = " << k;
+
+  // y' and y'' see RK4's local error undamped by the integrator: twice the sub-steps, 16x less.
+  const std::vector<Eigen::Vector3d> states = motor.simulate_states(u, h, 40);
+  ASSERT_EQ(states.size(), expected.size());
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    // (y, w, I) mapped to (y, y', y'') must be the reduced plant's state.
+    const Eigen::Vector3d x = motor.output_state(states[k]);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(x(i), expected[k](i), 1e-9 * peak(i)) << "k = " << k << " x" << i;
+  }
+}
+
+TEST(FullOrderMotor, VoltageLimitMakesTheResponseSlowerAndNeverFaster) {
+  const ServoMotorParameters p;
+  const double limit = 50.0;  // the unlimited amplifier asks for Ka Kpre u = 528 V at the start
+  const FullOrderMotor unlimited(p);
+  const FullOrderMotor limited(p, {.voltage_limit_v = limit});
+  const std::vector<double> u(400, 1.0);
+  const std::vector<Eigen::Vector3d> xs = unlimited.simulate_states(u, 1e-3);
+  const std::vector<Eigen::Vector3d> xl = limited.simulate_states(u, 1e-3);
+  const double peak = std::abs(xs.back()(0));
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    EXPECT_LE(xl[k](0), xs[k](0) + 1e-12 * peak) << "k = " << k;
+    EXPECT_LE(std::abs(limited.amplifier_voltage(xl[k], 1.0)), limit);
+  }
+  EXPECT_LT(xl.back()(0), xs.back()(0) - 1e-3 * peak);
+  EXPECT_GT(std::abs(unlimited.amplifier_voltage(Eigen::Vector3d::Zero(), 1.0)), limit);
+}
+
+TEST(FullOrderMotor, FrictionLowersTheSteadySpeedToItsClosedForm) {
+  // Steady state: I' = 0 gives v = Rp I + Ke w, w' = 0 gives Ktp I = b w + Tc (w >> smoothing), so
+  //   Ka Kpre u = w (Ka Kpre Kv + Ke) + (Rp + Ka Ki) I.
+  const ServoMotorParameters p;
+  const double u = 2.0;
+  const auto steady_speed = [&](double b, double tc) {
+    const double r = p.r_p + p.k_a * p.k_i;
+    return (p.k_a * p.k_pre * u - r * tc / p.k_tp) / (p.k_a * p.k_pre * p.k_v + p.k_e + r * b / p.k_tp);
+  };
+  const std::vector<double> input(600, u);  // the mechanical poles settle in ~20 ms
+  const double w_free = FullOrderMotor(p).simulate_states(input, 1e-3).back()(1);
+  const double w_viscous =
+      FullOrderMotor(p, {.viscous_friction = 2.0}).simulate_states(input, 1e-3).back()(1);
+  const double w_coulomb =
+      FullOrderMotor(p, {.coulomb_friction = 5.0}).simulate_states(input, 1e-3).back()(1);
+  EXPECT_NEAR(w_free, steady_speed(0.0, 0.0), 1e-9 * w_free);
+  EXPECT_NEAR(w_viscous, steady_speed(2.0, 0.0), 1e-9 * w_free);
+  EXPECT_NEAR(w_coulomb, steady_speed(0.0, 5.0), 1e-9 * w_free);
+  EXPECT_LT(w_viscous, w_free - 1e-3 * w_free);
+  EXPECT_LT(w_coulomb, w_free - 1e-3 * w_free);
+}
+
+TEST(FullOrderMotor, LoadTorqueDeceleratesTheShaftByTorqueOverInertia) {
+  const ServoMotorParameters p;
+  const FullOrderMotor motor(p);
+  const Eigen::Vector3d state(0.1, 2.0, 0.5);
+  const Eigen::Vector3d dx0 = motor.derivative(state, 0.3);
+  const Eigen::Vector3d dx1 = motor.derivative(state, 0.3, 4.0);
+  EXPECT_NEAR(dx0(1) - dx1(1), 4.0 / p.total_inertia(), 1e-12);
+  EXPECT_EQ(dx0(0), dx1(0));
+  EXPECT_EQ(dx0(2), dx1(2));
+  EXPECT_DOUBLE_EQ(dx0(0), 2.0 / p.gear_ratio);
+}
+
+TEST(FullOrderMotor, StepAllocatesNothing) {
+  const FullOrderMotor motor(ServoMotorParameters{}, {.voltage_limit_v = 100.0, .coulomb_friction = 1.0});
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  test::AllocationCounter counter;
+  for (int k = 0; k < 200; ++k) x = motor.step(x, 1.0, 1e-3, 20, 0.5);
+  const Eigen::Vector3d y = motor.output_state(x, 0.5);
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_TRUE(y.allFinite());
+}
+
+TEST(ServoMotor, ValidationNamesTheField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT(input_error_of([&] { validate(ServoMotorParameters{.l_p = -1.0}); }), HasSubstr("motor.l_p"));
+  EXPECT_THAT(input_error_of([&] { validate(ServoMotorParameters{.gear_ratio = 0.0}); }),
+              HasSubstr("motor.gear_ratio"));
+  EXPECT_THAT(input_error_of([&] { validate(ServoMotorParameters{.k_e = nan}, "legs[1].motor"); }),
+              HasSubstr("legs[1].motor.k_e"));
+  EXPECT_THAT(input_error_of([&] { (void)reduced_plant(ServoMotorParameters{.j_load = -0.1}); }),
+              HasSubstr("motor.j_load"));
+  EXPECT_THAT(input_error_of([&] { validate(MotorExtras{.voltage_limit_v = 0.0}); }),
+              HasSubstr("motor_extras.voltage_limit_v"));
+  EXPECT_THAT(input_error_of([&] { FullOrderMotor m({}, {.coulomb_smoothing = 0.0}); }),
+              HasSubstr("motor_extras.coulomb_smoothing"));
+  EXPECT_THAT(input_error_of([&] { FullOrderMotor m(ServoMotorParameters{.r_p = nan}); }),
+              HasSubstr("motor.r_p"));
+  const FullOrderMotor motor(ServoMotorParameters{});
+  EXPECT_THAT(input_error_of([&] { (void)motor.simulate({1.0}, 1e-3, 0); }), HasSubstr("substeps"));
+  EXPECT_THAT(input_error_of([&] { (void)motor.simulate({1.0}, -1e-3); }), HasSubstr("sample_time_s"));
+  EXPECT_THAT(input_error_of([&] { (void)motor.simulate({1.0, nan}, 1e-3); }), HasSubstr("u[1]"));
+  EXPECT_NO_THROW(validate(ServoMotorParameters{}));
+  EXPECT_NO_THROW(validate(MotorExtras{}));
+}
+
+}  // namespace
+}  // namespace fsmc

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "fsmc/io/results.hpp"
+
+namespace fsmc::io {
+namespace {
+
+TEST(FormatNumber, RoundTripsEveryDoubleExactly) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> exponent(-300, 300);
+  for (int i = 0; i < 10000; ++i) {
+    const double x = std::pow(10.0, exponent(rng)) * (i % 2 ? -1 : 1);
+    const std::string text = format_number(x);
+    double back = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), back);
+    EXPECT_EQ(back, x) << text;
+  }
+  EXPECT_EQ(format_number(0.25), "0.25");
+  EXPECT_EQ(format_number(-3.0), "-3");
+}
+
+Trace small_trace() {
+  Trace t;
+  t.sample_time_s = 0.5;
+  t.time_s = {0.0, 0.5};
+  for (int leg = 0; leg < 3; ++leg) {
+    t.legs[leg].reference = {0.1 * leg, 0.2};
+    t.legs[leg].position = {0.1 * leg, 0.25};
+    t.legs[leg].error = {0.0, 0.05};
+    t.legs[leg].surface = {0.0, 1.5};
+    t.legs[leg].u = {0.0, -2.0};
+  }
+  t.task_desired_m = {Vec2(0.25, 0.25), Vec2(0.26, 0.27)};
+  t.task_actual_m = {Vec2(0.25, 0.25), Vec2(0.261, 0.27)};
+  return t;
+}
+
+TEST(TraceCsv, HasOneRowPerSampleAndLegWithTaskSpaceInMillimetres) {
+  const std::string csv = trace_to_csv(small_trace());
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,leg,theta_d_rad,theta_rad,e_rad,s,u_v,x_d_mm,y_d_mm,x_mm,y_mm");
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0], "0,1,0,0,0,0,0,250,250,250,250");
+  EXPECT_EQ(rows[5], "0.5,3,0.2,0.25,0.05,1.5,-2,260,270,261,270");
+}
+
+TEST(MetricsJson, HoldsEveryMetricOfEveryLegAndTheTaskSpace) {
+  Metrics m;
+  for (int i = 0; i < 3; ++i) {
+    m.legs[i].error = {.iae = 1.0 + i, .ise = 2, .itae = 3, .rms = 4, .max_abs_error = 5};
+    m.legs[i].chattering = 6;
+    m.legs[i].energy = 7;
+    m.legs[i].peak_u = 8;
+    m.legs[i].saturated_fraction = 0.5;
+  }
+  m.task_mm = {.iae = 9, .ise = 10, .itae = 11, .rms = 12, .max_abs_error = 13};
+  const nlohmann::json j = to_json(m);
+  ASSERT_EQ(j["legs"].size(), 3u);
+  EXPECT_EQ(j["legs"][2]["leg"], 3);
+  EXPECT_EQ(j["legs"][2]["iae"], 3.0);
+  for (const char* key : {"iae", "ise", "itae", "rms", "max_abs_error", "chattering", "energy", "peak_u", "saturated_fraction"})
+    EXPECT_TRUE(j["legs"][0].contains(key)) << key;
+  EXPECT_EQ(j["task_space_mm"]["max_abs_error"], 13.0);
+  EXPECT_FALSE(j["task_space_mm"].contains("chattering"));
+}
+
+}  // namespace
+}  // namespace fsmc::io

@@ -1,0 +1,83 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/input_error.hpp"
+#include "fsmc/core/errors.hpp"
+#include "fsmc/io/yaml_reader.hpp"
+
+namespace fsmc::io {
+namespace {
+
+using test::input_error_of;
+
+using ::testing::HasSubstr;
+
+const char* const kText =
+    "name: demo\n"          // line 1
+    "gains:\n"              // line 2
+    "  k: 0.5\n"            // line 3
+    "  phi: fast\n"         // line 4
+    "  eps: .nan\n"         // line 5
+    "  lim: .inf\n"         // line 6
+    "  neg: -1\n"           // line 7
+    "  point: [1, 2]\n"     // line 8
+    "  n: 3\n";             // line 9
+
+TEST(YamlSection, ReadsNumbersTextListsAndSections) {
+  YamlSection root = YamlSection::parse(kText, "demo.yaml");
+  EXPECT_EQ(root.text("name"), "demo");
+  YamlSection gains = root.section("gains");
+  EXPECT_EQ(gains.path(), "gains");
+  EXPECT_DOUBLE_EQ(gains.number("k"), 0.5);
+  EXPECT_TRUE(std::isinf(gains.number("lim", NumberRule::positive_or_infinite)));
+  EXPECT_EQ(gains.numbers("point", 2), (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(gains.integer("n"), 3);
+  EXPECT_FALSE(gains.optional_number("absent").has_value());
+}
+
+TEST(YamlSection, ErrorsNameTheFileTheLineAndTheKeyPath) {
+  YamlSection root = YamlSection::parse(kText, "demo.yaml");
+  YamlSection gains = root.section("gains");
+  EXPECT_EQ(input_error_of([&] { (void)gains.number("phi"); }),
+            "demo.yaml:4: gains.phi: expected a finite number, got 'fast'");
+  EXPECT_EQ(input_error_of([&] { (void)gains.number("eps"); }),
+            "demo.yaml:5: gains.eps: expected a finite number, got .nan");
+  EXPECT_EQ(input_error_of([&] { (void)gains.number("lim"); }),
+            "demo.yaml:6: gains.lim: expected a finite number, got .inf");
+  EXPECT_EQ(input_error_of([&] { (void)gains.number("neg", NumberRule::positive); }),
+            "demo.yaml:7: gains.neg: expected a finite number > 0, got -1");
+  EXPECT_THAT(input_error_of([&] { (void)gains.numbers("point", 3); }), HasSubstr("demo.yaml:8: gains.point: expected a list of 3"));
+  EXPECT_THAT(input_error_of([&] { (void)gains.number("missing"); }), HasSubstr("gains.missing: missing key"));
+  EXPECT_THAT(input_error_of([&] { (void)root.section("name"); }), HasSubstr("demo.yaml:1: name: expected a mapping"));
+}
+
+TEST(YamlSection, FinishRejectsKeysNobodyRead) {
+  YamlSection root = YamlSection::parse("a: 1\nb: 2\nc: 3\n", "x.yaml");
+  (void)root.number("a");
+  root.allow("b");
+  EXPECT_EQ(input_error_of([&] { root.finish(); }), "x.yaml:3: c: unknown key (expected one of: a, b)");
+  (void)root.number("c");
+  EXPECT_NO_THROW(root.finish());
+}
+
+TEST(YamlSection, AMissingKeyBesideANearMissIsCalledATypo) {
+  YamlSection root = YamlSection::parse("k: 1\nepsilom: 2\n", "t.yaml");
+  EXPECT_EQ(input_error_of([&] { (void)root.number("epsilon"); }), "t.yaml:2: epsilon: missing key (is 'epsilom' a typo?)");
+  EXPECT_EQ(input_error_of([&] { (void)root.number("disturbance_bound"); }), "t.yaml:1: disturbance_bound: missing key");
+}
+
+TEST(YamlSection, MalformedYamlNamesTheLine) {
+  EXPECT_THAT(input_error_of([] { (void)YamlSection::parse("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); }),
+              HasSubstr("bad.yaml:"));
+  EXPECT_THAT(input_error_of([] { (void)YamlSection::parse("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); }),
+              HasSubstr("malformed YAML"));
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("- 1\n- 2\n", "list.yaml"); }),
+            "list.yaml: expected a YAML mapping at the top level");
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::load_file("/nonexistent/file.yaml"); }),
+            "/nonexistent/file.yaml: cannot open the file");
+}
+
+}  // namespace
+}  // namespace fsmc::io
