@@ -11,7 +11,9 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libgmock-dev
+  libceres-dev libnlopt-cxx-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
 )
 
 missing=()

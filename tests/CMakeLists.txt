@@ -21,6 +21,7 @@ endif()
 
 fsmc_add_test_suite(fsmc_io_tests io "*.cpp")
 target_link_libraries(fsmc_io_tests PRIVATE fsmc::io)
+target_compile_definitions(fsmc_io_tests PRIVATE FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
 target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io)

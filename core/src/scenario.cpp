@@ -40,8 +40,7 @@ void validate(const Scenario& scenario) {
   validate(scenario.gains.pid, "controllers.pid");
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
-    (void)sample_references(ParallelRobot(scenario.geometry), scenario.motion,
-                            scenario.simulation.sample_time_s);
+    validate_path(ParallelRobot(scenario.geometry), scenario.motion);
   } catch (const InputError& error) {
     throw InputError(std::string("motion: ") + error.what());
   }

@@ -37,12 +37,32 @@ void resize(LegTrace& trace, std::size_t n) {
 
 }  // namespace
 
+DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sample_time_s,
+                                      std::size_t samples) {
+  detail::require_positive(sample_time_s, "simulation.sample_time_s");
+  DisturbanceSamples result{.sample_time_s = sample_time_s, .values = {}};
+  const std::size_t count = samples == 0 ? 0 : 2 * (samples - 1) + 1;
+  result.values.resize(count);
+  for (std::size_t j = 0; j < count; ++j) result.values[j] = disturbance(0.5 * sample_time_s * static_cast<double>(j));
+  return result;
+}
+
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
+                  std::span<const JointReference> reference, const SimulationOptions& options,
+                  int leg_number, LegTrace& trace) {
+  simulate_leg(plant, sample_disturbance(disturbance, plant.sample_time_s, reference.size()), controller,
+               reference, options, leg_number, trace);
+}
+
+void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace) {
   validate(options);
   if (reference.empty()) throw InputError("simulation: the reference has no samples");
   const double h = plant.sample_time_s;
+  if (disturbance.sample_time_s != h || disturbance.values.size() < 2 * (reference.size() - 1) + 1)
+    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
+  const double* d = disturbance.values.data();
   resize(trace, reference.size());
   controller.reset();
 
@@ -63,7 +83,7 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
     trace.surface[k] = out.surface;
     trace.u[k] = u;
     if (k + 1 < reference.size())
-      x = plant.step(x, u, disturbance(t), disturbance(t + 0.5 * h), disturbance(t + h));
+      x = plant.step(x, u, d[2 * k], d[2 * k + 1], d[2 * k + 2]);
   }
 }
 
@@ -75,12 +95,14 @@ Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& reference
     throw InputError("simulation: the references are sampled at a different period than sample_time_s");
   const DiscretePlant discrete = DiscretePlant::discretise(plant, options.sample_time_s);
 
+  const DisturbanceSamples d = sample_disturbance(disturbance, options.sample_time_s, references.time_s.size());
+
   Trace trace;
   trace.sample_time_s = options.sample_time_s;
   trace.time_s = references.time_s;
   for (int leg = 0; leg < 3; ++leg) {
     const auto own = controller.clone();
-    simulate_leg(discrete, disturbance, *own, references.legs[leg], options, leg + 1, trace.legs[leg]);
+    simulate_leg(discrete, d, *own, references.legs[leg], options, leg + 1, trace.legs[leg]);
   }
 
   const std::size_t n = trace.size();

@@ -162,14 +162,47 @@ TEST(Simulation, AppliesTheActuatorLimit) {
   EXPECT_DOUBLE_EQ(max_abs_after(trace.u, 0), 0.5);
 }
 
+TEST(Simulation, InvalidOptionsNameTheField) {
+  SimulationOptions o;
+  o.sample_time_s = 0.0;
+  EXPECT_THAT([&] { validate(o); }, ::testing::ThrowsMessage<InputError>(HasSubstr("simulation.sample_time_s")));
+  o = SimulationOptions{};
+  o.u_max_v = -1.0;
+  EXPECT_THAT([&] { validate(o); }, ::testing::ThrowsMessage<InputError>(HasSubstr("simulation.u_max_v")));
+  o = SimulationOptions{};
+  o.initial_error[1] = NAN;
+  EXPECT_THAT([&] { validate(o); }, ::testing::ThrowsMessage<InputError>(HasSubstr("simulation.initial_error")));
+}
+
+TEST(Simulation, SampledDisturbanceHoldsTheValuesAtEveryHalfSample) {
+  const Disturbance d = bounded_disturbance();
+  const DisturbanceSamples s = sample_disturbance(d, 0.01, 101);
+  ASSERT_EQ(s.values.size(), 201u);
+  for (std::size_t j = 0; j < s.values.size(); ++j) EXPECT_DOUBLE_EQ(s.values[j], d(0.005 * static_cast<double>(j)));
+}
+
+TEST(Simulation, SampledAndContinuousDisturbanceGiveTheSameRun) {
+  const double h = 1e-3;
+  const auto reference = test::sinusoid_reference(0.1, 2.0, 1.0, h);
+  const DiscretePlant plant = DiscretePlant::discretise(test::paper_plant(), h);
+  ClassicSmc law(test::paper_plant(), classic_gains);
+  LegTrace a, b;
+  simulate_leg(plant, bounded_disturbance(), law, reference, options(h), 1, a);
+  simulate_leg(plant, sample_disturbance(bounded_disturbance(), h, reference.size()), law, reference, options(h), 1, b);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_THROW(simulate_leg(plant, sample_disturbance(bounded_disturbance(), h, 10), law, reference, options(h), 1, b),
+               InputError);
+}
+
 TEST(Simulation, TheLoopAllocatesNothing) {
   // The trace is sized once; a run ten times longer must not allocate more.
   const double h = 1e-3;
   FuzzySmc law(test::paper_plant(), {});
   const DiscretePlant plant = DiscretePlant::discretise(test::paper_plant(), h);
-  const Disturbance d = bounded_disturbance();
   auto allocations_for = [&](double duration) {
     const auto reference = test::sinusoid_reference(0.1, 2.0, duration, h);
+    const DisturbanceSamples d = sample_disturbance(bounded_disturbance(), h, reference.size());
     LegTrace trace;
     test::AllocationCounter counter;
     simulate_leg(plant, d, law, reference, options(h), 1, trace);

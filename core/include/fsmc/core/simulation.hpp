@@ -52,8 +52,25 @@ struct Trace {
   [[nodiscard]] std::size_t size() const noexcept { return time_s.size(); }
 };
 
+//! d(t) at every half sample, t_j = j h / 2 for j = 0..2(n-1): the start, middle and end values
+//! that the exact discretisation integrates over each of the n-1 intervals of n samples. d(t) does
+//! not depend on the state, so it is sampled once and shared by the legs and by repeated runs
+//! (a band-limited random disturbance costs tens of sines per value).
+struct DisturbanceSamples {
+  double sample_time_s = 0.0;
+  std::vector<double> values;
+};
+
+[[nodiscard]] DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sample_time_s,
+                                                    std::size_t samples);
+
 //! Runs one leg over the whole reference. Throws SimulationDiverged naming `leg_number` (1..3, or
 //! 0 for a lone leg) and the time. `trace` is resized once, then filled without allocating.
+void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
+                  std::span<const JointReference> reference, const SimulationOptions& options,
+                  int leg_number, LegTrace& trace);
+
+//! The same, sampling the disturbance first (one allocation before the loop).
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace);

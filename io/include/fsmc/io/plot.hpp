@@ -1,0 +1,57 @@
+// Figures as PNG through gnuplot (Debian's gnuplot-nox), one mechanism for every figure we draw.
+//
+// A Figure is a grid of panels; each panel has labelled axes (say the units in the label) and
+// any number of series, each with a legend title. render_png writes the data and a gnuplot script
+// to a private temporary folder, runs gnuplot, and moves the PNG into place only when gnuplot
+// succeeded: a failed plot leaves no file behind and throws std::runtime_error with gnuplot's
+// own message.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fsmc::io {
+
+enum class SeriesStyle { lines, points, lines_points, steps, impulses };
+
+struct PlotSeries {
+  std::string title;  //!< legend entry; empty: no legend entry
+  std::vector<double> x;
+  std::vector<double> y;
+  SeriesStyle style = SeriesStyle::lines;
+  double line_width = 1.5;
+  std::string color;  //!< gnuplot colour name or "#rrggbb"; empty: the default cycle
+  bool dashed = false;
+};
+
+struct PlotPanel {
+  std::string title;
+  std::string x_label;  //!< e.g. "t (s)"
+  std::string y_label;  //!< e.g. "theta (rad)"
+  std::vector<PlotSeries> series;
+  bool log_x = false;
+  bool log_y = false;
+  std::optional<std::pair<double, double>> x_range;
+  std::optional<std::pair<double, double>> y_range;
+  bool equal_axes = false;  //!< same scale on x and y (paths in the plane)
+  std::string legend_position = "top right";  //!< gnuplot `set key` position words
+};
+
+struct Figure {
+  std::string title;
+  std::vector<PlotPanel> panels;
+  int columns = 1;  //!< panels are laid out row by row in this many columns
+  int width_px = 1200;
+  int height_px = 800;
+};
+
+//! Renders `figure` to `png` (its folder must exist). Throws std::runtime_error on failure.
+void render_png(const Figure& figure, const std::filesystem::path& png);
+
+//! True when a gnuplot executable is on the PATH.
+[[nodiscard]] bool gnuplot_available();
+
+}  // namespace fsmc::io

@@ -1,0 +1,126 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/io/text_file.hpp"
+#include "support/input_error.hpp"
+
+namespace fsmc::io {
+namespace {
+
+using ::testing::HasSubstr;
+using test::input_error_of;
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(FSMC_SOURCE_DIR) + "/scenarios/paper.yaml";
+
+void expect_same_surface(const SlidingSurface& a, const SlidingSurface& b) {
+  EXPECT_DOUBLE_EQ(a.c0, b.c0);
+  EXPECT_DOUBLE_EQ(a.c1, b.c1);
+}
+
+TEST(LoadScenario, PaperYamlSpellsOutThePaperScenarioOfTheCode) {
+  // The file users edit and the defaults of the code must never drift apart.
+  const Scenario file = load_scenario(kPaper);
+  const Scenario code = Scenario::paper();
+  EXPECT_EQ(file.name, code.name);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR((file.geometry.legs[i].base_m - code.geometry.legs[i].base_m).norm(), 0.0, 1e-15);
+    EXPECT_DOUBLE_EQ(file.geometry.legs[i].proximal_m, code.geometry.legs[i].proximal_m);
+    EXPECT_DOUBLE_EQ(file.geometry.legs[i].distal_m, code.geometry.legs[i].distal_m);
+    EXPECT_EQ(file.geometry.legs[i].elbow, code.geometry.legs[i].elbow);
+  }
+  EXPECT_NEAR((file.motion.start_m - code.motion.start_m).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((file.motion.end_m - code.motion.end_m).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(file.motion.duration_s, code.motion.duration_s);
+  EXPECT_DOUBLE_EQ(file.motion.rest_before_s, code.motion.rest_before_s);
+  EXPECT_DOUBLE_EQ(file.motion.rest_after_s, code.motion.rest_after_s);
+  EXPECT_EQ(file.motion.time_scaling, code.motion.time_scaling);
+  EXPECT_DOUBLE_EQ(file.plant.a0, code.plant.a0);
+  EXPECT_DOUBLE_EQ(file.plant.a1, code.plant.a1);
+  EXPECT_DOUBLE_EQ(file.plant.a2, code.plant.a2);
+  EXPECT_DOUBLE_EQ(file.plant.b0, code.plant.b0);
+  EXPECT_FALSE(file.controller_model.has_value());
+  EXPECT_DOUBLE_EQ(file.disturbance.bound(), code.disturbance.bound());
+  for (double t = 0.0; t < 11.5; t += 0.0371) EXPECT_DOUBLE_EQ(file.disturbance(t), code.disturbance(t)) << t;
+  EXPECT_DOUBLE_EQ(file.simulation.sample_time_s, code.simulation.sample_time_s);
+  EXPECT_DOUBLE_EQ(file.simulation.u_max_v, code.simulation.u_max_v);
+  EXPECT_DOUBLE_EQ(file.simulation.divergence_limit_rad, code.simulation.divergence_limit_rad);
+  const ControllerGains& f = file.gains;
+  const ControllerGains& c = code.gains;
+  expect_same_surface(f.classic.surface, c.classic.surface);
+  EXPECT_DOUBLE_EQ(f.classic.k, c.classic.k);
+  EXPECT_DOUBLE_EQ(f.classic.epsilon, c.classic.epsilon);
+  EXPECT_DOUBLE_EQ(f.classic.disturbance_bound, c.classic.disturbance_bound);
+  expect_same_surface(f.boundary.surface, c.boundary.surface);
+  EXPECT_DOUBLE_EQ(f.boundary.phi, c.boundary.phi);
+  EXPECT_DOUBLE_EQ(f.boundary.k, c.boundary.k);
+  expect_same_surface(f.fuzzy.surface, c.fuzzy.surface);
+  EXPECT_DOUBLE_EQ(f.fuzzy.k, c.fuzzy.k);
+  EXPECT_DOUBLE_EQ(f.fuzzy.input_scale, c.fuzzy.input_scale);
+  EXPECT_DOUBLE_EQ(f.fuzzy.output_scale, c.fuzzy.output_scale);
+  EXPECT_DOUBLE_EQ(f.fuzzy.spread_alpha, c.fuzzy.spread_alpha);
+  EXPECT_DOUBLE_EQ(f.pid.kp, c.pid.kp);
+  EXPECT_DOUBLE_EQ(f.pid.ki, c.pid.ki);
+  EXPECT_DOUBLE_EQ(f.pid.kd, c.pid.kd);
+}
+
+TEST(LoadScenario, The600SecondPresetDiffersOnlyInTheDuration) {
+  const Scenario long_run = load_scenario(std::string(FSMC_SOURCE_DIR) + "/scenarios/paper-600s.yaml");
+  EXPECT_DOUBLE_EQ(long_run.motion.duration_s, 600.0);
+  EXPECT_DOUBLE_EQ(long_run.gains.fuzzy.input_scale, Scenario::paper().gains.fuzzy.input_scale);
+}
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("fsmc-yaml-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(LoadGains, OverridesOnlyTheControllersTheFileLists) {
+  const fs::path file = write_file("gains.yaml",
+                                   "controllers:\n"
+                                   "  fuzzy: {surface: {c0: 900, c1: 60}, k: 0.1, input_scale: 2, output_scale: 0.5, spread_alpha: 1.5}\n");
+  ControllerGains gains = Scenario::paper().gains;
+  load_gains(file.string(), gains);
+  EXPECT_DOUBLE_EQ(gains.fuzzy.surface.c0, 900.0);
+  EXPECT_DOUBLE_EQ(gains.fuzzy.spread_alpha, 1.5);
+  EXPECT_DOUBLE_EQ(gains.classic.k, Scenario::paper().gains.classic.k);
+  fs::remove(file);
+}
+
+TEST(LoadGains, AnIncompleteControllerIsAnErrorAndChangesNothing) {
+  const fs::path file = write_file("bad-gains.yaml", "controllers:\n  pid: {kp: 1, ki: 2}\n");
+  ControllerGains gains = Scenario::paper().gains;
+  EXPECT_THAT(input_error_of([&] { load_gains(file.string(), gains); }), HasSubstr("controllers.pid.kd: missing key"));
+  EXPECT_DOUBLE_EQ(gains.pid.kp, Scenario::paper().gains.pid.kp);
+  fs::remove(file);
+}
+
+TEST(LoadPlant, ReadsThePlantMappingAndIgnoresProvenance) {
+  const fs::path file = write_file("plant.yaml", "source: identify\nfit_percent: 99.9\nplant: {a0: 0, a1: 120000, a2: 470, b0: 3000}\n");
+  const ThirdOrderPlant p = load_plant(file.string());
+  EXPECT_DOUBLE_EQ(p.a1, 120000.0);
+  EXPECT_DOUBLE_EQ(p.b0, 3000.0);
+  const fs::path bad = write_file("plant-bad.yaml", "plant: {a0: 0, a1: 120000, a2: 470, b0: 0}\n");
+  EXPECT_THAT(input_error_of([&] { (void)load_plant(bad.string()); }), HasSubstr("plant.b0: must not be 0"));
+  fs::remove(file);
+  fs::remove(bad);
+}
+
+TEST(ParseScenario, AnOptionalControllerModelIsRead) {
+  std::string text = read_text_file(kPaper);
+  text += "controller_model: {a0: 0, a1: 100000, a2: 400, b0: 2500}\n";
+  const Scenario s = parse_scenario(text, "inline.yaml");
+  ASSERT_TRUE(s.controller_model.has_value());
+  EXPECT_DOUBLE_EQ(s.model().b0, 2500.0);
+  EXPECT_DOUBLE_EQ(s.plant.b0, Scenario::paper().plant.b0);
+}
+
+}  // namespace
+}  // namespace fsmc::io
