@@ -80,6 +80,7 @@ DiscretePlant DiscretePlant::discretise(const ThirdOrderPlant& plant, double sam
   // Back to x = S^-1 z: phi = S^-1 e^F S, and the forcing columns scale by h^3 S^-1.
   const Eigen::Vector3d s(1.0, h, h * h);
   DiscretePlant result;
+  result.continuous = plant;
   result.sample_time_s = h;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) result.phi(i, j) = e(i, j) * s(j) / s(i);

@@ -66,9 +66,11 @@ RunResult run(const Scenario& scenario, ControllerKind kind) {
   const ReferenceTable references =
       sample_references(robot, scenario.motion, scenario.simulation.sample_time_s);
   const auto controller = make_controller(kind, scenario);
+  SimulationOptions options = scenario.simulation;
+  // The observer knows what the controllers know.
+  if (options.sensing && !options.sensing->model) options.sensing->model = scenario.model();
   RunResult result;
-  result.trace = simulate_robot(robot, references, scenario.plant, scenario.disturbance, *controller,
-                                scenario.simulation);
+  result.trace = simulate_robot(robot, references, scenario.plant, scenario.disturbance, *controller, options);
   result.metrics = compute_metrics(result.trace, scenario.simulation.u_max_v);
   return result;
 }

@@ -14,6 +14,7 @@ void validate(const SimulationOptions& options, const std::string& field) {
   detail::require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
   detail::require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
   for (int i = 0; i < 3; ++i) detail::require_finite(options.initial_error[i], field + ".initial_error");
+  if (options.sensing) validate(*options.sensing, field + ".sensing");
 }
 
 namespace {
@@ -66,12 +67,24 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
   resize(trace, reference.size());
   controller.reset();
 
-  Eigen::Vector3d x(reference[0].position, reference[0].velocity, reference[0].acceleration);
-  x += options.initial_error;
+  const Eigen::Vector3d start(reference[0].position, reference[0].velocity, reference[0].acceleration);
+  Eigen::Vector3d x = start + options.initial_error;
+
+  // Position-only sensing: the law sees the observer's estimate, which starts where the motion starts.
+  std::optional<Encoder> encoder;
+  std::optional<StateObserver> observer;
+  if (options.sensing) {
+    const PositionSensing& sensing = *options.sensing;
+    encoder.emplace(sensing, sensing.seed + static_cast<std::uint64_t>(leg_number));
+    observer.emplace(sensing.model.value_or(plant.continuous), h, sensing);
+    observer->reset(start);
+  }
+
   for (std::size_t k = 0; k < reference.size(); ++k) {
     const double t = static_cast<double>(k) * h;
     const JointReference& r = reference[k];
-    const ControlOutput out = controller.compute({.time_s = t, .state = x, .reference = r});
+    const Eigen::Vector3d measured = observer ? observer->correct(encoder->measure(x[0])) : x;
+    const ControlOutput out = controller.compute({.time_s = t, .state = measured, .reference = r});
     const double u = std::clamp(out.u, -options.u_max_v, options.u_max_v);
     const double e = x[0] - r.position;
     if (!std::isfinite(u) || !x.allFinite() || std::abs(e) > options.divergence_limit_rad)
@@ -82,6 +95,7 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
     trace.error[k] = e;
     trace.surface[k] = out.surface;
     trace.u[k] = u;
+    if (observer) observer->predict(u);
     if (k + 1 < reference.size())
       x = plant.step(x, u, d[2 * k], d[2 * k + 1], d[2 * k + 2]);
   }

@@ -46,6 +46,7 @@ void validate(const ThirdOrderPlant& plant, const std::string& field = "plant");
 //! for any d that is quadratic within a sample, constant d included, and fourth-order accurate in h
 //! for a smooth d.
 struct DiscretePlant {
+  ThirdOrderPlant continuous;                         //!< the plant this discretises
   double sample_time_s = 0.0;                         //!< h, s
   Eigen::Matrix3d phi = Eigen::Matrix3d::Identity();  //!< \f$ e^{A h} \f$
   Eigen::Vector3d gamma_u = Eigen::Vector3d::Zero();  //!< \f$ \int_0^h e^{A\tau} d\tau\, B \f$

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/state_observer.hpp"
 #include "fsmc/core/trajectory.hpp"
 
 namespace fsmc {
@@ -30,6 +32,9 @@ struct SimulationOptions {
   double divergence_limit_rad = 10.0;
   //! Initial error of every leg, (e, e', e'') at t = 0; zero starts the plant on the reference.
   Eigen::Vector3d initial_error = Eigen::Vector3d::Zero();
+  //! Empty: the controller reads the exact state. Set: it reads an observer's estimate from the
+  //! encoder's quantised, noisy angle (the metrics still judge the true error).
+  std::optional<PositionSensing> sensing;
 };
 
 void validate(const SimulationOptions& options, const std::string& field = "simulation");
