@@ -1,5 +1,7 @@
 #include "fsmc/core/simulation.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -32,7 +34,7 @@ namespace {
 }
 
 void resize(LegTrace& trace, std::size_t n) {
-  for (auto* series : {&trace.reference, &trace.position, &trace.error, &trace.surface, &trace.u})
+  for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u})
     series->resize(n);
 }
 
@@ -92,6 +94,7 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
 
     trace.reference[k] = r.position;
     trace.position[k] = x[0];
+    trace.velocity[k] = x[1];
     trace.error[k] = e;
     trace.surface[k] = out.surface;
     trace.u[k] = u;
@@ -121,12 +124,19 @@ Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& reference
 
   const std::size_t n = trace.size();
   trace.task_desired_m = references.task_position_m;
+  trace.task_desired_velocity_m_s = references.task_velocity_m_s;
   trace.task_actual_m.resize(n);
+  trace.task_actual_velocity_m_s.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k],
                                 trace.legs[2].position[k]);
     // The desired point is within micrometres of the actual one: the best starting guess.
-    trace.task_actual_m[k] = robot.forward(theta, trace.task_desired_m[k]).point_m;
+    const Vec2 c = robot.forward(theta, trace.task_desired_m[k]).point_m;
+    trace.task_actual_m[k] = c;
+    const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
+                                    trace.legs[2].velocity[k]);
+    const Eigen::Matrix<double, 3, 2> j = robot.joint_jacobian(c);
+    trace.task_actual_velocity_m_s[k] = (j.transpose() * j).inverse() * (j.transpose() * theta_dot);
   }
   return trace;
 }

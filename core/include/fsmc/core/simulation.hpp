@@ -43,6 +43,7 @@ void validate(const SimulationOptions& options, const std::string& field = "simu
 struct LegTrace {
   std::vector<double> reference;  //!< theta_d, rad
   std::vector<double> position;   //!< theta = y, rad
+  std::vector<double> velocity;   //!< theta' = y', rad/s
   std::vector<double> error;      //!< e = y - y_d, rad
   std::vector<double> surface;    //!< the law's S, rad/s^2
   std::vector<double> u;          //!< applied command (after the limit), V
@@ -54,6 +55,9 @@ struct Trace {
   std::array<LegTrace, 3> legs;
   std::vector<Vec2> task_desired_m;
   std::vector<Vec2> task_actual_m;
+  std::vector<Vec2> task_desired_velocity_m_s;
+  //! C' from the three joint speeds, least squares through the joint Jacobian (theta' = J C').
+  std::vector<Vec2> task_actual_velocity_m_s;
   [[nodiscard]] std::size_t size() const noexcept { return time_s.size(); }
 };
 
