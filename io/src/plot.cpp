@@ -17,14 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-//! A gnuplot string literal: single quotes, with embedded ones doubled.
+//! A gnuplot string literal: double quotes, with backslashes and double quotes escaped (gnuplot
+//! 5.4 does not accept a doubled quote inside single quotes).
 std::string quoted(const std::string& text) {
-  std::string out = "'";
+  std::string out = "\"";
   for (char c : text) {
-    if (c == '\'') out += "''";
-    else if (c != '\n') out += c;
+    if (c == '\\' || c == '"') out += '\\';
+    if (c != '\n') out += c;
   }
-  return out + "'";
+  return out + "\"";
 }
 
 const char* style_words(SeriesStyle style) {

@@ -23,7 +23,7 @@ fs::path fresh_folder(const std::string& name) {
 
 Figure two_panels() {
   PlotSeries sine{.title = "sin(t)"};
-  PlotSeries cosine{.title = "cos(t) with a 'quote'", .dashed = true};
+  PlotSeries cosine{.title = "cos(t) with 'quotes', \"double\" ones, e'' and a \\ backslash", .dashed = true};
   for (int i = 0; i <= 200; ++i) {
     const double t = 0.05 * i;
     sine.x.push_back(t);
