@@ -8,5 +8,7 @@
 namespace fsmc::cli {
 
 void add_simulate_command(CLI::App& app);
+void add_tune_command(CLI::App& app);
+void add_identify_command(CLI::App& app);
 
 }  // namespace fsmc::cli

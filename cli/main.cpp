@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
                "control of servo-driven mechanisms"};
   app.require_subcommand(1);
   fsmc::cli::add_simulate_command(app);
+  fsmc::cli::add_tune_command(app);
+  fsmc::cli::add_identify_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -29,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const fsmc::SimulationDiverged& error) {
     std::cerr << "fuzzysmc: " << error.what() << '\n';
     return 2;
+  } catch (const fsmc::SolverFailed& error) {
+    std::cerr << "fuzzysmc: " << error.what() << '\n';
+    return 3;
   } catch (const std::exception& error) {
     std::cerr << "fuzzysmc: " << error.what() << '\n';
     return 1;

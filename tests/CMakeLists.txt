@@ -23,6 +23,15 @@ fsmc_add_test_suite(fsmc_io_tests io "*.cpp")
 target_link_libraries(fsmc_io_tests PRIVATE fsmc::io)
 target_compile_definitions(fsmc_io_tests PRIVATE FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+fsmc_add_test_suite(fsmc_identification_tests identification "*.cpp")
+target_link_libraries(fsmc_identification_tests PRIVATE fsmc::identification fsmc::io)
+
+fsmc_add_test_suite(fsmc_tuning_tests tuning "*.cpp")
+target_link_libraries(fsmc_tuning_tests PRIVATE fsmc::tuning fsmc::io)
+
+fsmc_add_test_suite(fsmc_study_tests study "*.cpp")
+target_link_libraries(fsmc_study_tests PRIVATE fsmc::study)
+
 fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
 target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io)
 target_compile_definitions(fsmc_cli_tests PRIVATE

@@ -1,10 +1,11 @@
-// The two ways a core computation refuses to go on.
+// The ways a computation refuses to go on.
 //
 // InputError: the caller asked for something impossible or malformed (a negative link, c0 <= 0,
 // an unreachable point). The message names the field or the leg and says what was expected, so
 // the CLI can print it as the one line the user sees.
 // SimulationDiverged: the inputs were valid but the closed loop blew up; it records when and
 // where, because that is what the user needs to find the bad gain.
+// SolverFailed: an optimiser (identification, tuning) ended without an answer to trust.
 #pragma once
 
 #include <stdexcept>
@@ -28,6 +29,14 @@ public:
 private:
   double time_s_;
   int leg_;
+};
+
+//! A solver (identification, tuning) that ended without a usable answer: it did not converge
+//! within its iterations, or could not proceed. The message carries the solver's own words. The
+//! CLI turns it into one line on stderr and exit code 3, and writes nothing.
+class SolverFailed : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace fsmc

@@ -1,0 +1,84 @@
+// What one identification costs: the budget is under 5 ms for a fit of 1000 samples
+// (scipy's least_squares, carefully scaled, takes 5-20 ms on this machine).
+//   build/bench_identification                                  (all)
+//   build/bench_identification --benchmark_filter=Fit1000
+// Each fit benchmark reports its iterations and the relative error of a1 (the truth is known:
+// the records are the paper's servo through the exact discretisation, with 0.1 % noise).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "fsmc/core/servo_motor.hpp"
+#include "fsmc/identification/experiment_design.hpp"
+#include "fsmc/identification/identify.hpp"
+#include "fsmc/identification/initial_estimate.hpp"
+#include "fsmc/identification/output_sensitivity.hpp"
+
+namespace {
+
+using namespace fsmc;
+
+//! 1000 samples at 1 kHz of the paper's servo: a PRBS (5 ms clock) or a unit step, 0.1 % noise.
+IoData record(InputKind kind) {
+  const ExperimentPlan plan{.input = {.kind = kind, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
+                            .duration_s = 0.999,
+                            .sample_time_s = 1e-3,
+                            .rest_s = 0.01,
+                            .noise_fraction_of_peak = 0.001};
+  return simulate_experiment(reduced_plant(ServoMotorParameters{}), plan, 1);
+}
+
+void fit(benchmark::State& state, InputKind kind, IdentificationOptions options) {
+  const IoData data = record(kind);
+  const double a1 = reduced_plant(ServoMotorParameters{}).a1;
+  IdentificationResult r;
+  for (auto _ : state) {
+    r = identify_third_order(data, options);
+    benchmark::DoNotOptimize(r.plant);
+  }
+  state.counters["samples"] = static_cast<double>(data.size());
+  state.counters["iterations"] = r.iterations;
+  state.counters["a1_rel_error"] = std::abs(r.plant.a1 / a1 - 1.0);
+  state.SetLabel(std::string(to_string(r.termination)));
+}
+
+void BM_Fit1000Prbs(benchmark::State& state) { fit(state, InputKind::prbs, {}); }
+BENCHMARK(BM_Fit1000Prbs)->Unit(benchmark::kMillisecond);
+
+void BM_Fit1000Step(benchmark::State& state) { fit(state, InputKind::step, {}); }
+BENCHMARK(BM_Fit1000Step)->Unit(benchmark::kMillisecond);
+
+void BM_Fit1000PrbsInitialState(benchmark::State& state) {
+  fit(state, InputKind::prbs, {.estimate_initial_state = true});
+}
+BENCHMARK(BM_Fit1000PrbsInitialState)->Unit(benchmark::kMillisecond);
+
+void BM_Fit1000PrbsCeresCovariance(benchmark::State& state) {
+  fit(state, InputKind::prbs, {.covariance = CovarianceMethod::ceres});
+}
+BENCHMARK(BM_Fit1000PrbsCeresCovariance)->Unit(benchmark::kMillisecond);
+
+void BM_InitialEstimate1000(benchmark::State& state) {
+  const IoData data = record(InputKind::prbs);
+  for (auto _ : state) benchmark::DoNotOptimize(estimate_initial_plant(data, {}));
+}
+BENCHMARK(BM_InitialEstimate1000)->Unit(benchmark::kMicrosecond);
+
+void BM_SimulateWithJacobian1000(benchmark::State& state) {
+  // One evaluation of the fit's residuals and exact Jacobian (3 columns), discretisation included.
+  const IoData data = record(InputKind::prbs);
+  const ThirdOrderPlant plant = reduced_plant(ServoMotorParameters{});
+  std::vector<double> y(data.size()), jacobian(3 * data.size());
+  const std::array<std::size_t, 3> columns = {col_a1, col_a2, col_b0};
+  for (auto _ : state) {
+    const auto model = SensitivityDiscretisation::discretise(plant, data.sample_time_s());
+    simulate_output(model, data.u, Eigen::Vector3d::Zero(), 0, y, jacobian, columns);
+    benchmark::DoNotOptimize(jacobian.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(data.size()));
+}
+BENCHMARK(BM_SimulateWithJacobian1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

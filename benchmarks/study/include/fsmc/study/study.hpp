@@ -1,0 +1,69 @@
+// The classic-vs-fuzzy sliding-mode study, end to end (`fuzzysmc benchmark`):
+//   1. the plant: the servo identified from the full-order motor's step and PRBS records,
+//      beside the analytic formula; the controllers use the identified (PRBS) model;
+//   2. the gains: every controller tuned with the same objective, robust set and budget, or read
+//      from a folder of gains files;
+//   3. the runs: every controller on every case of the robustness set (robustness.hpp);
+//   4. the Pareto front of tracking error against chattering of every controller.
+// write_study() then turns the result into report.md, results.json, trace CSVs and figures.
+// Everything is deterministic for a seed: the budgets are evaluation counts, never wall time.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fsmc/identification/motor_identification.hpp"
+#include "fsmc/study/figures.hpp"
+#include "fsmc/study/robustness.hpp"
+#include "fsmc/tuning/pareto.hpp"
+#include "fsmc/tuning/tuner.hpp"
+
+namespace fsmc::study {
+
+struct StudyOptions {
+  //! Small budgets (tuning, Pareto) for a run of seconds; the same steps and outputs.
+  bool quick = false;
+  std::uint64_t seed = 1;
+  //! Read <dir>/<controller>.yaml (as `tune` writes gains.yaml) instead of tuning; a controller
+  //! whose file is missing keeps the scenario's hand-picked gains.
+  std::optional<std::filesystem::path> gains_dir;
+  //! Evaluations per controller for the tuning, and per Pareto point; 0: the default of the mode.
+  int tuning_evaluations = 0;
+  int pareto_evaluations = 0;
+  int pareto_points = 0;
+  //! Lines of progress ("tuning fuzzy: 120/300 evaluations ...").
+  std::function<void(const std::string&)> progress;
+};
+
+struct ControllerStudy {
+  ControllerKind kind;
+  std::string gains_source;  //!< "tuned", "file <path>" or "hand-picked (scenario)"
+  ControllerGains gains;
+  std::optional<tuning::TuningResult> tuning;
+  std::vector<ControllerRun> runs;  //!< one per case, in the order of StudyResult::cases
+  std::optional<ParetoFront> pareto;
+};
+
+struct StudyResult {
+  Scenario scenario;
+  MotorIdentification identification;
+  ThirdOrderPlant model;  //!< what the controllers use
+  std::vector<StudyCase> cases;
+  std::vector<ControllerStudy> controllers;
+  std::string error_measure = "iae";
+  double time_s = 0.0;
+};
+
+//! The controllers of the study, in report order.
+[[nodiscard]] std::vector<ControllerKind> study_controllers();
+
+[[nodiscard]] StudyResult run_study(const Scenario& scenario, const StudyOptions& options);
+
+//! report.md, results.json, traces/<controller>.csv (nominal case), figures/*.png in `out`,
+//! all or nothing. Returns the files written, relative to `out`.
+std::vector<std::string> write_study(const StudyResult& result, const std::filesystem::path& out);
+
+}  // namespace fsmc::study

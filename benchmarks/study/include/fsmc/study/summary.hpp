@@ -1,0 +1,25 @@
+// One number per metric for a whole run (the three legs together), as the report's tables show it:
+// joint iae and energy are the legs' mean, rms the root of the legs' mean square, max |e| and
+// peak |u| the worst leg, chattering the legs' mean. Task-space measures are in mm.
+#pragma once
+
+#include "fsmc/core/metrics.hpp"
+
+namespace fsmc::study {
+
+struct RunSummary {
+  double joint_iae = 0.0;        //!< rad s
+  double joint_rms = 0.0;        //!< rad
+  double joint_max = 0.0;        //!< rad
+  double task_iae = 0.0;         //!< mm s
+  double task_rms = 0.0;         //!< mm
+  double task_max = 0.0;         //!< mm
+  double chattering = 0.0;       //!< V/s
+  double energy = 0.0;           //!< V^2 s
+  double peak_u = 0.0;           //!< V
+  double saturated_fraction = 0.0;
+};
+
+[[nodiscard]] RunSummary summarise(const Metrics& metrics);
+
+}  // namespace fsmc::study

@@ -1,0 +1,405 @@
+// `fuzzysmc identify`: a third-order plant from data or from a motor's parameters, with its
+// uncertainty, and what an experiment would tell before it is run. Four modes:
+//   --data FILE.csv      fit a measured record (t, u, y); --out model.yaml, --plot fit.png
+//   (no mode, --motor)   the motor's full-order model through a step and a PRBS, fitted and set
+//                        beside the formula (default: the paper's motor)
+//   --design             expected standard errors of a planned experiment (Fisher information)
+//   --make-sample FILE   a record of the full-order motor with noise, reproducibly from a seed
+// Outputs appear together or not at all; a fit that does not converge writes nothing (exit 3).
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fsmc/core/errors.hpp"
+#include "fsmc/identification/experiment_design.hpp"
+#include "fsmc/identification/identify.hpp"
+#include "fsmc/identification/motor_identification.hpp"
+#include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/plant_yaml.hpp"
+#include "fsmc/io/plot.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/io/text_file.hpp"
+
+namespace fsmc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct IdentifyArguments {
+  std::string data, motor, make_sample, guess, plant, out, plot;
+  bool design = false, json = false, initial_state = false, delay = false;
+  std::string a0 = "zero", robust = "none", covariance = "jacobian";
+  int max_delay = 10, max_iterations = 200;
+  // The experiment (--design, --make-sample, motor mode).
+  std::string input = "step";
+  double duration_s = 0.0;  // 0: 1 s for a step, 2 s otherwise
+  double sample_rate_hz = 1000.0, amplitude_v = 1.0, rest_s = 0.02, clock_ms = 5.0;
+  double chirp_start_hz = 1.0, chirp_end_hz = 100.0;
+  double noise_percent = -1.0;  // of the peak |y|; < 0: the mode's default
+  double noise_rad = -1.0;      // absolute; < 0: not given
+  std::uint64_t seed = 1, noise_seed = 1;
+  std::string command_line;
+};
+
+// ---- arguments -> options ---------------------------------------------------------------------
+
+IdentificationOptions fit_options(const IdentifyArguments& a) {
+  IdentificationOptions o{.a0 = parse_a0_mode(a.a0, "--a0"),
+                          .estimate_initial_state = a.initial_state,
+                          .estimate_delay = a.delay,
+                          .loss = parse_robust_loss(a.robust, "--robust"),
+                          .max_iterations = a.max_iterations};
+  if (a.max_delay < 0) throw InputError("--max-delay: expected a whole number >= 0");
+  o.max_delay_samples = static_cast<std::size_t>(a.max_delay);
+  if (a.covariance == "ceres") o.covariance = CovarianceMethod::ceres;
+  else if (a.covariance != "jacobian")
+    throw InputError("--covariance: expected jacobian or ceres, got '" + a.covariance + "'");
+  if (!a.guess.empty()) o.initial_plant = io::load_plant(a.guess);
+  std::string error;
+  if (!o.is_valid(&error)) throw InputError((a.guess.empty() ? "options: " : a.guess + ": ") + error);
+  return o;
+}
+
+ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_percent) {
+  if (!(a.sample_rate_hz > 0.0)) throw InputError("--sample-rate-hz: expected a number > 0");
+  ExperimentPlan plan{.input = {.kind = parse_input_kind(a.input, "--input"),
+                                .amplitude = a.amplitude_v,
+                                .clock_period_s = 1e-3 * a.clock_ms,
+                                .chirp_start_hz = a.chirp_start_hz,
+                                .chirp_end_hz = a.chirp_end_hz,
+                                .seed = a.seed},
+                      .sample_time_s = 1.0 / a.sample_rate_hz,
+                      .rest_s = a.rest_s,
+                      .a0 = parse_a0_mode(a.a0, "--a0"),
+                      .estimate_initial_state = a.initial_state};
+  plan.duration_s = a.duration_s > 0.0 ? a.duration_s : plan.input.kind == InputKind::step ? 1.0 : 2.0;
+  plan.noise_fraction_of_peak = 0.01 * (a.noise_percent >= 0.0 ? a.noise_percent : default_noise_percent);
+  if (a.noise_rad >= 0.0) plan.noise_std_rad = a.noise_rad;
+  validate(plan, "experiment");
+  return plan;
+}
+
+io::MotorModel motor_model(const IdentifyArguments& a) {
+  return a.motor.empty() ? io::MotorModel{} : io::load_motor(a.motor);
+}
+
+// ---- outputs ------------------------------------------------------------------------------------
+
+//! Files that appear together or not at all, in one folder or several: one StagedOutput per
+//! folder, and when a later folder fails the files already placed are removed again.
+void write_all(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::map<fs::path, io::StagedOutput> folders;
+  for (const auto& [path, content] : files) {
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    folders.try_emplace(folder, folder).first->second.add(path.filename().string(), content);
+  }
+  std::vector<fs::path> placed;
+  try {
+    for (auto& [folder, output] : folders) {
+      output.commit();
+      for (const auto& [path, content] : files)
+        if ((path.parent_path().empty() ? fs::path(".") : path.parent_path()) == folder) placed.push_back(path);
+    }
+  } catch (...) {
+    std::error_code ignored;
+    for (const fs::path& p : placed) fs::remove(p, ignored);
+    throw;
+  }
+}
+
+//! The PNG bytes of measured vs fitted output and the residual, drawn in a private folder.
+std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title) {
+  if (!io::gnuplot_available()) throw std::runtime_error("--plot: gnuplot is not on the PATH (nothing was written)");
+  std::vector<double> residual(data.size());
+  for (std::size_t k = 0; k < data.size(); ++k) residual[k] = r.fitted_output[k] - data.y[k];
+  char fit[64];
+  std::snprintf(fit, sizeof fit, "fitted (fit %.2f %%)", r.fit_percent);
+  io::Figure figure{.title = title, .columns = 1, .width_px = 1200, .height_px = 900};
+  figure.panels.push_back(io::PlotPanel{
+      .title = "measured and fitted output",
+      .x_label = "t (s)",
+      .y_label = "y (rad)",
+      .series = {{.title = "measured", .x = data.t, .y = data.y, .style = io::SeriesStyle::points, .color = "#7f7f7f"},
+                 {.title = fit, .x = data.t, .y = r.fitted_output, .line_width = 2.0, .color = "#d62728"}},
+      .legend_position = "top left"});
+  figure.panels.push_back(io::PlotPanel{.title = "residual (fitted - measured)",
+                                        .x_label = "t (s)",
+                                        .y_label = "residual (rad)",
+                                        .series = {{.title = "residual", .x = data.t, .y = residual}}});
+  std::string pattern = (fs::temp_directory_path() / "fsmc-identify-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("--plot: cannot create a temporary folder");
+  const fs::path folder = pattern;
+  try {
+    io::render_png(figure, folder / "fit.png");
+    std::string bytes = io::read_text_file((folder / "fit.png").string());
+    fs::remove_all(folder);
+    return bytes;
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(folder, ignored);
+    throw;
+  }
+}
+
+io::PlantRecord plant_record(const IdentificationResult& r, const std::string& source, const std::string& command) {
+  io::PlantRecord record{.comment = "fuzzysmc identify: " + command + "\n" +
+                                    "Read by `fuzzysmc simulate --plant` and `tune --plant` (only `plant:`).",
+                         .plant = r.plant};
+  io::NumberSection errors{.key = "standard_errors"}, combinations{.key = "identifiable"};
+  for (const CoefficientEstimate& c : r.coefficients) errors.values.emplace_back(c.name, c.standard_error);
+  for (const DerivedQuantity& d : r.combinations) {
+    combinations.values.emplace_back(d.name, d.value);
+    combinations.values.emplace_back(d.name + "_standard_error", d.standard_error);
+  }
+  record.sections = {errors, combinations,
+                     io::NumberSection{.key = "fit",
+                                       .values = {{"fit_percent", r.fit_percent},
+                                                  {"residual_rms_rad", r.residual_rms_rad},
+                                                  {"noise_std_rad", r.noise_std_rad},
+                                                  {"samples", static_cast<double>(r.samples)},
+                                                  {"sample_time_s", r.sample_time_s},
+                                                  {"delay_samples", static_cast<double>(r.delay_samples)}}}};
+  if (r.options.estimate_initial_state)
+    record.sections.push_back({.key = "initial_state",
+                               .values = {{"y_rad", r.initial_state(0)},
+                                          {"dy_rad_s", r.initial_state(1)},
+                                          {"ddy_rad_s2", r.initial_state(2)}}});
+  record.correlation_names = r.parameter_names;
+  for (Eigen::Index i = 0; i < r.correlation.rows(); ++i) {
+    record.correlation.emplace_back();
+    for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) record.correlation.back().push_back(r.correlation(i, j));
+  }
+  record.provenance = {{"tool", "fuzzysmc identify"}, {"source", source}, {"a0", std::string(to_string(r.options.a0))},
+                       {"robust_loss", std::string(to_string(r.options.loss))}, {"start", r.start},
+                       {"termination", std::string(to_string(r.termination))}, {"message", r.message}};
+  return record;
+}
+
+// ---- JSON ---------------------------------------------------------------------------------------
+
+json coefficients_json(const std::array<CoefficientEstimate, 4>& coefficients) {
+  json j = json::object();
+  for (const CoefficientEstimate& c : coefficients)
+    j[c.name] = {{"value", c.value}, {"standard_error", c.standard_error}, {"estimated", c.estimated},
+                 {"relative_standard_error", c.relative_standard_error()}};
+  return j;
+}
+
+json combinations_json(const std::vector<DerivedQuantity>& combinations) {
+  json j = json::array();
+  for (const DerivedQuantity& d : combinations)
+    j.push_back({{"name", d.name}, {"formula", d.formula}, {"unit", d.unit}, {"value", d.value},
+                 {"standard_error", d.standard_error}});
+  return j;
+}
+
+json correlation_json(const std::vector<std::string>& names, const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+    rows.push_back(row);
+  }
+  return {{"names", names}, {"matrix", rows}};
+}
+
+json result_json(const IdentificationResult& r) {
+  json poles = json::array();
+  for (const auto& p : r.plant.poles()) poles.push_back({{"re", p.real()}, {"im", p.imag()}});
+  json j = {{"plant", {{"a0", r.plant.a0}, {"a1", r.plant.a1}, {"a2", r.plant.a2}, {"b0", r.plant.b0}}},
+            {"coefficients", coefficients_json(r.coefficients)},
+            {"combinations", combinations_json(r.combinations)},
+            {"correlation", correlation_json(r.parameter_names, r.correlation)},
+            {"poles_rad_s", poles},
+            {"fit_percent", r.fit_percent},
+            {"residual_rms_rad", r.residual_rms_rad},
+            {"noise_std_rad", r.noise_std_rad},
+            {"samples", r.samples},
+            {"sample_time_s", r.sample_time_s},
+            {"delay_samples", r.delay_samples},
+            {"solver", {{"termination", to_string(r.termination)}, {"message", r.message},
+                        {"iterations", r.iterations}, {"fits", r.fits}, {"time_s", r.time_s}, {"start", r.start}}},
+            {"warnings", r.warnings}};
+  if (r.options.estimate_initial_state)
+    j["initial_state"] = {{"value", {r.initial_state(0), r.initial_state(1), r.initial_state(2)}},
+                          {"standard_error", {r.initial_state_standard_errors(0), r.initial_state_standard_errors(1),
+                                              r.initial_state_standard_errors(2)}}};
+  return j;
+}
+
+// ---- the modes ----------------------------------------------------------------------------------
+
+void require_converged(const IdentificationResult& r, const std::string& source) {
+  if (r.converged()) return;
+  throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + " after " +
+                     std::to_string(r.iterations) + " iterations): " + r.message +
+                     "; nothing was written (try --max-iterations or a --guess plant)");
+}
+
+void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const IdentificationResult& r,
+                       const std::string& source) {
+  std::vector<std::pair<fs::path, std::string>> files;
+  if (!a.out.empty()) files.emplace_back(a.out, io::plant_to_yaml(plant_record(r, source, a.command_line)));
+  if (!a.plot.empty()) files.emplace_back(a.plot, fit_png(data, r, "fuzzysmc identify: " + source));
+  write_all(files);
+}
+
+void run_fit(const IdentifyArguments& a) {
+  const IdentificationOptions options = fit_options(a);
+  const IoData data = io::load_io_data_csv(a.data);
+  const IdentificationResult r = identify_third_order(data, options);
+  require_converged(r, a.data);
+  write_fit_outputs(a, data, r, a.data);
+  if (a.json) {
+    std::cout << result_json(r).dump(2) << "\n";
+    return;
+  }
+  std::cout << a.data << ": " << r.brief_report();
+  if (!a.out.empty()) std::cout << "wrote " << a.out << "\n";
+  if (!a.plot.empty()) std::cout << "wrote " << a.plot << "\n";
+}
+
+void run_motor(const IdentifyArguments& a) {
+  const io::MotorModel model = motor_model(a);
+  MotorExperimentOptions options{.noise_seed = a.noise_seed, .identification = fit_options(a)};
+  IdentifyArguments step = a, prbs = a;
+  step.input = "step";
+  prbs.input = "prbs";
+  step.duration_s = prbs.duration_s = 0.0;  // the default lengths: 1 s and 2 s
+  options.step = experiment_plan(step, 0.0);
+  options.prbs = experiment_plan(prbs, 0.0);
+  options.start_from_formula = a.guess.empty();
+  const MotorIdentification m = identify_motor(model.parameters, model.extras, options);
+  const std::string source = a.motor.empty() ? "the paper's motor" : a.motor;
+  for (const MotorExperimentFit& f : m.fits) require_converged(f.result, source + " (" + f.experiment + ")");
+  // The PRBS record separates the coefficients: its fit is the plant to use.
+  write_fit_outputs(a, m.fits.back().data, m.fits.back().result, source + ", full-order model, PRBS experiment");
+  if (a.json) {
+    json fits = json::array();
+    for (const MotorExperimentFit& f : m.fits) {
+      json j = result_json(f.result);
+      j["experiment"] = f.experiment;
+      j["formula_fit_percent"] = f.formula_fit_percent;
+      fits.push_back(j);
+    }
+    const ThirdOrderPlant& p = m.formula;
+    std::cout << json{{"formula", {{"a0", p.a0}, {"a1", p.a1}, {"a2", p.a2}, {"b0", p.b0}}}, {"fits", fits}}.dump(2)
+              << "\n";
+    return;
+  }
+  std::cout << source << ": " << m.brief_report();
+  if (!a.out.empty()) std::cout << "wrote " << a.out << " (the PRBS fit)\n";
+  if (!a.plot.empty()) std::cout << "wrote " << a.plot << " (the PRBS record)\n";
+}
+
+void run_design(const IdentifyArguments& a) {
+  const ThirdOrderPlant nominal = a.plant.empty() ? reduced_plant(motor_model(a).parameters) : io::load_plant(a.plant);
+  const ExperimentDesign d = design_experiment(nominal, experiment_plan(a, 1.0));
+  if (!a.json) {
+    std::cout << d.brief_report();
+    return;
+  }
+  std::cout << json{{"plan",
+                     {{"input", to_string(d.plan.input.kind)}, {"duration_s", d.plan.duration_s},
+                      {"sample_time_s", d.plan.sample_time_s}, {"samples", d.samples}, {"rest_s", d.plan.rest_s},
+                      {"noise_std_rad", d.noise_std_rad}, {"output_peak_rad", d.output_peak_rad}}},
+                    {"nominal", {{"a0", nominal.a0}, {"a1", nominal.a1}, {"a2", nominal.a2}, {"b0", nominal.b0}}},
+                    {"coefficients", coefficients_json(d.coefficients)},
+                    {"combinations", combinations_json(d.combinations)},
+                    {"correlation", correlation_json(d.parameter_names, d.correlation)},
+                    {"warnings", d.warnings}}
+                   .dump(2)
+            << "\n";
+}
+
+void run_make_sample(const IdentifyArguments& a) {
+  const io::MotorModel model = motor_model(a);
+  const ExperimentPlan plan = experiment_plan(a, 0.1);
+  const FullOrderMotor motor(model.parameters, model.extras);
+  const IoData data = simulate_motor_experiment(motor, plan, a.noise_seed);
+  std::ostringstream comment;
+  comment << "A " << to_string(plan.input.kind) << " response of the full-order motor model ("
+          << (a.motor.empty() ? "the paper's motor" : a.motor) << "), exact to the RK4 integration,\n"
+          << "with Gaussian output noise; made reproducibly by\n  fuzzysmc identify " << a.command_line << "\n"
+          << "t in s, u in V (held over each sample), y in rad (the output-shaft angle).";
+  write_all({{a.make_sample, io::io_data_to_csv(data, comment.str())}});
+  std::cout << "wrote " << a.make_sample << " (" << data.size() << " samples)\n";
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app) {
+  auto a = std::make_shared<IdentifyArguments>();
+  CLI::App* c = app.add_subcommand(
+      "identify",
+      "Fit y''' + a2 y'' + a1 y' + a0 y = b0 u to a record (--data), to a motor's full-order model (--motor; "
+      "default: the paper's motor), or plan an experiment (--design)");
+  c->add_option("--data", a->data, "Record to fit: CSV with a header naming t, u, y (t_s, u_v, y_rad)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--motor", a->motor, "Motor YAML (a `motor:` section as in scenarios/paper.yaml, optional `motor_extras:`)")
+      ->check(CLI::ExistingFile);
+  c->add_flag("--design", a->design, "Expected standard errors of a planned experiment, from the Fisher information");
+  c->add_option("--make-sample", a->make_sample, "Write a record of the full-order motor (with noise) to this CSV");
+  c->add_option("--a0", a->a0, "zero (an integrating plant, y the shaft angle) | free")->capture_default_str();
+  c->add_flag("--initial-state", a->initial_state, "Estimate the state (y, y', y'') at the first sample");
+  c->add_flag("--delay", a->delay, "Estimate an input delay in whole samples (0 to --max-delay)");
+  c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")->capture_default_str();
+  c->add_option("--robust", a->robust, "Loss against outliers: huber (also --robust alone) | cauchy | none")
+      ->expected(0, 1)
+      ->default_str("huber");
+  c->add_option("--guess", a->guess, "Start the fit from this plant YAML instead of the automatic estimate")
+      ->check(CLI::ExistingFile);
+  c->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations per fit")->capture_default_str();
+  c->add_option("--covariance", a->covariance, "jacobian | ceres (ceres::Covariance, same result, slower)")
+      ->capture_default_str();
+  c->add_option("--out", a->out, "Write the fitted plant YAML (for simulate/tune --plant)");
+  c->add_flag("--json", a->json, "Print the result as JSON instead of the report");
+  c->add_option("--plot", a->plot, "Write a PNG of measured vs fitted output and the residual");
+  c->add_option("--plant", a->plant, "--design: the nominal plant YAML (default: the motor's formula)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--input", a->input, "--design, --make-sample: step | prbs | chirp")->capture_default_str();
+  c->add_option("--duration-s", a->duration_s, "Record length, s (default: 1 for a step, 2 otherwise)");
+  c->add_option("--sample-rate-hz", a->sample_rate_hz, "Sample rate, Hz")->capture_default_str();
+  c->add_option("--amplitude-v", a->amplitude_v, "Input amplitude, V")->capture_default_str();
+  c->add_option("--rest-s", a->rest_s, "u = 0 for this long at the start of the record, s")->capture_default_str();
+  c->add_option("--clock-ms", a->clock_ms, "PRBS clock period, ms")->capture_default_str();
+  c->add_option("--chirp-start-hz", a->chirp_start_hz, "Chirp start frequency, Hz")->capture_default_str();
+  c->add_option("--chirp-end-hz", a->chirp_end_hz, "Chirp end frequency, Hz")->capture_default_str();
+  c->add_option("--noise-percent", a->noise_percent,
+                "Output noise, % of the peak |y| (default: 1 for --design, 0.1 for --make-sample, 0 for --motor)");
+  c->add_option("--noise-rad", a->noise_rad, "Output noise standard deviation, rad (instead of --noise-percent)");
+  c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str();
+  c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str();
+  c->callback([a, c] {
+    const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
+    if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");
+    if (!a->data.empty() && !a->motor.empty())
+      throw InputError("--motor and --data exclude one another (to start a fit from a plant, use --guess)");
+    if (!a->plant.empty() && !a->design) throw InputError("--plant is the nominal plant of --design (to start a fit, use --guess)");
+    if ((a->design || !a->make_sample.empty()) && (!a->out.empty() || !a->plot.empty()))
+      throw InputError("--out and --plot are for a fit (--data or --motor)");
+    std::ostringstream line;  // the command, for the provenance of what is written
+    for (const CLI::Option* option : c->get_options())
+      if (option->count() > 0 && option->get_name() != "--help")
+        line << (line.tellp() > 0 ? " " : "") << option->get_name()
+             << (option->get_expected_min() > 0 ? " " + option->as<std::string>() : "");
+    a->command_line = line.str();
+    if (!a->data.empty()) run_fit(*a);
+    else if (a->design) run_design(*a);
+    else if (!a->make_sample.empty()) run_make_sample(*a);
+    else run_motor(*a);
+  });
+}
+
+}  // namespace fsmc::cli

@@ -1,0 +1,463 @@
+// `fuzzysmc tune`: a controller's gains found by NLopt on one scenario or on the robust set;
+// writes DIR/gains.yaml (for `simulate --gains`), DIR/result.json and DIR/history.csv, or with
+// --pareto the trade-off between tracking and chattering (pareto.csv, front.csv, pareto.png,
+// result.json and one gains-<k>.yaml per point). All files appear together or not at all.
+//
+// Ctrl-C or SIGTERM stops the search; the best gains so far are still written, then the process
+// ends by the signal it got (exit status 130 or 143 in a shell). A second Ctrl-C ends it at once.
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fsmc/core/errors.hpp"
+#include "fsmc/io/gains_yaml.hpp"
+#include "fsmc/io/plot.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/io/text_file.hpp"
+#include "fsmc/tuning/pareto.hpp"
+#include "fsmc/tuning/progress.hpp"
+#include "fsmc/tuning/report.hpp"
+#include "fsmc/tuning/tuner.hpp"
+
+namespace fsmc::cli {
+
+namespace {
+
+using namespace fsmc::tuning;
+using nlohmann::json;
+
+struct TuneArguments {
+  std::string scenario = "scenarios/paper.yaml";
+  std::string controller = "fuzzy";
+  std::string gains;
+  std::string plant;
+  std::string weights = "error=1,chatter=0.1";
+  std::string measure = "iae";
+  bool task_space = false;
+  double max_error = 0.0;
+  double max_u = 0.0;
+  bool robust = false;
+  std::string aggregate = "mean";
+  int max_evals = 600;
+  double max_time = 0.0;  // 0: none
+  std::uint64_t seed = 1;
+  std::string global = "crs2_lm";
+  std::string local = "bobyqa";
+  int starts = 3;
+  int threads = 0;
+  std::vector<std::string> params;
+  std::vector<std::string> fixes;
+  bool pareto = false;
+  int pareto_points = 7;
+  std::string pareto_weights = "0.001:10";
+  std::string out;
+  bool quiet = false;
+};
+
+// ---- Ctrl-C / SIGTERM ---------------------------------------------------------------------------
+
+std::atomic<bool> stop_requested{false};
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void request_stop(int signal) {
+  stop_signal = signal;
+  stop_requested.store(true);
+}
+
+//! Installs the handler for the run (one-shot: a second signal has its default effect) and
+//! restores the previous handlers when done.
+class StopOnSignal {
+public:
+  StopOnSignal() {
+    stop_requested.store(false);
+    stop_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+  //! After the outputs are written: end the process by the signal that stopped it, if any.
+  static void finish_by_signal() {
+    if (stop_signal == 0) return;
+    std::fflush(nullptr);
+    std::signal(stop_signal, SIG_DFL);
+    std::raise(stop_signal);
+  }
+
+private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+// ---- arguments -> options ---------------------------------------------------------------------
+
+void parse_weights(const std::string& text, ObjectiveOptions& o) {
+  std::istringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    const auto equals = item.find('=');
+    const std::string name = item.substr(0, equals);
+    double value = 0.0;
+    try {
+      std::size_t used = 0;
+      if (equals == std::string::npos) throw std::invalid_argument("no value");
+      value = std::stod(item.substr(equals + 1), &used);
+      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw InputError("--weights " + text + ": expected NAME=NUMBER items (error, chatter, saturation), got '" +
+                       item + "'");
+    }
+    if (!(std::isfinite(value) && value >= 0.0))
+      throw InputError("--weights " + text + ": the " + name + " weight must be finite and >= 0, got " + item.substr(equals + 1));
+    if (name == "error") {
+      o.error_weight = value;
+    } else if (name == "chatter") {
+      o.chatter_weight = value;
+    } else if (name == "saturation") {
+      o.saturation_weight = value;
+    } else {
+      throw InputError("--weights " + text + ": unknown weight '" + name + "' (expected error, chatter or saturation)");
+    }
+  }
+}
+
+Algorithm algorithm(const std::string& name, const char* option) {
+  const auto a = parse_algorithm(name);
+  if (!a) throw InputError(std::string(option) + ": unknown algorithm '" + name + "'");
+  return *a;
+}
+
+struct Setup {
+  ControllerKind kind = ControllerKind::fuzzy;
+  Scenario scenario;
+  std::vector<TuningCase> cases;
+  TuningOptions options;
+  ParetoOptions pareto;
+};
+
+Setup set_up(const TuneArguments& a, const CLI::App& command) {
+  Setup s;
+  const auto kind = parse_controller_kind(a.controller);
+  if (!kind) throw InputError("--controller: expected classic, boundary, fuzzy or pid, got '" + a.controller + "'");
+  s.kind = *kind;
+  if (a.max_evals < 1) throw InputError("--max-evals: the evaluation budget must be >= 1, got " + std::to_string(a.max_evals));
+  if (command.count("--max-time") && !(a.max_time > 0.0))
+    throw InputError("--max-time: the time budget must be > 0 s, got " + shortest(a.max_time));
+  if (command.count("--max-error") && !(a.max_error > 0.0))
+    throw InputError("--max-error: the goal must be > 0, got " + shortest(a.max_error));
+  if (command.count("--max-u") && !(a.max_u > 0.0)) throw InputError("--max-u: the goal must be > 0 V, got " + shortest(a.max_u));
+
+  ObjectiveOptions& o = s.options.objective;
+  const bool hard_goal = command.count("--max-error") || command.count("--max-u");
+  // "Minimise chattering subject to the goals" unless the user weighs the terms otherwise.
+  if (hard_goal && !command.count("--weights")) {
+    o.error_weight = 0.0;
+    o.chatter_weight = 1.0;
+  } else {
+    parse_weights(a.weights, o);
+  }
+  const auto measure = parse_error_measure(a.measure);
+  if (!measure) throw InputError("--measure: expected iae, ise, itae, rms or max_abs_error, got '" + a.measure + "'");
+  o.measure = *measure;
+  o.space = a.task_space ? ErrorSpace::task : ErrorSpace::joint;
+  const auto aggregation = parse_aggregation(a.aggregate);
+  if (!aggregation) throw InputError("--aggregate: expected mean or worst, got '" + a.aggregate + "'");
+  o.aggregation = *aggregation;
+  if (command.count("--max-error")) o.max_error = a.max_error;
+  if (command.count("--max-u")) o.max_u_v = a.max_u;
+  o.threads = a.threads;
+  try {
+    validate(o);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--weights: ") + e.what());
+  }
+
+  SearchOptions& search = s.options.search;
+  // The constrained defaults take the goals natively (AUGLAG would wrap CRS2 and BOBYQA).
+  search.global_algorithm = algorithm(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
+  search.local_algorithm = algorithm(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
+  search.max_evaluations = a.max_evals;
+  if (command.count("--max-time")) search.max_time_s = a.max_time;
+  search.seed = a.seed;
+  search.starts = a.starts;
+  validate(search);
+
+  for (const std::string& p : a.params) s.options.parameters.push_back(parse_parameter_setting(p, false, "--param"));
+  for (const std::string& f : a.fixes) s.options.parameters.push_back(parse_parameter_setting(f, true, "--fix"));
+
+  if (a.pareto) {
+    const auto colon = a.pareto_weights.find(':');
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      s.pareto.min_chatter_weight = std::stod(a.pareto_weights.substr(0, colon));
+      s.pareto.max_chatter_weight = std::stod(a.pareto_weights.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw InputError("--pareto-weights: expected LOWEST:HIGHEST, got '" + a.pareto_weights + "'");
+    }
+    s.pareto.points = a.pareto_points;
+    validate(s.pareto);
+  }
+
+  s.scenario = io::load_scenario(a.scenario);
+  if (!a.gains.empty()) io::load_gains(a.gains, s.scenario.gains);
+  if (!a.plant.empty()) s.scenario.plant = io::load_plant(a.plant);
+  if (a.robust)
+    s.cases = robust_cases(s.scenario);
+  else
+    s.cases.push_back({.name = "nominal", .scenario = s.scenario});
+  return s;
+}
+
+// ---- results -> files ---------------------------------------------------------------------------
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+json to_json(const Evaluation& e) {
+  json cases = json::array();
+  for (const CaseCost& c : e.cases) {
+    json j = {{"cost", c.cost}, {"error", c.error}, {"chattering_v_s", c.chattering},
+              {"saturated_fraction", c.saturated_fraction}, {"max_abs_error", c.max_abs_error},
+              {"peak_u_v", c.peak_u}, {"diverged", c.diverged}};
+    if (c.diverged) j["divergence"] = c.divergence;
+    cases.push_back(std::move(j));
+  }
+  return {{"cost", e.cost}, {"error_ratio", e.error_ratio}, {"chatter_ratio", e.chatter_ratio},
+          {"error_term", e.error_term}, {"chatter_term", e.chatter_term}, {"penalty", e.penalty},
+          {"max_abs_error", e.max_abs_error}, {"peak_u_v", e.peak_u}, {"constraints", e.constraints},
+          {"diverged", e.diverged}, {"feasible", e.feasible}, {"cases", std::move(cases)}};
+}
+
+json to_json(const TuningResult& r, const std::vector<std::string>& case_names) {
+  json parameters = json::array();
+  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+    const Parameter& p = r.parameters[i];
+    parameters.push_back({{"name", p.name}, {"unit", p.unit}, {"lower", p.lower}, {"upper", p.upper},
+                          {"scale", std::string(to_string(p.scale))}, {"fixed", p.fixed}, {"given", p.given},
+                          {"start", p.start}, {"best", r.best_values[i]}});
+  }
+  json stages = json::array();
+  for (const SearchStage& s : r.stages)
+    stages.push_back({{"name", s.name}, {"algorithm", std::string(to_string(s.algorithm))},
+                      {"augmented_lagrangian", s.augmented_lagrangian}, {"evaluations", s.evaluations},
+                      {"nlopt_result", s.nlopt_result}, {"nlopt_result_name", s.nlopt_result_name},
+                      {"nlopt_message", s.nlopt_message}, {"best_cost", s.best_cost}, {"time_s", s.time_s}});
+  const ObjectiveOptions& o = r.objective;
+  const SearchOptions& s = r.search;
+  return {{"controller", std::string(to_string(r.kind))},
+          {"cases", case_names},
+          {"parameters", std::move(parameters)},
+          {"objective",
+           {{"measure", std::string(to_string(o.measure))}, {"space", std::string(to_string(o.space))},
+            {"error_weight", o.error_weight}, {"chatter_weight", o.chatter_weight},
+            {"saturation_weight", o.saturation_weight}, {"divergence_cost", o.divergence_cost},
+            {"aggregation", std::string(to_string(o.aggregation))}, {"max_error", optional_number(o.max_error)},
+            {"max_u_v", optional_number(o.max_u_v)}, {"error_reference", r.error_reference},
+            {"chatter_reference_v_s", r.chatter_reference}}},
+          {"search",
+           {{"global_algorithm", std::string(to_string(s.global_algorithm))},
+            {"local_algorithm", std::string(to_string(s.local_algorithm))}, {"max_evaluations", s.max_evaluations},
+            {"max_time_s", std::isfinite(s.max_time_s) ? json(s.max_time_s) : json(nullptr)},
+            {"global_share", s.global_share}, {"seed", s.seed}, {"starts", s.starts}, {"population", s.population},
+            {"x_tolerance", s.x_tolerance}, {"f_tolerance", s.f_tolerance}, {"threads", r.threads}}},
+          {"start", to_json(r.start)},
+          {"best", to_json(r.best)},
+          {"evaluations", r.evaluations},
+          {"time_s", r.time_s},
+          {"termination", std::string(to_string(r.termination))},
+          {"message", r.message},
+          {"nlopt_result", r.nlopt_result},
+          {"nlopt_result_name", r.nlopt_result_name},
+          {"stages", std::move(stages)}};
+}
+
+std::string gains_comment(const TuneArguments& a, const std::string& what) {
+  return "fuzzysmc tune --controller " + a.controller + " --scenario " + a.scenario + (a.robust ? " --robust" : "") +
+         "\n" + what;
+}
+
+//! The figure as PNG bytes, drawn in a private folder so that only StagedOutput writes into DIR.
+std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& title) {
+  if (!io::gnuplot_available()) {
+    std::cerr << "fuzzysmc: gnuplot is not on the PATH: pareto.png is not drawn (the CSV files are written)\n";
+    return std::nullopt;
+  }
+  io::PlotSeries all{.title = "every evaluation", .style = io::SeriesStyle::points, .line_width = 1.0, .color = "#b0b0b0"};
+  for (const auto& p : r.all_points) {
+    all.x.push_back(p[0]);
+    all.y.push_back(p[1]);
+  }
+  io::PlotSeries front{.title = "non-dominated evaluations", .style = io::SeriesStyle::lines_points, .color = "#1f77b4"};
+  for (const FrontPoint& f : r.front) {
+    front.x.push_back(f.error_ratio);
+    front.y.push_back(f.chatter_ratio);
+  }
+  io::PlotSeries sweep{.title = "optimum of each chatter weight", .style = io::SeriesStyle::points, .color = "#d62728"};
+  for (const ParetoPoint& p : r.points) {
+    sweep.x.push_back(p.error_ratio);
+    sweep.y.push_back(p.chatter_ratio);
+  }
+  io::PlotSeries start{.title = "starting gains", .x = {r.start_error_ratio}, .y = {r.start_chatter_ratio},
+                       .style = io::SeriesStyle::points, .color = "black"};
+  const io::Figure figure{.title = title,
+                          .panels = {{.title = "tracking error against chattering (both relative to the starting gains)",
+                                      .x_label = "E / E_ref",
+                                      .y_label = "C / C_ref (chattering, total variation of u per second)",
+                                      .series = {all, front, sweep, start},
+                                      .log_x = true,
+                                      .log_y = true}},
+                          .width_px = 1000,
+                          .height_px = 750};
+  std::string folder = (std::filesystem::temp_directory_path() / "fsmc-pareto-XXXXXX").string();
+  if (::mkdtemp(folder.data()) == nullptr) throw std::runtime_error("pareto: cannot create a temporary folder");
+  const std::filesystem::path png = std::filesystem::path(folder) / "pareto.png";
+  std::string bytes;
+  try {
+    io::render_png(figure, png);
+    bytes = io::read_text_file(png.string());
+  } catch (...) {
+    std::filesystem::remove_all(folder);
+    throw;
+  }
+  std::filesystem::remove_all(folder);
+  return bytes;
+}
+
+void run_pareto(const TuneArguments& a, Setup& s) {
+  const auto names = [&] {
+    std::vector<std::string> n;
+    for (const TuningCase& c : s.cases) n.push_back(c.name);
+    return n;
+  }();
+  const ParetoResult r = pareto_front(s.kind, std::move(s.cases), s.options, s.pareto);
+  io::StagedOutput output(a.out);
+  output.add("pareto.csv", pareto_csv(r));
+  output.add("front.csv", front_csv(r));
+  json points = json::array();
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const ParetoPoint& p = r.points[i];
+    const std::string file = "gains-" + std::to_string(i + 1) + ".yaml";
+    output.add(file, io::gains_to_yaml(p.gains, std::array{s.kind},
+                                       gains_comment(a, "Pareto point " + std::to_string(i + 1) + ": chatter weight " +
+                                                            shortest(p.chatter_weight) + ", E/E_ref " +
+                                                            shortest(p.error_ratio) + ", C/C_ref " +
+                                                            shortest(p.chatter_ratio))));
+    json values = json::object();
+    for (std::size_t k = 0; k < r.parameter_names.size(); ++k) values[r.parameter_names[k]] = p.values[k];
+    points.push_back({{"point", i + 1}, {"chatter_weight", p.chatter_weight}, {"error_ratio", p.error_ratio},
+                      {"chatter_ratio", p.chatter_ratio}, {"feasible", p.feasible}, {"dominated", p.dominated},
+                      {"evaluations", p.evaluations}, {"time_s", p.time_s},
+                      {"termination", std::string(to_string(p.termination))}, {"gains_file", file},
+                      {"parameters", std::move(values)}});
+  }
+  const json result = {{"controller", a.controller}, {"scenario", s.scenario.name}, {"scenario_file", a.scenario},
+                       {"cases", names},
+                       {"error_reference", r.error_reference}, {"chatter_reference_v_s", r.chatter_reference},
+                       {"start", {{"error_ratio", r.start_error_ratio}, {"chatter_ratio", r.start_chatter_ratio}}},
+                       {"points", std::move(points)}, {"front_size", r.front.size()},
+                       {"evaluations", r.evaluations}, {"time_s", r.time_s}, {"stopped", r.stopped}};
+  output.add("result.json", result.dump(2) + "\n");
+  if (auto png = pareto_png(r, s.scenario.name + ", " + a.controller + " controller" + (a.robust ? ", robust set" : "")))
+    output.add("pareto.png", std::move(*png));
+  output.commit();
+  if (!a.quiet) {
+    std::printf("Pareto front of the %s controller: %zu points, %zu non-dominated evaluations, %d evaluations in %.1f s%s\n",
+                a.controller.c_str(), r.points.size(), r.front.size(), r.evaluations, r.time_s,
+                r.stopped ? " (stopped early)" : "");
+    std::printf("%8s %12s %12s %s\n", "point", "w_chatter", "E/E_ref", "C/C_ref");
+    for (std::size_t i = 0; i < r.points.size(); ++i)
+      std::printf("%8zu %12.4g %12.4g %12.4g%s\n", i + 1, r.points[i].chatter_weight, r.points[i].error_ratio,
+                  r.points[i].chatter_ratio, r.points[i].dominated ? "  (dominated)" : "");
+    std::printf("wrote %s/pareto.csv, front.csv, result.json, gains-*.yaml%s\n", a.out.c_str(),
+                io::gnuplot_available() ? ", pareto.png" : "");
+  }
+}
+
+void run_tune(const TuneArguments& a, const CLI::App& command) {
+  Setup s = set_up(a, command);
+  const StopOnSignal stop_on_signal;
+  s.options.search.stop = &stop_requested;
+  ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1);
+  if (!a.quiet) s.options.search.progress = &printer;
+
+  if (a.pareto) {
+    run_pareto(a, s);
+  } else {
+    std::vector<std::string> names;
+    for (const TuningCase& c : s.cases) names.push_back(c.name);
+    const TuningResult r = tune_gains(s.kind, std::move(s.cases), s.options);
+    char line[200];
+    std::snprintf(line, sizeof line, "cost %.6g -> %.6g in %d evaluations, %.2f s; %s", r.start.cost, r.best.cost,
+                  r.evaluations, r.time_s, r.message.c_str());
+    io::StagedOutput output(a.out);
+    output.add("gains.yaml", io::gains_to_yaml(r.best_gains, std::array{s.kind}, gains_comment(a, line)));
+    json result = to_json(r, names);
+    result["scenario"] = s.scenario.name;
+    result["scenario_file"] = a.scenario;
+    output.add("result.json", result.dump(2) + "\n");
+    output.add("history.csv", history_csv(r));
+    output.commit();
+    if (!a.quiet) {
+      std::printf("%s", r.BriefReport().c_str());
+      std::printf("wrote %s/gains.yaml, %s/result.json and %s/history.csv\n", a.out.c_str(), a.out.c_str(),
+                  a.out.c_str());
+    }
+  }
+  StopOnSignal::finish_by_signal();
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app) {
+  auto a = std::make_shared<TuneArguments>();
+  CLI::App* c = app.add_subcommand("tune", "Tune a controller's gains with NLopt; write gains.yaml, result.json, history.csv");
+  c->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
+  c->add_option("--controller", a->controller, "classic | boundary | fuzzy | pid")->capture_default_str();
+  c->add_option("--gains", a->gains, "Gains YAML to start from instead of the scenario's")->check(CLI::ExistingFile);
+  c->add_option("--plant", a->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
+      ->check(CLI::ExistingFile);
+  c->add_option("--weights", a->weights, "Cost weights error=W,chatter=W[,saturation=W], each >= 0")->capture_default_str();
+  c->add_option("--measure", a->measure, "Tracking measure: iae | ise | itae | rms | max_abs_error")->capture_default_str();
+  c->add_flag("--task-space", a->task_space, "Measure the end point's error |C - C_d| (mm) instead of the joints' (rad)");
+  c->add_option("--max-error", a->max_error, "Hard goal max |e| <= E (rad; mm with --task-space): minimise chattering under it");
+  c->add_option("--max-u", a->max_u, "Hard goal peak |u| <= U (V)");
+  c->add_flag("--robust", a->robust, "Tune on the robust set: nominal, model +-20 %, disturbance x2, sensor noise");
+  c->add_option("--aggregate", a->aggregate, "How the robust set's costs combine: mean | worst")->capture_default_str();
+  c->add_option("--max-evals", a->max_evals, "Evaluation budget (per point with --pareto)")->capture_default_str();
+  c->add_option("--max-time", a->max_time, "Wall-time budget, s (default: none)");
+  c->add_option("--seed", a->seed, "Seed of the stochastic stages")->capture_default_str();
+  c->add_option("--global", a->global, "Global stage: crs2_lm | direct_l | isres | esch | none")->capture_default_str();
+  c->add_option("--local", a->local, "Local stage: bobyqa | sbplx | neldermead | cobyla | none")->capture_default_str();
+  c->add_option("--starts", a->starts, "Local polishes from distinct points (multi-start)")->capture_default_str();
+  c->add_option("--threads", a->threads, "Threads per evaluation (0: all cores)")->capture_default_str();
+  c->add_option("--param", a->params, "Bounds and scale of a parameter, NAME=LOWER:UPPER[:log|linear] (repeatable)");
+  c->add_option("--fix", a->fixes, "Hold a parameter at a value, NAME=VALUE (repeatable)");
+  c->add_flag("--pareto", a->pareto, "Sweep the chatter weight and write the Pareto front (CSV and figure)");
+  c->add_option("--pareto-points", a->pareto_points, "Points of the sweep")->capture_default_str();
+  c->add_option("--pareto-weights", a->pareto_weights, "Chatter weights swept, LOWEST:HIGHEST (log grid)")->capture_default_str();
+  c->add_option("--out", a->out, "Output folder")->required();
+  c->add_flag("--quiet", a->quiet, "No progress on stderr and no report on stdout");
+  c->callback([a, c] { run_tune(*a, *c); });
+}
+
+}  // namespace fsmc::cli

@@ -1,0 +1,61 @@
+// A sampled input-output record of one servo, the data that identification fits: times t_k (s),
+// the command u_k (V) held over [t_k, t_k+1) (zero-order hold) and the measured output y_k (rad)
+// at t_k. It lives in core because io reads it (CSV) and identification consumes it, and neither
+// of those may depend on the other.
+//
+// What a record must satisfy to be identified from (find_issue): the three columns of one
+// length, at least `min_samples` rows, every value finite, t strictly increasing and uniformly
+// sampled (each step within `sampling_tolerance` of the mean step h = (t_n-1 - t_0) / (n - 1)),
+// and an input that is not constant (a constant u excites nothing but a ramp, which cannot
+// separate the coefficients). An issue names the column and the sample, so the CSV reader can
+// translate it into a file:line:column message.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fsmc {
+
+struct IoData {
+  std::vector<double> t;  //!< s, strictly increasing and uniformly spaced
+  std::vector<double> u;  //!< V, held from t_k to t_k+1
+  std::vector<double> y;  //!< rad, measured at t_k
+
+  [[nodiscard]] std::size_t size() const noexcept { return t.size(); }
+  //! The mean step h = (t_n-1 - t_0) / (n - 1), s; 0 with fewer than two samples.
+  [[nodiscard]] double sample_time_s() const noexcept;
+};
+
+//! t_k = t0 + k h for the given u and y (which must have one length; InputError otherwise).
+[[nodiscard]] IoData make_io_data(double sample_time_s, std::vector<double> u, std::vector<double> y,
+                                  double t0_s = 0.0);
+
+enum class IoColumn { t, u, y };
+[[nodiscard]] std::string_view to_string(IoColumn column);
+
+struct IoDataRequirements {
+  //! Fewer samples than this cannot pin a third-order model with its initial state and noise.
+  std::size_t min_samples = 50;
+  //! Largest accepted |t_k+1 - t_k - h| / h: the model is discretised for one h, so a record
+  //! sampled irregularly would be fitted with the wrong dynamics.
+  double sampling_tolerance = 0.01;
+};
+
+//! What is wrong with a record: the column and the sample it was found at, and why.
+struct IoDataIssue {
+  std::optional<IoColumn> column;     //!< none when the record as a whole is at fault (too short)
+  std::size_t index = 0;              //!< the offending sample (0-based); for "too short", the last
+  std::string what;                   //!< e.g. "expected a finite number, got nan"
+};
+
+//! The first problem found, in the order: lengths, size, finiteness (row by row), time order,
+//! uniform sampling, constant input; nullopt for a record fit to identify from.
+[[nodiscard]] std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequirements& requirements = {});
+
+//! Throws InputError "`field`.<column>[<index>]: <what>" (or "`field`: <what>") on the first issue.
+void validate(const IoData& data, const std::string& field = "data", const IoDataRequirements& requirements = {});
+
+}  // namespace fsmc

@@ -1,0 +1,40 @@
+// A first guess of the plant from the data alone, so that nobody has to know the answer before
+// the fit: the state-variable-filter (SVF) least squares of continuous-time identification (Young;
+// what MATLAB's tfest calls the "svf" initialisation).
+//
+// Filtering both sides of y''' + a2 y'' + a1 y' + a0 y = b0 u with F(s) = 1/(s + lambda)^3 gives
+//   (s^3 F y) + a2 (s^2 F y) + a1 (s F y) + a0 (F y) = b0 (F u)    (+ the filter's free response
+// to the initial conditions, sum_j c_j s^j F(s), when the plant does not start at rest),
+// an equation linear in the coefficients whose regressors are outputs of one third-order filter:
+// no derivative of the noisy data is ever taken. The filter is discretised exactly for the
+// zero-order-held u and for y interpolated linearly between samples. The estimate depends on
+// the bandwidth lambda (too low: the fast poles drown; too high: the noise does), so it is made for
+// a ladder of lambdas from 0.5/h down, and the one whose plant best reproduces the record by
+// simulation (with b0 and the initial state refitted linearly, as they enter y linearly) wins.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+
+#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/plant.hpp"
+#include "fsmc/identification/model_structure.hpp"
+
+namespace fsmc {
+
+struct InitialEstimate {
+  ThirdOrderPlant plant;
+  Eigen::Vector3d initial_state = Eigen::Vector3d::Zero();  //!< SI; zero unless estimated
+  double filter_bandwidth_rad_s = 0.0;                       //!< lambda of the winning candidate
+  double output_error_rms = 0.0;                             //!< rad, of its simulation
+  std::size_t candidates = 0;                                //!< lambdas that gave a usable plant
+};
+
+//! The SVF estimate for a valid record (see fsmc::find_issue) with the input delayed by
+//! `delay_samples`. The plant has a1, a2 > 0 (the ParameterMap's domain): a candidate outside it
+//! is dropped, and when every one is, the fallback is the plant with the candidates' median
+//! |a1|, |a2| and the b0 that fits best (candidates = 0 then).
+[[nodiscard]] InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure& structure,
+                                                     std::size_t delay_samples = 0);
+
+}  // namespace fsmc

@@ -1,0 +1,198 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+
+namespace fsmc {
+namespace {
+
+using ::testing::ContainsRegex;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+namespace fs = std::filesystem;
+
+//! paper.yaml on a 10 mm move in 1 s (1.3 s in all), so that a tuning run takes a moment.
+std::string short_scenario(const fs::path& folder) {
+  return test::variant_of_paper(folder, "short.yaml",
+                                {{"end_mm: [300, 300]", "end_mm: [260, 260]"},
+                                 {"duration_s: 10", "duration_s: 1"},
+                                 {"rest_before_s: 0.5", "rest_before_s: 0.1"},
+                                 {"rest_after_s: 1.0", "rest_after_s: 0.2"}});
+}
+
+std::size_t line_count(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(TuneCommand, HelpListsItsOptions) {
+  const auto r = test::run_fuzzysmc("tune --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--scenario", "--controller", "--plant", "--weights", "--max-error", "--robust",
+                             "--max-evals", "--max-time", "--seed", "--param", "--fix", "--pareto", "--out", "--quiet"})
+    EXPECT_THAT(r.out, HasSubstr(option));
+}
+
+TEST(TuneCommand, WritesGainsThatSimulateReadsBackToTheReportedCost) {
+  const fs::path folder = test::scratch_folder("tune");
+  const std::string scenario = short_scenario(folder);
+  const fs::path out = folder / "tuned";
+  const auto r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller boundary --max-evals 60 --seed 3 --out " +
+                                    out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("boundary controller on 1 case (nominal)"));
+  EXPECT_THAT(r.err, HasSubstr("tune: done 60/60 evaluations")) << "the last progress line, plain off a terminal";
+
+  const auto result = nlohmann::json::parse(test::slurp(out / "result.json"));
+  EXPECT_EQ(result["controller"], "boundary");
+  EXPECT_EQ(result["evaluations"], 60);
+  EXPECT_EQ(result["termination"], "evaluation_budget");
+  EXPECT_EQ(result["search"]["seed"], 3);
+  EXPECT_LE(result["best"]["cost"].get<double>(), result["start"]["cost"].get<double>());
+  ASSERT_EQ(result["parameters"].size(), 5u);
+  EXPECT_EQ(result["parameters"][4]["name"], "phi");
+  EXPECT_EQ(line_count(test::slurp(out / "history.csv")), 61u);
+  const std::string gains = test::slurp(out / "gains.yaml");
+  EXPECT_THAT(gains, HasSubstr("controllers:\n  boundary:\n    surface: {c0: "));
+
+  // `simulate --gains` reproduces the tuned run: the same mean iae over the legs.
+  const fs::path sim = folder / "sim";
+  const auto s = test::run_fuzzysmc("simulate --scenario " + scenario + " --controller boundary --gains " +
+                                    (out / "gains.yaml").string() + " --quiet --out " + sim.string());
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto metrics = nlohmann::json::parse(test::slurp(sim / "metrics.json"));
+  double iae = 0.0;
+  for (const auto& leg : metrics["legs"]) iae += leg["iae"].get<double>();
+  EXPECT_DOUBLE_EQ(iae / 3.0, result["best"]["cases"][0]["error"].get<double>());
+  fs::remove_all(folder);
+}
+
+TEST(TuneCommand, TunesOnTheRobustSetAndAgainstAHardGoal) {
+  const fs::path folder = test::scratch_folder("tune-robust");
+  const std::string scenario = short_scenario(folder);
+  auto r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller pid --robust --aggregate worst --max-evals 15 --quiet --out " +
+                              (folder / "robust").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty() && r.err.empty()) << "--quiet";
+  auto result = nlohmann::json::parse(test::slurp(folder / "robust" / "result.json"));
+  EXPECT_EQ(result["cases"].size(), 5u);
+  EXPECT_EQ(result["objective"]["aggregation"], "worst");
+
+  r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller boundary --max-error 1e-4 --max-evals 120 --quiet --out " +
+                         (folder / "goal").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  result = nlohmann::json::parse(test::slurp(folder / "goal" / "result.json"));
+  EXPECT_EQ(result["objective"]["max_error"], 1e-4);
+  EXPECT_EQ(result["objective"]["error_weight"], 0.0) << "a hard goal alone minimises chattering";
+  EXPECT_EQ(result["search"]["global_algorithm"], "isres");
+  EXPECT_EQ(result["search"]["local_algorithm"], "cobyla");
+  EXPECT_TRUE(result["best"]["feasible"].get<bool>());
+  EXPECT_LE(result["best"]["max_abs_error"].get<double>(), 1e-4 * (1 + 1e-6));
+  fs::remove_all(folder);
+}
+
+TEST(TuneCommand, StartsFromAGainsFileOnAnotherPlant) {
+  const fs::path folder = test::scratch_folder("tune-start");
+  const std::string scenario = short_scenario(folder);
+  std::ofstream(folder / "start.yaml") << "controllers:\n  pid: {kp: 2000, ki: 20000, kd: 1}\n";
+  std::ofstream(folder / "plant.yaml") << "plant: {a0: 0, a1: 130000, a2: 480, b0: 3100}\n";
+  const auto r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller pid --gains " +
+                                    (folder / "start.yaml").string() + " --plant " + (folder / "plant.yaml").string() +
+                                    " --fix kd=1 --max-evals 10 --quiet --out " + (folder / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(test::slurp(folder / "out" / "result.json"));
+  EXPECT_EQ(result["parameters"][0]["given"], 2000.0);
+  EXPECT_EQ(result["parameters"][1]["given"], 20000.0);
+  EXPECT_EQ(result["parameters"][2]["fixed"], true);
+  EXPECT_EQ(result["parameters"][2]["best"], 1.0);
+  EXPECT_EQ(result["start"]["cost"], 1.1);
+  fs::remove_all(folder);
+}
+
+TEST(TuneCommand, SweepsTheParetoFront) {
+  const fs::path folder = test::scratch_folder("tune-pareto");
+  const std::string scenario = short_scenario(folder);
+  const fs::path out = folder / "pareto";
+  const auto r = test::run_fuzzysmc("tune --pareto --pareto-points 3 --scenario " + scenario +
+                                    " --controller classic --max-evals 20 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Pareto front of the classic controller: 3 points"));
+  EXPECT_EQ(line_count(test::slurp(out / "pareto.csv")), 4u);
+  EXPECT_GE(line_count(test::slurp(out / "front.csv")), 2u);
+  for (const char* file : {"result.json", "gains-1.yaml", "gains-2.yaml", "gains-3.yaml"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  const auto result = nlohmann::json::parse(test::slurp(out / "result.json"));
+  EXPECT_EQ(result["points"].size(), 3u);
+  if (fs::exists("/usr/bin/gnuplot")) {
+    const std::string png = test::slurp(out / "pareto.png");
+    EXPECT_THAT(png, StartsWith("\x89PNG"));
+  }
+  fs::remove_all(folder);
+}
+
+TEST(TuneCommand, StopsOnSigintAndStillWritesTheBestSoFar) {
+  const fs::path folder = test::scratch_folder("tune-sigint");
+  const fs::path out = folder / "out";
+  // A budget that would take minutes; the signal comes once the search has reported progress.
+  const std::string script = "cd '" FSMC_SOURCE_DIR "' && ('" FSMC_EXECUTABLE "' tune --controller fuzzy --max-evals 100000 --out '" +
+                             out.string() + "' >'" + (folder / "stdout").string() + "' 2>'" + (folder / "stderr").string() +
+                             "' & pid=$!; for i in $(seq 600); do grep -q 'tune:' '" + (folder / "stderr").string() +
+                             "' && break; sleep 0.1; done; kill -INT $pid; wait $pid; echo $? >'" +
+                             (folder / "status").string() + "')";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(test::slurp(folder / "status"), "130\n") << test::slurp(folder / "stderr");
+  const auto result = nlohmann::json::parse(test::slurp(out / "result.json"));
+  EXPECT_EQ(result["termination"], "user_stop");
+  EXPECT_LT(result["evaluations"].get<int>(), 100000);
+  EXPECT_TRUE(fs::exists(out / "gains.yaml"));
+  EXPECT_TRUE(fs::exists(out / "history.csv"));
+  fs::remove_all(folder);
+}
+
+struct BadInput {
+  const char* name;
+  const char* arguments;
+  const char* message;  //!< a regular expression the one line must contain
+};
+
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
+class TuneCommandBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(TuneCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
+  const BadInput& bad = GetParam();
+  const fs::path out = test::scratch_folder(bad.name) / "out";
+  const auto r = test::run_fuzzysmc(std::string("tune ") + bad.arguments + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, StartsWith("fuzzysmc: "));
+  EXPECT_THAT(r.err, ContainsRegex(bad.message));
+  EXPECT_FALSE(fs::exists(out)) << "output written for a failed run";
+  fs::remove_all(out.parent_path());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Arguments, TuneCommandBadInput,
+    ::testing::Values(
+        BadInput{"lower_above_upper", "--param c0=5e4:1e3",
+                 R"(parameter c0: the lower bound 50000 is above the upper bound 1000)"},
+        BadInput{"negative_weight", "--weights error=1,chatter=-0.1", R"(--weights .*the chatter weight must be finite and >= 0)"},
+        BadInput{"unknown_weight", "--weights error=1,chatty=1", R"(unknown weight 'chatty')"},
+        BadInput{"unknown_parameter", "--controller classic --param phi=1:2",
+                 R"('phi' is not a parameter of the classic controller \(expected one of c0, c1, k, epsilon\))"},
+        BadInput{"unknown_fixed", "--fix alpha=1", R"('alpha' is not a parameter of the fuzzy controller)"},
+        BadInput{"zero_budget", "--max-evals 0", R"(--max-evals: the evaluation budget must be >= 1, got 0)"},
+        BadInput{"zero_time", "--max-time 0", R"(--max-time: the time budget must be > 0 s)"},
+        BadInput{"bad_goal", "--max-error -1", R"(--max-error: the goal must be > 0)"},
+        BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
+        BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy or pid)"},
+        BadInput{"bad_algorithm", "--global lbfgs", R"(--global: unknown algorithm 'lbfgs')"},
+        BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
+        BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},
+        BadInput{"bad_pareto", "--pareto --pareto-weights 1:0.1", R"(largest chatter weight)"},
+        BadInput{"missing_scenario", "--scenario nonexistent.yaml", R"(nonexistent\.yaml)"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
+}  // namespace fsmc

@@ -1,0 +1,101 @@
+// The sampled record: its mean step, how it is built, and every reason it can be unfit to
+// identify from, each found at the right sample and column, in the documented order.
+#include "fsmc/core/io_data.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "support/input_error.hpp"
+
+namespace fsmc {
+namespace {
+
+using ::testing::HasSubstr;
+using test::input_error_of;
+
+//! n samples at 1 kHz, u a step at sample 5, y a ramp: a record with nothing wrong.
+IoData good(std::size_t n = 60) {
+  std::vector<double> u(n, 1.0), y(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k < 5) u[k] = 0.0;
+    y[k] = 1e-3 * static_cast<double>(k);
+  }
+  return make_io_data(1e-3, u, y, 2.0);
+}
+
+TEST(IoData, MakeSpacesTimesExactlyAndTheMeanStepIsH) {
+  const IoData d = good(1001);
+  EXPECT_EQ(d.size(), 1001u);
+  EXPECT_EQ(d.t[0], 2.0);
+  EXPECT_EQ(d.t[1000], 2.0 + 1000 * 1e-3);  // t0 + k h, not a running sum
+  EXPECT_NEAR(d.sample_time_s(), 1e-3, 1e-15);
+  EXPECT_EQ(IoData{}.sample_time_s(), 0.0);
+  EXPECT_FALSE(find_issue(d).has_value());
+  EXPECT_NO_THROW(validate(d));
+}
+
+TEST(IoData, MakeRefusesMismatchedLengthsAndABadStep) {
+  EXPECT_THAT(input_error_of([] { (void)make_io_data(1e-3, {1, 2}, {1}); }), HasSubstr("u has 2 samples but y has 1"));
+  EXPECT_THAT(input_error_of([] { (void)make_io_data(0.0, {1}, {1}); }), HasSubstr("sample_time_s"));
+}
+
+struct Case {
+  const char* name;
+  void (*spoil)(IoData&);
+  std::optional<IoColumn> column;
+  std::size_t index;
+  const char* what;
+};
+
+class IoDataIssues : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IoDataIssues, AreFoundAtTheirSampleAndColumn) {
+  const Case& c = GetParam();
+  IoData d = good();
+  c.spoil(d);
+  const auto issue = find_issue(d);
+  ASSERT_TRUE(issue.has_value());
+  EXPECT_EQ(issue->column, c.column);
+  EXPECT_EQ(issue->index, c.index);
+  EXPECT_THAT(issue->what, HasSubstr(c.what));
+  // validate() says the same as one message naming the field and the sample.
+  const std::string message = input_error_of([&] { validate(d, "record"); });
+  EXPECT_THAT(message, HasSubstr(c.what));
+  if (c.column) {
+    EXPECT_THAT(message, HasSubstr("record." + std::string(to_string(*c.column)) + "[" + std::to_string(c.index) + "]"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Records, IoDataIssues,
+    ::testing::Values(
+        Case{"short_u", [](IoData& d) { d.u.pop_back(); }, IoColumn::u, 59, "has 59 samples but t has 60"},
+        Case{"short_y", [](IoData& d) { d.y.resize(10); }, IoColumn::y, 10, "has 10 samples but t has 60"},
+        Case{"too_few", [](IoData& d) { d = good(49); }, std::nullopt, 48, "only 49 samples, at least 50"},
+        Case{"nan", [](IoData& d) { d.y[17] = std::nan(""); }, IoColumn::y, 17, "expected a finite number, got nan"},
+        Case{"inf", [](IoData& d) { d.u[3] = std::numeric_limits<double>::infinity(); }, IoColumn::u, 3, "got inf"},
+        Case{"not_increasing", [](IoData& d) { d.t[20] = d.t[19]; }, IoColumn::t, 20, "time must increase strictly"},
+        Case{"irregular", [](IoData& d) { d.t[30] += 0.02e-3; }, IoColumn::t, 30, "irregular sampling"},
+        Case{"constant", [](IoData& d) { d.u.assign(d.u.size(), 1.0); }, IoColumn::u, 0, "the input is constant"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(IoData, SamplingWithinTheToleranceIsAccepted) {
+  IoData d = good();
+  d.t[30] += 0.005e-3;  // 0.5 % of h: jitter a real logger has
+  EXPECT_FALSE(find_issue(d).has_value());
+  // The tolerance is the caller's to set.
+  EXPECT_TRUE(find_issue(d, {.sampling_tolerance = 0.001}).has_value());
+  EXPECT_FALSE(find_issue(good(20), {.min_samples = 20}).has_value());
+}
+
+TEST(IoData, ColumnsHaveTheirNames) {
+  EXPECT_EQ(to_string(IoColumn::t), "t");
+  EXPECT_EQ(to_string(IoColumn::u), "u");
+  EXPECT_EQ(to_string(IoColumn::y), "y");
+}
+
+}  // namespace
+}  // namespace fsmc

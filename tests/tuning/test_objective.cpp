@@ -1,0 +1,238 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/tuning/objective.hpp"
+#include "support/input_error.hpp"
+#include "tuning_fixture.hpp"
+
+namespace fsmc::tuning {
+namespace {
+
+using ::testing::HasSubstr;
+
+double mean_over_legs(const Metrics& m, double (*f)(const LegMetrics&)) {
+  return (f(m.legs[0]) + f(m.legs[1]) + f(m.legs[2])) / 3.0;
+}
+
+TEST(Objective, TheStartingGainsCostExactlyTheSumOfTheWeights) {
+  const auto cases = test::short_case();
+  Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.error_weight = 2.0, .chatter_weight = 0.5});
+  const Evaluation e = objective.evaluate(cases[0].scenario.gains);
+  EXPECT_EQ(e.error_ratio, 1.0);
+  EXPECT_EQ(e.chatter_ratio, 1.0);
+  EXPECT_EQ(e.cost, 2.5);
+  EXPECT_EQ(e.penalty, 0.0);
+  EXPECT_TRUE(e.feasible);
+  EXPECT_TRUE(e.constraints.empty());
+}
+
+TEST(Objective, MeasuresWhatCoreReportsForTheSameGains) {
+  const auto cases = test::short_case();
+  const Scenario& s = cases[0].scenario;
+  ControllerGains other = s.gains;
+  other.classic.k = 0.35;
+  other.classic.surface.c1 = 300.0;
+  Scenario changed = s;
+  changed.gains = other;
+  const RunResult start = run(s, ControllerKind::classic);
+  const RunResult expected = run(changed, ControllerKind::classic);
+
+  for (ErrorMeasure measure :
+       {ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae, ErrorMeasure::rms, ErrorMeasure::max_abs_error}) {
+    Objective objective(ControllerKind::classic, cases, s.gains, {.measure = measure, .chatter_weight = 0.25});
+    const Metrics& m = expected.metrics;
+    double e = 0.0, e_ref = 0.0;
+    switch (measure) {
+      case ErrorMeasure::iae: e = mean_over_legs(m, [](const LegMetrics& l) { return l.error.iae; }); break;
+      case ErrorMeasure::ise: e = mean_over_legs(m, [](const LegMetrics& l) { return l.error.ise; }); break;
+      case ErrorMeasure::itae: e = mean_over_legs(m, [](const LegMetrics& l) { return l.error.itae; }); break;
+      case ErrorMeasure::rms:
+        e = std::sqrt(mean_over_legs(m, [](const LegMetrics& l) { return l.error.rms * l.error.rms; }));
+        break;
+      case ErrorMeasure::max_abs_error:
+        e = std::max({m.legs[0].error.max_abs_error, m.legs[1].error.max_abs_error, m.legs[2].error.max_abs_error});
+        break;
+    }
+    const Evaluation start_e = objective.evaluate(s.gains);
+    e_ref = start_e.cases[0].error;
+    const Evaluation ev = objective.evaluate(other);
+    const CaseCost& c = ev.cases[0];
+    EXPECT_DOUBLE_EQ(c.error, e) << to_string(measure);
+    EXPECT_EQ(objective.error_reference(), e_ref);
+    EXPECT_DOUBLE_EQ(c.chattering, mean_over_legs(m, [](const LegMetrics& l) { return l.chattering; }));
+    EXPECT_EQ(objective.chatter_reference(),
+              mean_over_legs(start.metrics, [](const LegMetrics& l) { return l.chattering; }));
+    EXPECT_DOUBLE_EQ(ev.cost, c.error / e_ref + 0.25 * c.chattering / objective.chatter_reference() +
+                                   10.0 * c.saturated_fraction);
+    EXPECT_EQ(ev.max_abs_error,
+              std::max({m.legs[0].error.max_abs_error, m.legs[1].error.max_abs_error, m.legs[2].error.max_abs_error}));
+    EXPECT_EQ(ev.peak_u, std::max({m.legs[0].peak_u, m.legs[1].peak_u, m.legs[2].peak_u}));
+  }
+}
+
+TEST(Objective, TaskSpaceMeasuresTheEndPointErrorInMillimetres) {
+  const auto cases = test::short_case();
+  Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains,
+                      {.measure = ErrorMeasure::itae, .space = ErrorSpace::task});
+  const RunResult expected = run(cases[0].scenario, ControllerKind::fuzzy);
+  EXPECT_EQ(objective.error_reference(), expected.metrics.task_mm.itae);
+  const Evaluation e = objective.evaluate(cases[0].scenario.gains);
+  EXPECT_EQ(e.max_abs_error, expected.metrics.task_mm.max_abs_error);
+}
+
+TEST(Objective, SaturationIsPenalisedByItsShareOfTheRun) {
+  auto cases = test::short_case();
+  cases[0].scenario.simulation.u_max_v = 3.0;  // the move needs up to ~3.7 V
+  Objective objective(ControllerKind::boundary, cases, cases[0].scenario.gains, {.saturation_weight = 7.0});
+  const Evaluation e = objective.evaluate(cases[0].scenario.gains);
+  const RunResult r = run(cases[0].scenario, ControllerKind::boundary);
+  const double share = mean_over_legs(r.metrics, [](const LegMetrics& l) { return l.saturated_fraction; });
+  ASSERT_GT(share, 0.0);
+  EXPECT_DOUBLE_EQ(e.penalty, 7.0 * share);
+  EXPECT_DOUBLE_EQ(e.cost, 1.1 + 7.0 * share);
+}
+
+TEST(Objective, ADivergentRunCostsAFiniteAmountThatGrowsTheEarlierItDiverges) {
+  auto cases = test::short_case();
+  cases[0].scenario.simulation.u_max_v = std::numeric_limits<double>::infinity();
+  Objective objective(ControllerKind::classic, cases, cases[0].scenario.gains,
+                      {.divergence_cost = 500.0, .max_error = 1e-3, .max_u_v = 20.0});
+  const double duration = 1.3;
+  double previous_time = 0.0;
+  for (double k : {0.8, 1.5, 5.0}) {
+    ControllerGains g = cases[0].scenario.gains;
+    g.classic.k = k;
+    const Evaluation e = objective.evaluate(g);
+    ASSERT_TRUE(e.diverged) << k;
+    const CaseCost& c = e.cases[0];
+    EXPECT_THAT(c.divergence, HasSubstr("diverged at t = "));
+    EXPECT_DOUBLE_EQ(e.cost, 500.0 * (2.0 - c.diverged_at_s / duration));
+    EXPECT_GE(e.cost, 500.0);
+    EXPECT_LE(e.cost, 1000.0);
+    EXPECT_FALSE(e.feasible);
+    ASSERT_EQ(e.constraints.size(), 2u);
+    for (double g_value : e.constraints) {
+      EXPECT_TRUE(std::isfinite(g_value));
+      EXPECT_GT(g_value, 1.0);
+    }
+    // A larger gain diverges sooner.
+    if (previous_time > 0.0) {
+      EXPECT_LE(c.diverged_at_s, previous_time);
+    }
+    previous_time = c.diverged_at_s;
+  }
+  // Gains the law rejects (c0 <= 0 can only come from outside the tuner) cost as a divergence at 0.
+  ControllerGains bad = cases[0].scenario.gains;
+  bad.classic.surface.c0 = -1.0;
+  const Evaluation e = objective.evaluate(bad);
+  EXPECT_TRUE(e.diverged);
+  EXPECT_EQ(e.cost, 1000.0);
+  EXPECT_THAT(e.cases[0].divergence, HasSubstr("the gains are not valid"));
+}
+
+TEST(Objective, HardGoalsAreRelativeViolations) {
+  const auto cases = test::short_case();
+  Objective probe(ControllerKind::fuzzy, cases, cases[0].scenario.gains);
+  const Evaluation start = probe.evaluate(cases[0].scenario.gains);
+  const double e_max = 0.5 * start.max_abs_error;
+  const double u_max = 2.0 * start.peak_u;
+  Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.max_error = e_max, .max_u_v = u_max});
+  const Evaluation e = objective.evaluate(cases[0].scenario.gains);
+  ASSERT_EQ(e.constraints.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.constraints[0], 1.0);  // twice the goal
+  EXPECT_DOUBLE_EQ(e.constraints[1], -0.5);
+  EXPECT_FALSE(e.feasible);
+}
+
+TEST(Objective, AggregatesTheCasesAsTheirMeanOrTheirWorst) {
+  const auto cases = robust_cases(test::short_scenario());
+  ControllerGains g = cases[0].scenario.gains;
+  g.boundary.k = 0.3;
+  Objective mean(ControllerKind::boundary, cases, cases[0].scenario.gains, {.aggregation = Aggregation::mean});
+  Objective worst(ControllerKind::boundary, cases, cases[0].scenario.gains, {.aggregation = Aggregation::worst});
+  const Evaluation m = mean.evaluate(g);
+  const Evaluation w = worst.evaluate(g);
+  ASSERT_EQ(m.cases.size(), 5u);
+  double sum = 0.0, highest = 0.0;
+  for (const CaseCost& c : m.cases) {
+    sum += c.cost / 5.0;
+    highest = std::max(highest, c.cost);
+  }
+  EXPECT_EQ(m.cost, sum);
+  EXPECT_EQ(w.cost, highest);
+  EXPECT_GT(w.cost, m.cost);
+  // Each case is measured against the first case's references: the disturbed one tracks worse.
+  EXPECT_GT(m.cases[3].error_ratio, m.cases[0].error_ratio);
+}
+
+TEST(Objective, AnyThreadCountGivesTheSameEvaluationBitForBit) {
+  const auto cases = robust_cases(test::short_scenario());
+  Objective serial(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 1});
+  Objective two(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 2});
+  Objective many(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 7});
+  EXPECT_EQ(serial.threads(), 1);
+  EXPECT_EQ(many.threads(), 7);
+  std::vector<ControllerGains> trials(3, cases[0].scenario.gains);
+  trials[1].fuzzy.k = 0.3;
+  trials[1].fuzzy.input_scale = 3.0;
+  trials[2].fuzzy.k = 0.95;  // diverges on some cases
+  for (const ControllerGains& g : trials) {
+    const Evaluation a = serial.evaluate(g), b = two.evaluate(g), c = many.evaluate(g);
+    for (const Evaluation* x : {&b, &c}) {
+      EXPECT_EQ(x->cost, a.cost);
+      EXPECT_EQ(x->error_term, a.error_term);
+      EXPECT_EQ(x->chatter_term, a.chatter_term);
+      EXPECT_EQ(x->max_abs_error, a.max_abs_error);
+      EXPECT_EQ(x->diverged, a.diverged);
+      for (std::size_t i = 0; i < a.cases.size(); ++i) {
+        EXPECT_EQ(x->cases[i].error, a.cases[i].error);
+        EXPECT_EQ(x->cases[i].chattering, a.cases[i].chattering);
+        EXPECT_EQ(x->cases[i].divergence, a.cases[i].divergence);
+      }
+    }
+  }
+}
+
+TEST(Objective, NewWeightsRescaleTheTermsOnly) {
+  const auto cases = test::short_case();
+  Objective objective(ControllerKind::pid, cases, cases[0].scenario.gains);
+  ControllerGains g = cases[0].scenario.gains;
+  g.pid.kp = 4000.0;
+  const Evaluation before = objective.evaluate(g);
+  objective.set_weights(3.0, 0.0);
+  const Evaluation after = objective.evaluate(g);
+  EXPECT_EQ(after.error_ratio, before.error_ratio);
+  EXPECT_EQ(after.error_term, 3.0 * before.error_ratio);
+  EXPECT_EQ(after.chatter_term, 0.0);
+  EXPECT_THAT(test::input_error_of([&] { objective.set_weights(-1.0, 1.0); }), HasSubstr("the error weight"));
+}
+
+TEST(Objective, RejectsWhatCannotBeTuned) {
+  const auto cases = test::short_case();
+  const ControllerGains& g = cases[0].scenario.gains;
+  auto error = [&](ObjectiveOptions o) {
+    return test::input_error_of([&] { (void)Objective(ControllerKind::fuzzy, cases, g, o); });
+  };
+  EXPECT_THAT(error({.error_weight = -1.0}), HasSubstr("the error weight must be finite and >= 0, got -1"));
+  EXPECT_THAT(error({.chatter_weight = std::nan("")}), HasSubstr("the chatter weight"));
+  EXPECT_THAT(error({.saturation_weight = -2.0}), HasSubstr("the saturation weight"));
+  EXPECT_THAT(error({.divergence_cost = 0.0}), HasSubstr("the divergence cost"));
+  EXPECT_THAT(error({.max_error = 0.0}), HasSubstr("the max-error goal"));
+  EXPECT_THAT(error({.max_u_v = -1.0}), HasSubstr("the max-u goal"));
+  EXPECT_THAT(error({.threads = -1}), HasSubstr("the thread count"));
+  EXPECT_THAT(error({.error_weight = 0.0, .chatter_weight = 0.0}), HasSubstr("nothing to minimise"));
+  EXPECT_THAT(test::input_error_of([&] { (void)Objective(ControllerKind::fuzzy, {}, g); }), HasSubstr("empty"));
+
+  auto diverging = cases;
+  diverging[0].scenario.simulation.u_max_v = std::numeric_limits<double>::infinity();
+  ControllerGains wild = g;
+  wild.fuzzy.k = 5.0;
+  EXPECT_THAT(test::input_error_of([&] { (void)Objective(ControllerKind::fuzzy, diverging, wild); }),
+              HasSubstr("the starting gains fail on case 'nominal' (leg 1 diverged at t = "));
+}
+
+}  // namespace
+}  // namespace fsmc::tuning

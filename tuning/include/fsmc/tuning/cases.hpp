@@ -1,0 +1,70 @@
+// The scenarios one tuning run is judged on. A TuningCase is a named Scenario plus, optionally,
+// measurement noise: white Gaussian noise added to the state (y, y', y'') that the controller
+// reads, never to the plant's true state (the core loop has no noise of its own yet).
+//
+// robust_cases() builds the robust set from a nominal scenario:
+//   nominal          the scenario as given
+//   model_high       the controller's model off by +20 %: a0, a1, a2 x 1.2 and b0 x 0.8
+//   model_low        the model off by -20 %: a0, a1, a2 x 0.8 and b0 x 1.2
+//   disturbance_x2   every disturbance component twice as large (the gains' D stays as designed)
+//   noise            the nominal plant read through noisy sensors
+// The model is perturbed in opposite directions for the denominator and for b0 because scaling
+// all four coefficients alike would leave the cancellation a2 y'' + a1 y' + a0 y of eq. (4) exact
+// (the ratios a_i / b0 are what u_eq uses); the opposite corners are the hardest ones at ±20 %.
+// Units: noise in rad, rad/s, rad/s^2 (standard deviations).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fsmc/core/scenario.hpp"
+
+namespace fsmc::tuning {
+
+//! Standard deviations of the noise on the measured y, y', y''; all 0: exact measurements.
+struct MeasurementNoise {
+  double position_rad = 0.0;
+  double velocity_rad_s = 0.0;
+  double acceleration_rad_s2 = 0.0;
+  //! The noise of leg i is drawn from its own generator seeded from (seed, i), so it is the same
+  //! in every evaluation (common random numbers: gains are compared on the same noise).
+  std::uint64_t seed = 1;
+
+  [[nodiscard]] bool active() const noexcept {
+    return position_rad != 0.0 || velocity_rad_s != 0.0 || acceleration_rad_s2 != 0.0;
+  }
+};
+
+//! Throws InputError naming `field`.<member> unless every deviation is finite and >= 0.
+void validate(const MeasurementNoise& noise, const std::string& field = "noise");
+
+struct TuningCase {
+  std::string name = "nominal";
+  Scenario scenario;
+  MeasurementNoise noise;
+};
+
+struct RobustSetOptions {
+  //! Relative error of the controller's model, 0 <= model_error < 1; 0.2 is the issue's ±20 %.
+  double model_error = 0.2;
+  //! Factor on every disturbance component of the larger-disturbance case, >= 1.
+  double disturbance_factor = 2.0;
+  //! The sensors of the noisy case: ~ a 22-bit-per-turn encoder on y (1.5e-6 rad per count) and
+  //! filtered estimates of y', y''. On the paper case this triples the fuzzy SMC's chattering
+  //! (1.4 -> 4 V/s) and leaves its iae alone: noticeable, not dominating; ten times as much makes
+  //! the noise, not the gains, set the chattering of every controller.
+  MeasurementNoise noise{.position_rad = 1e-6, .velocity_rad_s = 1e-5, .acceleration_rad_s2 = 5e-3, .seed = 7};
+};
+
+//! Throws InputError naming the member unless the options are in range (see above).
+void validate(const RobustSetOptions& options);
+
+//! The scenario's disturbance with every component scaled by `factor` (value, amplitude).
+[[nodiscard]] Disturbance scaled_disturbance(const Disturbance& disturbance, double factor);
+
+//! The five cases above, in that order, from `nominal` (its own controller_model, if any, is the
+//! nominal model the ±20 % are applied to).
+[[nodiscard]] std::vector<TuningCase> robust_cases(const Scenario& nominal, const RobustSetOptions& options = {});
+
+}  // namespace fsmc::tuning

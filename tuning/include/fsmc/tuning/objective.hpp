@@ -1,0 +1,167 @@
+// What a set of gains is worth: the cost the tuner minimises. One evaluation simulates the robot
+// (all three legs) on every case of the set and scores each case c as
+//   J_c = w_error E_c / E_ref + w_chatter C_c / C_ref + w_saturation s_c
+// E_c: the tracking measure over the legs (iae, ise, itae: mean over the legs; rms: over all legs'
+// samples; max_abs_error: max over the legs), on the joint errors (rad) or on |C - C_d| (mm);
+// C_c: the chattering, the legs' mean total variation of u per second (V/s); s_c: the legs' mean
+// share of samples at the actuator limit. E_ref and C_ref are E and C of the reference (starting)
+// gains on the first case, so the weights have no units, the starting gains cost w_error +
+// w_chatter on it, and every case is measured on the same scale. The cases' costs are aggregated
+// as their mean or their maximum (worst case), and so are the reported parts.
+//
+// A divergent or non-finite run never reaches the optimiser as an exception or a NaN: the case
+// costs divergence_cost (2 - t_div / T), finite, larger for an earlier divergence so that even
+// inside a divergent region the search sees which way is better.
+//
+// Hard goals (max |e| <= max_error, peak |u| <= max_u) are returned as constraint values
+// g = measured / goal - 1 (<= 0 when met), for NLopt's constrained algorithms.
+//
+// The cases' legs run in parallel (std::jthread, one evaluation at a time); every leg writes only
+// its own slot and the reduction runs in a fixed order, so any thread count gives bit-identical
+// results.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fsmc/core/scenario.hpp"
+#include "fsmc/tuning/cases.hpp"
+#include "fsmc/tuning/prepared_case.hpp"
+
+namespace fsmc::tuning {
+
+enum class ErrorMeasure { iae, ise, itae, rms, max_abs_error };
+enum class ErrorSpace { joint, task };
+enum class Aggregation { mean, worst };
+
+[[nodiscard]] std::string_view to_string(ErrorMeasure measure) noexcept;
+[[nodiscard]] std::string_view to_string(ErrorSpace space) noexcept;
+[[nodiscard]] std::string_view to_string(Aggregation aggregation) noexcept;
+//! Each name as to_string spells it; empty for anything else.
+[[nodiscard]] std::optional<ErrorMeasure> parse_error_measure(std::string_view name) noexcept;
+[[nodiscard]] std::optional<Aggregation> parse_aggregation(std::string_view name) noexcept;
+
+struct ObjectiveOptions {
+  //! The tracking measure E. iae (rad s) weighs the whole run evenly; ise punishes large errors;
+  //! itae the late ones (settling); rms is ise per second; max_abs_error the single worst sample.
+  ErrorMeasure measure = ErrorMeasure::iae;
+
+  //! joint: the legs' errors e = y - y_d in rad (cheap). task: the end point's |C - C_d| in mm,
+  //! by forward kinematics at every sample (~3 ms more per case of 11 501 samples).
+  ErrorSpace space = ErrorSpace::joint;
+
+  //! w_error, w_chatter >= 0, not both 0 unless a hard goal is set. 1 and 0.1: tracking first,
+  //! chattering a tenth as important relative to the starting gains.
+  double error_weight = 1.0;
+  double chatter_weight = 0.1;
+
+  //! w_saturation >= 0, per unit share of samples at the actuator limit: 10 makes 1 % of the run
+  //! at the limit cost 0.1, as much as doubling the chattering at the default weights.
+  double saturation_weight = 10.0;
+
+  //! > 0. What a divergent case costs, times (2 - t_div / T). Far above any tracking cost (which is
+  //! ~1 at the start), so no divergent point ever looks good, yet finite.
+  double divergence_cost = 1e3;
+
+  //! How the cases' costs combine: mean (average performance) or worst (the minimax design).
+  Aggregation aggregation = Aggregation::mean;
+
+  //! Hard goal: max |e| over all legs and cases <= max_error (rad; mm in task space), > 0.
+  std::optional<double> max_error;
+  //! Hard goal: peak |u| over all legs and cases <= max_u_v, V, > 0.
+  std::optional<double> max_u_v;
+
+  //! Threads for the legs of one evaluation; 0: std::thread::hardware_concurrency().
+  int threads = 0;
+};
+
+//! Throws InputError naming the option unless the options are in range (see above).
+void validate(const ObjectiveOptions& options);
+
+struct CaseCost {
+  bool diverged = false;
+  double diverged_at_s = 0.0;  //!< the earliest leg's divergence time (0 for gains the law rejects)
+  std::string divergence;      //!< the SimulationDiverged (or InputError) message when diverged
+  double error = 0.0;       //!< E_c in the measure's units
+  double chattering = 0.0;  //!< C_c, V/s
+  double saturated_fraction = 0.0;
+  double max_abs_error = 0.0;  //!< rad (mm in task space)
+  double peak_u = 0.0;         //!< V
+  double error_ratio = 0.0;    //!< E_c / E_ref
+  double chatter_ratio = 0.0;  //!< C_c / C_ref
+  double error_term = 0.0;     //!< w_error E_c / E_ref
+  double chatter_term = 0.0;
+  double penalty = 0.0;  //!< saturation, or the divergence cost
+  double cost = 0.0;
+};
+
+struct Evaluation {
+  double cost = 0.0;  //!< aggregated J; always finite
+  double error_ratio = 0.0;    //!< aggregated E_c / E_ref (unweighted: the Pareto front's axes)
+  double chatter_ratio = 0.0;  //!< aggregated C_c / C_ref
+  double error_term = 0.0;
+  double chatter_term = 0.0;
+  double penalty = 0.0;
+  double max_abs_error = 0.0;  //!< over all cases that ran to the end
+  double peak_u = 0.0;
+  //! One per hard goal set, in the order max_error, max_u: g <= 0 when met; finite.
+  std::vector<double> constraints;
+  bool diverged = false;  //!< some case diverged
+  bool feasible = true;   //!< nothing diverged and every hard goal is met
+  std::vector<CaseCost> cases;
+};
+
+class Objective {
+public:
+  //! Prepares every case (PreparedCase) and computes E_ref, C_ref from `reference_gains` on the
+  //! first case. Throws InputError for an empty set, invalid options, a case that does not
+  //! validate, or reference gains that diverge on the first case (or give E_ref or C_ref = 0
+  //! while its weight is > 0): start from gains that track.
+  Objective(ControllerKind kind, std::vector<TuningCase> cases, const ControllerGains& reference_gains,
+            ObjectiveOptions options = {});
+
+  //! The cost of `gains`; never throws for gains that diverge or that the law rejects (those
+  //! cost as a divergence at t = 0). Not reentrant: one evaluation at a time.
+  [[nodiscard]] Evaluation evaluate(const ControllerGains& gains);
+
+  //! New weights for later evaluations (the Pareto sweep); validated as the options are.
+  void set_weights(double error_weight, double chatter_weight);
+
+  [[nodiscard]] ControllerKind kind() const noexcept { return kind_; }
+  [[nodiscard]] const ObjectiveOptions& options() const noexcept { return options_; }
+  [[nodiscard]] double error_reference() const noexcept { return error_reference_; }
+  [[nodiscard]] double chatter_reference() const noexcept { return chatter_reference_; }
+  [[nodiscard]] const std::vector<PreparedCase>& cases() const noexcept { return cases_; }
+  //! Threads one evaluation uses: options.threads (or the cores) capped at the number of legs.
+  [[nodiscard]] int threads() const noexcept { return threads_; }
+
+private:
+  struct LegOutcome {
+    bool diverged = false;
+    double diverged_at_s = 0.0;
+    std::string divergence;
+    LegMetrics metrics;
+  };
+
+  void run_legs(const std::vector<std::unique_ptr<Controller>>& controllers);
+  void run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers);
+  [[nodiscard]] CaseCost score_case(std::size_t c, const std::string& controller_failure) const;
+
+  ControllerKind kind_;
+  ObjectiveOptions options_;
+  std::vector<PreparedCase> cases_;
+  int threads_ = 1;
+  double error_reference_ = 1.0;
+  double chatter_reference_ = 1.0;
+  // Scratch, sized once: every case's three leg traces, their outcomes, the task-space errors.
+  std::vector<std::array<LegTrace, 3>> traces_;
+  std::vector<std::array<LegOutcome, 3>> outcomes_;
+  std::vector<std::vector<double>> task_error_mm_;
+  std::vector<ErrorMetrics> task_metrics_;
+};
+
+}  // namespace fsmc::tuning

@@ -1,0 +1,64 @@
+// One tuning case made ready for thousands of evaluations: everything that does not depend on the
+// gains is computed once (the robot, the joint references of every leg, the exact ZOH plant, the
+// disturbance at every half sample, the measurement noise of every leg), so that an evaluation
+// only builds a controller and runs core's sampled loop (fsmc::simulate_leg on the shared
+// DisturbanceSamples: on the paper's 34-term disturbance that is ~7x cheaper than re-evaluating
+// d(t) at every step).
+//
+// With measurement noise the controller reads the state through a thin decorator that adds the
+// leg's noise sample of that time to (y, y', y''); the plant, the metrics and the divergence test
+// see the true state. Without noise the trace is exactly that of fsmc::simulate_leg, so tuned
+// costs are what `fuzzysmc simulate` reports. The loop allocates nothing once the trace has its size.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "fsmc/core/scenario.hpp"
+#include "fsmc/tuning/cases.hpp"
+
+namespace fsmc::tuning {
+
+class PreparedCase {
+public:
+  //! Validates the scenario (as fsmc::validate) and the noise; InputError names the case.
+  explicit PreparedCase(TuningCase tuning_case);
+
+  [[nodiscard]] const TuningCase& tuning_case() const noexcept { return case_; }
+  [[nodiscard]] const std::string& name() const noexcept { return case_.name; }
+  [[nodiscard]] const Scenario& scenario() const noexcept { return case_.scenario; }
+  [[nodiscard]] const ParallelRobot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const ReferenceTable& references() const noexcept { return references_; }
+  [[nodiscard]] const DiscretePlant& plant() const noexcept { return plant_; }
+  //! Samples per leg, n + 1.
+  [[nodiscard]] std::size_t samples() const noexcept { return references_.time_s.size(); }
+
+  //! The controller of `kind` with `gains` and the case's model (Scenario::model()).
+  [[nodiscard]] std::unique_ptr<Controller> make_controller(ControllerKind kind, const ControllerGains& gains) const;
+
+  //! Runs leg `leg` (0-based) under `controller` (reset first). Throws SimulationDiverged naming
+  //! the leg (1-based) and the time, as simulate_leg does.
+  void simulate_leg(int leg, Controller& controller, LegTrace& trace) const;
+
+  //! |C - C_d| in mm at every sample, C by forward kinematics from the three legs' positions
+  //! (guess: the desired point), as simulate_robot and compute_metrics do. `out` is resized once.
+  void task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const;
+
+  //! The disturbance at every half sample, shared by the legs and by every evaluation.
+  [[nodiscard]] const DisturbanceSamples& disturbance() const noexcept { return disturbance_; }
+  //! Leg `leg`'s noise on (y, y', y'') at every sample; empty without noise.
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& noise(int leg) const;
+
+private:
+  TuningCase case_;
+  ParallelRobot robot_;
+  ReferenceTable references_;
+  DiscretePlant plant_;
+  DisturbanceSamples disturbance_;
+  std::array<std::vector<Eigen::Vector3d>, 3> noise_;  // empty without noise
+};
+
+}  // namespace fsmc::tuning

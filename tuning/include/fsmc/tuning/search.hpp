@@ -1,0 +1,169 @@
+// The search itself: NLopt on the unit box [0, 1]^n, knowing nothing of controllers. It minimises
+// any SearchFunction (cost, optional constraint values g <= 0, feasibility) in stages:
+//   1. the starting point, evaluated first, so that the result is never worse than the start;
+//   2. a global stage (default GN_CRS2_LM) on a share of the budget;
+//   3. a local polish (default LN_BOBYQA) from the best point, or from several (multi-start).
+// With constraints, an algorithm that cannot take them (CRS2, DIRECT, BOBYQA, Subplex, ...) runs
+// inside NLopt's augmented Lagrangian (AUGLAG); COBYLA and ISRES take them natively.
+//
+// Budgets: a total number of evaluations (deterministic: the same seed gives the same points) and
+// a wall time (not deterministic; whichever ends first ends the search). A stop flag (Ctrl-C)
+// is checked before every evaluation; the search then force-stops NLopt and returns the best so
+// far. The best point is the feasible one of least cost, else the one of least violation.
+//
+// Randomness: NLopt's stochastic algorithms (CRS2, ISRES, ESCH, random multi-starts) draw from
+// NLopt's own generator, which nlopt_srand(seed) resets before every stage (it is thread-local in
+// NLopt's build), and from a std::mt19937_64 of our own for the extra starts.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fsmc::tuning {
+
+enum class Algorithm {
+  none,        //!< skip the stage
+  crs2_lm,     //!< GN_CRS2_LM: controlled random search with local mutation (global)
+  direct_l,    //!< GN_DIRECT_L: locally biased DIRECT, deterministic (global)
+  isres,       //!< GN_ISRES: evolution strategy, takes constraints natively (global)
+  esch,        //!< GN_ESCH: evolutionary (global)
+  bobyqa,      //!< LN_BOBYQA: bounded quadratic models (local)
+  sbplx,       //!< LN_SBPLX: Subplex, Nelder-Mead on subspaces (local, robust to kinks)
+  neldermead,  //!< LN_NELDERMEAD (local)
+  cobyla,      //!< LN_COBYLA: linear models, takes constraints natively (local)
+};
+
+[[nodiscard]] std::string_view to_string(Algorithm algorithm) noexcept;
+//! As to_string spells it ("crs2_lm"), or NLopt's own name ("GN_CRS2_LM"); empty otherwise.
+[[nodiscard]] std::optional<Algorithm> parse_algorithm(std::string_view name) noexcept;
+[[nodiscard]] bool is_global(Algorithm algorithm) noexcept;
+[[nodiscard]] bool takes_constraints(Algorithm algorithm) noexcept;
+
+//! What one evaluation returns to the search.
+struct SearchValue {
+  double cost = 0.0;               //!< finite
+  std::vector<double> constraints; //!< g_i(x) <= 0 when met; the same count at every point
+  bool feasible = true;            //!< every g_i <= 0 and nothing failed
+};
+
+//! Must not throw; x has the dimension of the start point, every coordinate in [0, 1].
+using SearchFunction = std::function<SearchValue(std::span<const double> x)>;
+
+struct SearchProgress {
+  std::string_view stage;  //!< "start", "global", "local"
+  int evaluations = 0;
+  int max_evaluations = 0;
+  double best_cost = 0.0;
+  bool best_feasible = true;
+  double elapsed_s = 0.0;
+  double remaining_s = 0.0;  //!< estimate: the sooner of the time budget and the evaluations left
+  bool finished = false;     //!< the last report, after the search
+};
+
+//! Receives the progress reports (Ceres' IterationCallback pattern: the options hold a pointer,
+//! the caller owns the callback and keeps it alive for the search).
+class ProgressCallback {
+public:
+  virtual ~ProgressCallback() = default;
+  virtual void operator()(const SearchProgress& progress) = 0;
+};
+
+struct SearchOptions {
+  //! The global stage; none skips it (a local search from the start only).
+  Algorithm global_algorithm = Algorithm::crs2_lm;
+  //! The local polish; none skips it.
+  Algorithm local_algorithm = Algorithm::bobyqa;
+
+  //! Total evaluations, the start included, >= 1. The main knob of cost and quality.
+  int max_evaluations = 600;
+  //! Share of the evaluations (and of the time budget) given to the global stage, in [0, 1];
+  //! what it leaves unused goes to the local stage.
+  double global_share = 0.6;
+  //! Wall-time budget in s, > 0; infinity for none. Not reproducible: prefer evaluations.
+  double max_time_s = std::numeric_limits<double>::infinity();
+
+  //! Seeds NLopt's generator before each stage and our own for extra starts.
+  std::uint64_t seed = 1;
+  //! Local polishes, >= 1: from the best point, then from the best points at least 0.1 apart
+  //! (in the unit box) from the ones chosen, then from random points; each gets an equal share
+  //! of what is left, so budget a converged polish leaves goes to the next. Three: on a
+  //! controller's cost, whose optimum often sits next to a stability cliff, the first polish
+  //! tends to stop early a little above it.
+  int starts = 3;
+  //! Population of CRS2 / ISRES / ESCH; 0: NLopt's default (10 (n + 1) for CRS2, 20 (n + 1) ISRES).
+  int population = 0;
+
+  //! The local stage stops when a step moves every coordinate by less than this (unit box:
+  //! 1e-4 is 0.01 % of each box, 0.04 % in ratio for a gain spanning four decades)...
+  double x_tolerance = 1e-4;
+  //! ... or improves the cost by less than this fraction.
+  double f_tolerance = 1e-6;
+  //! Local stage's first step, as a share of the box, in (0, 1].
+  double initial_step = 0.05;
+  //! Tolerance NLopt grants each constraint value g_i (the constraints are relative: g = m / goal - 1).
+  double constraint_tolerance = 1e-6;
+
+  //! Checked before every evaluation; when it reads true the search stops with the best so far.
+  const std::atomic<bool>* stop = nullptr;
+  //! Called about every progress_interval_s from the evaluating thread, and once at the end;
+  //! nullptr: no reports. Not owned.
+  ProgressCallback* progress = nullptr;
+  double progress_interval_s = 1.0;
+};
+
+//! Throws InputError naming the option unless every option is in range, and unless the global
+//! and local algorithms are of their kind.
+void validate(const SearchOptions& options);
+
+enum class TerminationType {
+  converged,          //!< the last stage met its tolerance
+  evaluation_budget,  //!< max_evaluations used
+  time_budget,        //!< max_time_s passed
+  user_stop,          //!< the stop flag was raised
+  failure,            //!< NLopt failed (its message says why); the best so far is still valid
+};
+
+[[nodiscard]] std::string_view to_string(TerminationType type) noexcept;
+
+struct SearchStage {
+  std::string name;  //!< "start", "global", "local 1", ...
+  Algorithm algorithm = Algorithm::none;
+  bool augmented_lagrangian = false;  //!< wrapped in AUGLAG for the constraints
+  int evaluations = 0;
+  int nlopt_result = 0;           //!< NLopt's result code (1..6 success, < 0 failure)
+  std::string nlopt_result_name;  //!< "NLOPT_MAXEVAL_REACHED", ...
+  std::string nlopt_message;      //!< NLopt's error message, if any
+  double best_cost = 0.0;         //!< the best cost when the stage ended
+  double time_s = 0.0;
+};
+
+struct SearchResult {
+  std::vector<double> best_x;
+  SearchValue best;
+  int best_evaluation = 0;  //!< 0-based index of the best point among all evaluations
+  int evaluations = 0;
+  double time_s = 0.0;
+  TerminationType termination = TerminationType::converged;
+  std::string message;
+  //! Of the last stage that ran.
+  int nlopt_result = 0;
+  std::string nlopt_result_name;
+  std::vector<SearchStage> stages;
+};
+
+//! Minimises f over [0, 1]^n from `start` (clamped into the box). Throws InputError for invalid
+//! options or an empty start; never for what NLopt or f do.
+[[nodiscard]] SearchResult search(const SearchFunction& f, std::span<const double> start, const SearchOptions& options);
+
+//! Whether a is a better point than b: feasible beats infeasible; then the lower cost (both
+//! feasible) or the lower largest violation (both infeasible).
+[[nodiscard]] bool better(const SearchValue& a, const SearchValue& b) noexcept;
+
+}  // namespace fsmc::tuning

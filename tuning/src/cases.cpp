@@ -1,0 +1,90 @@
+#include "fsmc/tuning/cases.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <variant>
+
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::tuning {
+
+namespace {
+
+void require_non_negative(double v, const std::string& field) {
+  if (!(std::isfinite(v) && v >= 0.0)) {
+    std::ostringstream m;
+    m << field << " must be finite and >= 0, got " << v;
+    throw InputError(m.str());
+  }
+}
+
+ThirdOrderPlant perturbed(const ThirdOrderPlant& p, double denominator_factor, double gain_factor) {
+  return {.a0 = p.a0 * denominator_factor,
+          .a1 = p.a1 * denominator_factor,
+          .a2 = p.a2 * denominator_factor,
+          .b0 = p.b0 * gain_factor};
+}
+
+}  // namespace
+
+void validate(const MeasurementNoise& noise, const std::string& field) {
+  require_non_negative(noise.position_rad, field + ".position_rad");
+  require_non_negative(noise.velocity_rad_s, field + ".velocity_rad_s");
+  require_non_negative(noise.acceleration_rad_s2, field + ".acceleration_rad_s2");
+}
+
+void validate(const RobustSetOptions& options) {
+  require_non_negative(options.model_error, "robust.model_error");
+  if (options.model_error >= 1.0)
+    throw InputError("robust.model_error must be < 1 (b0 would change sign), got " + std::to_string(options.model_error));
+  require_non_negative(options.disturbance_factor, "robust.disturbance_factor");
+  if (options.disturbance_factor < 1.0)
+    throw InputError("robust.disturbance_factor must be >= 1, got " + std::to_string(options.disturbance_factor));
+  validate(options.noise, "robust.noise");
+}
+
+Disturbance scaled_disturbance(const Disturbance& disturbance, double factor) {
+  std::vector<DisturbanceComponent> components = disturbance.components();
+  for (DisturbanceComponent& c : components) {
+    std::visit(
+        [factor](auto& component) {
+          using T = std::decay_t<decltype(component)>;
+          if constexpr (std::is_same_v<T, ConstantDisturbance>)
+            component.value *= factor;
+          else
+            component.amplitude *= factor;
+        },
+        c);
+  }
+  return Disturbance(std::move(components));
+}
+
+std::vector<TuningCase> robust_cases(const Scenario& nominal, const RobustSetOptions& options) {
+  validate(options);
+  const double d = options.model_error;
+  const ThirdOrderPlant model = nominal.model();
+  std::vector<TuningCase> cases;
+  cases.push_back({.name = "nominal", .scenario = nominal});
+
+  TuningCase high{.name = "model_high", .scenario = nominal};
+  high.scenario.controller_model = perturbed(model, 1.0 + d, 1.0 - d);
+  cases.push_back(std::move(high));
+
+  TuningCase low{.name = "model_low", .scenario = nominal};
+  low.scenario.controller_model = perturbed(model, 1.0 - d, 1.0 + d);
+  cases.push_back(std::move(low));
+
+  TuningCase disturbed{.name = "disturbance_x2", .scenario = nominal};
+  disturbed.scenario.disturbance = scaled_disturbance(nominal.disturbance, options.disturbance_factor);
+  disturbed.name = "disturbance_x" + [&] {
+    std::ostringstream f;
+    f << options.disturbance_factor;
+    return f.str();
+  }();
+  cases.push_back(std::move(disturbed));
+
+  cases.push_back({.name = "noise", .scenario = nominal, .noise = options.noise});
+  return cases;
+}
+
+}  // namespace fsmc::tuning

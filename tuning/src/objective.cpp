@@ -1,0 +1,297 @@
+#include "fsmc/tuning/objective.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::tuning {
+
+namespace {
+
+constexpr std::array<ErrorMeasure, 5> all_measures{ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae,
+                                                   ErrorMeasure::rms, ErrorMeasure::max_abs_error};
+
+//! Runs task(0) ... task(count - 1) on up to `threads` threads, the calling one included. Tasks
+//! must not throw. Which thread runs which task varies; the tasks write disjoint slots, so the
+//! outcome does not.
+template <class Task>
+void parallel_for(std::size_t count, int threads, Task&& task) {
+  const std::size_t workers = std::min(count, static_cast<std::size_t>(std::max(threads, 1)));
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < count; ++i) task(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
+  };
+  std::vector<std::jthread> pool;
+  pool.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+}  // the jthreads join here
+
+double pick(const ErrorMetrics& m, ErrorMeasure measure) {
+  switch (measure) {
+    case ErrorMeasure::iae: return m.iae;
+    case ErrorMeasure::ise: return m.ise;
+    case ErrorMeasure::itae: return m.itae;
+    case ErrorMeasure::rms: return m.rms;
+    case ErrorMeasure::max_abs_error: return m.max_abs_error;
+  }
+  return m.iae;
+}
+
+void require(bool ok, const std::string& option, const std::string& expected, double got) {
+  if (ok) return;
+  std::ostringstream m;
+  m << option << " must be " << expected << ", got " << got;
+  throw InputError(m.str());
+}
+
+}  // namespace
+
+std::string_view to_string(ErrorMeasure measure) noexcept {
+  switch (measure) {
+    case ErrorMeasure::iae: return "iae";
+    case ErrorMeasure::ise: return "ise";
+    case ErrorMeasure::itae: return "itae";
+    case ErrorMeasure::rms: return "rms";
+    case ErrorMeasure::max_abs_error: return "max_abs_error";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(ErrorSpace space) noexcept { return space == ErrorSpace::task ? "task" : "joint"; }
+
+std::string_view to_string(Aggregation aggregation) noexcept {
+  return aggregation == Aggregation::worst ? "worst" : "mean";
+}
+
+std::optional<ErrorMeasure> parse_error_measure(std::string_view name) noexcept {
+  for (ErrorMeasure m : all_measures)
+    if (to_string(m) == name) return m;
+  return std::nullopt;
+}
+
+std::optional<Aggregation> parse_aggregation(std::string_view name) noexcept {
+  for (Aggregation a : {Aggregation::mean, Aggregation::worst})
+    if (to_string(a) == name) return a;
+  return std::nullopt;
+}
+
+void validate(const ObjectiveOptions& o) {
+  const auto finite_non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  const auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  require(finite_non_negative(o.error_weight), "the error weight", "finite and >= 0", o.error_weight);
+  require(finite_non_negative(o.chatter_weight), "the chatter weight", "finite and >= 0", o.chatter_weight);
+  require(finite_non_negative(o.saturation_weight), "the saturation weight", "finite and >= 0", o.saturation_weight);
+  require(finite_positive(o.divergence_cost), "the divergence cost", "finite and > 0", o.divergence_cost);
+  if (o.max_error) require(finite_positive(*o.max_error), "the max-error goal", "finite and > 0", *o.max_error);
+  if (o.max_u_v) require(finite_positive(*o.max_u_v), "the max-u goal", "finite and > 0 (V)", *o.max_u_v);
+  require(o.threads >= 0, "the thread count", ">= 0", o.threads);
+  if (o.error_weight == 0.0 && o.chatter_weight == 0.0 && !o.max_error && !o.max_u_v)
+    throw InputError("the error and chatter weights are both 0 and no hard goal is set: nothing to minimise");
+}
+
+Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const ControllerGains& reference_gains,
+                     ObjectiveOptions options)
+    : kind_(kind), options_(options) {
+  validate(options_);
+  if (cases.empty()) throw InputError("tuning: the set of cases is empty");
+  cases_.reserve(cases.size());
+  for (TuningCase& c : cases) cases_.emplace_back(std::move(c));
+  traces_.resize(cases_.size());
+  outcomes_.resize(cases_.size());
+  task_error_mm_.resize(cases_.size());
+  task_metrics_.resize(cases_.size());
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads_ = std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size()));
+
+  // E_ref, C_ref: the reference gains on the first case, read with unit references.
+  const Evaluation reference = evaluate(reference_gains);
+  const CaseCost& first = reference.cases.front();
+  const std::string name = "'" + cases_.front().name() + "'";
+  if (first.diverged)
+    throw InputError("the starting gains fail on case " + name + " (" + first.divergence +
+                     "): start from gains that track it");
+  error_reference_ = first.error;
+  chatter_reference_ = first.chattering;
+  set_weights(options_.error_weight, options_.chatter_weight);
+}
+
+void Objective::set_weights(double error_weight, double chatter_weight) {
+  ObjectiveOptions changed = options_;
+  changed.error_weight = error_weight;
+  changed.chatter_weight = chatter_weight;
+  validate(changed);
+  const std::string name = "'" + cases_.front().name() + "'";
+  if (error_weight > 0.0 && !(error_reference_ > 0.0))
+    throw InputError("the starting gains track case " + name + " with zero " + std::string(to_string(options_.measure)) +
+                     ", so the error term cannot be normalised; set its weight to 0");
+  if (chatter_weight > 0.0 && !(chatter_reference_ > 0.0))
+    throw InputError("the starting gains do not chatter at all on case " + name +
+                     ", so the chatter term cannot be normalised; set its weight to 0");
+  options_ = changed;
+}
+
+void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& controllers) {
+  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i) {
+    const std::size_t c = i / 3;
+    const int leg = static_cast<int>(i % 3);
+    LegOutcome& out = outcomes_[c][static_cast<std::size_t>(leg)];
+    out.diverged = false;
+    out.divergence.clear();
+    if (!controllers[c]) return;
+    try {
+      const auto own = controllers[c]->clone();
+      LegTrace& trace = traces_[c][static_cast<std::size_t>(leg)];
+      cases_[c].simulate_leg(leg, *own, trace);
+      const SimulationOptions& sim = cases_[c].scenario().simulation;
+      out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
+    } catch (const SimulationDiverged& e) {
+      out.diverged = true;
+      out.diverged_at_s = e.time_s();
+      out.divergence = e.what();
+    } catch (const std::exception& e) {
+      out.diverged = true;
+      out.diverged_at_s = 0.0;
+      out.divergence = e.what();
+    }
+  });
+}
+
+void Objective::run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers) {
+  parallel_for(cases_.size(), threads_, [&](std::size_t c) {
+    const auto& legs = outcomes_[c];
+    if (!controllers[c] || std::any_of(legs.begin(), legs.end(), [](const LegOutcome& l) { return l.diverged; }))
+      return;
+    try {
+      cases_[c].task_error_mm(traces_[c], task_error_mm_[c]);
+      task_metrics_[c] = error_metrics(task_error_mm_[c], cases_[c].scenario().simulation.sample_time_s);
+    } catch (const std::exception&) {
+      // Cannot happen for full traces; a NaN makes score_case treat the case as failed.
+      task_metrics_[c] = {.iae = std::nan(""), .max_abs_error = std::nan("")};
+    }
+  });
+}
+
+CaseCost Objective::score_case(std::size_t c, const std::string& controller_failure) const {
+  CaseCost r;
+  const PreparedCase& prepared = cases_[c];
+  const double duration = static_cast<double>(prepared.samples() - 1) * prepared.plant().sample_time_s;
+  auto diverge = [&](double t, std::string why) {
+    r.diverged = true;
+    r.diverged_at_s = t;
+    r.divergence = std::move(why);
+    r.penalty = options_.divergence_cost * (2.0 - std::clamp(t / duration, 0.0, 1.0));
+    r.cost = r.penalty;
+    return r;
+  };
+  if (!controller_failure.empty()) return diverge(0.0, controller_failure);
+  const auto& legs = outcomes_[c];
+  const LegOutcome* first = nullptr;
+  for (const LegOutcome& l : legs)
+    if (l.diverged && (!first || l.diverged_at_s < first->diverged_at_s)) first = &l;
+  if (first) return diverge(first->diverged_at_s, first->divergence);
+
+  double sum = 0.0, sum_squares = 0.0, worst = 0.0;
+  for (const LegOutcome& l : legs) {
+    sum += pick(l.metrics.error, options_.measure);
+    sum_squares += l.metrics.error.rms * l.metrics.error.rms;
+    worst = std::max(worst, l.metrics.error.max_abs_error);
+    r.chattering += l.metrics.chattering / 3.0;
+    r.saturated_fraction += l.metrics.saturated_fraction / 3.0;
+    r.peak_u = std::max(r.peak_u, l.metrics.peak_u);
+  }
+  if (options_.space == ErrorSpace::task) {
+    r.error = pick(task_metrics_[c], options_.measure);
+    r.max_abs_error = task_metrics_[c].max_abs_error;
+  } else {
+    switch (options_.measure) {
+      case ErrorMeasure::rms: r.error = std::sqrt(sum_squares / 3.0); break;
+      case ErrorMeasure::max_abs_error: r.error = worst; break;
+      default: r.error = sum / 3.0; break;
+    }
+    r.max_abs_error = worst;
+  }
+  r.error_ratio = r.error / error_reference_;
+  r.chatter_ratio = r.chattering / chatter_reference_;
+  r.error_term = options_.error_weight * r.error_ratio;
+  r.chatter_term = options_.chatter_weight * r.chatter_ratio;
+  r.penalty = options_.saturation_weight * r.saturated_fraction;
+  r.cost = r.error_term + r.chatter_term + r.penalty;
+  if (!std::isfinite(r.cost) || !std::isfinite(r.error_ratio) || !std::isfinite(r.chatter_ratio) ||
+      !std::isfinite(r.max_abs_error) || !std::isfinite(r.peak_u)) {
+    r = {};
+    return diverge(0.0, "the metrics are not finite");
+  }
+  return r;
+}
+
+Evaluation Objective::evaluate(const ControllerGains& gains) {
+  const std::size_t n = cases_.size();
+  std::vector<std::unique_ptr<Controller>> controllers(n);
+  std::vector<std::string> failures(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    try {
+      controllers[c] = cases_[c].make_controller(kind_, gains);
+    } catch (const std::exception& e) {
+      failures[c] = std::string("the gains are not valid: ") + e.what();
+    }
+  }
+  run_legs(controllers);
+  if (options_.space == ErrorSpace::task) run_task_space(controllers);
+
+  Evaluation ev;
+  ev.cases.reserve(n);
+  for (std::size_t c = 0; c < n; ++c) ev.cases.push_back(score_case(c, failures[c]));
+
+  // Aggregation, in case order.
+  const CaseCost* worst_case = &ev.cases.front();
+  for (const CaseCost& cc : ev.cases) {
+    if (cc.cost > worst_case->cost) worst_case = &cc;
+    ev.diverged = ev.diverged || cc.diverged;
+    if (!cc.diverged) {
+      ev.max_abs_error = std::max(ev.max_abs_error, cc.max_abs_error);
+      ev.peak_u = std::max(ev.peak_u, cc.peak_u);
+    }
+  }
+  if (options_.aggregation == Aggregation::worst) {
+    ev.cost = worst_case->cost;
+    ev.error_ratio = worst_case->error_ratio;
+    ev.chatter_ratio = worst_case->chatter_ratio;
+    ev.error_term = worst_case->error_term;
+    ev.chatter_term = worst_case->chatter_term;
+    ev.penalty = worst_case->penalty;
+  } else {
+    for (const CaseCost& cc : ev.cases) {
+      ev.cost += cc.cost / static_cast<double>(n);
+      ev.error_ratio += cc.error_ratio / static_cast<double>(n);
+      ev.chatter_ratio += cc.chatter_ratio / static_cast<double>(n);
+      ev.error_term += cc.error_term / static_cast<double>(n);
+      ev.chatter_term += cc.chatter_term / static_cast<double>(n);
+      ev.penalty += cc.penalty / static_cast<double>(n);
+    }
+  }
+
+  // Constraints: a divergent case violates every goal by far, and more the earlier it diverged.
+  double divergence_violation = 0.0;
+  for (const CaseCost& cc : ev.cases)
+    if (cc.diverged) divergence_violation = std::max(divergence_violation, cc.penalty / options_.divergence_cost * 1e3);
+  auto goal = [&](double measured, double target) {
+    const double g = ev.diverged ? divergence_violation : measured / target - 1.0;
+    ev.constraints.push_back(g);
+    if (g > 0.0) ev.feasible = false;
+  };
+  if (options_.max_error) goal(ev.max_abs_error, *options_.max_error);
+  if (options_.max_u_v) goal(ev.peak_u, *options_.max_u_v);
+  if (ev.diverged) ev.feasible = false;
+  return ev;
+}
+
+}  // namespace fsmc::tuning

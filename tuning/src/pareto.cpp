@@ -1,0 +1,129 @@
+#include "fsmc/tuning/pareto.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::tuning {
+
+void validate(const ParetoOptions& o) {
+  std::ostringstream m;
+  if (o.points < 2) {
+    m << "the Pareto sweep needs >= 2 points, got " << o.points;
+  } else if (!(std::isfinite(o.min_chatter_weight) && o.min_chatter_weight > 0.0)) {
+    m << "the smallest chatter weight of the Pareto sweep must be finite and > 0, got " << o.min_chatter_weight;
+  } else if (!(std::isfinite(o.max_chatter_weight) && o.max_chatter_weight > o.min_chatter_weight)) {
+    m << "the largest chatter weight of the Pareto sweep must be finite and > the smallest ("
+      << o.min_chatter_weight << "), got " << o.max_chatter_weight;
+  } else {
+    return;
+  }
+  throw InputError(m.str());
+}
+
+std::vector<double> chatter_weight_grid(const ParetoOptions& o) {
+  validate(o);
+  std::vector<double> grid(static_cast<std::size_t>(o.points));
+  const double ratio = o.max_chatter_weight / o.min_chatter_weight;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    grid[i] = o.min_chatter_weight * std::pow(ratio, static_cast<double>(i) / static_cast<double>(grid.size() - 1));
+  // The ends exactly as given.
+  grid.front() = o.min_chatter_weight;
+  grid.back() = o.max_chatter_weight;
+  return grid;
+}
+
+std::vector<std::size_t> non_dominated(std::span<const std::array<double, 2>> points) {
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  // Scanning in ascending x, a point is on the front exactly when its y is below every y before it.
+  std::vector<std::size_t> front;
+  double lowest_y = std::numeric_limits<double>::infinity();
+  for (std::size_t i : order) {
+    if (points[i][1] < lowest_y) {
+      front.push_back(i);
+      lowest_y = points[i][1];
+    }
+  }
+  return front;
+}
+
+ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, const TuningOptions& options,
+                          const ParetoOptions& pareto) {
+  const std::vector<double> grid = chatter_weight_grid(pareto);
+  if (!(options.objective.error_weight > 0.0))
+    throw InputError("the Pareto sweep needs an error weight > 0, got " + std::to_string(options.objective.error_weight));
+  if (cases.empty()) throw InputError("tuning: the set of cases is empty");
+  const ParameterSpace space(kind, cases.front().scenario.gains, options.parameters);
+  ObjectiveOptions objective_options = options.objective;
+  objective_options.chatter_weight = grid.back();
+  Objective objective(kind, std::move(cases), space.start_gains(), objective_options);
+  TuningOptions run = options;
+  run.keep_history = true;
+
+  ParetoResult r;
+  for (const Parameter& p : space.parameters()) r.parameter_names.push_back(p.name);
+  r.error_reference = objective.error_reference();
+  r.chatter_reference = objective.chatter_reference();
+
+  std::vector<ParetoPoint> points(grid.size());
+  std::vector<bool> done(grid.size(), false);
+  std::vector<std::array<double, 2>> usable;
+  std::vector<FrontPoint> candidates;
+  ControllerGains start = space.start_gains();
+  for (std::size_t i = grid.size(); i-- > 0;) {
+    objective.set_weights(options.objective.error_weight, grid[i]);
+    const ParameterSpace point_space(kind, pareto.warm_start ? start : space.start_gains(), options.parameters);
+    TuningResult t = tune_gains(objective, point_space, run);
+    if (i + 1 == grid.size()) {
+      r.start_error_ratio = t.start.error_ratio;
+      r.start_chatter_ratio = t.start.chatter_ratio;
+    }
+    points[i] = {.chatter_weight = grid[i],
+                 .error_weight = options.objective.error_weight,
+                 .error_ratio = t.best.error_ratio,
+                 .chatter_ratio = t.best.chatter_ratio,
+                 .feasible = t.best.feasible,
+                 .gains = t.best_gains,
+                 .values = t.best_values,
+                 .evaluations = t.evaluations,
+                 .time_s = t.time_s,
+                 .termination = t.termination};
+    done[i] = true;
+    r.evaluations += t.evaluations;
+    r.time_s += t.time_s;
+    for (HistoryEntry& h : t.history) {
+      if (h.diverged || !h.feasible) continue;
+      usable.push_back({h.error_ratio, h.chatter_ratio});
+      candidates.push_back({.error_ratio = h.error_ratio,
+                            .chatter_ratio = h.chatter_ratio,
+                            .sweep_point = i,
+                            .evaluation = h.evaluation,
+                            .values = std::move(h.values)});
+    }
+    start = t.best_gains;
+    if (t.termination == TerminationType::user_stop) {
+      r.stopped = true;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (done[i]) r.points.push_back(std::move(points[i]));
+
+  for (ParetoPoint& p : r.points)
+    for (const ParetoPoint& q : r.points)
+      if (q.feasible && q.error_ratio <= p.error_ratio && q.chatter_ratio <= p.chatter_ratio &&
+          (q.error_ratio < p.error_ratio || q.chatter_ratio < p.chatter_ratio))
+        p.dominated = true;
+
+  for (std::size_t i : non_dominated(usable)) r.front.push_back(std::move(candidates[i]));
+  r.all_points = std::move(usable);
+  return r;
+}
+
+}  // namespace fsmc::tuning
