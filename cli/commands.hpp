@@ -10,5 +10,6 @@ namespace fsmc::cli {
 void add_simulate_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
+void add_benchmark_command(CLI::App& app);
 
 }  // namespace fsmc::cli

@@ -79,8 +79,8 @@ void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel
          << "set xlabel " << quoted(panel.x_label) << "\n"
          << "set ylabel " << quoted(panel.y_label) << "\n"
          << "set key " << panel.legend_position << " box opaque\n"
-         << (panel.log_x ? "set logscale x\n" : "unset logscale x\n")
-         << (panel.log_y ? "set logscale y\n" : "unset logscale y\n")
+         << (panel.log_x ? "set logscale x\nset format x \"%g\"\n" : "unset logscale x\nset format x\n")
+         << (panel.log_y ? "set logscale y\nset format y \"%g\"\n" : "unset logscale y\nset format y\n")
          << (panel.equal_axes ? "set size ratio -1\n" : "set size noratio\n");
   if (panel.x_range)
     script << "set xrange [" << format_number(panel.x_range->first) << ":" << format_number(panel.x_range->second) << "]\n";

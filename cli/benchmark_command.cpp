@@ -1,0 +1,64 @@
+// `fuzzysmc benchmark`: the classic-vs-fuzzy study, the project's main job. Identifies the servo,
+// tunes every controller alike, runs the robustness set, and writes the report and its figures.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/study/study.hpp"
+
+namespace fsmc::cli {
+
+namespace {
+
+struct BenchmarkArguments {
+  std::string scenario = "scenarios/paper.yaml";
+  std::string out = "out/study";
+  std::string gains_dir;
+  bool quick = false;
+  std::uint64_t seed = 1;
+  int tuning_evaluations = 0;
+  bool quiet = false;
+};
+
+void run_benchmark(const BenchmarkArguments& args) {
+  const Scenario scenario = io::load_scenario(args.scenario);
+  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
+  if (!args.gains_dir.empty()) options.gains_dir = args.gains_dir;
+  const auto started = std::chrono::steady_clock::now();
+  if (!args.quiet)
+    options.progress = [started](const std::string& line) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::fprintf(stderr, "[%6.1f s] %s\n", elapsed, line.c_str());
+    };
+  const study::StudyResult result = study::run_study(scenario, options);
+  if (options.progress) options.progress("writing the report, results and figures to " + args.out);
+  const std::vector<std::string> files = study::write_study(result, args.out);
+  if (!args.quiet) {
+    std::printf("wrote %zu files to %s/ (report.md, results.json, traces/, figures/) in %.1f s\n", files.size(),
+                args.out.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+}
+
+}  // namespace
+
+void add_benchmark_command(CLI::App& app) {
+  auto args = std::make_shared<BenchmarkArguments>();
+  CLI::App* command = app.add_subcommand(
+      "benchmark", "The classic-vs-fuzzy SMC study: identify, tune every controller alike, test robustness, report");
+  command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
+  command->add_option("--out", args->out, "Output folder (replaced when the study succeeds)")->capture_default_str();
+  command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning")
+      ->check(CLI::ExistingDirectory);
+  command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");
+  command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str();
+  command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--quiet", args->quiet, "No progress, no summary");
+  command->callback([args] { run_benchmark(*args); });
+}
+
+}  // namespace fsmc::cli
