@@ -5,6 +5,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/results.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/io/text_file.hpp"
 #include "fsmc/io/yaml_reader.hpp"
 
@@ -47,24 +48,6 @@ void append_comment(std::string& out, const std::string& comment) {
     if (end == std::string::npos) break;
     start = end + 1;
   }
-}
-
-ServoMotorParameters read_motor(YamlSection section) {
-  ServoMotorParameters m;
-  constexpr auto positive = NumberRule::positive;
-  m.k_pre = section.number("k_pre", positive);
-  m.k_i = section.number("k_i", NumberRule::non_negative);
-  m.k_a = section.number("k_a", positive);
-  m.k_tp = section.number("k_tp", positive);
-  m.l_p = section.number("l_p", positive);
-  m.r_p = section.number("r_p", positive);
-  m.j_motor = section.number("j_motor", positive);
-  m.gear_ratio = section.number("gear_ratio", positive);
-  m.j_load = section.number("j_load", NumberRule::non_negative);
-  m.k_v = section.number("k_v", NumberRule::non_negative);
-  m.k_e = section.number("k_e", NumberRule::non_negative);
-  section.finish();
-  return m;
 }
 
 MotorExtras read_extras(YamlSection section) {
@@ -134,7 +117,7 @@ MotorModel parse_motor(const std::string& yaml_text, const std::string& source_n
   MotorModel model;
   try {
     YamlSection root = YamlSection::parse(yaml_text, source_name);
-    model.parameters = read_motor(root.section("motor"));
+    model.parameters = read_motor_section(root.section("motor"));
     if (auto extras = root.optional_section("motor_extras")) model.extras = read_extras(*extras);
     // Other top-level keys (a scenario's geometry, motion, ...) are not this reader's business.
     validate(model.parameters);

@@ -51,24 +51,6 @@ PointToPointMotion read_motion(YamlSection section) {
   return motion;
 }
 
-ServoMotorParameters read_motor(YamlSection section) {
-  ServoMotorParameters m;
-  constexpr auto positive = NumberRule::positive;
-  m.k_pre = section.number("k_pre", positive);
-  m.k_i = section.number("k_i", NumberRule::non_negative);
-  m.k_a = section.number("k_a", positive);
-  m.k_tp = section.number("k_tp", positive);
-  m.l_p = section.number("l_p", positive);
-  m.r_p = section.number("r_p", positive);
-  m.j_motor = section.number("j_motor", positive);
-  m.gear_ratio = section.number("gear_ratio", positive);
-  m.j_load = section.number("j_load", NumberRule::non_negative);
-  m.k_v = section.number("k_v", NumberRule::non_negative);
-  m.k_e = section.number("k_e", NumberRule::non_negative);
-  section.finish();
-  return m;
-}
-
 ThirdOrderPlant read_plant(YamlSection section) {
   ThirdOrderPlant p;
   p.a0 = section.number("a0");
@@ -203,6 +185,24 @@ void with_source(const std::string& source, F&& body) {
 
 }  // namespace
 
+ServoMotorParameters read_motor_section(YamlSection section) {
+  ServoMotorParameters m;
+  constexpr auto positive = NumberRule::positive;
+  m.k_pre = section.number("k_pre", positive);
+  m.k_i = section.number("k_i", NumberRule::non_negative);
+  m.k_a = section.number("k_a", positive);
+  m.k_tp = section.number("k_tp", positive);
+  m.l_p = section.number("l_p", positive);
+  m.r_p = section.number("r_p", positive);
+  m.j_motor = section.number("j_motor", positive);
+  m.gear_ratio = section.number("gear_ratio", positive);
+  m.j_load = section.number("j_load", NumberRule::non_negative);
+  m.k_v = section.number("k_v", NumberRule::non_negative);
+  m.k_e = section.number("k_e", NumberRule::non_negative);
+  section.finish();
+  return m;
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name) {
   Scenario scenario;
   with_source(source_name, [&] {
@@ -210,7 +210,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     scenario.name = root.text("name");
     scenario.geometry = read_geometry(root.section("geometry"));
     scenario.motion = read_motion(root.section("motion"));
-    scenario.motor = read_motor(root.section("motor"));
+    scenario.motor = read_motor_section(root.section("motor"));
     const auto plant = root.optional_section("plant");
     scenario.plant = plant ? read_plant(*plant) : reduced_plant(scenario.motor);
     if (auto model = root.optional_section("controller_model")) scenario.controller_model = read_plant(*model);

@@ -7,12 +7,16 @@
 #include <string>
 
 #include "fsmc/core/scenario.hpp"
+#include "fsmc/io/yaml_reader.hpp"
 
 namespace fsmc::io {
 
 //! Reads and validates a whole scenario; InputError "file:line: key: what" on any problem.
 [[nodiscard]] Scenario load_scenario(const std::string& file);
 [[nodiscard]] Scenario parse_scenario(const std::string& yaml_text, const std::string& source_name);
+
+//! The `motor:` mapping (the paper's parameters, keys as in scenarios/paper.yaml), every key required.
+[[nodiscard]] ServoMotorParameters read_motor_section(YamlSection section);
 
 //! Overrides the gains of the controllers the file lists under `controllers:` (each listed one whole).
 void load_gains(const std::string& file, ControllerGains& gains);
