@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -113,35 +112,6 @@ private:
 
 // ---- arguments -> options ---------------------------------------------------------------------
 
-void parse_weights(const std::string& text, ObjectiveOptions& o) {
-  std::istringstream items(text);
-  for (std::string item; std::getline(items, item, ',');) {
-    const auto equals = item.find('=');
-    const std::string name = item.substr(0, equals);
-    double value = 0.0;
-    try {
-      std::size_t used = 0;
-      if (equals == std::string::npos) throw std::invalid_argument("no value");
-      value = std::stod(item.substr(equals + 1), &used);
-      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError("--weights " + text + ": expected NAME=NUMBER items (error, chatter, saturation), got '" +
-                       item + "'");
-    }
-    if (!(std::isfinite(value) && value >= 0.0))
-      throw InputError("--weights " + text + ": the " + name + " weight must be finite and >= 0, got " + item.substr(equals + 1));
-    if (name == "error") {
-      o.error_weight = value;
-    } else if (name == "chatter") {
-      o.chatter_weight = value;
-    } else if (name == "saturation") {
-      o.saturation_weight = value;
-    } else {
-      throw InputError("--weights " + text + ": unknown weight '" + name + "' (expected error, chatter or saturation)");
-    }
-  }
-}
-
 Algorithm algorithm(const std::string& name, const char* option) {
   const auto a = parse_algorithm(name);
   if (!a) throw InputError(std::string(option) + ": unknown algorithm '" + name + "'");
@@ -175,7 +145,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
     o.error_weight = 0.0;
     o.chatter_weight = 1.0;
   } else {
-    parse_weights(a.weights, o);
+    parse_weights(a.weights, o, "--weights");
   }
   const auto measure = parse_error_measure(a.measure);
   if (!measure) throw InputError("--measure: expected iae, ise, itae, rms or max_abs_error, got '" + a.measure + "'");
@@ -319,13 +289,24 @@ std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& 
   }
   io::PlotSeries start{.title = "starting gains", .x = {r.start_error_ratio}, .y = {r.start_chatter_ratio},
                        .style = io::SeriesStyle::points, .color = "black"};
+  // Frame the front, the sweep and the start; far-off evaluations (limit cycles) fall outside.
+  double x_lo = r.start_error_ratio, x_hi = x_lo, y_lo = r.start_chatter_ratio, y_hi = y_lo;
+  for (const io::PlotSeries* series : {&front, &sweep})
+    for (std::size_t i = 0; i < series->x.size(); ++i) {
+      x_lo = std::min(x_lo, series->x[i]);
+      x_hi = std::max(x_hi, series->x[i]);
+      y_lo = std::min(y_lo, series->y[i]);
+      y_hi = std::max(y_hi, series->y[i]);
+    }
   const io::Figure figure{.title = title,
                           .panels = {{.title = "tracking error against chattering (both relative to the starting gains)",
                                       .x_label = "E / E_ref",
                                       .y_label = "C / C_ref (chattering, total variation of u per second)",
                                       .series = {all, front, sweep, start},
                                       .log_x = true,
-                                      .log_y = true}},
+                                      .log_y = true,
+                                      .x_range = std::pair{x_lo / 2.0, x_hi * 2.0},
+                                      .y_range = std::pair{y_lo / 2.0, y_hi * 2.0}}},
                           .width_px = 1000,
                           .height_px = 750};
   std::string folder = (std::filesystem::temp_directory_path() / "fsmc-pareto-XXXXXX").string();

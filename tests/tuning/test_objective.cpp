@@ -210,6 +210,23 @@ TEST(Objective, NewWeightsRescaleTheTermsOnly) {
   EXPECT_THAT(test::input_error_of([&] { objective.set_weights(-1.0, 1.0); }), HasSubstr("the error weight"));
 }
 
+TEST(ParseWeights, SetsTheNamedWeightsAndRejectsTheRestInOneLine) {
+  ObjectiveOptions o;
+  parse_weights("chatter=0.25,error=2", o, "--weights");
+  EXPECT_EQ(o.error_weight, 2.0);
+  EXPECT_EQ(o.chatter_weight, 0.25);
+  EXPECT_EQ(o.saturation_weight, 10.0);
+  parse_weights("saturation=0", o, "--weights");
+  EXPECT_EQ(o.saturation_weight, 0.0);
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("error=1,chatter=-0.1", o, "--weights"); }),
+              HasSubstr("--weights error=1,chatter=-0.1: the chatter weight must be finite and >= 0, got -0.1"));
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("error=1,noise=1", o, "--weights"); }),
+              HasSubstr("unknown weight 'noise'"));
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("error", o, "-w"); }), HasSubstr("-w error: expected NAME=NUMBER"));
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("error=1x", o, "-w"); }), HasSubstr("got 'error=1x'"));
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("error=inf", o, "-w"); }), HasSubstr("finite and >= 0"));
+}
+
 TEST(Objective, RejectsWhatCannotBeTuned) {
   const auto cases = test::short_case();
   const ControllerGains& g = cases[0].scenario.gains;

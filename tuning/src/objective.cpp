@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
@@ -96,6 +97,36 @@ void validate(const ObjectiveOptions& o) {
   require(o.threads >= 0, "the thread count", ">= 0", o.threads);
   if (o.error_weight == 0.0 && o.chatter_weight == 0.0 && !o.max_error && !o.max_u_v)
     throw InputError("the error and chatter weights are both 0 and no hard goal is set: nothing to minimise");
+}
+
+void parse_weights(std::string_view text_view, ObjectiveOptions& o, const std::string& what) {
+  const std::string text(text_view);
+  std::istringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    const auto equals = item.find('=');
+    const std::string name = item.substr(0, equals);
+    double value = 0.0;
+    try {
+      std::size_t used = 0;
+      if (equals == std::string::npos) throw std::invalid_argument("no value");
+      value = std::stod(item.substr(equals + 1), &used);
+      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing text");
+    } catch (const std::exception&) {
+      throw InputError(what + " " + text + ": expected NAME=NUMBER items (error, chatter, saturation), got '" +
+                       item + "'");
+    }
+    if (!(std::isfinite(value) && value >= 0.0))
+      throw InputError(what + " " + text + ": the " + name + " weight must be finite and >= 0, got " + item.substr(equals + 1));
+    if (name == "error") {
+      o.error_weight = value;
+    } else if (name == "chatter") {
+      o.chatter_weight = value;
+    } else if (name == "saturation") {
+      o.saturation_weight = value;
+    } else {
+      throw InputError(what + " " + text + ": unknown weight '" + name + "' (expected error, chatter or saturation)");
+    }
+  }
 }
 
 Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const ControllerGains& reference_gains,

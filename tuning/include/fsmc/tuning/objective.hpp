@@ -82,6 +82,11 @@ struct ObjectiveOptions {
 //! Throws InputError naming the option unless the options are in range (see above).
 void validate(const ObjectiveOptions& options);
 
+//! Sets the weights named in "error=1,chatter=0.1[,saturation=10]" (any subset, any order; the
+//! others keep their values). Throws InputError naming `what` (e.g. "--weights") and the text
+//! for an unknown name, a malformed item, or a weight that is not finite and >= 0.
+void parse_weights(std::string_view text, ObjectiveOptions& options, const std::string& what);
+
 struct CaseCost {
   bool diverged = false;
   double diverged_at_s = 0.0;  //!< the earliest leg's divergence time (0 for gains the law rejects)
