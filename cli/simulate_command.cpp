@@ -43,7 +43,7 @@ void print_table(const Scenario& scenario, ControllerKind kind, const Metrics& m
 
 void run_simulate(const SimulateArguments& args) {
   const auto kind = parse_controller_kind(args.controller);
-  if (!kind) throw InputError("--controller: expected classic, boundary, fuzzy or pid, got '" + args.controller + "'");
+  if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + args.controller + "'");
   Scenario scenario = io::load_scenario(args.scenario);
   if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
@@ -78,7 +78,7 @@ void add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArguments>();
   CLI::App* command = app.add_subcommand("simulate", "Simulate the robot under one controller; write trace.csv and metrics.json");
   command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
-  command->add_option("--controller", args->controller, "classic | boundary | fuzzy | pid")->capture_default_str();
+  command->add_option("--controller", args->controller, controller_kind_names(" | "))->capture_default_str();
   command->add_option("--gains", args->gains, "Gains YAML (as `tune` writes) overriding the scenario's")
       ->check(CLI::ExistingFile);
   command->add_option("--plant", args->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")

@@ -129,7 +129,7 @@ struct Setup {
 Setup set_up(const TuneArguments& a, const CLI::App& command) {
   Setup s;
   const auto kind = parse_controller_kind(a.controller);
-  if (!kind) throw InputError("--controller: expected classic, boundary, fuzzy or pid, got '" + a.controller + "'");
+  if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + a.controller + "'");
   s.kind = *kind;
   if (a.max_evals < 1) throw InputError("--max-evals: the evaluation budget must be >= 1, got " + std::to_string(a.max_evals));
   if (command.count("--max-time") && !(a.max_time > 0.0))
@@ -413,7 +413,7 @@ void add_tune_command(CLI::App& app) {
   auto a = std::make_shared<TuneArguments>();
   CLI::App* c = app.add_subcommand("tune", "Tune a controller's gains with NLopt; write gains.yaml, result.json, history.csv");
   c->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
-  c->add_option("--controller", a->controller, "classic | boundary | fuzzy | pid")->capture_default_str();
+  c->add_option("--controller", a->controller, controller_kind_names(" | "))->capture_default_str();
   c->add_option("--gains", a->gains, "Gains YAML to start from instead of the scenario's")->check(CLI::ExistingFile);
   c->add_option("--plant", a->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
       ->check(CLI::ExistingFile);

@@ -74,6 +74,10 @@ controllers:
     input_scale: 0.6
     output_scale: 0.4
     spread_alpha: 1.0
+  super_twisting:                 # u = u_eq - k1 |S|^(1/2) sgn(S) + v,  v' = -k2 sgn(S)
+    surface: {c0: 10000, c1: 200}
+    k1: 0.3
+    k2: 20
   pid:                            # u = -(kp e + ki int e + kd e')
     kp: 1500
     ki: 30000

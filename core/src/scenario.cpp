@@ -9,6 +9,7 @@ std::string_view to_string(ControllerKind kind) noexcept {
     case ControllerKind::classic: return "classic";
     case ControllerKind::boundary: return "boundary";
     case ControllerKind::fuzzy: return "fuzzy";
+    case ControllerKind::super_twisting: return "super_twisting";
     case ControllerKind::pid: return "pid";
   }
   return "unknown";
@@ -18,6 +19,15 @@ std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexc
   for (ControllerKind kind : all_controller_kinds)
     if (to_string(kind) == name) return kind;
   return std::nullopt;
+}
+
+std::string controller_kind_names(std::string_view separator) {
+  std::string names;
+  for (ControllerKind kind : all_controller_kinds) {
+    if (!names.empty()) names += separator;
+    names += to_string(kind);
+  }
+  return names;
 }
 
 Scenario Scenario::paper() {
@@ -37,6 +47,7 @@ void validate(const Scenario& scenario) {
   validate(scenario.gains.classic, "controllers.classic");
   validate(scenario.gains.boundary, "controllers.boundary");
   validate(scenario.gains.fuzzy, "controllers.fuzzy");
+  validate(scenario.gains.super_twisting, "controllers.super_twisting");
   validate(scenario.gains.pid, "controllers.pid");
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
@@ -53,6 +64,9 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario&
     case ControllerKind::boundary:
       return std::make_unique<BoundaryLayerSmc>(model, scenario.gains.boundary);
     case ControllerKind::fuzzy: return std::make_unique<FuzzySmc>(model, scenario.gains.fuzzy);
+    case ControllerKind::super_twisting:
+      return std::make_unique<SuperTwistingSmc>(model, scenario.gains.super_twisting,
+                                                scenario.simulation.sample_time_s, scenario.simulation.u_max_v);
     case ControllerKind::pid:
       return std::make_unique<Pid>(scenario.gains.pid, scenario.simulation.sample_time_s,
                                    scenario.simulation.u_max_v, scenario.gains.classic.surface);

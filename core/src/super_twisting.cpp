@@ -1,5 +1,6 @@
 #include "fsmc/core/super_twisting.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fsmc/core/sliding_mode.hpp"
@@ -13,11 +14,13 @@ void validate(const SuperTwistingSmcGains& gains, const std::string& field) {
   detail::require_non_negative(gains.k2, field + ".k2");
 }
 
-SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s)
-    : model_(model), gains_(gains), sample_time_s_(sample_time_s) {
+SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s,
+                                   double u_max)
+    : model_(model), gains_(gains), sample_time_s_(sample_time_s), u_max_(u_max) {
   validate(model_, "model");
   validate(gains_);
   detail::require_positive(sample_time_s_, "super_twisting.sample_time_s");
+  detail::require_positive_or_infinite(u_max_, "super_twisting.u_max");
 }
 
 ControlOutput SuperTwistingSmc::compute(const ControlInput& input) noexcept {
@@ -25,7 +28,7 @@ ControlOutput SuperTwistingSmc::compute(const ControlInput& input) noexcept {
   const double u = equivalent_control(model_, gains_.surface, input) -
                    gains_.k1 * std::sqrt(std::abs(s)) * sign(s) + integral_;
   // v' = -k2 sgn(S), held over the coming sample like the command itself
-  integral_ -= gains_.k2 * sign(s) * sample_time_s_;
+  integral_ = std::clamp(integral_ - gains_.k2 * sign(s) * sample_time_s_, -u_max_, u_max_);
   return {.u = u, .surface = s};
 }
 

@@ -35,11 +35,14 @@ std::string controller_block(const ControllerGains& g, ControllerKind kind) {
       text += surface_line(g.fuzzy.surface) + key("k", g.fuzzy.k) + key("input_scale", g.fuzzy.input_scale) +
               key("output_scale", g.fuzzy.output_scale) + key("spread_alpha", g.fuzzy.spread_alpha);
       break;
+    case ControllerKind::super_twisting:
+      validate(g.super_twisting, "controllers.super_twisting");
+      text += surface_line(g.super_twisting.surface) + key("k1", g.super_twisting.k1) + key("k2", g.super_twisting.k2);
+      break;
     case ControllerKind::pid:
       validate(g.pid, "controllers.pid");
       text += key("kp", g.pid.kp) + key("ki", g.pid.ki) + key("kd", g.pid.kd);
       break;
-    default: throw InputError("gains_to_yaml: no gains file keys for the " + std::string(to_string(kind)) + " controller");
   }
   return text;
 }

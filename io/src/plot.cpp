@@ -1,5 +1,6 @@
 #include "fsmc/io/plot.hpp"
 
+#include <algorithm>
 #include <unistd.h>
 
 #include <cmath>
@@ -78,7 +79,10 @@ void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel
   script << "set title " << quoted(panel.title) << "\n"
          << "set xlabel " << quoted(panel.x_label) << "\n"
          << "set ylabel " << quoted(panel.y_label) << "\n"
-         << "set key " << panel.legend_position << " box opaque\n"
+         // Without a titled series gnuplot would still draw the key's empty box.
+         << (std::any_of(panel.series.begin(), panel.series.end(), [](const PlotSeries& s) { return !s.title.empty(); })
+                 ? "set key " + panel.legend_position + " box opaque\n"
+                 : std::string("unset key\n"))
          << (panel.log_x ? "set logscale x\nset format x \"%g\"\n" : "unset logscale x\nset format x\n")
          << (panel.log_y ? "set logscale y\nset format y \"%g\"\n" : "unset logscale y\nset format y\n")
          << (panel.equal_axes ? "set size ratio -1\n" : "set size noratio\n");

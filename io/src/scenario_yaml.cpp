@@ -148,6 +148,14 @@ FuzzySmcGains read_fuzzy(YamlSection s) {
   return g;
 }
 
+SuperTwistingSmcGains read_super_twisting(YamlSection s) {
+  SuperTwistingSmcGains g{.surface = read_surface(s.section("surface")),
+                          .k1 = s.number("k1", NumberRule::non_negative),
+                          .k2 = s.number("k2", NumberRule::non_negative)};
+  s.finish();
+  return g;
+}
+
 PidGains read_pid(YamlSection s) {
   PidGains g{.kp = s.number("kp", NumberRule::non_negative),
              .ki = s.number("ki", NumberRule::non_negative),
@@ -167,6 +175,7 @@ void read_controllers(YamlSection section, ControllerGains& gains, bool all_requ
   read("classic", read_classic, gains.classic);
   read("boundary", read_boundary, gains.boundary);
   read("fuzzy", read_fuzzy, gains.fuzzy);
+  read("super_twisting", read_super_twisting, gains.super_twisting);
   read("pid", read_pid, gains.pid);
   section.finish();
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "fsmc/core/scenario.hpp"
 
 namespace fsmc {
 namespace {
@@ -15,8 +16,9 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   const fs::path out = test::scratch_folder("benchmark") / "study";
   const auto r = test::run_fuzzysmc("benchmark --quick --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* file : {"report.md", "results.json", "traces/classic.csv", "traces/fuzzy.csv", "traces/boundary.csv",
-                           "traces/pid.csv", "figures/fig6_task_velocity.png", "figures/fig7_limb_A1B1C.png",
+  for (ControllerKind kind : all_controller_kinds)
+    EXPECT_TRUE(fs::exists(out / ("traces/" + std::string(to_string(kind)) + ".csv"))) << to_string(kind);
+  for (const char* file : {"report.md", "results.json", "figures/fig6_task_velocity.png", "figures/fig7_limb_A1B1C.png",
                            "figures/fig8_limb_A2B2C.png", "figures/fig9_limb_A3B3C.png", "figures/tracking_errors.png",
                            "figures/control_u.png", "figures/sliding_variable.png", "figures/path.png",
                            "figures/fuzzy_map.png", "figures/pareto.png"})
@@ -25,7 +27,8 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   const auto results = nlohmann::json::parse(test::slurp(out / "results.json"));
   const std::vector<std::string> cases = {"nominal", "model_+20", "model_-20", "model_+40", "model_-40",
                                           "disturbance_x2", "actuator_limit", "period_2ms", "position_only"};
-  for (const char* controller : {"classic", "boundary", "fuzzy", "pid"}) {
+  for (ControllerKind kind : all_controller_kinds) {
+    const std::string controller(to_string(kind));
     ASSERT_TRUE(results["controllers"].contains(controller)) << controller;
     for (const std::string& name : cases) {
       const auto& run = results["controllers"][controller]["cases"][name];
@@ -33,11 +36,23 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
       for (const auto& leg : run["legs"])
         for (const char* key : {"iae", "ise", "itae", "rms", "max_abs_error", "chattering", "energy", "peak_u"})
           EXPECT_TRUE(leg[key].is_number() && std::isfinite(leg[key].get<double>())) << controller << " " << name << " " << key;
-      for (const auto& [key, value] : run["summary"].items())
+      for (const char* key : {"joint_iae_rad_s", "joint_rms_rad", "joint_max_abs_error_rad", "task_iae_mm_s",
+                              "task_rms_mm", "task_max_abs_error_mm", "chattering_v_s", "energy_v2_s", "peak_u_v",
+                              "saturated_fraction"}) {
+        const auto& value = run["summary"][key];
         EXPECT_TRUE(value.is_number() && std::isfinite(value.get<double>())) << controller << " " << name << " " << key;
+      }
     }
   }
-  EXPECT_EQ(results["verdict"].size(), 4u);
+  ASSERT_EQ(results["verdict"].size(), 4u);
+  for (const auto& claim : results["verdict"]) {
+    EXPECT_TRUE(std::isfinite(claim["fuzzy_ratio"].get<double>())) << claim["claim"];
+    EXPECT_EQ(claim["ratios"].size(), all_controller_kinds.size()) << claim["claim"];
+  }
+  // The report links every figure it lists, and every figure it links exists.
+  const std::string report = test::slurp(out / "report.md");
+  for (const auto& entry : fs::directory_iterator(out / "figures"))
+    EXPECT_NE(report.find("](figures/" + entry.path().filename().string() + ")"), std::string::npos) << entry.path();
   fs::remove_all(out.parent_path());
 }
 

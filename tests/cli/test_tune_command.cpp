@@ -186,7 +186,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"zero_time", "--max-time 0", R"(--max-time: the time budget must be > 0 s)"},
         BadInput{"bad_goal", "--max-error -1", R"(--max-error: the goal must be > 0)"},
         BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
-        BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy or pid)"},
+        BadInput{"bad_controller", "--controller smc", R"(--controller: expected one of classic, boundary, fuzzy, super_twisting, pid)"},
         BadInput{"bad_algorithm", "--global lbfgs", R"(--global: unknown algorithm 'lbfgs')"},
         BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/metrics.hpp"
@@ -38,6 +39,27 @@ TEST(SuperTwistingSmc, IsTheSquareRootTermPlusTheIntegralOfTheSign) {
   EXPECT_NEAR(law.compute(in).u - equivalent_control(plant, gains.surface, in), -1.0, 1e-12);
   EXPECT_THROW(SuperTwistingSmc(plant, {.k1 = -1.0}, h), InputError);
   EXPECT_THROW(SuperTwistingSmc(plant, {}, 0.0), InputError);
+}
+
+TEST(SuperTwistingSmc, KeepsItsIntegralWithinTheActuatorLimit) {
+  // k1 = 0: u - u_eq is v alone, which -k2 sgn(S) h = -0.5 V a step would wind up without the clamp.
+  SuperTwistingSmc law(test::paper_plant(), {.k1 = 0.0, .k2 = 500.0}, 1e-3, 2.0);
+  const ControlInput in = input_with_error(1.0);
+  const double eq = equivalent_control(test::paper_plant(), SlidingSurface{}, in);
+  std::vector<double> v;
+  for (int k = 0; k < 8; ++k) v.push_back(law.compute(in).u - eq);
+  EXPECT_NEAR(v[0], 0.0, 1e-12);
+  EXPECT_NEAR(v[1], -0.5, 1e-12);
+  EXPECT_NEAR(v[4], -2.0, 1e-12);
+  EXPECT_NEAR(v[7], -2.0, 1e-12);  // held at the limit, not -3.5
+  // So the sign change acts at once: one step of +0.5 V from the limit.
+  EXPECT_NEAR(law.compute(input_with_error(-1.0)).u - equivalent_control(test::paper_plant(), SlidingSurface{},
+                                                                           input_with_error(-1.0)),
+              -2.0, 1e-12);
+  EXPECT_NEAR(law.compute(input_with_error(-1.0)).u - equivalent_control(test::paper_plant(), SlidingSurface{},
+                                                                           input_with_error(-1.0)),
+              -1.5, 1e-12);
+  EXPECT_THROW(SuperTwistingSmc(test::paper_plant(), {}, 1e-3, 0.0), InputError);
 }
 
 TEST(SuperTwistingSmc, ClonesCarryTheirOwnIntegral) {

@@ -65,6 +65,10 @@ TEST(GainsYaml, WritesThePaperKeysInThePaperOrder) {
             "    input_scale: 0.6\n"
             "    output_scale: 0.4\n"
             "    spread_alpha: 1\n"
+            "  super_twisting:\n"
+            "    surface: {c0: 10000, c1: 200}\n"
+            "    k1: 0.3\n"
+            "    k2: 20\n"
             "  pid:\n"
             "    kp: 1500\n"
             "    ki: 30000\n"
@@ -89,6 +93,9 @@ TEST(GainsYaml, RoundTripsEveryGainBitForBitThroughLoadGains) {
                .input_scale = random_positive(rng, -5, 3),
                .output_scale = random_positive(rng, -5, 3),
                .spread_alpha = random_positive(rng, -0.5, 0.5)};
+    g.super_twisting = {.surface = {.c0 = random_positive(rng, -3, 8), .c1 = random_positive(rng, -3, 5)},
+                        .k1 = random_positive(rng, -6, 2),
+                        .k2 = random_positive(rng, -3, 5)};
     g.pid = {.kp = random_positive(rng, 0, 6), .ki = random_positive(rng, 0, 7), .kd = random_positive(rng, -3, 2)};
 
     const ControllerGains back = read_back(gains_to_yaml(g, all_controller_kinds), ControllerGains{});
@@ -97,6 +104,10 @@ TEST(GainsYaml, RoundTripsEveryGainBitForBitThroughLoadGains) {
     EXPECT_EQ(back.classic.k, g.classic.k);
     EXPECT_EQ(back.classic.epsilon, g.classic.epsilon);
     EXPECT_EQ(back.classic.disturbance_bound, g.classic.disturbance_bound);
+    EXPECT_EQ(back.super_twisting.surface.c0, g.super_twisting.surface.c0);
+    EXPECT_EQ(back.super_twisting.surface.c1, g.super_twisting.surface.c1);
+    EXPECT_EQ(back.super_twisting.k1, g.super_twisting.k1);
+    EXPECT_EQ(back.super_twisting.k2, g.super_twisting.k2);
     EXPECT_EQ(back.boundary.surface.c0, g.boundary.surface.c0);
     EXPECT_EQ(back.boundary.surface.c1, g.boundary.surface.c1);
     EXPECT_EQ(back.boundary.k, g.boundary.k);

@@ -29,6 +29,26 @@ TEST(Objective, TheStartingGainsCostExactlyTheSumOfTheWeights) {
   EXPECT_TRUE(e.constraints.empty());
 }
 
+TEST(Objective, GivenReferencesReplaceTheStartingGainsOwn) {
+  const auto cases = test::short_case();
+  const ControllerGains& start = cases[0].scenario.gains;
+  Objective own(ControllerKind::fuzzy, cases, start, {.chatter_weight = 0.5});
+  const double e = own.error_reference(), c = own.chatter_reference();
+  Objective given(ControllerKind::fuzzy, cases, start,
+                  {.chatter_weight = 0.5, .error_reference = 4.0 * e, .chatter_reference = 0.5 * c});
+  EXPECT_EQ(given.error_reference(), 4.0 * e);
+  EXPECT_EQ(given.chatter_reference(), 0.5 * c);
+  const Evaluation at_start = given.evaluate(start);
+  EXPECT_DOUBLE_EQ(at_start.error_ratio, 0.25);
+  EXPECT_DOUBLE_EQ(at_start.chatter_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(at_start.cost, 0.25 + 0.5 * 2.0);
+  EXPECT_THAT(test::input_error_of([&] { Objective(ControllerKind::fuzzy, cases, start, {.error_reference = 0.0}); }),
+              HasSubstr("the error reference must be finite and > 0"));
+  EXPECT_THAT(
+      test::input_error_of([&] { Objective(ControllerKind::fuzzy, cases, start, {.chatter_reference = NAN}); }),
+      HasSubstr("the chatter reference must be finite and > 0"));
+}
+
 TEST(Objective, MeasuresWhatCoreReportsForTheSameGains) {
   const auto cases = test::short_case();
   const Scenario& s = cases[0].scenario;

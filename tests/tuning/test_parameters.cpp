@@ -28,6 +28,7 @@ TEST(ParameterTable, NamesTheGainsOfTheIssueForEveryController) {
   EXPECT_THAT(names(ParameterSpace(ControllerKind::boundary, g)), ElementsAre("c0", "c1", "k", "epsilon", "phi"));
   EXPECT_THAT(names(ParameterSpace(ControllerKind::fuzzy, g)),
               ElementsAre("c0", "c1", "k", "input_scale", "output_scale", "spread_alpha"));
+  EXPECT_THAT(names(ParameterSpace(ControllerKind::super_twisting, g)), ElementsAre("c0", "c1", "k1", "k2"));
   EXPECT_THAT(names(ParameterSpace(ControllerKind::pid, g)), ElementsAre("kp", "ki", "kd"));
 }
 

@@ -94,6 +94,10 @@ void validate(const ObjectiveOptions& o) {
   require(finite_positive(o.divergence_cost), "the divergence cost", "finite and > 0", o.divergence_cost);
   if (o.max_error) require(finite_positive(*o.max_error), "the max-error goal", "finite and > 0", *o.max_error);
   if (o.max_u_v) require(finite_positive(*o.max_u_v), "the max-u goal", "finite and > 0 (V)", *o.max_u_v);
+  if (o.error_reference)
+    require(finite_positive(*o.error_reference), "the error reference", "finite and > 0", *o.error_reference);
+  if (o.chatter_reference)
+    require(finite_positive(*o.chatter_reference), "the chatter reference", "finite and > 0 (V/s)", *o.chatter_reference);
   require(o.threads >= 0, "the thread count", ">= 0", o.threads);
   if (o.error_weight == 0.0 && o.chatter_weight == 0.0 && !o.max_error && !o.max_u_v)
     throw InputError("the error and chatter weights are both 0 and no hard goal is set: nothing to minimise");
@@ -150,8 +154,8 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   if (first.diverged)
     throw InputError("the starting gains fail on case " + name + " (" + first.divergence +
                      "): start from gains that track it");
-  error_reference_ = first.error;
-  chatter_reference_ = first.chattering;
+  error_reference_ = options_.error_reference.value_or(first.error);
+  chatter_reference_ = options_.chatter_reference.value_or(first.chattering);
   set_weights(options_.error_weight, options_.chatter_weight);
 }
 

@@ -26,6 +26,10 @@ constexpr auto log = ParameterScale::log;
 // - phi, input_scale, output_scale: scale factors, searched by ratio over four decades.
 // - spread_alpha: the fuzzy centres 3 sgn(k)(|k|/3)^alpha; [1/3, 3] goes from centres packed at
 //   the ends to centres packed at 0.
+// - super-twisting k1, k2: by ratio over four decades around the shipped 0.3, 20. The classic
+//   conditions (b0 k2 > |d'|, b0 k1 >= 1.5 sqrt(b0 k2)) for the paper's disturbance ask k2 of
+//   ~10 V/s and k1 of ~0.1; both ends of the box break them, one by too little gain, the other by
+//   a v' that the 1 kHz loop turns into chattering.
 // - PID: kp, ki by ratio around the shipped 1500, 30000; kd linear from 0.
 constexpr std::array<ParameterDefinition, 4> classic_table{{
     {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
@@ -66,6 +70,17 @@ constexpr std::array<ParameterDefinition, 6> fuzzy_table{{
     {.name = "spread_alpha", .unit = "1", .lower = 1.0 / 3.0, .upper = 3.0, .scale = log,
      .domain_min_included = false, .domain_max = 100.0,
      .field = [](ControllerGains& g) -> double& { return g.fuzzy.spread_alpha; }},
+}};
+
+constexpr std::array<ParameterDefinition, 4> super_twisting_table{{
+    {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
+     .field = [](ControllerGains& g) -> double& { return g.super_twisting.surface.c0; }},
+    {.name = "c1", .unit = "1/s", .lower = 10.0, .upper = 2000.0, .scale = log, .domain_min_included = false,
+     .field = [](ControllerGains& g) -> double& { return g.super_twisting.surface.c1; }},
+    {.name = "k1", .unit = "V/(rad/s^2)^0.5", .lower = 3e-3, .upper = 30.0, .scale = log,
+     .field = [](ControllerGains& g) -> double& { return g.super_twisting.k1; }},
+    {.name = "k2", .unit = "V/s", .lower = 0.2, .upper = 2000.0, .scale = log,
+     .field = [](ControllerGains& g) -> double& { return g.super_twisting.k2; }},
 }};
 
 constexpr std::array<ParameterDefinition, 3> pid_table{{
@@ -119,9 +134,10 @@ std::span<const ParameterDefinition> parameter_table(ControllerKind kind) noexce
     case ControllerKind::classic: return classic_table;
     case ControllerKind::boundary: return boundary_table;
     case ControllerKind::fuzzy: return fuzzy_table;
+    case ControllerKind::super_twisting: return super_twisting_table;
     case ControllerKind::pid: return pid_table;
-    default: return {};
   }
+  return {};
 }
 
 ParameterSetting parse_parameter_setting(std::string_view text, bool fixed_value, const std::string& what) {

@@ -227,7 +227,7 @@ Figure fuzzy_map_figure(const FuzzySmcGains& fuzzy, const ClassicSmcGains& class
 
 Figure pareto_figure(const std::vector<ParetoFront>& fronts, const std::string& error_label) {
   PlotPanel panel{.title = "tracking error against chattering", .x_label = error_label,
-                  .y_label = "chattering (V/s)", .log_x = true, .log_y = true};
+                  .y_label = "chattering, mean over the robust set (V/s)", .log_x = true, .log_y = true};
   for (const ParetoFront& front : fronts)
     panel.series.push_back(PlotSeries{.title = front.controller, .x = front.error, .y = front.chattering,
                                       .style = io::SeriesStyle::lines_points, .color = colour_of(front.controller)});

@@ -5,20 +5,15 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/tuning/objective.hpp"
 
 namespace fsmc::study {
 
 namespace {
 
-struct Budget {
-  int tuning;
-  int pareto;
-  int pareto_points;
-};
-
-Budget budget_of(const StudyOptions& options) {
-  Budget b = options.quick ? Budget{.tuning = 40, .pareto = 12, .pareto_points = 3}
-                           : Budget{.tuning = 300, .pareto = 60, .pareto_points = 5};
+StudyBudget budget_of(const StudyOptions& options) {
+  StudyBudget b = options.quick ? StudyBudget{.tuning = 40, .pareto = 12, .pareto_points = 3}
+                                : StudyBudget{.tuning = 300, .pareto = 60, .pareto_points = 5};
   if (options.tuning_evaluations > 0) b.tuning = options.tuning_evaluations;
   if (options.pareto_evaluations > 0) b.pareto = options.pareto_evaluations;
   if (options.pareto_points > 0) b.pareto_points = options.pareto_points;
@@ -29,13 +24,28 @@ void say(const StudyOptions& options, const std::string& line) {
   if (options.progress) options.progress(line);
 }
 
-//! The same objective, robust set and budget for every controller: what makes the comparison fair.
-tuning::TuningOptions tuning_options(const StudyOptions& options, int evaluations) {
+//! The same objective, yardstick, robust set and budget for every controller: what makes the
+//! comparison fair.
+tuning::TuningOptions tuning_options(const StudyOptions& options, const Yardstick& yardstick, int evaluations) {
   tuning::TuningOptions t;
+  t.objective.chatter_weight = yardstick.chatter_weight;
+  t.objective.saturation_weight = yardstick.saturation_weight;
+  t.objective.error_reference = yardstick.error;
+  t.objective.chatter_reference = yardstick.chattering;
   t.search.max_evaluations = evaluations;
   t.search.seed = options.seed;
   t.keep_history = false;
   return t;
+}
+
+//! E_ref, C_ref of the paper's own design (fuzzy SMC, hand-picked gains) on the nominal case.
+Yardstick yardstick_of(const tuning::TuningCase& nominal) {
+  const tuning::Objective paper_design(ControllerKind::fuzzy, {nominal}, nominal.scenario.gains);
+  return {.controller = "fuzzy, hand-picked gains",
+          .error = paper_design.error_reference(),
+          .chattering = paper_design.chatter_reference(),
+          .chatter_weight = paper_design.options().chatter_weight,
+          .saturation_weight = paper_design.options().saturation_weight};
 }
 
 ControllerRun run_case(const StudyCase& c, ControllerKind kind, const ControllerGains& gains) {
@@ -48,15 +58,16 @@ ControllerRun run_case(const StudyCase& c, ControllerKind kind, const Controller
 }  // namespace
 
 std::vector<ControllerKind> study_controllers() {
-  // Super-twisting (core: super_twisting.hpp) joins when the tuner has its parameter table.
-  return {ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy, ControllerKind::pid};
+  return {all_controller_kinds.begin(), all_controller_kinds.end()};
 }
 
 StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  const Budget budget = budget_of(options);
+  const StudyBudget budget = budget_of(options);
   StudyResult result;
   result.scenario = scenario;
+  result.budget = budget;
+  result.seed = options.seed;
 
   say(options, "identifying the servo from the full-order motor's step and PRBS records");
   result.identification = identify_motor(scenario.motor);
@@ -67,6 +78,8 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   result.cases = robustness_cases(scenario, result.model);
   const Scenario& nominal = result.cases.front().scenario;
   const std::vector<tuning::TuningCase> tuning_set = tuning::robust_cases(nominal);
+  for (const tuning::TuningCase& c : tuning_set) result.tuning_cases.push_back(c.name);
+  if (!options.gains_dir) result.yardstick = yardstick_of(tuning_set.front());
 
   for (ControllerKind kind : study_controllers()) {
     const std::string name(to_string(kind));
@@ -80,12 +93,12 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     } else {
       say(options, "tuning " + name + " (" + std::to_string(budget.tuning) + " evaluations on " +
                        std::to_string(tuning_set.size()) + " cases)");
-      study.tuning = tuning::tune_gains(kind, tuning_set, tuning_options(options, budget.tuning));
+      study.tuning = tuning::tune_gains(kind, tuning_set, tuning_options(options, *result.yardstick, budget.tuning));
       study.gains = study.tuning->best_gains;
       study.gains_source = "tuned";
 
       say(options, "Pareto front of " + name + " (" + std::to_string(budget.pareto_points) + " weights)");
-      tuning::TuningOptions pareto_options = tuning_options(options, budget.pareto);
+      tuning::TuningOptions pareto_options = tuning_options(options, *result.yardstick, budget.pareto);
       std::vector<tuning::TuningCase> start_set = tuning_set;
       for (tuning::TuningCase& c : start_set) c.scenario.gains = study.gains;
       const tuning::ParetoResult front = tuning::pareto_front(

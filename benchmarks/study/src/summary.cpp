@@ -1,6 +1,7 @@
 #include "fsmc/study/summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace fsmc::study {
@@ -24,5 +25,22 @@ RunSummary summarise(const Metrics& m) {
   s.task_max = m.task_mm.max_abs_error;
   return s;
 }
+
+namespace {
+constexpr std::array<SummaryField, 10> fields{{
+    {"joint_iae_rad_s", "iae (rad s)", &RunSummary::joint_iae},
+    {"joint_rms_rad", "rms (rad)", &RunSummary::joint_rms},
+    {"joint_max_abs_error_rad", "max abs e (rad)", &RunSummary::joint_max},
+    {"task_iae_mm_s", "task iae (mm s)", &RunSummary::task_iae},
+    {"task_rms_mm", "task rms (mm)", &RunSummary::task_rms},
+    {"task_max_abs_error_mm", "task max (mm)", &RunSummary::task_max},
+    {"chattering_v_s", "chattering (V/s)", &RunSummary::chattering},
+    {"energy_v2_s", "energy (V^2 s)", &RunSummary::energy},
+    {"peak_u_v", "peak abs u (V)", &RunSummary::peak_u},
+    {"saturated_fraction", "saturated (fraction)", &RunSummary::saturated_fraction},
+}};
+}  // namespace
+
+std::span<const SummaryField> summary_fields() noexcept { return fields; }
 
 }  // namespace fsmc::study

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "fsmc/study/summary.hpp"
@@ -22,6 +23,8 @@ const ControllerStudy* find(const StudyResult& r, ControllerKind kind) {
   return nullptr;
 }
 
+RunSummary summary_of(const ControllerStudy& c, std::size_t case_index) { return summarise(c.runs[case_index].metrics); }
+
 //! The largest change of any joint reference over the motion, rad.
 double joint_excursion(const StudyResult& r) {
   const Trace& t = r.controllers.front().runs.front().trace;
@@ -33,76 +36,139 @@ double joint_excursion(const StudyResult& r) {
   return excursion;
 }
 
-std::string fixed(double x, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << x;
-  return s.str();
+std::string num(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
 }
+
+std::string name_of(ControllerKind kind) { return std::string(to_string(kind)); }
 
 //! Fills ratios and the fuzzy ratio from `ratio_of(controller)`; lower is better.
 template <typename F>
 void rate(const StudyResult& r, ClaimCheck& check, F&& ratio_of) {
   for (const ControllerStudy& c : r.controllers) {
     const double value = ratio_of(c);
-    check.ratios.emplace_back(std::string(to_string(c.kind)), value);
+    check.ratios.emplace_back(name_of(c.kind), value);
     if (c.kind == ControllerKind::fuzzy) check.fuzzy_ratio = value;
   }
   check.supported = check.fuzzy_ratio < check.threshold;
 }
 
+//! "boundary 0.001, super_twisting 0.01, pid 0.002": the ratio of every controller but fuzzy.
+std::string others(const ClaimCheck& check) {
+  std::string text;
+  for (const auto& [name, ratio] : check.ratios) {
+    if (name == "fuzzy") continue;
+    text += (text.empty() ? "" : ", ") + name + " " + num(ratio);
+  }
+  return text;
+}
+
 std::string best_of(const ClaimCheck& check) {
   const auto best = std::min_element(check.ratios.begin(), check.ratios.end(),
                                      [](const auto& a, const auto& b) { return a.second < b.second; });
-  return best == check.ratios.end() ? "" : best->first + " (" + fixed(best->second) + ")";
+  return best == check.ratios.end() ? "" : best->first + " (" + num(best->second) + ")";
+}
+
+//! "Below the threshold: boundary, fuzzy." or "No controller is below the threshold."
+std::string passing(const ClaimCheck& check) {
+  std::string names;
+  for (const auto& [name, ratio] : check.ratios)
+    if (ratio < check.threshold) names += (names.empty() ? "" : ", ") + name;
+  return names.empty() ? "No controller is below the threshold." : "Below the threshold: " + names + ".";
+}
+
+//! The sentences every finding starts with: the fuzzy ratio, the threshold, the judgement, the
+//! others and who passes.
+std::string judgement(const ClaimCheck& check) {
+  return "Fuzzy SMC: " + num(check.fuzzy_ratio) + " against the threshold " + num(check.threshold) + ", so the claim is " +
+         (check.supported ? "supported" : "not supported") + ". The others: " + others(check) + "; best: " +
+         best_of(check) + ". " + passing(check);
 }
 
 }  // namespace
 
 std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   std::vector<ClaimCheck> checks;
-  if (r.controllers.empty() || r.cases.empty()) return checks;
-  const std::size_t nominal = 0;
+  const ControllerStudy* fuzzy = find(r, ControllerKind::fuzzy);
   const ControllerStudy* classic = find(r, ControllerKind::classic);
-  const double classic_chatter = classic ? summarise(classic->runs[nominal].metrics).chattering : 1.0;
+  if (!fuzzy || !classic || r.cases.empty()) return checks;
+  const std::size_t nominal = 0;
+  const RunSummary fuzzy_nominal = summary_of(*fuzzy, nominal);
+  const RunSummary classic_nominal = summary_of(*classic, nominal);
 
   ClaimCheck smooth{.claim = "the output of the fuzzy variable structure controller is smooth, and has no obvious oscillation",
-                    .measure = "chattering (total variation of u per second) relative to classic SMC, nominal case",
+                    .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal case",
                     .threshold = 0.1};
-  rate(r, smooth, [&](const ControllerStudy& c) { return summarise(c.runs[nominal].metrics).chattering / classic_chatter; });
+  rate(r, smooth, [&](const ControllerStudy& c) { return summary_of(c, nominal).chattering / classic_nominal.chattering; });
+  {
+    const std::size_t sensed = case_index(r, "position_only");
+    std::ostringstream f;
+    f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(fuzzy_nominal.chattering) << " V/s against classic SMC's "
+      << num(classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
+      << "other laws without sgn(S) in u (boundary layer, super-twisting, PID). From an encoder and an observer "
+      << "(position_only) fuzzy SMC's chattering is "
+      << num(summary_of(*fuzzy, sensed).chattering) << " V/s and classic SMC's " << num(summary_of(*classic, sensed).chattering)
+      << " V/s.";
+    smooth.finding = f.str();
+  }
 
   const double excursion = joint_excursion(r);
   ClaimCheck superposed{.claim = "the expectation and the actual angular displacement curves superpose nearly",
-                        .measure = "max |e| over the legs relative to the largest joint excursion (" +
-                                   fixed(excursion) + " rad), nominal case",
+                        .measure = "max |e| over the legs relative to the largest joint excursion of the motion (" +
+                                   num(excursion) + " rad), nominal case",
                         .threshold = 0.01};
-  rate(r, superposed, [&](const ControllerStudy& c) { return summarise(c.runs[nominal].metrics).joint_max / excursion; });
+  rate(r, superposed, [&](const ControllerStudy& c) { return summary_of(c, nominal).joint_max / excursion; });
+  {
+    std::ostringstream f;
+    f << judgement(superposed) << " Fuzzy SMC's worst joint error is " << num(fuzzy_nominal.joint_max) << " rad ("
+      << num(fuzzy_nominal.task_max) << " mm at the end point); classic SMC's is " << num(classic_nominal.joint_max)
+      << " rad: ";
+    if (fuzzy_nominal.joint_max > classic_nominal.joint_max)
+      f << "classic SMC is " << num(fuzzy_nominal.joint_max / classic_nominal.joint_max)
+        << " times as accurate, and pays for it in chattering.";
+    else
+      f << "fuzzy SMC is " << num(classic_nominal.joint_max / fuzzy_nominal.joint_max)
+        << " times as accurate as classic SMC.";
+    superposed.finding = f.str();
+  }
 
   const std::size_t doubled = case_index(r, "disturbance_x2");
   ClaimCheck rejection{.claim = "the anti-interference ability of the system is strong",
-                       .measure = "max |e| with every disturbance doubled relative to nominal (linear loop: 2, invariant: 1)",
+                       .measure = "max |e| with every disturbance component doubled relative to nominal (a loop whose "
+                                  "error is proportional to d gives 2, one invariant to d gives 1)",
                        .threshold = 1.5};
-  rate(r, rejection, [&](const ControllerStudy& c) {
-    return summarise(c.runs[doubled].metrics).joint_max / summarise(c.runs[nominal].metrics).joint_max;
-  });
+  rate(r, rejection, [&](const ControllerStudy& c) { return summary_of(c, doubled).joint_max / summary_of(c, nominal).joint_max; });
+  {
+    std::ostringstream f;
+    f << judgement(rejection) << " Fuzzy SMC's error grows from " << num(fuzzy_nominal.joint_max) << " to "
+      << num(summary_of(*fuzzy, doubled).joint_max) << " rad. The switching gains of classic and boundary-layer SMC are "
+      << "designed for the bound D of the nominal disturbance, which twice d exceeds.";
+    rejection.finding = f.str();
+  }
 
+  const std::size_t high = case_index(r, "model_+20");
+  const std::size_t low = case_index(r, "model_-20");
+  const std::size_t high40 = case_index(r, "model_+40");
+  const std::size_t low40 = case_index(r, "model_-40");
+  auto worst_of = [](const ControllerStudy& c, std::size_t a, std::size_t b) {
+    return std::max(summary_of(c, a).joint_max, summary_of(c, b).joint_max);
+  };
   ClaimCheck insensitive{.claim = "the change to the object's parameters is insensitive",
                          .measure = "worst max |e| with the controllers' model off by +-20 % relative to nominal",
                          .threshold = 1.5};
-  const std::size_t high = case_index(r, "model_+20");
-  const std::size_t low = case_index(r, "model_-20");
-  rate(r, insensitive, [&](const ControllerStudy& c) {
-    const double worst = std::max(summarise(c.runs[high].metrics).joint_max, summarise(c.runs[low].metrics).joint_max);
-    return worst / summarise(c.runs[nominal].metrics).joint_max;
-  });
-
-  for (ClaimCheck* check : {&smooth, &superposed, &rejection, &insensitive}) {
+  rate(r, insensitive, [&](const ControllerStudy& c) { return worst_of(c, high, low) / summary_of(c, nominal).joint_max; });
+  {
     std::ostringstream f;
-    f << "Fuzzy SMC: " << fixed(check->fuzzy_ratio) << " (threshold " << fixed(check->threshold) << "): "
-      << (check->supported ? "supported" : "not supported") << ". Best: " << best_of(*check) << ".";
-    check->finding = f.str();
-    checks.push_back(std::move(*check));
+    f << judgement(insensitive) << " At +-40 % the ratio is " << num(worst_of(*fuzzy, high40, low40) / fuzzy_nominal.joint_max)
+      << " for fuzzy SMC and " << num(worst_of(*classic, high40, low40) / classic_nominal.joint_max)
+      << " for classic SMC. A wrong model spoils the cancellation in u_eq, and what is left acts on S like an extra "
+      << "disturbance that grows with the motion's acceleration.";
+    insensitive.finding = f.str();
   }
+
+  for (ClaimCheck* check : {&smooth, &superposed, &rejection, &insensitive}) checks.push_back(std::move(*check));
   return checks;
 }
 

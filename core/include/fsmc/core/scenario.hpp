@@ -21,26 +21,31 @@
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/core/simulation.hpp"
 #include "fsmc/core/sliding_mode.hpp"
+#include "fsmc/core/super_twisting.hpp"
 #include "fsmc/core/trajectory.hpp"
 
 namespace fsmc {
 
-enum class ControllerKind { classic, boundary, fuzzy, pid };
+enum class ControllerKind { classic, boundary, fuzzy, super_twisting, pid };
 
-inline constexpr std::array<ControllerKind, 4> all_controller_kinds{
-    ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy, ControllerKind::pid};
+inline constexpr std::array<ControllerKind, 5> all_controller_kinds{
+    ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy, ControllerKind::super_twisting,
+    ControllerKind::pid};
 
 [[nodiscard]] std::string_view to_string(ControllerKind kind) noexcept;
 //! For test output.
 inline void PrintTo(ControllerKind kind, std::ostream* os) { *os << to_string(kind); }
-//! "classic", "boundary", "fuzzy" or "pid"; empty for anything else.
+//! "classic", "boundary", "fuzzy", "super_twisting" or "pid"; empty for anything else.
 [[nodiscard]] std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexcept;
+//! The names above joined by `separator` ("classic | boundary | ..."), for help and error texts.
+[[nodiscard]] std::string controller_kind_names(std::string_view separator);
 
 //! The gains of every controller, so that one file can carry them all.
 struct ControllerGains {
   ClassicSmcGains classic;
   BoundaryLayerSmcGains boundary;
   FuzzySmcGains fuzzy;
+  SuperTwistingSmcGains super_twisting;
   PidGains pid;
 };
 

@@ -6,8 +6,12 @@
 // With S' = b0 (u - u_eq) + d and |d'| <= L, finite-time convergence to S = S' = 0 needs
 // b0 k2 > L and b0 k1 large enough (b0 k1 >= 1.5 sqrt(b0 k2) is the usual rule of thumb).
 // k1 in V/(rad/s^2)^(1/2), k2 in V/s; v is integrated with the control period (forward Euler,
-// exact for the held sign).
+// exact for the held sign). v is an integrator: against a saturated actuator it would wind up and
+// overshoot when the limit lets go, so it is kept within +-u_max (the usual anti-windup of the
+// super-twisting law; with an unlimited actuator it is free).
 #pragma once
+
+#include <limits>
 
 #include "fsmc/core/controller.hpp"
 
@@ -23,7 +27,9 @@ void validate(const SuperTwistingSmcGains& gains, const std::string& field = "su
 
 class SuperTwistingSmc final : public Controller {
 public:
-  SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s);
+  //! sample_time_s: the period v is integrated over; u_max: the actuator limit v is kept within.
+  SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s,
+                   double u_max = std::numeric_limits<double>::infinity());
   [[nodiscard]] ControlOutput compute(const ControlInput& input) noexcept override;
   void reset() noexcept override { integral_ = 0.0; }
   [[nodiscard]] std::unique_ptr<Controller> clone() const override;
@@ -34,6 +40,7 @@ private:
   ThirdOrderPlant model_;
   SuperTwistingSmcGains gains_;
   double sample_time_s_;
+  double u_max_;
   double integral_ = 0.0;  //!< v, V
 };
 

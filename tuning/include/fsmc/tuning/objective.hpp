@@ -6,7 +6,7 @@
 // C_c: the chattering, the legs' mean total variation of u per second (V/s); s_c: the legs' mean
 // share of samples at the actuator limit. E_ref and C_ref are E and C of the reference (starting)
 // gains on the first case, so the weights have no units, the starting gains cost w_error +
-// w_chatter on it, and every case is measured on the same scale. The cases' costs are aggregated
+// w_chatter on it, and every case is measured on the same scale; or they are given (options). The cases' costs are aggregated
 // as their mean or their maximum (worst case), and so are the reported parts.
 //
 // A divergent or non-finite run never reaches the optimiser as an exception or a NaN: the case
@@ -74,6 +74,13 @@ struct ObjectiveOptions {
   std::optional<double> max_error;
   //! Hard goal: peak |u| over all legs and cases <= max_u_v, V, > 0.
   std::optional<double> max_u_v;
+
+  //! E_ref (the measure's units) and C_ref (V/s) given instead of measured on the reference
+  //! gains, each finite and > 0: one yardstick for several controllers whose tunings are to be
+  //! compared (the study), where scaling each by its own start would weigh chattering differently
+  //! for each. The reference gains must still track the first case.
+  std::optional<double> error_reference;
+  std::optional<double> chatter_reference;
 
   //! Threads for the legs of one evaluation; 0: std::thread::hardware_concurrency().
   int threads = 0;

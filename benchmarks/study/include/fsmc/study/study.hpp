@@ -2,13 +2,17 @@
 //   1. the plant: the servo identified from the full-order motor's step and PRBS records,
 //      beside the analytic formula; the controllers use the identified (PRBS) model;
 //   2. the gains: every controller tuned with the same objective, robust set and budget, or read
-//      from a folder of gains files;
+//      from a folder of gains files. "The same objective" means one yardstick too: every cost is
+//      scaled by the iae and chattering of the paper's own design (fuzzy SMC, hand-picked gains),
+//      not by each controller's start, which would weigh 1 V/s of chattering a thousand times less
+//      for classic SMC (1600 V/s at its start) than for fuzzy SMC (1.4 V/s);
 //   3. the runs: every controller on every case of the robustness set (robustness.hpp);
 //   4. the Pareto front of tracking error against chattering of every controller.
 // write_study() then turns the result into report.md, results.json, trace CSVs and figures.
 // Everything is deterministic for a seed: the budgets are evaluation counts, never wall time.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -47,8 +51,29 @@ struct ControllerStudy {
   std::optional<ParetoFront> pareto;
 };
 
+//! Evaluations per controller: its tuning, and each of its Pareto points.
+struct StudyBudget {
+  int tuning = 0;
+  int pareto = 0;
+  int pareto_points = 0;
+};
+
+//! The one scale every controller's cost is measured on:
+//!   J = iae / error + chatter_weight chattering / chattering_ref + saturation_weight (share at the limit)
+struct Yardstick {
+  std::string controller;   //!< whose measures error and chattering are
+  double error = 0.0;       //!< E_ref, rad s (iae)
+  double chattering = 0.0;  //!< C_ref, V/s
+  double chatter_weight = 0.0;
+  double saturation_weight = 0.0;
+};
+
 struct StudyResult {
   Scenario scenario;
+  StudyBudget budget;
+  std::uint64_t seed = 0;
+  std::vector<std::string> tuning_cases;  //!< the robust set every controller is tuned on
+  std::optional<Yardstick> yardstick;     //!< empty when the gains were read, not tuned
   MotorIdentification identification;
   ThirdOrderPlant model;  //!< what the controllers use
   std::vector<StudyCase> cases;

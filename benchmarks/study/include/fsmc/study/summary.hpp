@@ -3,6 +3,9 @@
 // peak |u| the worst leg, chattering the legs' mean. Task-space measures are in mm.
 #pragma once
 
+#include <span>
+#include <string_view>
+
 #include "fsmc/core/metrics.hpp"
 
 namespace fsmc::study {
@@ -21,5 +24,16 @@ struct RunSummary {
 };
 
 [[nodiscard]] RunSummary summarise(const Metrics& metrics);
+
+//! One field of RunSummary with its names: the report's tables and results.json both list the
+//! fields from this table, so that neither can forget one.
+struct SummaryField {
+  std::string_view key;      //!< results.json key, unit suffixed: "joint_iae_rad_s"
+  std::string_view heading;  //!< report column: "iae (rad s)"
+  double RunSummary::*value;
+};
+
+//! Every field of RunSummary, in the report's column order.
+[[nodiscard]] std::span<const SummaryField> summary_fields() noexcept;
 
 }  // namespace fsmc::study

@@ -1,0 +1,193 @@
+// report.md, section by section. Every number comes from the StudyResult; the prose around it
+// says how it was measured, never what it should be.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "fsmc/study/summary.hpp"
+#include "report_parts.hpp"
+
+namespace fsmc::study::detail {
+
+namespace {
+
+std::string number(double x, const char* format = "%.4g") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, x);
+  return buffer;
+}
+
+std::string name_of(ControllerKind kind) { return std::string(to_string(kind)); }
+
+//! "| a | b |\n|---|---|\n"
+std::string table_head(const std::vector<std::string>& columns) {
+  std::string head = "|", rule = "|";
+  for (const std::string& c : columns) {
+    head += " " + c + " |";
+    rule += "---|";
+  }
+  return head + "\n" + rule + "\n";
+}
+
+//! The value and, when there is a nominal value to compare with, its change: "1.2e-4 (+35 %)".
+std::string with_change(double value, double nominal) {
+  std::string text = number(value);
+  if (nominal != 0.0) text += " (" + number(100.0 * (value / nominal - 1.0), "%+.0f") + " %)";
+  return text;
+}
+
+void plant_section(std::ostringstream& md, const StudyResult& r) {
+  const ThirdOrderPlant& f = r.identification.formula;
+  md << "## 1. The plant\n\nThe servo identified from the full-order motor model's records (current loop and "
+        "back-EMF included), beside the analytic reduction of the paper's formula. The controllers, and the observer of "
+        "the position-only case, use the PRBS fit; the simulated plant is the formula's.\n\n"
+     << table_head({"plant", "a0", "a1", "a2", "b0", "fit to its record (%)", "formula's fit (%)"}) << "| formula | "
+     << number(f.a0) << " | " << number(f.a1, "%.7g") << " | " << number(f.a2, "%.7g") << " | " << number(f.b0, "%.7g")
+     << " | | |\n";
+  for (const MotorExperimentFit& fit : r.identification.fits)
+    md << "| " << fit.experiment << " fit | " << number(fit.result.plant.a0) << " | " << number(fit.result.plant.a1, "%.7g")
+       << " | " << number(fit.result.plant.a2, "%.7g") << " | " << number(fit.result.plant.b0, "%.7g") << " | "
+       << number(fit.result.fit_percent, "%.6f") << " | " << number(fit.formula_fit_percent, "%.6f") << " |\n";
+  md << "\n";
+}
+
+void gains_section(std::ostringstream& md, const StudyResult& r) {
+  md << "## 2. The gains\n\n";
+  if (r.yardstick) {
+    std::string cases;
+    for (const std::string& c : r.tuning_cases) cases += (cases.empty() ? "`" : ", `") + c + "`";
+    const Yardstick& y = *r.yardstick;
+    md << "Every controller is tuned with the same objective, the same robust set and the same budget. The objective "
+          "is the mean over the cases " << cases << " of J = iae / E_ref + " << number(y.chatter_weight)
+       << " chattering / C_ref + " << number(y.saturation_weight)
+       << " (share of samples at the actuator limit), with one yardstick for all: E_ref = " << number(y.error)
+       << " rad s and C_ref = " << number(y.chattering) << " V/s are the iae and chattering of the paper's own design ("
+       << y.controller << ") on the nominal case, so the paper's design costs " << number(1.0 + y.chatter_weight)
+       << " there. Budget: " << r.budget.tuning
+       << " evaluations per controller (a global search, then a local one), seed " << r.seed << "; each Pareto point "
+       << r.budget.pareto << " more.\n\n";
+  } else {
+    md << "The gains were read, not tuned (`--gains-dir`); the source of each is below.\n\n";
+  }
+  md << table_head({"controller", "source", "cost at start", "cost tuned", "parameters"});
+  for (const ControllerStudy& c : r.controllers) {
+    md << "| " << name_of(c.kind) << " | " << c.gains_source << " | ";
+    if (c.tuning) {
+      md << number(c.tuning->start.cost) << " | " << number(c.tuning->best.cost) << " | ";
+      for (std::size_t i = 0; i < c.tuning->parameters.size(); ++i)
+        md << (i ? ", " : "") << c.tuning->parameters[i].name << " = " << number(c.tuning->best_values[i]);
+    } else {
+      md << " | | ";
+    }
+    md << " |\n";
+  }
+  md << "\n";
+}
+
+std::vector<std::string> metric_columns(const std::string& first) {
+  std::vector<std::string> columns = {first};
+  for (const SummaryField& field : summary_fields()) columns.emplace_back(field.heading);
+  return columns;
+}
+
+void nominal_section(std::ostringstream& md, const StudyResult& r) {
+  md << "## 3. The paper case\n\nJoint errors e = theta - theta_d (rad; iae and energy are the legs' mean, rms over "
+        "the legs, max the worst leg), the end point's error |C - C_d| (mm), chattering (the legs' mean total "
+        "variation of u per second), energy (integral of u^2), peak |u| and the share of samples at the limit.\n\n"
+     << table_head(metric_columns("controller"));
+  for (const ControllerStudy& c : r.controllers) {
+    const RunSummary s = summarise(c.runs.front().metrics);
+    md << "| " << name_of(c.kind) << " |";
+    for (const SummaryField& field : summary_fields()) md << " " << number(s.*field.value) << " |";
+    md << "\n";
+  }
+  md << "\n";
+}
+
+void robustness_section(std::ostringstream& md, const StudyResult& r) {
+  md << "## 4. Robustness\n\nThe cases:\n\n";
+  for (const StudyCase& c : r.cases) md << "- `" << c.name << "`: " << c.description << "\n";
+  md << "\nIn `position_only` the laws cannot read e' and e'': a steady-state Kalman observer on the identified model, "
+        "with the disturbance as an extra random-walk state, estimates y', y'' and d from the encoder's angle. An "
+        "observer and not Levant's robust exact differentiator, because the plant is known (identified), so nothing "
+        "has to be differentiated: differentiating a quantised angle twice amplifies the quantum by 1/h^2, which the "
+        "filter averages instead; and the estimated d removes the bias a load leaves in y''. Its price, dependence on "
+        "the model, is what the `model_*` cases measure.\n\n"
+     << "### max |e| relative to the nominal case\n\n";
+  std::vector<std::string> columns = {"case"};
+  for (const ControllerStudy& c : r.controllers) columns.push_back(name_of(c.kind));
+  md << table_head(columns);
+  for (std::size_t k = 0; k < r.cases.size(); ++k) {
+    md << "| " << r.cases[k].name << " |";
+    for (const ControllerStudy& c : r.controllers)
+      md << " " << number(summarise(c.runs[k].metrics).joint_max / summarise(c.runs.front().metrics).joint_max, "%.3g")
+         << " |";
+    md << "\n";
+  }
+  md << "\n";
+  for (std::size_t k = 1; k < r.cases.size(); ++k) {
+    md << "### " << r.cases[k].name << ": every metric, and its change from nominal\n\n"
+       << table_head(metric_columns("controller"));
+    for (const ControllerStudy& c : r.controllers) {
+      const RunSummary s = summarise(c.runs[k].metrics);
+      const RunSummary n = summarise(c.runs.front().metrics);
+      md << "| " << name_of(c.kind) << " |";
+      for (const SummaryField& field : summary_fields()) md << " " << with_change(s.*field.value, n.*field.value) << " |";
+      md << "\n";
+    }
+    md << "\n";
+  }
+}
+
+void verdict_section(std::ostringstream& md, const StudyResult& r, const std::vector<ClaimCheck>& claims) {
+  md << "## 5. Verdict\n\n";
+  if (r.yardstick) {
+    struct Ranked {
+      std::string name;
+      double cost;
+    };
+    const Yardstick& y = *r.yardstick;
+    std::vector<Ranked> ranking;
+    for (const ControllerStudy& c : r.controllers) {
+      const RunSummary s = summarise(c.runs.front().metrics);
+      ranking.push_back({name_of(c.kind), s.joint_iae / y.error + y.chatter_weight * s.chattering / y.chattering +
+                                              y.saturation_weight * s.saturated_fraction});
+    }
+    std::stable_sort(ranking.begin(), ranking.end(), [](const Ranked& a, const Ranked& b) { return a.cost < b.cost; });
+    md << "Overall, by the tuning's own objective on the paper case (lower is better; the paper's hand-picked design "
+          "costs " << number(1.0 + y.chatter_weight) << "): ";
+    for (std::size_t i = 0; i < ranking.size(); ++i) md << (i ? ", " : "") << ranking[i].name << " " << number(ranking[i].cost, "%.3g");
+    md << ".\n\n";
+  }
+  md << "Each claim of the paper, the measure that tests it, and what the numbers say.\n\n";
+  for (const ClaimCheck& claim : claims) {
+    md << "### \"" << claim.claim << "\": " << (claim.supported ? "supported" : "not supported") << "\n\n"
+       << claim.measure << ".\n\n" << table_head({"controller", "ratio"});
+    for (const auto& [name, ratio] : claim.ratios) md << "| " << name << " | " << number(ratio) << " |\n";
+    md << "\n" << claim.finding << "\n\n";
+  }
+}
+
+}  // namespace
+
+std::string report_markdown(const StudyResult& r, const std::vector<ClaimCheck>& claims,
+                            const std::vector<FigureEntry>& figures) {
+  std::ostringstream md;
+  md << "# Classic vs fuzzy sliding-mode control of the paper's parallel robot\n\n"
+     << "Scenario `" << r.scenario.name << "`: the end point moves from (250, 250) mm to (300, 300) mm in "
+     << number(r.scenario.motion.duration_s) << " s under a disturbance of bound " << number(r.scenario.disturbance.bound())
+     << " rad/s^3 on every leg, each leg's controller at " << number(1.0 / r.scenario.simulation.sample_time_s)
+     << " Hz. Controllers: ";
+  for (std::size_t i = 0; i < r.controllers.size(); ++i) md << (i ? ", " : "") << name_of(r.controllers[i].kind);
+  md << ". The whole study took " << number(r.time_s, "%.1f") << " s.\n\n";
+  plant_section(md, r);
+  gains_section(md, r);
+  nominal_section(md, r);
+  robustness_section(md, r);
+  verdict_section(md, r, claims);
+  md << "## 6. Figures\n\n";
+  for (const FigureEntry& f : figures) md << "**" << f.caption << "**\n\n![" << f.caption << "](" << f.file << ")\n\n";
+  return md.str();
+}
+
+}  // namespace fsmc::study::detail
