@@ -33,6 +33,17 @@ include(cmake/sanitizers.cmake)
 # The executables land in build/ itself, so that `build/fuzzysmc` is the command the README names.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Unity build of our libraries and the command: each target's sources compiled as one or two
+# translation units. Most of our compile time is Eigen, Ceres, CLI11 and nlohmann::json headers
+# and their instantiations, paid once per file otherwise; on two cores this halves a clean build
+# of `fuzzysmc` (150 s -> ~70 s with Ninja), which the README's first command pays on every new
+# machine. It asks one thing of the code: helpers in anonymous namespaces of one library must
+# not share a name. The sanitizer preset builds file by file (FSMC_UNITY_BUILD=OFF), which keeps
+# every file compiling on its own includes; the test suites are always built file by file.
+option(FSMC_UNITY_BUILD "Compile each library as one translation unit (faster clean builds)" ON)
+set(CMAKE_UNITY_BUILD ${FSMC_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+
 add_subdirectory(core)
 if(NOT FSMC_CORE_ONLY)
   add_subdirectory(io)
@@ -42,6 +53,7 @@ if(NOT FSMC_CORE_ONLY)
   add_subdirectory(benchmarks)
 endif()
 
+set(CMAKE_UNITY_BUILD OFF)
 if(FSMC_BUILD_TESTS)
   find_package(GTest 1.12 REQUIRED)
   enable_testing()

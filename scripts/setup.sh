@@ -1,15 +1,26 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for fuzzysmc and builds it: installs the Debian packages that are
-# missing, configures a Release build in build/ and builds it. Idempotent: when nothing is missing
-# and nothing changed it only checks, in a few seconds.
+# missing, configures a Release build in build/ (Ninja) and builds it. Idempotent: when nothing
+# is missing and nothing changed it only checks, in a few seconds.
 #
-#   scripts/setup.sh          Release build in build/
-#   scripts/setup.sh --asan   also the ASan + UBSan build in build-asan/
+#   scripts/setup.sh                everything (libraries, fuzzysmc, tests, benchmarks) in build/
+#   scripts/setup.sh fuzzysmc       only the named targets: the study needs no test suite
+#   scripts/setup.sh --asan         also the ASan + UBSan build of everything in build-asan/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+asan=false
+targets=()
+for argument in "$@"; do
+  case $argument in
+    --asan) asan=true ;;
+    -*) echo "setup: unknown option $argument (expected --asan or target names)" >&2; exit 2 ;;
+    *) targets+=(--target "$argument") ;;
+  esac
+done
+
 packages=(
-  build-essential cmake
+  build-essential cmake ninja-build
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -28,10 +39,19 @@ if ((${#missing[@]} > 0)); then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# A build folder configured by an older version of this script (Unix Makefiles) cannot switch
+# generator in place; it is only a cache, so start it afresh.
+for folder in build build-asan; do
+  if [[ -f $folder/CMakeCache.txt ]] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=Ninja$" "$folder/CMakeCache.txt"; then
+    echo "setup: $folder/ was configured for another generator; rebuilding it with Ninja"
+    rm -rf "$folder"
+  fi
+done
+
 jobs=$(nproc)
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$jobs"
-if [[ ${1:-} == --asan ]]; then
+cmake --build --preset release -j "$jobs" "${targets[@]}"
+if $asan; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
 fi

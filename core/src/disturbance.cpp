@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

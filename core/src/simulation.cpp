@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

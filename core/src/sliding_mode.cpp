@@ -1,7 +1,7 @@
 #include "fsmc/core/sliding_mode.hpp"
 
 #include "fsmc/core/fuzzy_diagonal.hpp"
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

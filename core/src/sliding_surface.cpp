@@ -1,6 +1,6 @@
 #include "fsmc/core/sliding_surface.hpp"
 
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "fsmc/core/errors.hpp"
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "fsmc/core/sliding_mode.hpp"
-#include "validation.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 

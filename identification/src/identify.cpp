@@ -15,6 +15,7 @@
 #include "fsmc/identification/initial_estimate.hpp"
 #include "identification_report.hpp"
 #include "output_error_cost.hpp"
+#include "robust_statistics.hpp"
 
 namespace fsmc {
 
@@ -141,17 +142,12 @@ std::vector<double> residuals_of(const IoData& data, const ParameterMap& map, st
   return r;
 }
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 //! 1.4826 MAD: the standard deviation of Gaussian residuals, unmoved by a few outliers.
 double robust_spread(const std::vector<double>& r) {
-  const double centre = median(r);
+  const double centre = detail::median(r);
   std::vector<double> deviation(r.size());
   std::transform(r.begin(), r.end(), deviation.begin(), [centre](double v) { return std::abs(v - centre); });
-  return 1.4826 * median(std::move(deviation));
+  return 1.4826 * detail::median(std::move(deviation));
 }
 
 std::shared_ptr<const ceres::LossFunction> make_loss(RobustLoss loss, double scale) {

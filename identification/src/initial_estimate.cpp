@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fsmc/identification/output_sensitivity.hpp"
+#include "robust_statistics.hpp"
 
 namespace fsmc {
 
@@ -149,12 +150,6 @@ double refit_linear_part(const IoData& data, const ModelStructure& structure, st
   return std::isfinite(rms) ? rms : std::numeric_limits<double>::infinity();
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  return values[values.size() / 2];
-}
-
 }  // namespace
 
 InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure& structure, std::size_t delay_samples) {
@@ -188,7 +183,7 @@ InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure&
   if (best.candidates > 0) return best;
 
   // No candidate in the servo family: keep the typical magnitudes and refit b0.
-  ThirdOrderPlant fallback{.a0 = 0.0, .a1 = median(a1s), .a2 = median(a2s), .b0 = 1.0};
+  ThirdOrderPlant fallback{.a0 = 0.0, .a1 = detail::median(a1s), .a2 = detail::median(a2s), .b0 = 1.0};
   if (!std::isfinite(fallback.a1) || fallback.a1 <= 0.0) fallback.a1 = 0.01 / (h * h);
   if (!std::isfinite(fallback.a2) || fallback.a2 <= 0.0) fallback.a2 = 0.1 / h;
   best.plant = fallback;

@@ -21,7 +21,7 @@ void require_key(const std::string& key, const std::string& field) {
 }
 
 //! A YAML double-quoted scalar: backslash escapes for the quote, the backslash and control bytes.
-std::string quoted(const std::string& text) {
+std::string yaml_quoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
     if (c == '"' || c == '\\') {
@@ -90,7 +90,7 @@ std::string plant_to_yaml(const PlantRecord& record) {
     if (record.correlation.size() != n)
       throw InputError("correlation: expected " + std::to_string(n) + " rows, got " + std::to_string(record.correlation.size()));
     out += "correlation:\n  names: [";
-    for (std::size_t i = 0; i < n; ++i) out += (i == 0 ? "" : ", ") + quoted(record.correlation_names[i]);
+    for (std::size_t i = 0; i < n; ++i) out += (i == 0 ? "" : ", ") + yaml_quoted(record.correlation_names[i]);
     out += "]\n  matrix:\n";
     for (const auto& row : record.correlation) {
       if (row.size() != n)
@@ -107,7 +107,7 @@ std::string plant_to_yaml(const PlantRecord& record) {
     for (const auto& [key, text] : record.provenance) {
       require_key(key, "provenance");
       if (!names.insert(key).second) throw InputError("provenance: key '" + key + "' repeats");
-      out += "  " + key + ": " + quoted(text) + "\n";
+      out += "  " + key + ": " + yaml_quoted(text) + "\n";
     }
   }
   return out;

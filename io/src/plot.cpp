@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 //! A gnuplot string literal: double quotes, with backslashes and double quotes escaped (gnuplot
 //! 5.4 does not accept a doubled quote inside single quotes).
-std::string quoted(const std::string& text) {
+std::string gnuplot_quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
     if (c == '\\' || c == '"') out += '\\';
@@ -76,12 +76,14 @@ void write_series(const PlotSeries& series, const fs::path& file) {
 }
 
 void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel_index, const fs::path& folder) {
-  script << "set title " << quoted(panel.title) << "\n"
-         << "set xlabel " << quoted(panel.x_label) << "\n"
-         << "set ylabel " << quoted(panel.y_label) << "\n"
+  script << "set title " << gnuplot_quoted(panel.title) << "\n"
+         << "set xlabel " << gnuplot_quoted(panel.x_label) << "\n"
+         << "set ylabel " << gnuplot_quoted(panel.y_label) << "\n"
          // Without a titled series gnuplot would still draw the key's empty box.
          << (std::any_of(panel.series.begin(), panel.series.end(), [](const PlotSeries& s) { return !s.title.empty(); })
-                 ? "set key " + panel.legend_position + " box opaque\n"
+                 // gnuplot keeps "outside" from an earlier panel unless told "inside" again.
+                 ? "set key " + std::string(panel.legend_position.find("outside") == std::string::npos ? "inside " : "") +
+                       panel.legend_position + " box opaque\n"
                  : std::string("unset key\n"))
          << (panel.log_x ? "set logscale x\nset format x \"%g\"\n" : "unset logscale x\nset format x\n")
          << (panel.log_y ? "set logscale y\nset format y \"%g\"\n" : "unset logscale y\nset format y\n")
@@ -104,14 +106,14 @@ void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel
     const fs::path data = folder / name.str();
     write_series(series, data);
     std::ostringstream part;
-    part << quoted(data.string()) << " using 1:2 with " << style_words(series.style) << " lw "
+    part << gnuplot_quoted(data.string()) << " using 1:2 with " << style_words(series.style) << " lw "
          << format_number(series.line_width);
-    if (!series.color.empty()) part << " lc rgb " << quoted(series.color);
+    if (!series.color.empty()) part << " lc rgb " << gnuplot_quoted(series.color);
     if (series.dashed) part << " dt 2";
     if (series.title.empty())
       part << " notitle";
     else
-      part << " title " << quoted(series.title);
+      part << " title " << gnuplot_quoted(series.title);
     parts.push_back(part.str());
   }
   if (parts.empty()) {
@@ -140,9 +142,9 @@ void render_png(const Figure& figure, const fs::path& png) {
   std::ostringstream script;
   script << "set terminal pngcairo size " << figure.width_px << "," << figure.height_px
          << " noenhanced font 'DejaVu Sans,10'\n"
-         << "set output " << quoted(partial.string()) << "\n"
+         << "set output " << gnuplot_quoted(partial.string()) << "\n"
          << "set grid\n"
-         << "set multiplot layout " << rows << "," << columns << " title " << quoted(figure.title)
+         << "set multiplot layout " << rows << "," << columns << " title " << gnuplot_quoted(figure.title)
          << " font 'DejaVu Sans,12'\n";
   for (std::size_t i = 0; i < figure.panels.size(); ++i) write_panel(script, figure.panels[i], i, scratch.path());
   script << "unset multiplot\nset output\n";
@@ -150,7 +152,7 @@ void render_png(const Figure& figure, const fs::path& png) {
   const fs::path script_file = scratch.path() / "figure.gp";
   const fs::path errors = scratch.path() / "gnuplot.err";
   std::ofstream(script_file) << script.str();
-  const std::string command = "gnuplot " + quoted(script_file.string()) + " 2>" + quoted(errors.string());
+  const std::string command = "gnuplot " + gnuplot_quoted(script_file.string()) + " 2>" + gnuplot_quoted(errors.string());
   const int status = std::system(command.c_str());
   std::error_code ignored;
   if (status != 0) {

@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "fsmc/core/scenario.hpp"
@@ -77,6 +79,13 @@ TEST(StudyFigures, LimbFigurePutsTheRunsSideBySideWithTheirErrorsBelow) {
   EXPECT_EQ(f.panels[0].series[1].y, runs[0].trace.legs[1].position);
   EXPECT_EQ(f.panels[1].series[1].y, runs[1].trace.legs[1].position);
   EXPECT_DOUBLE_EQ(f.panels[2].series[0].y[50], 1e3 * runs[0].trace.legs[1].error[50]);
+  // The error panels share one scale, that of the larger error.
+  ASSERT_TRUE(f.panels[2].y_range && f.panels[3].y_range);
+  EXPECT_EQ(*f.panels[2].y_range, *f.panels[3].y_range);
+  double largest = 0.0;
+  for (const ControllerRun& r : runs)
+    for (double e : r.trace.legs[1].error) largest = std::max(largest, 1e3 * std::abs(e));
+  EXPECT_DOUBLE_EQ(f.panels[2].y_range->second, 1.05 * largest);
 }
 
 TEST(StudyFigures, ZoomKeepsOnlyTheWindowSampleBySample) {
@@ -88,6 +97,11 @@ TEST(StudyFigures, ZoomKeepsOnlyTheWindowSampleBySample) {
   EXPECT_LE(zoom.x.back(), 0.55 + 1e-12);
   EXPECT_EQ(zoom.style, io::SeriesStyle::steps);
   EXPECT_NEAR(static_cast<double>(zoom.x.size()), 51.0, 1.0);
+  // The third panel is the same window without classic SMC, whose switching would flatten the rest.
+  ASSERT_EQ(f.panels.size(), 3u);
+  ASSERT_EQ(f.panels[2].series.size(), 1u);
+  EXPECT_EQ(f.panels[2].series[0].title, "fuzzy");
+  EXPECT_EQ(f.panels[2].series[0].y, f.panels[1].series[1].y);
 }
 
 }  // namespace

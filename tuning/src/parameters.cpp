@@ -7,10 +7,13 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "messages.hpp"
 
 namespace fsmc::tuning {
 
 namespace {
+
+using detail::number;
 
 constexpr auto linear = ParameterScale::linear;
 constexpr auto log = ParameterScale::log;
@@ -91,12 +94,6 @@ constexpr std::array<ParameterDefinition, 3> pid_table{{
     {.name = "kd", .unit = "V s/rad", .lower = 0.0, .upper = 100.0, .scale = linear,
      .field = [](ControllerGains& g) -> double& { return g.pid.kd; }},
 }};
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Reading through the table's accessor; the accessor only forms a reference, it never writes.
 double read(const Parameter& p, const ControllerGains& gains) {

@@ -12,10 +12,13 @@
 
 #include "algorithm_table.hpp"
 #include "fsmc/core/errors.hpp"
+#include "messages.hpp"
 
 namespace fsmc::tuning {
 
 namespace {
+
+using detail::require;
 
 using Clock = std::chrono::steady_clock;
 
@@ -252,10 +255,6 @@ std::vector<std::vector<double>> local_starts(const Run& run) {
     starts.push_back(std::move(p));
   }
   return starts;
-}
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError(what);
 }
 
 }  // namespace

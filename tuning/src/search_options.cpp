@@ -8,22 +8,16 @@
 
 #include "algorithm_table.hpp"
 #include "fsmc/core/errors.hpp"
+#include "messages.hpp"
 
 namespace fsmc::tuning {
 
 namespace {
 
+using detail::require;
+using detail::number;
+
 using detail::info;
-
-void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError(what);
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 

@@ -1,9 +1,8 @@
 #include "fsmc/study/figures.hpp"
 
-#include "fsmc/io/results.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace fsmc::study {
@@ -100,6 +99,12 @@ Figure limb_tracking_figure(const std::vector<ControllerRun>& runs, int leg) {
     angles.push_back(std::move(angle));
     errors.push_back(std::move(error));
   }
+  // One error scale for every column, so that side by side the sizes compare at a glance.
+  double largest = 0.0;
+  for (const PlotPanel& p : errors)
+    for (double e : p.series.front().y) largest = std::max(largest, std::abs(e));
+  if (largest > 0.0)
+    for (PlotPanel& p : errors) p.y_range = std::pair{-1.05 * largest, 1.05 * largest};
   for (auto& p : angles) figure.panels.push_back(std::move(p));
   for (auto& p : errors) figure.panels.push_back(std::move(p));
   return figure;
@@ -128,12 +133,19 @@ Figure whole_and_zoom(const std::vector<ControllerRun>& runs, const std::string&
   PlotPanel zoom{.title = "zoom: " + std::to_string(static_cast<int>(std::lround(1e3 * zoom_s))) + " ms from t = " +
                           std::to_string(zoom_from_s).substr(0, 5) + " s, sample by sample",
                  .x_label = "t (s)", .y_label = y_label};
+  // The classic law's switching sets the zoom's scale and flattens the others; a third panel shows
+  // the same window without it, on their own scale.
+  PlotPanel smooth_zoom = zoom;
+  smooth_zoom.title += ", without classic SMC";
   for (const ControllerRun& run : runs) {
     const PlotSeries s = series(run.controller, run.trace.time_s, run.trace.legs[0].*member, colour_of(run.controller));
     whole.series.push_back(s);
     zoom.series.push_back(window(s, zoom_from_s, zoom_s));
+    if (run.controller != "classic") smooth_zoom.series.push_back(zoom.series.back());
   }
-  return Figure{.title = title, .panels = {whole, zoom}, .columns = 1, .width_px = 1200, .height_px = 900};
+  if (smooth_zoom.series.empty() || smooth_zoom.series.size() == zoom.series.size())
+    return Figure{.title = title, .panels = {whole, zoom}, .columns = 1, .width_px = 1200, .height_px = 900};
+  return Figure{.title = title, .panels = {whole, zoom, smooth_zoom}, .columns = 1, .width_px = 1200, .height_px = 1250};
 }
 }  // namespace
 
@@ -219,7 +231,9 @@ Figure fuzzy_map_figure(const FuzzySmcGains& fuzzy, const ClassicSmcGains& class
     classic_term.y.push_back(-switching * (s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0)));
   }
   map.series = {fuzzy_term, classic_term};
-  return Figure{.title = "The diagonal fuzzy controller (spread alpha = " + io::format_number(fuzzy.spread_alpha) + ")",
+  char alpha[32];
+  std::snprintf(alpha, sizeof alpha, "%.3g", fuzzy.spread_alpha);
+  return Figure{.title = std::string("The diagonal fuzzy controller (spread alpha = ") + alpha + ")",
                 .panels = {membership_panel(flc.input(), "input S: SMB ... SPB", "S (normalised: input_scale S)"),
                            membership_panel(flc.output(), "output U: UMB ... UPB", "U (normalised: u_fuzz / output_scale)"), map},
                 .columns = 1, .width_px = 1100, .height_px = 1100};

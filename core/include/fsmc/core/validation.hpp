@@ -1,4 +1,5 @@
-// Internal: the checks every validator repeats, with one message format:
+// The checks every validator repeats, with one message format (core, identification and tuning
+// share it, so that every library words a bad value the same way):
 //   "<field> must be <what>, got <value>"
 #pragma once
 
