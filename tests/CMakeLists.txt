@@ -10,8 +10,8 @@ function(fsmc_add_test_suite name folder patterns)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# The core suite counts heap allocations (support/allocation_counter.cpp) to prove that the
-# hot paths allocate nothing.
+# The core and tuning suites count heap allocations (support/allocation_counter.cpp, which
+# replaces the global operator new) to prove that the hot paths allocate nothing.
 fsmc_add_test_suite(fsmc_core_tests core "${FSMC_CORE_TESTS}" support/allocation_counter.cpp)
 target_link_libraries(fsmc_core_tests PRIVATE fsmc::core)
 
@@ -26,7 +26,7 @@ target_compile_definitions(fsmc_io_tests PRIVATE FSMC_SOURCE_DIR="${PROJECT_SOUR
 fsmc_add_test_suite(fsmc_identification_tests identification "*.cpp")
 target_link_libraries(fsmc_identification_tests PRIVATE fsmc::identification fsmc::io)
 
-fsmc_add_test_suite(fsmc_tuning_tests tuning "*.cpp")
+fsmc_add_test_suite(fsmc_tuning_tests tuning "*.cpp" support/allocation_counter.cpp)
 target_link_libraries(fsmc_tuning_tests PRIVATE fsmc::tuning fsmc::io)
 
 fsmc_add_test_suite(fsmc_study_tests study "*.cpp")

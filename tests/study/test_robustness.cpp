@@ -7,16 +7,6 @@
 namespace fsmc::study {
 namespace {
 
-TEST(PerturbedModel, ScalesTheDenominatorAndTheGainInOppositeDirections) {
-  const ThirdOrderPlant p{.a0 = 1.0, .a1 = 100.0, .a2 = 10.0, .b0 = 50.0};
-  const ThirdOrderPlant q = perturbed_model(p, 0.2);
-  EXPECT_DOUBLE_EQ(q.a0, 1.2);
-  EXPECT_DOUBLE_EQ(q.a1, 120.0);
-  EXPECT_DOUBLE_EQ(q.a2, 12.0);
-  EXPECT_DOUBLE_EQ(q.b0, 40.0);
-  EXPECT_THROW((void)perturbed_model(p, 1.0), InputError);
-}
-
 TEST(RobustnessCases, EachCaseChangesOnlyWhatItsNameSays) {
   const Scenario paper = Scenario::paper();
   const ThirdOrderPlant model = paper.plant;

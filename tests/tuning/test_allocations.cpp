@@ -1,8 +1,4 @@
-// The tuning suite's allocation check. The counting operator new lives in
-// support/allocation_counter.cpp, which tests/CMakeLists.txt links into the core suite only; it is
-// compiled into this suite here, in exactly one file (it replaces the global operator new).
-#include "support/allocation_counter.cpp"  // NOLINT(bugprone-suspicious-include)
-
+// The tuning suite's allocation check (support/allocation_counter.cpp is linked into this suite).
 #include <gtest/gtest.h>
 
 #include "fsmc/tuning/objective.hpp"

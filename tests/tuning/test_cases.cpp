@@ -53,6 +53,20 @@ TEST(RobustCases, PerturbTheNominalModelWhenTheScenarioHasOne) {
   EXPECT_EQ(cases[3].name, "disturbance_x3");
 }
 
+TEST(PerturbedModel, ScalesTheDenominatorAndTheGainInOppositeDirections) {
+  const ThirdOrderPlant p{.a0 = 1.0, .a1 = 100.0, .a2 = 10.0, .b0 = 50.0};
+  const ThirdOrderPlant q = perturbed_model(p, 0.2);
+  EXPECT_DOUBLE_EQ(q.a0, 1.2);
+  EXPECT_DOUBLE_EQ(q.a1, 120.0);
+  EXPECT_DOUBLE_EQ(q.a2, 12.0);
+  EXPECT_DOUBLE_EQ(q.b0, 40.0);
+  const ThirdOrderPlant r = perturbed_model(p, -0.4);
+  EXPECT_DOUBLE_EQ(r.a1, 60.0);
+  EXPECT_DOUBLE_EQ(r.b0, 70.0);
+  EXPECT_THAT(test::input_error_of([&] { (void)perturbed_model(p, 1.0); }), HasSubstr("within (-1, 1)"));
+  EXPECT_THAT(test::input_error_of([&] { (void)perturbed_model(p, NAN); }), HasSubstr("within (-1, 1)"));
+}
+
 TEST(ScaledDisturbance, IsExactlyTheFactorTimesTheSignalAtEveryTime) {
   const Disturbance d = Disturbance::paper_default();
   const Disturbance twice = scaled_disturbance(d, 2.0);

@@ -18,14 +18,15 @@ void require_non_negative(double v, const std::string& field) {
   }
 }
 
-ThirdOrderPlant perturbed(const ThirdOrderPlant& p, double denominator_factor, double gain_factor) {
-  return {.a0 = p.a0 * denominator_factor,
-          .a1 = p.a1 * denominator_factor,
-          .a2 = p.a2 * denominator_factor,
-          .b0 = p.b0 * gain_factor};
-}
-
 }  // namespace
+
+ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error) {
+  if (!(std::abs(error) < 1.0)) throw InputError("the model error must be within (-1, 1), got " + std::to_string(error));
+  return {.a0 = model.a0 * (1.0 + error),
+          .a1 = model.a1 * (1.0 + error),
+          .a2 = model.a2 * (1.0 + error),
+          .b0 = model.b0 * (1.0 - error)};
+}
 
 void validate(const MeasurementNoise& noise, const std::string& field) {
   require_non_negative(noise.position_rad, field + ".position_rad");
@@ -67,11 +68,11 @@ std::vector<TuningCase> robust_cases(const Scenario& nominal, const RobustSetOpt
   cases.push_back({.name = "nominal", .scenario = nominal});
 
   TuningCase high{.name = "model_high", .scenario = nominal};
-  high.scenario.controller_model = perturbed(model, 1.0 + d, 1.0 - d);
+  high.scenario.controller_model = perturbed_model(model, d);
   cases.push_back(std::move(high));
 
   TuningCase low{.name = "model_low", .scenario = nominal};
-  low.scenario.controller_model = perturbed(model, 1.0 - d, 1.0 + d);
+  low.scenario.controller_model = perturbed_model(model, -d);
   cases.push_back(std::move(low));
 
   TuningCase disturbed{.name = "disturbance_x2", .scenario = nominal};

@@ -1,6 +1,7 @@
 // report.md, section by section. Every number comes from the StudyResult; the prose around it
 // says how it was measured, never what it should be.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -48,7 +49,17 @@ void plant_section(std::ostringstream& md, const StudyResult& r) {
     md << "| " << fit.experiment << " fit | " << number(fit.result.plant.a0) << " | " << number(fit.result.plant.a1, "%.7g")
        << " | " << number(fit.result.plant.a2, "%.7g") << " | " << number(fit.result.plant.b0, "%.7g") << " | "
        << number(fit.result.fit_percent, "%.6f") << " | " << number(fit.formula_fit_percent, "%.6f") << " |\n";
-  md << "\n";
+  // How far the fits are from the formula, coefficient by coefficient (a0 = 0 is fixed).
+  double largest = 0.0;
+  for (const MotorExperimentFit& fit : r.identification.fits)
+    for (auto [fitted, exact] : {std::pair{fit.result.plant.a1, f.a1}, {fit.result.plant.a2, f.a2}, {fit.result.plant.b0, f.b0}})
+      largest = std::max(largest, std::abs(fitted / exact - 1.0));
+  md << "\nThe fits differ from the formula by at most " << number(100.0 * largest, "%.2g") << " % in any coefficient. ";
+  if (largest < 1e-6)
+    md << "That is expected here: with its extras (friction, a voltage limit) off, the full-order model is itself of "
+          "third order (angle, speed, current), so the identification confirms the formula rather than corrects it; "
+          "`fuzzysmc identify --motor` shows what friction and saturation do to the fit.";
+  md << "\n\n";
 }
 
 void gains_section(std::ostringstream& md, const StudyResult& r) {
@@ -69,15 +80,15 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
   } else {
     md << "The gains were read, not tuned (`--gains-dir`); the source of each is below.\n\n";
   }
-  md << table_head({"controller", "source", "cost at start", "cost tuned", "parameters"});
+  md << table_head({"controller", "source", "evaluations", "cost at start", "cost tuned", "parameters"});
   for (const ControllerStudy& c : r.controllers) {
     md << "| " << name_of(c.kind) << " | " << c.gains_source << " | ";
     if (c.tuning) {
-      md << number(c.tuning->start.cost) << " | " << number(c.tuning->best.cost) << " | ";
+      md << c.tuning->evaluations << " | " << number(c.tuning->start.cost) << " | " << number(c.tuning->best.cost) << " | ";
       for (std::size_t i = 0; i < c.tuning->parameters.size(); ++i)
         md << (i ? ", " : "") << c.tuning->parameters[i].name << " = " << number(c.tuning->best_values[i]);
     } else {
-      md << " | | ";
+      md << " | | | ";
     }
     md << " |\n";
   }

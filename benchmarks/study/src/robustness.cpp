@@ -1,16 +1,10 @@
 #include "fsmc/study/robustness.hpp"
 
 #include <cmath>
-#include "fsmc/core/errors.hpp"
+
 #include "fsmc/tuning/cases.hpp"
 
 namespace fsmc::study {
-
-ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error) {
-  if (!(std::abs(error) < 1.0)) throw InputError("robustness: the model error must be within (-1, 1)");
-  return {.a0 = model.a0 * (1.0 + error), .a1 = model.a1 * (1.0 + error), .a2 = model.a2 * (1.0 + error),
-          .b0 = model.b0 * (1.0 - error)};
-}
 
 std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model) {
   Scenario base = nominal;
@@ -22,7 +16,7 @@ std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrde
                 .description = "controllers' model off by " + std::to_string(std::lround(100 * error)) +
                                " % (a_i x (1 + e), b0 x (1 - e))",
                 .scenario = base};
-    c.scenario.controller_model = perturbed_model(model, error);
+    c.scenario.controller_model = tuning::perturbed_model(model, error);
     cases.push_back(std::move(c));
   }
   StudyCase twice{.name = "disturbance_x2", .description = "every disturbance component doubled", .scenario = base};

@@ -60,6 +60,10 @@ struct RobustSetOptions {
 //! Throws InputError naming the member unless the options are in range (see above).
 void validate(const RobustSetOptions& options);
 
+//! `model` off by `error` (|error| < 1): a0, a1, a2 x (1 + error) and b0 x (1 - error), the
+//! opposite directions that spoil the cancellation in u_eq (see above). Throws InputError otherwise.
+[[nodiscard]] ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error);
+
 //! The scenario's disturbance with every component scaled by `factor` (value, amplitude).
 [[nodiscard]] Disturbance scaled_disturbance(const Disturbance& disturbance, double factor);
 

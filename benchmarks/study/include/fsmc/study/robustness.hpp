@@ -8,8 +8,8 @@
 //   period_2ms      the control period doubled to 2 ms
 //   position_only   the laws read an observer's estimate from an encoder angle (2^17 counts per
 //                   motor revolution through the 40:1 gear: 1.2e-6 rad, plus 1e-6 rad of noise)
-// The model is perturbed in opposite directions for the denominator and for b0: scaling all four
-// alike would leave the ratios a_i / b0 that u_eq uses unchanged.
+// The model is perturbed as tuning::perturbed_model does it, the denominator and b0 in opposite
+// directions: scaling all four alike would leave the ratios a_i / b0 that u_eq uses unchanged.
 #pragma once
 
 #include <string>
@@ -24,9 +24,6 @@ struct StudyCase {
   std::string description;
   Scenario scenario;
 };
-
-//! `model` with a0, a1, a2 scaled by (1 + error) and b0 by (1 - error); |error| < 1.
-[[nodiscard]] ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error);
 
 //! The cases above, nominal first; `model` is what the controllers believe (the identified plant).
 [[nodiscard]] std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model);
