@@ -22,6 +22,7 @@
 
 #include "commands.hpp"
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/io/gains_yaml.hpp"
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
@@ -133,10 +134,10 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   s.kind = *kind;
   if (a.max_evals < 1) throw InputError("--max-evals: the evaluation budget must be >= 1, got " + std::to_string(a.max_evals));
   if (command.count("--max-time") && !(a.max_time > 0.0))
-    throw InputError("--max-time: the time budget must be > 0 s, got " + shortest(a.max_time));
+    throw InputError("--max-time: the time budget must be > 0 s, got " + format_number(a.max_time));
   if (command.count("--max-error") && !(a.max_error > 0.0))
-    throw InputError("--max-error: the goal must be > 0, got " + shortest(a.max_error));
-  if (command.count("--max-u") && !(a.max_u > 0.0)) throw InputError("--max-u: the goal must be > 0 V, got " + shortest(a.max_u));
+    throw InputError("--max-error: the goal must be > 0, got " + format_number(a.max_error));
+  if (command.count("--max-u") && !(a.max_u > 0.0)) throw InputError("--max-u: the goal must be > 0 V, got " + format_number(a.max_u));
 
   ObjectiveOptions& o = s.options.objective;
   const bool hard_goal = command.count("--max-error") || command.count("--max-u");
@@ -340,9 +341,9 @@ void run_pareto(const TuneArguments& a, Setup& s) {
     const std::string file = "gains-" + std::to_string(i + 1) + ".yaml";
     output.add(file, io::gains_to_yaml(p.gains, std::array{s.kind},
                                        gains_comment(a, "Pareto point " + std::to_string(i + 1) + ": chatter weight " +
-                                                            shortest(p.chatter_weight) + ", E/E_ref " +
-                                                            shortest(p.error_ratio) + ", C/C_ref " +
-                                                            shortest(p.chatter_ratio))));
+                                                            format_number(p.chatter_weight) + ", E/E_ref " +
+                                                            format_number(p.error_ratio) + ", C/C_ref " +
+                                                            format_number(p.chatter_ratio))));
     json values = json::object();
     for (std::size_t k = 0; k < r.parameter_names.size(); ++k) values[r.parameter_names[k]] = p.values[k];
     points.push_back({{"point", i + 1}, {"chatter_weight", p.chatter_weight}, {"error_ratio", p.error_ratio},

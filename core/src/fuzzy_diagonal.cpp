@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::fuzzy {
 namespace {

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::fuzzy {
 namespace {
@@ -57,13 +58,6 @@ Trapezoid right_shoulder(double zero_at, double flat_from) {
     throw InputError("right_shoulder: expected finite zero_at <= flat_from, got (" +
                      format_number(zero_at) + ", " + format_number(flat_from) + ")");
   return {.a = zero_at, .b = flat_from, .c = infinity, .d = infinity};
-}
-
-std::string format_number(double value) {
-  char buffer[32];  // the longest shortest-round-trip double is 24 characters
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (error != std::errc{}) return "?";
-  return std::string(buffer, end);
 }
 
 std::string to_string(const Trapezoid& t) {

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::fuzzy {
 namespace {

@@ -1,16 +1,8 @@
 #include "fsmc/io/results.hpp"
 
 #include <array>
-#include <charconv>
 
 namespace fsmc::io {
-
-std::string format_number(double value) {
-  std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  (void)error;  // 32 characters always suffice for a double
-  return std::string(buffer.data(), end);
-}
 
 std::string trace_to_csv(const Trace& trace, std::size_t every) {
   if (every == 0) every = 1;

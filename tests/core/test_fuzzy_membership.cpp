@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::fuzzy {
 namespace {

@@ -11,20 +11,6 @@
 namespace fsmc::io {
 namespace {
 
-TEST(FormatNumber, RoundTripsEveryDoubleExactly) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> exponent(-300, 300);
-  for (int i = 0; i < 10000; ++i) {
-    const double x = std::pow(10.0, exponent(rng)) * (i % 2 ? -1 : 1);
-    const std::string text = format_number(x);
-    double back = 0.0;
-    std::from_chars(text.data(), text.data() + text.size(), back);
-    EXPECT_EQ(back, x) << text;
-  }
-  EXPECT_EQ(format_number(0.25), "0.25");
-  EXPECT_EQ(format_number(-3.0), "-3");
-}
-
 Trace small_trace() {
   Trace t;
   t.sample_time_s = 0.5;

@@ -34,19 +34,6 @@ double number(const std::string& text) {
   return v;
 }
 
-TEST(Shortest, RoundTripsEveryDouble) {
-  std::mt19937_64 rng(5);
-  for (int i = 0; i < 2000; ++i) {
-    double x;
-    const std::uint64_t bits = rng();
-    std::memcpy(&x, &bits, sizeof x);
-    if (!std::isfinite(x)) continue;
-    EXPECT_EQ(number(shortest(x)), x);
-  }
-  EXPECT_EQ(shortest(0.1), "0.1");
-  EXPECT_EQ(shortest(1e6), "1e+06");
-}
-
 TEST(HistoryCsv, HasOneRowPerEvaluationWithTheParametersLast) {
   const TuningResult r = tune_gains(ControllerKind::classic, test::short_case(), {.search = {.max_evaluations = 12}});
   const auto rows = lines(history_csv(r));

@@ -1,7 +1,6 @@
 #include "fsmc/tuning/report.hpp"
 
-#include <array>
-#include <charconv>
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::tuning {
 
@@ -9,7 +8,7 @@ namespace {
 
 void field(std::string& row, double value) {
   row += ',';
-  row += shortest(value);
+  row += format_number(value);
 }
 
 void field(std::string& row, bool value) { row += value ? ",1" : ",0"; }
@@ -30,13 +29,6 @@ std::string header(const char* columns, const std::vector<std::string>& names) {
 }
 
 }  // namespace
-
-std::string shortest(double value) {
-  std::array<char, 32> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  (void)error;  // 32 characters always suffice for a double
-  return std::string(buffer.data(), end);
-}
 
 std::string history_csv(const TuningResult& r) {
   std::vector<std::string> names;
@@ -84,7 +76,7 @@ std::string pareto_csv(const ParetoResult& r) {
 std::string front_csv(const ParetoResult& r) {
   std::string csv = header("error_ratio,chatter_ratio,error,chattering_v_s,sweep_point,evaluation", r.parameter_names);
   for (const FrontPoint& f : r.front) {
-    csv += shortest(f.error_ratio);
+    csv += format_number(f.error_ratio);
     for (double x : {f.chatter_ratio, f.error_ratio * r.error_reference, f.chatter_ratio * r.chatter_reference})
       field(csv, x);
     csv += ',';

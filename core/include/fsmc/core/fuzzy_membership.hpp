@@ -52,10 +52,6 @@ struct Trapezoid {
 //! reproduced from a message.
 [[nodiscard]] std::string to_string(const Trapezoid& t);
 
-//! Shortest text that reads back to the same double ("inf", "-inf", "nan" included); the
-//! fuzzy units' error messages use it so that every number they quote is exact.
-[[nodiscard]] std::string format_number(double value);
-
 //! Universe of discourse [min, max] of a linguistic variable.
 struct Universe {
   double min = -3.0;

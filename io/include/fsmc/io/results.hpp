@@ -9,13 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/core/metrics.hpp"
 #include "fsmc/core/simulation.hpp"
 
 namespace fsmc::io {
-
-//! Shortest round-trip decimal text of a double.
-[[nodiscard]] std::string format_number(double value);
 
 //! Every `every`-th sample (1: all of them; the last sample is always written).
 [[nodiscard]] std::string trace_to_csv(const Trace& trace, std::size_t every = 1);

@@ -17,9 +17,6 @@
 
 namespace fsmc::tuning {
 
-//! Shortest round-trip decimal text of a double (as io::format_number; tuning does not link io).
-[[nodiscard]] std::string shortest(double value);
-
 [[nodiscard]] std::string history_csv(const TuningResult& result);
 [[nodiscard]] std::string pareto_csv(const ParetoResult& result);
 [[nodiscard]] std::string front_csv(const ParetoResult& result);
