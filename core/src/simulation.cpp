@@ -131,11 +131,21 @@ Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& reference
     const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k],
                                 trace.legs[2].position[k]);
     // The desired point is within micrometres of the actual one: the best starting guess.
-    const Vec2 c = robot.forward(theta, trace.task_desired_m[k]).point_m;
+    Vec2 c;
+    Eigen::Matrix<double, 3, 2> j;
+    try {
+      c = robot.forward(theta, trace.task_desired_m[k]).point_m;
+      j = robot.joint_jacobian(c);
+    } catch (const InputError& error) {
+      // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
+      std::ostringstream message;
+      message << "at t = " << trace.time_s[k] << " s the legs' angles have no common end point (" << error.what()
+              << "): the run diverged";
+      throw SimulationDiverged(message.str(), trace.time_s[k], 0);
+    }
     trace.task_actual_m[k] = c;
     const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
                                     trace.legs[2].velocity[k]);
-    const Eigen::Matrix<double, 3, 2> j = robot.joint_jacobian(c);
     trace.task_actual_velocity_m_s[k] = (j.transpose() * j).inverse() * (j.transpose() * theta_dot);
   }
   return trace;

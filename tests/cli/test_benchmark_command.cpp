@@ -1,7 +1,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -54,6 +56,46 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   for (const auto& entry : fs::directory_iterator(out / "figures"))
     EXPECT_NE(report.find("](figures/" + entry.path().filename().string() + ")"), std::string::npos) << entry.path();
   fs::remove_all(out.parent_path());
+}
+
+TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) {
+  const fs::path folder = test::scratch_folder("benchmark-gains");
+  fs::create_directories(folder / "gains");
+  std::ofstream(folder / "gains" / "boundary.yaml") << "controllers:\n  boundary:\n    surface: {c0: 20000, c1: 250}\n"
+                                                       "    k: 0.1\n    epsilon: 0.1\n    disturbance_bound: 2000\n"
+                                                       "    phi: 4\n";
+  const auto r = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + (folder / "gains").string() + " --out " +
+                                    (folder / "study").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto results = nlohmann::json::parse(test::slurp(folder / "study" / "results.json"));
+  EXPECT_THAT(results["controllers"]["boundary"]["gains_source"].get<std::string>(), ::testing::StartsWith("file "));
+  EXPECT_EQ(results["controllers"]["fuzzy"]["gains_source"], "hand-picked (scenario)");
+  // The paper's hand-picked fuzzy gains lose the robot with a model 20 % off: the study reports
+  // that run as diverged and goes on.
+  const auto& lost = results["controllers"]["fuzzy"]["cases"]["model_+20"];
+  ASSERT_TRUE(lost.contains("diverged")) << lost.dump();
+  EXPECT_GT(lost["diverged"]["time_s"].get<double>(), 0.0);
+  EXPECT_FALSE(lost.contains("summary"));
+  EXPECT_TRUE(results["controllers"]["fuzzy"]["cases"]["nominal"].contains("summary"));
+  for (const auto& [name, controller] : results["controllers"].items()) {
+    EXPECT_FALSE(controller.contains("tuning")) << name;
+    EXPECT_FALSE(controller.contains("pareto")) << name;
+  }
+  EXPECT_FALSE(results.contains("yardstick"));
+  EXPECT_FALSE(fs::exists(folder / "study" / "figures" / "pareto.png"));
+  const std::string report = test::slurp(folder / "study" / "report.md");
+  EXPECT_THAT(report, ::testing::HasSubstr("The gains were read, not tuned"));
+  EXPECT_THAT(report, ::testing::HasSubstr("fuzzy on `model_+20`: "));
+
+  // A malformed gains file is named with its line, and nothing is written.
+  std::ofstream(folder / "gains" / "pid.yaml") << "controllers:\n  pid:\n    kp: fast\n    ki: 1\n    kd: 0\n";
+  const auto bad = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + (folder / "gains").string() +
+                                      " --out " + (folder / "bad").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, ::testing::HasSubstr("pid.yaml:3"));
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_FALSE(fs::exists(folder / "bad"));
+  fs::remove_all(folder);
 }
 
 TEST(BenchmarkCommand, TheSameSeedGivesTheSameResults) {

@@ -51,6 +51,22 @@ TEST_P(PaperScenario, EveryControllerTracksTheMotionStably) {
 INSTANTIATE_TEST_SUITE_P(AllControllers, PaperScenario, ::testing::ValuesIn(all_controller_kinds),
                          [](const auto& p) { return std::string(to_string(p.param)); });
 
+TEST(Run, LegsThatNoLongerMeetAtAnEndPointEndTheRunAsDivergedNotAsBadInput) {
+  // The paper's hand-picked fuzzy gains with a model 20 % off (a_i x 1.2, b0 x 0.8): the legs run
+  // away until forward kinematics finds no end point, long before |e| reaches the 10 rad limit.
+  Scenario s = Scenario::paper();
+  s.controller_model = ThirdOrderPlant{.a0 = s.plant.a0 * 1.2, .a1 = s.plant.a1 * 1.2, .a2 = s.plant.a2 * 1.2,
+                                       .b0 = s.plant.b0 * 0.8};
+  try {
+    (void)run(s, ControllerKind::fuzzy);
+    FAIL() << "expected SimulationDiverged";
+  } catch (const SimulationDiverged& e) {
+    EXPECT_EQ(e.leg(), 0);
+    EXPECT_GT(e.time_s(), 0.0);
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("no common end point"));
+  }
+}
+
 TEST(Scenario, FuzzyAndBoundaryLayerChatterFarLessThanClassicOnThePaperCase) {
   const Scenario s = Scenario::paper();
   const double classic = run(s, ControllerKind::classic).metrics.legs[0].chattering;

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "fsmc/study/summary.hpp"
@@ -66,6 +67,20 @@ TEST(CheckClaims, EachClaimIsTheRatioItsMeasureNamesAgainstItsThreshold) {
     EXPECT_THAT(claim.finding, HasSubstr(claim.supported ? "is supported" : "is not supported"));
   }
   EXPECT_DOUBLE_EQ(claims[0].ratios[0].second, 1.0);  // classic against itself
+}
+
+TEST(CheckClaims, ARunThatDivergedFailsItsClaimAndAReferenceThatDivergedLeavesItUnjudged) {
+  StudyResult r = study_with({1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4}, {1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3});
+  r.controllers[1].runs[1].failure = RunFailure{.time_s = 2.0, .leg = 1, .message = "lost"};  // fuzzy, model_+20
+  r.controllers[0].runs[0].failure = RunFailure{.time_s = 1.0, .leg = 0, .message = "lost"};  // classic, nominal
+  const std::vector<ClaimCheck> claims = check_claims(r);
+  ASSERT_EQ(claims.size(), 4u);
+  EXPECT_TRUE(std::isnan(claims[0].fuzzy_ratio));  // smooth is measured against classic's nominal run
+  EXPECT_FALSE(claims[0].supported);
+  EXPECT_THAT(claims[0].finding, HasSubstr("cannot be judged"));
+  EXPECT_TRUE(std::isinf(claims[3].fuzzy_ratio));  // insensitive: the worse of +-20 % diverged
+  EXPECT_FALSE(claims[3].supported);
+  EXPECT_DOUBLE_EQ(claims[1].fuzzy_ratio, 1e-3 / 0.2);  // the excursion comes from a run that completed
 }
 
 TEST(CheckClaims, NeedsClassicAndFuzzyToJudgeAnything) {

@@ -114,7 +114,7 @@ Figure tracking_error_figure(const std::vector<ControllerRun>& runs) {
   Figure figure{.title = "Tracking error of each limb", .panels = {}, .columns = 1, .width_px = 1200, .height_px = 1000};
   for (int leg = 0; leg < 3; ++leg) {
     PlotPanel panel{.title = "limb A" + std::to_string(leg + 1) + "B" + std::to_string(leg + 1) + "C",
-                    .x_label = "t (s)", .y_label = "e (mrad)"};
+                    .x_label = "t (s)", .y_label = "e (mrad)", .legend_position = "outside right top"};
     for (const ControllerRun& run : runs) {
       const LegTrace& l = run.trace.legs[static_cast<std::size_t>(leg)];
       panel.series.push_back(series(run.controller, run.trace.time_s,

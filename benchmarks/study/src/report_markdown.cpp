@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "fsmc/study/summary.hpp"
@@ -31,10 +33,30 @@ std::string table_head(const std::vector<std::string>& columns) {
 }
 
 //! The value and, when there is a nominal value to compare with, its change: "1.2e-4 (+35 %)".
-std::string with_change(double value, double nominal) {
+std::string with_change(double value, const std::optional<RunSummary>& nominal, double RunSummary::*member) {
   std::string text = number(value);
-  if (nominal != 0.0) text += " (" + number(100.0 * (value / nominal - 1.0), "%+.0f") + " %)";
+  if (nominal && (*nominal).*member != 0.0) text += " (" + number(100.0 * (value / (*nominal).*member - 1.0), "%+.0f") + " %)";
   return text;
+}
+
+//! "diverged at t = 3.2 s (leg 2)"
+std::string diverged(const RunFailure& failure) {
+  return "diverged at t = " + number(failure.time_s, "%.3g") + " s" +
+         (failure.leg > 0 ? " (leg " + std::to_string(failure.leg) + ")" : std::string(" (legs apart)"));
+}
+
+//! A table row of every summary field, or the divergence across the row.
+std::string metric_cells(const ControllerRun& run, const std::optional<RunSummary>& nominal) {
+  std::string cells;
+  if (run.failure) {
+    cells = " " + diverged(*run.failure) + " |";
+    for (std::size_t i = 1; i < summary_fields().size(); ++i) cells += " - |";
+    return cells;
+  }
+  const RunSummary s = summarise(run.metrics);
+  for (const SummaryField& field : summary_fields())
+    cells += " " + (nominal ? with_change(s.*field.value, nominal, field.value) : number(s.*field.value)) + " |";
+  return cells;
 }
 
 void plant_section(std::ostringstream& md, const StudyResult& r) {
@@ -106,12 +128,8 @@ void nominal_section(std::ostringstream& md, const StudyResult& r) {
         "the legs, max the worst leg), the end point's error |C - C_d| (mm), chattering (the legs' mean total "
         "variation of u per second), energy (integral of u^2), peak |u| and the share of samples at the limit.\n\n"
      << table_head(metric_columns("controller"));
-  for (const ControllerStudy& c : r.controllers) {
-    const RunSummary s = summarise(c.runs.front().metrics);
-    md << "| " << name_of(c.kind) << " |";
-    for (const SummaryField& field : summary_fields()) md << " " << number(s.*field.value) << " |";
-    md << "\n";
-  }
+  for (const ControllerStudy& c : r.controllers)
+    md << "| " << name_of(c.kind) << " |" << metric_cells(c.runs.front(), std::nullopt) << "\n";
   md << "\n";
 }
 
@@ -130,22 +148,28 @@ void robustness_section(std::ostringstream& md, const StudyResult& r) {
   md << table_head(columns);
   for (std::size_t k = 0; k < r.cases.size(); ++k) {
     md << "| " << r.cases[k].name << " |";
-    for (const ControllerStudy& c : r.controllers)
-      md << " " << number(summarise(c.runs[k].metrics).joint_max / summarise(c.runs.front().metrics).joint_max, "%.3g")
-         << " |";
+    for (const ControllerStudy& c : r.controllers) {
+      const auto run = summarise(c.runs[k]);
+      const auto nominal = summarise(c.runs.front());
+      md << " " << (!run ? "diverged" : !nominal ? "-" : number(run->joint_max / nominal->joint_max, "%.3g")) << " |";
+    }
     md << "\n";
   }
   md << "\n";
+  bool any_failure = false;
+  for (const ControllerStudy& c : r.controllers)
+    for (std::size_t k = 0; k < c.runs.size(); ++k)
+      if (c.runs[k].failure) {
+        if (!any_failure) md << "Runs that diverged (their rows below say when):\n\n";
+        any_failure = true;
+        md << "- " << name_of(c.kind) << " on `" << r.cases[k].name << "`: " << c.runs[k].failure->message << "\n";
+      }
+  if (any_failure) md << "\n";
   for (std::size_t k = 1; k < r.cases.size(); ++k) {
     md << "### " << r.cases[k].name << ": every metric, and its change from nominal\n\n"
        << table_head(metric_columns("controller"));
-    for (const ControllerStudy& c : r.controllers) {
-      const RunSummary s = summarise(c.runs[k].metrics);
-      const RunSummary n = summarise(c.runs.front().metrics);
-      md << "| " << name_of(c.kind) << " |";
-      for (const SummaryField& field : summary_fields()) md << " " << with_change(s.*field.value, n.*field.value) << " |";
-      md << "\n";
-    }
+    for (const ControllerStudy& c : r.controllers)
+      md << "| " << name_of(c.kind) << " |" << metric_cells(c.runs[k], summarise(c.runs.front())) << "\n";
     md << "\n";
   }
 }
@@ -160,21 +184,26 @@ void verdict_section(std::ostringstream& md, const StudyResult& r, const std::ve
     const Yardstick& y = *r.yardstick;
     std::vector<Ranked> ranking;
     for (const ControllerStudy& c : r.controllers) {
-      const RunSummary s = summarise(c.runs.front().metrics);
-      ranking.push_back({name_of(c.kind), s.joint_iae / y.error + y.chatter_weight * s.chattering / y.chattering +
-                                              y.saturation_weight * s.saturated_fraction});
+      const auto s = summarise(c.runs.front());
+      ranking.push_back({name_of(c.kind), s ? s->joint_iae / y.error + y.chatter_weight * s->chattering / y.chattering +
+                                                  y.saturation_weight * s->saturated_fraction
+                                            : std::numeric_limits<double>::infinity()});
     }
     std::stable_sort(ranking.begin(), ranking.end(), [](const Ranked& a, const Ranked& b) { return a.cost < b.cost; });
     md << "Overall, by the tuning's own objective on the paper case (lower is better; the paper's hand-picked design "
           "costs " << number(1.0 + y.chatter_weight) << "): ";
-    for (std::size_t i = 0; i < ranking.size(); ++i) md << (i ? ", " : "") << ranking[i].name << " " << number(ranking[i].cost, "%.3g");
+    for (std::size_t i = 0; i < ranking.size(); ++i)
+      md << (i ? ", " : "") << ranking[i].name << " "
+         << (std::isinf(ranking[i].cost) ? std::string("(diverged)") : number(ranking[i].cost, "%.3g"));
     md << ".\n\n";
   }
   md << "Each claim of the paper, the measure that tests it, and what the numbers say.\n\n";
   for (const ClaimCheck& claim : claims) {
-    md << "### \"" << claim.claim << "\": " << (claim.supported ? "supported" : "not supported") << "\n\n"
-       << claim.measure << ".\n\n" << table_head({"controller", "ratio"});
-    for (const auto& [name, ratio] : claim.ratios) md << "| " << name << " | " << number(ratio) << " |\n";
+    const char* judged = std::isnan(claim.fuzzy_ratio) ? "cannot be judged" : claim.supported ? "supported" : "not supported";
+    md << "### \"" << claim.claim << "\": " << judged << "\n\n" << claim.measure << ".\n\n"
+       << table_head({"controller", "ratio"});
+    for (const auto& [name, ratio] : claim.ratios)
+      md << "| " << name << " | " << (std::isnan(ratio) ? std::string("n/a") : number(ratio)) << " |\n";
     md << "\n" << claim.finding << "\n\n";
   }
 }

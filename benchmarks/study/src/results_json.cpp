@@ -48,9 +48,15 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
         controller["tuning"]["parameters"][c.tuning->parameters[i].name] = c.tuning->best_values[i];
     }
     for (std::size_t i = 0; i < c.runs.size(); ++i) {
-      nlohmann::json run = io::to_json(c.runs[i].metrics);
-      run["summary"] = summary_json(summarise(c.runs[i].metrics));
-      controller["cases"][r.cases[i].name] = std::move(run);
+      const ControllerRun& run = c.runs[i];
+      nlohmann::json j_run;
+      if (run.failure) {
+        j_run["diverged"] = {{"time_s", run.failure->time_s}, {"leg", run.failure->leg}, {"message", run.failure->message}};
+      } else {
+        j_run = io::to_json(run.metrics);
+        j_run["summary"] = summary_json(summarise(run.metrics));
+      }
+      controller["cases"][r.cases[i].name] = std::move(j_run);
     }
     if (c.pareto) controller["pareto"] = {{"error", c.pareto->error}, {"chattering_v_s", c.pareto->chattering}};
     j["controllers"][std::string(to_string(c.kind))] = std::move(controller);

@@ -48,11 +48,19 @@ Yardstick yardstick_of(const tuning::TuningCase& nominal) {
           .saturation_weight = paper_design.options().saturation_weight};
 }
 
+//! A run that diverges is a result of the study (the law fails that case), not an error of it.
 ControllerRun run_case(const StudyCase& c, ControllerKind kind, const ControllerGains& gains) {
   Scenario s = c.scenario;
   s.gains = gains;
-  RunResult r = run(s, kind);
-  return {.controller = std::string(to_string(kind)), .trace = std::move(r.trace), .metrics = r.metrics};
+  ControllerRun out{.controller = std::string(to_string(kind))};
+  try {
+    RunResult r = run(s, kind);
+    out.trace = std::move(r.trace);
+    out.metrics = r.metrics;
+  } catch (const SimulationDiverged& diverged) {
+    out.failure = RunFailure{.time_s = diverged.time_s(), .leg = diverged.leg(), .message = diverged.what()};
+  }
+  return out;
 }
 
 }  // namespace
@@ -81,16 +89,24 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   for (const tuning::TuningCase& c : tuning_set) result.tuning_cases.push_back(c.name);
   if (!options.gains_dir) result.yardstick = yardstick_of(tuning_set.front());
 
+  // Every gains file is read before anything runs, so that a bad one fails the study at once.
+  std::vector<ControllerStudy> studies;
   for (ControllerKind kind : study_controllers()) {
-    const std::string name(to_string(kind));
     ControllerStudy study{.kind = kind, .gains_source = "hand-picked (scenario)", .gains = nominal.gains};
     if (options.gains_dir) {
-      const std::filesystem::path file = *options.gains_dir / (name + ".yaml");
+      const std::filesystem::path file = *options.gains_dir / (std::string(to_string(kind)) + ".yaml");
       if (std::filesystem::exists(file)) {
         io::load_gains(file.string(), study.gains);
         study.gains_source = "file " + file.string();
       }
-    } else {
+    }
+    studies.push_back(std::move(study));
+  }
+
+  for (ControllerStudy& study : studies) {
+    const ControllerKind kind = study.kind;
+    const std::string name(to_string(kind));
+    if (!options.gains_dir) {
       say(options, "tuning " + name + " (" + std::to_string(budget.tuning) + " evaluations on " +
                        std::to_string(tuning_set.size()) + " cases)");
       study.tuning = tuning::tune_gains(kind, tuning_set, tuning_options(options, *result.yardstick, budget.tuning));

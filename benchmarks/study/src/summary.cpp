@@ -1,5 +1,7 @@
 #include "fsmc/study/summary.hpp"
 
+#include "fsmc/study/figures.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,6 +26,11 @@ RunSummary summarise(const Metrics& m) {
   s.task_rms = m.task_mm.rms;
   s.task_max = m.task_mm.max_abs_error;
   return s;
+}
+
+std::optional<RunSummary> summarise(const ControllerRun& run) {
+  if (run.failure) return std::nullopt;
+  return summarise(run.metrics);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "fsmc/study/summary.hpp"
@@ -23,20 +24,34 @@ const ControllerStudy* find(const StudyResult& r, ControllerKind kind) {
   return nullptr;
 }
 
-RunSummary summary_of(const ControllerStudy& c, std::size_t case_index) { return summarise(c.runs[case_index].metrics); }
+//! The run's summary; a run that diverged has every measure infinite (it is as bad as it gets).
+RunSummary summary_of(const ControllerStudy& c, std::size_t case_index) {
+  if (const auto s = summarise(c.runs[case_index])) return *s;
+  RunSummary infinite;
+  for (const SummaryField& field : summary_fields()) infinite.*field.value = std::numeric_limits<double>::infinity();
+  return infinite;
+}
 
-//! The largest change of any joint reference over the motion, rad.
+//! a / b, undefined (NaN) when the reference b diverged: nothing can be judged against it.
+double ratio(double a, double b) { return std::isinf(b) ? std::numeric_limits<double>::quiet_NaN() : a / b; }
+
+//! The largest change of any joint reference over the motion, rad, from any run that completed.
 double joint_excursion(const StudyResult& r) {
-  const Trace& t = r.controllers.front().runs.front().trace;
-  double excursion = 0.0;
-  for (const LegTrace& leg : t.legs) {
-    const auto [lo, hi] = std::minmax_element(leg.reference.begin(), leg.reference.end());
-    excursion = std::max(excursion, *hi - *lo);
-  }
-  return excursion;
+  for (const ControllerStudy& c : r.controllers)
+    for (const ControllerRun& run : c.runs) {
+      if (run.failure) continue;
+      double excursion = 0.0;
+      for (const LegTrace& leg : run.trace.legs) {
+        const auto [lo, hi] = std::minmax_element(leg.reference.begin(), leg.reference.end());
+        excursion = std::max(excursion, *hi - *lo);
+      }
+      return excursion;
+    }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string num(double x) {
+  if (std::isnan(x)) return "n/a";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", x);
   return buffer;
@@ -66,9 +81,10 @@ std::string others(const ClaimCheck& check) {
 }
 
 std::string best_of(const ClaimCheck& check) {
-  const auto best = std::min_element(check.ratios.begin(), check.ratios.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
-  return best == check.ratios.end() ? "" : best->first + " (" + num(best->second) + ")";
+  const std::pair<std::string, double>* best = nullptr;
+  for (const auto& entry : check.ratios)
+    if (!std::isnan(entry.second) && (!best || entry.second < best->second)) best = &entry;
+  return best ? best->first + " (" + num(best->second) + ")" : "none";
 }
 
 //! "Below the threshold: boundary, fuzzy." or "No controller is below the threshold."
@@ -82,6 +98,9 @@ std::string passing(const ClaimCheck& check) {
 //! The sentences every finding starts with: the fuzzy ratio, the threshold, the judgement, the
 //! others and who passes.
 std::string judgement(const ClaimCheck& check) {
+  if (std::isnan(check.fuzzy_ratio))
+    return "Fuzzy SMC: n/a (a run this measure needs diverged), so the claim cannot be judged for it. The others: " +
+           others(check) + ". " + passing(check);
   return "Fuzzy SMC: " + num(check.fuzzy_ratio) + " against the threshold " + num(check.threshold) + ", so the claim is " +
          (check.supported ? "supported" : "not supported") + ". The others: " + others(check) + "; best: " +
          best_of(check) + ". " + passing(check);
@@ -101,7 +120,7 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   ClaimCheck smooth{.claim = "the output of the fuzzy variable structure controller is smooth, and has no obvious oscillation",
                     .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal case",
                     .threshold = 0.1};
-  rate(r, smooth, [&](const ControllerStudy& c) { return summary_of(c, nominal).chattering / classic_nominal.chattering; });
+  rate(r, smooth, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).chattering, classic_nominal.chattering); });
   {
     const std::size_t sensed = case_index(r, "position_only");
     std::ostringstream f;
@@ -119,13 +138,15 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
                         .measure = "max |e| over the legs relative to the largest joint excursion of the motion (" +
                                    num(excursion) + " rad), nominal case",
                         .threshold = 0.01};
-  rate(r, superposed, [&](const ControllerStudy& c) { return summary_of(c, nominal).joint_max / excursion; });
+  rate(r, superposed, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).joint_max, excursion); });
   {
     std::ostringstream f;
     f << judgement(superposed) << " Fuzzy SMC's worst joint error is " << num(fuzzy_nominal.joint_max) << " rad ("
       << num(fuzzy_nominal.task_max) << " mm at the end point); classic SMC's is " << num(classic_nominal.joint_max)
       << " rad: ";
-    if (fuzzy_nominal.joint_max > classic_nominal.joint_max)
+    if (std::isinf(fuzzy_nominal.joint_max) || std::isinf(classic_nominal.joint_max))
+      f << "one of them diverged on the paper case.";
+    else if (fuzzy_nominal.joint_max > classic_nominal.joint_max)
       f << "classic SMC is " << num(fuzzy_nominal.joint_max / classic_nominal.joint_max)
         << " times as accurate, and pays for it in chattering.";
     else
@@ -139,7 +160,9 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
                        .measure = "max |e| with every disturbance component doubled relative to nominal (a loop whose "
                                   "error is proportional to d gives 2, one invariant to d gives 1)",
                        .threshold = 1.5};
-  rate(r, rejection, [&](const ControllerStudy& c) { return summary_of(c, doubled).joint_max / summary_of(c, nominal).joint_max; });
+  rate(r, rejection, [&](const ControllerStudy& c) {
+    return ratio(summary_of(c, doubled).joint_max, summary_of(c, nominal).joint_max);
+  });
   {
     std::ostringstream f;
     f << judgement(rejection) << " Fuzzy SMC's error grows from " << num(fuzzy_nominal.joint_max) << " to "
@@ -158,11 +181,11 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   ClaimCheck insensitive{.claim = "the change to the object's parameters is insensitive",
                          .measure = "worst max |e| with the controllers' model off by +-20 % relative to nominal",
                          .threshold = 1.5};
-  rate(r, insensitive, [&](const ControllerStudy& c) { return worst_of(c, high, low) / summary_of(c, nominal).joint_max; });
+  rate(r, insensitive, [&](const ControllerStudy& c) { return ratio(worst_of(c, high, low), summary_of(c, nominal).joint_max); });
   {
     std::ostringstream f;
-    f << judgement(insensitive) << " At +-40 % the ratio is " << num(worst_of(*fuzzy, high40, low40) / fuzzy_nominal.joint_max)
-      << " for fuzzy SMC and " << num(worst_of(*classic, high40, low40) / classic_nominal.joint_max)
+    f << judgement(insensitive) << " At +-40 % the ratio is " << num(ratio(worst_of(*fuzzy, high40, low40), fuzzy_nominal.joint_max))
+      << " for fuzzy SMC and " << num(ratio(worst_of(*classic, high40, low40), classic_nominal.joint_max))
       << " for classic SMC. A wrong model spoils the cancellation in u_eq, and what is left acts on S like an extra "
       << "disturbance that grows with the motion's acceleration.";
     insensitive.finding = f.str();

@@ -32,8 +32,10 @@ std::vector<std::string> write_study(const StudyResult& r, const fs::path& out) 
   fs::create_directories(staging / "traces");
   std::vector<std::string> files;
   try {
+    // The figures and traces show the paper case of every controller that completed it.
     std::vector<ControllerRun> nominal;
     for (const ControllerStudy& c : r.controllers) {
+      if (c.runs.front().failure) continue;
       nominal.push_back(c.runs.front());
       const std::string csv = "traces/" + std::string(to_string(c.kind)) + ".csv";
       write_text(staging / csv, io::trace_to_csv(c.runs.front().trace));
@@ -59,7 +61,8 @@ std::vector<std::string> write_study(const StudyResult& r, const fs::path& out) 
         {{"figures/tracking_errors.png", "Tracking error of every limb, every controller"}, tracking_error_figure(nominal)},
         {{"figures/control_u.png", "The command u of limb A1B1C, and a 50 ms zoom that shows chattering"},
          control_figure(nominal, 5.0, 0.05)},
-        {{"figures/sliding_variable.png", "The sliding variable S of limb A1B1C, and the same zoom"},
+        {{"figures/sliding_variable.png", "The sliding variable S of limb A1B1C on each law's own surface (its tuned c0, c1; PID: "
+                                          "classic SMC's), and the same zooms"},
          surface_figure(nominal, 5.0, 0.05)},
         {{"figures/path.png", "The end point's path in the workspace, and its distance from the desired point"},
          path_figure(nominal, r.scenario.geometry)}};

@@ -23,7 +23,8 @@ public:
   SimulationDiverged(const std::string& message, double time_s, int leg)
       : std::runtime_error(message), time_s_(time_s), leg_(leg) {}
   [[nodiscard]] double time_s() const noexcept { return time_s_; }
-  //! 1-based leg number as the paper counts them (A1, A2, A3); 0 for a single-leg run.
+  //! 1-based leg number as the paper counts them (A1, A2, A3); 0 for a single-leg run, or when
+  //! no one leg is to blame (the legs no longer meet at one end point).
   [[nodiscard]] int leg() const noexcept { return leg_; }
 
 private:

@@ -86,7 +86,8 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
 
 //! The whole robot: every leg has the same plant and disturbance (as in the paper) and its own
 //! copy of `controller`. Desired and actual end points are filled from the references and by
-//! forward kinematics.
+//! forward kinematics. Throws SimulationDiverged for a leg that diverges, and (leg 0) when the
+//! legs' angles no longer meet at any end point.
 [[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references,
                                    const ThirdOrderPlant& plant, const Disturbance& disturbance,
                                    const Controller& controller, const SimulationOptions& options);

@@ -6,6 +6,7 @@
 // Units on every axis: s, rad, mm, mm/s, V, rad/s^2.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,20 @@
 
 namespace fsmc::study {
 
-//! One controller's run on one scenario.
+//! Why a run has no trace: it diverged (SimulationDiverged) at time_s on leg (0: no one leg).
+struct RunFailure {
+  double time_s = 0.0;
+  int leg = 0;
+  std::string message;
+};
+
+//! One controller's run on one scenario. A run that diverged keeps only its failure; the figures
+//! take runs that completed.
 struct ControllerRun {
   std::string controller;  //!< "classic", "fuzzy", ...
   Trace trace;
   Metrics metrics;
+  std::optional<RunFailure> failure;
 };
 
 //! Paper Fig. 6: X and Y velocity of the end point, desired and actual per controller (mm/s).

@@ -3,6 +3,7 @@
 // peak |u| the worst leg, chattering the legs' mean. Task-space measures are in mm.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -24,6 +25,10 @@ struct RunSummary {
 };
 
 [[nodiscard]] RunSummary summarise(const Metrics& metrics);
+
+struct ControllerRun;
+//! The summary of a run that completed; empty for one that diverged.
+[[nodiscard]] std::optional<RunSummary> summarise(const ControllerRun& run);
 
 //! One field of RunSummary with its names: the report's tables and results.json both list the
 //! fields from this table, so that neither can forget one.
