@@ -27,6 +27,7 @@ ControllerRun run_with(const std::string& controller, double max_error, double c
 //! Classic and fuzzy on the cases the claims read; `fuzzy_error[case]` and the same for classic.
 StudyResult study_with(const std::vector<double>& classic_error, const std::vector<double>& fuzzy_error) {
   StudyResult r;
+  r.model = r.scenario.plant;
   for (const char* name : {"nominal", "model_+20", "model_-20", "model_+40", "model_-40", "disturbance_x2", "position_only"})
     r.cases.push_back({.name = name});
   ControllerStudy classic{.kind = ControllerKind::classic};
@@ -56,6 +57,8 @@ TEST(CheckClaims, EachClaimIsTheRatioItsMeasureNamesAgainstItsThreshold) {
   EXPECT_DOUBLE_EQ(claims[2].fuzzy_ratio, 2.5);
   EXPECT_FALSE(claims[2].supported);
   EXPECT_THAT(claims[2].finding, HasSubstr("Below the threshold: classic."));
+  // The fuzzy term's reach (hand-picked: output_scale 0.4 V times the centroid at the edge) against D / b0.
+  EXPECT_THAT(claims[2].finding, HasSubstr("against the D / b0 = 0.665 V"));
   // insensitive: the worse of +-20 % over nominal; +-40 % only in the finding
   EXPECT_DOUBLE_EQ(claims[3].fuzzy_ratio, 1.6);
   EXPECT_FALSE(claims[3].supported);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/study/summary.hpp"
 
 namespace fsmc::study {
@@ -165,9 +166,16 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   });
   {
     std::ostringstream f;
+    // The largest push the fuzzy term can give, at the edge of its universe, against the D / b0 a
+    // switching term needs to dominate the nominal disturbance (matched through b0).
+    const FuzzySmc law(r.model, fuzzy->gains.fuzzy);
+    const double reach = std::abs(law.fuzzy_term(10.0 * 3.0 / fuzzy->gains.fuzzy.input_scale));
+    const double needed = r.scenario.disturbance.bound() / r.model.b0;
     f << judgement(rejection) << " Fuzzy SMC's error grows from " << num(fuzzy_nominal.joint_max) << " to "
-      << num(summary_of(*fuzzy, doubled).joint_max) << " rad. The switching gains of classic and boundary-layer SMC are "
-      << "designed for the bound D of the nominal disturbance, which twice d exceeds.";
+      << num(summary_of(*fuzzy, doubled).joint_max) << " rad. Its fuzzy term reaches at most " << num(reach)
+      << " V, against the D / b0 = " << num(needed) << " V a switching term needs to dominate the nominal disturbance"
+      << (reach < needed ? ", so beyond it the law rejects d only through -k S, as a linear loop does." : ".")
+      << " The switching gains of classic and boundary-layer SMC are designed for D, which twice d exceeds.";
     rejection.finding = f.str();
   }
 
