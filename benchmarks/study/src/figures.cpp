@@ -93,7 +93,7 @@ Figure limb_tracking_figure(const std::vector<ControllerRun>& runs, int leg) {
     angle.series.push_back(series("actual theta", run.trace.time_s, l.position, colour_of(run.controller)));
     PlotPanel error{.title = run.controller + " SMC: error e = theta - theta_d", .x_label = "t (s)",
                     .y_label = "e (mrad)"};
-    error.series.push_back(series("e", run.trace.time_s,
+    error.series.push_back(series("", run.trace.time_s,  // the panel title names it
                                   map_samples(l.error.size(), [&](std::size_t k) { return 1e3 * l.error[k]; }),
                                   colour_of(run.controller)));
     angles.push_back(std::move(angle));
