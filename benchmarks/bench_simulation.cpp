@@ -73,7 +73,7 @@ BENCHMARK(BM_ForwardKinematics);
 //! One leg of the paper case, whole run (11.5 s at 1 kHz), per controller.
 void BM_SimulateLeg(benchmark::State& state) {
   const Scenario scenario = Scenario::paper();
-  const auto kind = static_cast<ControllerKind>(state.range(0));
+  const ControllerKind kind = all_controller_kinds[static_cast<std::size_t>(state.range(0))];
   const ReferenceTable references = sample_references(ParallelRobot(scenario.geometry), scenario.motion,
                                                       scenario.simulation.sample_time_s);
   const DiscretePlant plant = DiscretePlant::discretise(scenario.plant, scenario.simulation.sample_time_s);
@@ -92,7 +92,8 @@ void BM_SimulateLeg(benchmark::State& state) {
   state.counters["per_sample"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * samples, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SimulateLeg)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+// One run per controller kind, in the order of all_controller_kinds.
+BENCHMARK(BM_SimulateLeg)->DenseRange(0, static_cast<int>(all_controller_kinds.size()) - 1)->Unit(benchmark::kMicrosecond);
 
 //! The whole paper case as `simulate` runs it: references, three legs, forward kinematics, metrics.
 void BM_RunPaperScenario(benchmark::State& state) {
