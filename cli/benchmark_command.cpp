@@ -56,7 +56,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");
   command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str();
   command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1'000'000'000));
   command->add_flag("--quiet", args->quiet, "No progress, no summary");
   command->callback([args] { run_benchmark(*args); });
 }

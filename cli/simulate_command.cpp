@@ -86,7 +86,7 @@ void add_simulate_command(CLI::App& app) {
   command->add_option("--out", args->out, "Output folder for trace.csv and metrics.json")->required();
   command->add_option("--trace-every", args->trace_every, "Write every N-th sample to trace.csv (long runs)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000'000}));
   command->add_flag("--quiet", args->quiet, "Print nothing on success");
   command->callback([args] { run_simulate(*args); });
 }

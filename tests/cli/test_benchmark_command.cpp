@@ -5,6 +5,9 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_runner.hpp"
 #include "fsmc/core/scenario.hpp"
@@ -95,6 +98,21 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   EXPECT_THAT(bad.err, ::testing::HasSubstr("pid.yaml:3"));
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
   EXPECT_FALSE(fs::exists(folder / "bad"));
+  fs::remove_all(folder);
+}
+
+TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {
+  const fs::path folder = test::scratch_folder("benchmark-bad");
+  for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--tuning-evals -3", "--tuning-evals: Value -3 not in range 0 to 1000000000"},
+           {"--gains-dir " + (folder / "none").string(), "--gains-dir: Directory does not exist"},
+           {"--scenario /etc/hostname", "/etc/hostname: expected a YAML mapping at the top level"}}) {
+    const auto r = test::run_fuzzysmc("benchmark --quick --quiet " + arguments + " --out " + (folder / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << arguments;
+    EXPECT_THAT(r.err, ::testing::HasSubstr(message)) << arguments;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(folder / "out")) << arguments;
+  }
   fs::remove_all(folder);
 }
 

@@ -94,5 +94,15 @@ TEST(SimulateCommand, RejectsAnUnknownControllerAndAMissingFile) {
   EXPECT_FALSE(fs::exists("/tmp/never"));
 }
 
+TEST(SimulateCommand, AZeroTraceStrideIsRefusedInOneLine) {
+  const fs::path out = test::scratch_folder("simulate-stride") / "out";
+  const auto r = test::run_fuzzysmc("simulate --trace-every 0 --quiet --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--trace-every: Value 0 not in range 1 to 1000000000"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(out.parent_path());
+}
+
 }  // namespace
 }  // namespace fsmc
