@@ -10,7 +10,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include "support/scratch_folder.hpp"
 
 namespace fsmc::test {
 
@@ -27,17 +30,9 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-//! A fresh, empty folder under the temporary directory, unique to this process and `name`.
-inline std::filesystem::path scratch_folder(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("fsmc-cli-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
-}
-
 //! `fuzzysmc <arguments>` run from the source folder (so scenarios/ paths work).
 inline CommandResult run_fuzzysmc(const std::string& arguments) {
-  const auto scratch = scratch_folder("capture");
+  const ScratchFolder scratch("capture");
   const std::string command = "cd '" FSMC_SOURCE_DIR "' && '" FSMC_EXECUTABLE "' " + arguments + " >'" +
                               (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "'";
   const int status = std::system(command.c_str());
@@ -45,7 +40,6 @@ inline CommandResult run_fuzzysmc(const std::string& arguments) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(scratch / "out");
   r.err = slurp(scratch / "err");
-  std::filesystem::remove_all(scratch);
   return r;
 }
 

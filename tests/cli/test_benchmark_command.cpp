@@ -18,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
-  const fs::path out = test::scratch_folder("benchmark") / "study";
+  const test::ScratchFolder scratch("benchmark");
+  const fs::path out = scratch / "study";
   const auto r = test::run_fuzzysmc("benchmark --quick --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (ControllerKind kind : all_controller_kinds)
@@ -58,11 +59,10 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   const std::string report = test::slurp(out / "report.md");
   for (const auto& entry : fs::directory_iterator(out / "figures"))
     EXPECT_NE(report.find("](figures/" + entry.path().filename().string() + ")"), std::string::npos) << entry.path();
-  fs::remove_all(out.parent_path());
 }
 
 TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) {
-  const fs::path folder = test::scratch_folder("benchmark-gains");
+  const test::ScratchFolder folder("benchmark-gains");
   fs::create_directories(folder / "gains");
   std::ofstream(folder / "gains" / "boundary.yaml") << "controllers:\n  boundary:\n    surface: {c0: 20000, c1: 250}\n"
                                                        "    k: 0.1\n    epsilon: 0.1\n    disturbance_bound: 2000\n"
@@ -98,11 +98,10 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   EXPECT_THAT(bad.err, ::testing::HasSubstr("pid.yaml:3"));
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
   EXPECT_FALSE(fs::exists(folder / "bad"));
-  fs::remove_all(folder);
 }
 
 TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {
-  const fs::path folder = test::scratch_folder("benchmark-bad");
+  const test::ScratchFolder folder("benchmark-bad");
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
            {"--tuning-evals -3", "--tuning-evals: Value -3 not in range 0 to 1000000000"},
            {"--gains-dir " + (folder / "none").string(), "--gains-dir: Directory does not exist"},
@@ -113,17 +112,15 @@ TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(folder / "out")) << arguments;
   }
-  fs::remove_all(folder);
 }
 
 TEST(BenchmarkCommand, TheSameSeedGivesTheSameResults) {
-  const fs::path folder = test::scratch_folder("benchmark-seed");
+  const test::ScratchFolder folder("benchmark-seed");
   const auto a = test::run_fuzzysmc("benchmark --quick --quiet --tuning-evals 15 --out " + (folder / "a").string());
   const auto b = test::run_fuzzysmc("benchmark --quick --quiet --tuning-evals 15 --out " + (folder / "b").string());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(test::slurp(folder / "a" / "results.json"), test::slurp(folder / "b" / "results.json"));
-  fs::remove_all(folder);
 }
 
 }  // namespace

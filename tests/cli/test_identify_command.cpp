@@ -29,7 +29,7 @@ TEST(IdentifyCommand, HelpListsItsModesAndOptions) {
 }
 
 TEST(IdentifyCommand, FitsTheSampleWritesAPlantSimulateAcceptsAndAFigure) {
-  const fs::path folder = test::scratch_folder("identify-fit");
+  const test::ScratchFolder folder("identify-fit");
   const fs::path model = folder / "model.yaml", png = folder / "fit.png";
   const auto r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --out " + model.string() + " --plot " +
                                     png.string());
@@ -46,7 +46,6 @@ TEST(IdentifyCommand, FitsTheSampleWritesAPlantSimulateAcceptsAndAFigure) {
                                       model.string() + " --quiet --out " + (folder / "sim").string());
   EXPECT_EQ(sim.exit_code, 0) << sim.err;
   EXPECT_TRUE(fs::exists(folder / "sim" / "metrics.json"));
-  fs::remove_all(folder);
 }
 
 TEST(IdentifyCommand, JsonCarriesTheFitItsUncertaintyAndTheSolver) {
@@ -71,7 +70,7 @@ TEST(IdentifyCommand, RobustAloneMeansHuber) {
 }
 
 TEST(IdentifyCommand, TheSampleIsReproducibleFromItsOwnCommand) {
-  const fs::path folder = test::scratch_folder("identify-sample");
+  const test::ScratchFolder folder("identify-sample");
   const fs::path again = folder / "servo-step.csv";
   const auto r = test::run_fuzzysmc("identify --make-sample " + again.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -83,7 +82,6 @@ TEST(IdentifyCommand, TheSampleIsReproducibleFromItsOwnCommand) {
   const auto other = test::run_fuzzysmc("identify --make-sample " + again.string() + " --noise-seed 2");
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_NE(data_lines(test::slurp(again)), data_lines(shipped));
-  fs::remove_all(folder);
 }
 
 TEST(IdentifyCommand, MotorModeSetsTheFitsBesideTheFormula) {
@@ -100,7 +98,7 @@ TEST(IdentifyCommand, MotorModeSetsTheFitsBesideTheFormula) {
 }
 
 TEST(IdentifyCommand, MotorExtrasComeFromTheMotorFile) {
-  const fs::path folder = test::scratch_folder("identify-motor");
+  const test::ScratchFolder folder("identify-motor");
   const std::string motor = test::variant_of_paper(folder, "motor.yaml",
                                                    {{"k_e: 3.41 ", "k_e: 3.41\nmotor_extras: {viscous_friction: 0.8}\n#"}});
   const auto j = nlohmann::json::parse(test::run_fuzzysmc("identify --motor " + motor + " --json").out);
@@ -110,7 +108,6 @@ TEST(IdentifyCommand, MotorExtrasComeFromTheMotorFile) {
   const auto r = test::run_fuzzysmc("identify --motor " + bad);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, ContainsRegex(R"(bad\.yaml:[0-9]+: motor_extras\.viscous: unknown key)"));
-  fs::remove_all(folder);
 }
 
 TEST(IdentifyCommand, DesignPredictsTheStandardErrorsOfAPlannedExperiment) {
@@ -128,7 +125,7 @@ TEST(IdentifyCommand, DesignPredictsTheStandardErrorsOfAPlannedExperiment) {
 }
 
 TEST(IdentifyCommand, ASolverThatDoesNotConvergeExitsThreeAndWritesNothing) {
-  const fs::path folder = test::scratch_folder("identify-noconv");
+  const test::ScratchFolder folder("identify-noconv");
   const fs::path model = folder / "out" / "model.yaml";
   const auto r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --max-iterations 1 --out " + model.string());
   EXPECT_EQ(r.exit_code, 3);
@@ -136,7 +133,6 @@ TEST(IdentifyCommand, ASolverThatDoesNotConvergeExitsThreeAndWritesNothing) {
   EXPECT_THAT(r.err, HasSubstr("did not converge"));
   EXPECT_THAT(r.err, HasSubstr("Maximum number of iterations"));
   EXPECT_FALSE(fs::exists(model));
-  fs::remove_all(folder);
 }
 
 struct BadCsv {
@@ -157,7 +153,7 @@ std::string replace_row(std::string text, std::size_t row, const std::string& re
 class IdentifyCommandBadCsv : public ::testing::TestWithParam<BadCsv> {};
 
 TEST_P(IdentifyCommandBadCsv, FailsWithOneLineNamingFileLineAndColumnExitTwoAndNoOutput) {
-  const fs::path folder = test::scratch_folder(std::string("identify-") + GetParam().name);
+  const test::ScratchFolder folder(std::string("identify-") + GetParam().name);
   const fs::path csv = folder / "bad.csv", model = folder / "model.yaml";
   std::ofstream(csv) << GetParam().edit(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"));
   const auto r = test::run_fuzzysmc("identify --data " + csv.string() + " --out " + model.string());
@@ -166,7 +162,6 @@ TEST_P(IdentifyCommandBadCsv, FailsWithOneLineNamingFileLineAndColumnExitTwoAndN
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + csv.string() + ":"));
   EXPECT_THAT(r.err, ContainsRegex(GetParam().message));
   EXPECT_FALSE(fs::exists(model));
-  fs::remove_all(folder);
 }
 
 // The sample's header is line 5; data row k is line k + 6.

@@ -21,7 +21,8 @@ TEST(SimulateCommand, HelpListsItsOptions) {
 }
 
 TEST(SimulateCommand, WritesTheTraceAndTheMetricsOfThePaperCase) {
-  const fs::path out = test::scratch_folder("simulate") / "fuzzy";
+  const test::ScratchFolder scratch("simulate");
+  const fs::path out = scratch / "fuzzy";
   const auto r = test::run_fuzzysmc("simulate --scenario scenarios/paper.yaml --controller fuzzy --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("leg 3"));
@@ -37,7 +38,6 @@ TEST(SimulateCommand, WritesTheTraceAndTheMetricsOfThePaperCase) {
   const std::string csv = test::slurp(out / "trace.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3 * 11501 + 1);
   EXPECT_THAT(csv, StartsWith("t_s,leg,theta_d_rad,theta_rad,e_rad,s,u_v,x_d_mm,y_d_mm,x_mm,y_mm\n"));
-  fs::remove_all(out.parent_path());
 }
 
 struct BadInput {
@@ -52,7 +52,7 @@ class SimulateCommandBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(SimulateCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
   const BadInput& bad = GetParam();
-  const fs::path folder = test::scratch_folder(bad.name);
+  const test::ScratchFolder folder(bad.name);
   const std::string file = test::variant_of_paper(folder, "bad.yaml", bad.edits);
   const fs::path out = folder / "out";
   const auto r = test::run_fuzzysmc("simulate --scenario " + file + " --controller classic --out " + out.string());
@@ -61,7 +61,6 @@ TEST_P(SimulateCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
   EXPECT_THAT(r.err, ContainsRegex(bad.message));
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + file + ":")) << "the message does not name the file";
   EXPECT_FALSE(fs::exists(out)) << "output written for a failed run";
-  fs::remove_all(folder);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -95,13 +94,13 @@ TEST(SimulateCommand, RejectsAnUnknownControllerAndAMissingFile) {
 }
 
 TEST(SimulateCommand, AZeroTraceStrideIsRefusedInOneLine) {
-  const fs::path out = test::scratch_folder("simulate-stride") / "out";
+  const test::ScratchFolder scratch("simulate-stride");
+  const fs::path out = scratch / "out";
   const auto r = test::run_fuzzysmc("simulate --trace-every 0 --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--trace-every: Value 0 not in range 1 to 1000000000"));
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out));
-  fs::remove_all(out.parent_path());
 }
 
 }  // namespace

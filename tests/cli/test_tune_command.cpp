@@ -35,7 +35,7 @@ TEST(TuneCommand, HelpListsItsOptions) {
 }
 
 TEST(TuneCommand, WritesGainsThatSimulateReadsBackToTheReportedCost) {
-  const fs::path folder = test::scratch_folder("tune");
+  const test::ScratchFolder folder("tune");
   const std::string scenario = short_scenario(folder);
   const fs::path out = folder / "tuned";
   const auto r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller boundary --max-evals 60 --seed 3 --out " +
@@ -65,11 +65,10 @@ TEST(TuneCommand, WritesGainsThatSimulateReadsBackToTheReportedCost) {
   double iae = 0.0;
   for (const auto& leg : metrics["legs"]) iae += leg["iae"].get<double>();
   EXPECT_DOUBLE_EQ(iae / 3.0, result["best"]["cases"][0]["error"].get<double>());
-  fs::remove_all(folder);
 }
 
 TEST(TuneCommand, TunesOnTheRobustSetAndAgainstAHardGoal) {
-  const fs::path folder = test::scratch_folder("tune-robust");
+  const test::ScratchFolder folder("tune-robust");
   const std::string scenario = short_scenario(folder);
   auto r = test::run_fuzzysmc("tune --scenario " + scenario + " --controller pid --robust --aggregate worst --max-evals 15 --quiet --out " +
                               (folder / "robust").string());
@@ -89,11 +88,10 @@ TEST(TuneCommand, TunesOnTheRobustSetAndAgainstAHardGoal) {
   EXPECT_EQ(result["search"]["local_algorithm"], "cobyla");
   EXPECT_TRUE(result["best"]["feasible"].get<bool>());
   EXPECT_LE(result["best"]["max_abs_error"].get<double>(), 1e-4 * (1 + 1e-6));
-  fs::remove_all(folder);
 }
 
 TEST(TuneCommand, StartsFromAGainsFileOnAnotherPlant) {
-  const fs::path folder = test::scratch_folder("tune-start");
+  const test::ScratchFolder folder("tune-start");
   const std::string scenario = short_scenario(folder);
   std::ofstream(folder / "start.yaml") << "controllers:\n  pid: {kp: 2000, ki: 20000, kd: 1}\n";
   std::ofstream(folder / "plant.yaml") << "plant: {a0: 0, a1: 130000, a2: 480, b0: 3100}\n";
@@ -107,11 +105,10 @@ TEST(TuneCommand, StartsFromAGainsFileOnAnotherPlant) {
   EXPECT_EQ(result["parameters"][2]["fixed"], true);
   EXPECT_EQ(result["parameters"][2]["best"], 1.0);
   EXPECT_EQ(result["start"]["cost"], 1.1);
-  fs::remove_all(folder);
 }
 
 TEST(TuneCommand, SweepsTheParetoFront) {
-  const fs::path folder = test::scratch_folder("tune-pareto");
+  const test::ScratchFolder folder("tune-pareto");
   const std::string scenario = short_scenario(folder);
   const fs::path out = folder / "pareto";
   const auto r = test::run_fuzzysmc("tune --pareto --pareto-points 3 --scenario " + scenario +
@@ -128,11 +125,10 @@ TEST(TuneCommand, SweepsTheParetoFront) {
     const std::string png = test::slurp(out / "pareto.png");
     EXPECT_THAT(png, StartsWith("\x89PNG"));
   }
-  fs::remove_all(folder);
 }
 
 TEST(TuneCommand, StopsOnSigintAndStillWritesTheBestSoFar) {
-  const fs::path folder = test::scratch_folder("tune-sigint");
+  const test::ScratchFolder folder("tune-sigint");
   const fs::path out = folder / "out";
   // A budget that would take minutes; the signal comes once the search has reported progress.
   const std::string script = "cd '" FSMC_SOURCE_DIR "' && ('" FSMC_EXECUTABLE "' tune --controller fuzzy --max-evals 100000 --out '" +
@@ -147,7 +143,6 @@ TEST(TuneCommand, StopsOnSigintAndStillWritesTheBestSoFar) {
   EXPECT_LT(result["evaluations"].get<int>(), 100000);
   EXPECT_TRUE(fs::exists(out / "gains.yaml"));
   EXPECT_TRUE(fs::exists(out / "history.csv"));
-  fs::remove_all(folder);
 }
 
 struct BadInput {
@@ -162,14 +157,14 @@ class TuneCommandBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(TuneCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
   const BadInput& bad = GetParam();
-  const fs::path out = test::scratch_folder(bad.name) / "out";
+  const test::ScratchFolder scratch(bad.name);
+  const fs::path out = scratch / "out";
   const auto r = test::run_fuzzysmc(std::string("tune ") + bad.arguments + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: "));
   EXPECT_THAT(r.err, ContainsRegex(bad.message));
   EXPECT_FALSE(fs::exists(out)) << "output written for a failed run";
-  fs::remove_all(out.parent_path());
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,25 +1,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/text_file.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fsmc::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("fsmc-plot-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
 
 Figure two_panels() {
   PlotSeries sine{.title = "sin(t)"};
@@ -38,7 +30,7 @@ Figure two_panels() {
 
 TEST(RenderPng, WritesAPngImage) {
   ASSERT_TRUE(gnuplot_available()) << "scripts/setup.sh installs gnuplot-nox";
-  const fs::path dir = fresh_folder("ok");
+  const test::ScratchFolder dir("plot-ok");
   render_png(two_panels(), dir / "figure.png");
   const std::string bytes = read_text_file((dir / "figure.png").string());
   ASSERT_GT(bytes.size(), 1000u);
@@ -46,35 +38,31 @@ TEST(RenderPng, WritesAPngImage) {
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1u) << "a partial file was left behind";
-  fs::remove_all(dir);
 }
 
 TEST(RenderPng, MismatchedSeriesFailWithoutWritingAFile) {
-  const fs::path dir = fresh_folder("bad");
+  const test::ScratchFolder dir("plot-bad");
   Figure figure = two_panels();
   figure.panels[0].series[0].y.pop_back();
   EXPECT_THAT([&] { render_png(figure, dir / "figure.png"); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("sin(t)")));
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 TEST(RenderPng, AGnuplotErrorIsReportedAndLeavesNoFile) {
-  const fs::path dir = fresh_folder("gnuplot-error");
+  const test::ScratchFolder dir("plot-gnuplot-error");
   Figure figure = two_panels();
   figure.panels[0].legend_position = "nowhere at all";  // not a gnuplot key position
   EXPECT_THAT([&] { render_png(figure, dir / "figure.png"); },
               ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("gnuplot failed")));
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 TEST(RenderPng, AnEmptyPanelStillRenders) {
-  const fs::path dir = fresh_folder("empty");
+  const test::ScratchFolder dir("plot-empty");
   Figure figure{.title = "nothing yet", .panels = {PlotPanel{.title = "empty", .x_label = "x", .y_label = "y"}}};
   render_png(figure, dir / "empty.png");
   EXPECT_TRUE(fs::exists(dir / "empty.png"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,14 +1,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "fsmc/core/scenario.hpp"
 #include "fsmc/study/figures.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace fsmc::study {
 namespace {
@@ -58,8 +57,7 @@ TEST(StudyFigures, EveryFigureHasLabelledAxesWithUnitsAndRenders) {
       path_figure(runs, paper.geometry),
       fuzzy_map_figure(paper.gains.fuzzy, paper.gains.classic, paper.plant.b0),
       pareto_figure({{.controller = "fuzzy", .error = {1e-3, 2e-3, 4e-3}, .chattering = {10, 3, 1}}}, "iae (rad s)")};
-  const fs::path dir = fs::temp_directory_path() / ("fsmc-study-figures-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::ScratchFolder dir("study-figures");
   int index = 0;
   for (const io::Figure& figure : figures) {
     expect_readable(figure);
@@ -67,7 +65,6 @@ TEST(StudyFigures, EveryFigureHasLabelledAxesWithUnitsAndRenders) {
     io::render_png(figure, png);
     EXPECT_GT(fs::file_size(png), 5000u) << figure.title;
   }
-  fs::remove_all(dir);
 }
 
 TEST(StudyFigures, LimbFigurePutsTheRunsSideBySideWithTheirErrorsBelow) {
