@@ -21,6 +21,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "pareto_figure.hpp"
+#include "tuning_json.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/io/gains_yaml.hpp"
@@ -200,129 +202,9 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   return s;
 }
 
-// ---- results -> files ---------------------------------------------------------------------------
-
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-json to_json(const Evaluation& e) {
-  json cases = json::array();
-  for (const CaseCost& c : e.cases) {
-    json j = {{"cost", c.cost}, {"error", c.error}, {"chattering_v_s", c.chattering},
-              {"saturated_fraction", c.saturated_fraction}, {"max_abs_error", c.max_abs_error},
-              {"peak_u_v", c.peak_u}, {"diverged", c.diverged}};
-    if (c.diverged) j["divergence"] = c.divergence;
-    cases.push_back(std::move(j));
-  }
-  return {{"cost", e.cost}, {"error_ratio", e.error_ratio}, {"chatter_ratio", e.chatter_ratio},
-          {"error_term", e.error_term}, {"chatter_term", e.chatter_term}, {"penalty", e.penalty},
-          {"max_abs_error", e.max_abs_error}, {"peak_u_v", e.peak_u}, {"constraints", e.constraints},
-          {"diverged", e.diverged}, {"feasible", e.feasible}, {"cases", std::move(cases)}};
-}
-
-json to_json(const TuningResult& r, const std::vector<std::string>& case_names) {
-  json parameters = json::array();
-  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
-    const Parameter& p = r.parameters[i];
-    parameters.push_back({{"name", p.name}, {"unit", p.unit}, {"lower", p.lower}, {"upper", p.upper},
-                          {"scale", std::string(to_string(p.scale))}, {"fixed", p.fixed}, {"given", p.given},
-                          {"start", p.start}, {"best", r.best_values[i]}});
-  }
-  json stages = json::array();
-  for (const SearchStage& s : r.stages)
-    stages.push_back({{"name", s.name}, {"algorithm", std::string(to_string(s.algorithm))},
-                      {"augmented_lagrangian", s.augmented_lagrangian}, {"evaluations", s.evaluations},
-                      {"nlopt_result", s.nlopt_result}, {"nlopt_result_name", s.nlopt_result_name},
-                      {"nlopt_message", s.nlopt_message}, {"best_cost", s.best_cost}, {"time_s", s.time_s}});
-  const ObjectiveOptions& o = r.objective;
-  const SearchOptions& s = r.search;
-  return {{"controller", std::string(to_string(r.kind))},
-          {"cases", case_names},
-          {"parameters", std::move(parameters)},
-          {"objective",
-           {{"measure", std::string(to_string(o.measure))}, {"space", std::string(to_string(o.space))},
-            {"error_weight", o.error_weight}, {"chatter_weight", o.chatter_weight},
-            {"saturation_weight", o.saturation_weight}, {"divergence_cost", o.divergence_cost},
-            {"aggregation", std::string(to_string(o.aggregation))}, {"max_error", optional_number(o.max_error)},
-            {"max_u_v", optional_number(o.max_u_v)}, {"error_reference", r.error_reference},
-            {"chatter_reference_v_s", r.chatter_reference}}},
-          {"search",
-           {{"global_algorithm", std::string(to_string(s.global_algorithm))},
-            {"local_algorithm", std::string(to_string(s.local_algorithm))}, {"max_evaluations", s.max_evaluations},
-            {"max_time_s", std::isfinite(s.max_time_s) ? json(s.max_time_s) : json(nullptr)},
-            {"global_share", s.global_share}, {"seed", s.seed}, {"starts", s.starts}, {"population", s.population},
-            {"x_tolerance", s.x_tolerance}, {"f_tolerance", s.f_tolerance}, {"threads", r.threads}}},
-          {"start", to_json(r.start)},
-          {"best", to_json(r.best)},
-          {"evaluations", r.evaluations},
-          {"time_s", r.time_s},
-          {"termination", std::string(to_string(r.termination))},
-          {"message", r.message},
-          {"nlopt_result", r.nlopt_result},
-          {"nlopt_result_name", r.nlopt_result_name},
-          {"stages", std::move(stages)}};
-}
-
 std::string gains_comment(const TuneArguments& a, const std::string& what) {
   return "fuzzysmc tune --controller " + a.controller + " --scenario " + a.scenario + (a.robust ? " --robust" : "") +
          "\n" + what;
-}
-
-//! The figure as PNG bytes, drawn in a private folder so that only StagedOutput writes into DIR.
-std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& title) {
-  if (!io::gnuplot_available()) {
-    std::cerr << "fuzzysmc: gnuplot is not on the PATH: pareto.png is not drawn (the CSV files are written)\n";
-    return std::nullopt;
-  }
-  io::PlotSeries all{.title = "every evaluation", .style = io::SeriesStyle::points, .line_width = 1.0, .color = "#b0b0b0"};
-  for (const auto& p : r.all_points) {
-    all.x.push_back(p[0]);
-    all.y.push_back(p[1]);
-  }
-  io::PlotSeries front{.title = "non-dominated evaluations", .style = io::SeriesStyle::lines_points, .color = "#1f77b4"};
-  for (const FrontPoint& f : r.front) {
-    front.x.push_back(f.error_ratio);
-    front.y.push_back(f.chatter_ratio);
-  }
-  io::PlotSeries sweep{.title = "optimum of each chatter weight", .style = io::SeriesStyle::points, .color = "#d62728"};
-  for (const ParetoPoint& p : r.points) {
-    sweep.x.push_back(p.error_ratio);
-    sweep.y.push_back(p.chatter_ratio);
-  }
-  io::PlotSeries start{.title = "starting gains", .x = {r.start_error_ratio}, .y = {r.start_chatter_ratio},
-                       .style = io::SeriesStyle::points, .color = "black"};
-  // Frame the front, the sweep and the start; far-off evaluations (limit cycles) fall outside.
-  double x_lo = r.start_error_ratio, x_hi = x_lo, y_lo = r.start_chatter_ratio, y_hi = y_lo;
-  for (const io::PlotSeries* series : {&front, &sweep})
-    for (std::size_t i = 0; i < series->x.size(); ++i) {
-      x_lo = std::min(x_lo, series->x[i]);
-      x_hi = std::max(x_hi, series->x[i]);
-      y_lo = std::min(y_lo, series->y[i]);
-      y_hi = std::max(y_hi, series->y[i]);
-    }
-  const io::Figure figure{.title = title,
-                          .panels = {{.title = "tracking error against chattering (both relative to the starting gains)",
-                                      .x_label = "E / E_ref",
-                                      .y_label = "C / C_ref (chattering, total variation of u per second)",
-                                      .series = {all, front, sweep, start},
-                                      .log_x = true,
-                                      .log_y = true,
-                                      .x_range = std::pair{x_lo / 2.0, x_hi * 2.0},
-                                      .y_range = std::pair{y_lo / 2.0, y_hi * 2.0}}},
-                          .width_px = 1000,
-                          .height_px = 750};
-  std::string folder = (std::filesystem::temp_directory_path() / "fsmc-pareto-XXXXXX").string();
-  if (::mkdtemp(folder.data()) == nullptr) throw std::runtime_error("pareto: cannot create a temporary folder");
-  const std::filesystem::path png = std::filesystem::path(folder) / "pareto.png";
-  std::string bytes;
-  try {
-    io::render_png(figure, png);
-    bytes = io::read_text_file(png.string());
-  } catch (...) {
-    std::filesystem::remove_all(folder);
-    throw;
-  }
-  std::filesystem::remove_all(folder);
-  return bytes;
 }
 
 void run_pareto(const TuneArguments& a, Setup& s) {
@@ -393,7 +275,7 @@ void run_tune(const TuneArguments& a, const CLI::App& command) {
                   r.evaluations, r.time_s, r.message.c_str());
     io::StagedOutput output(a.out);
     output.add("gains.yaml", io::gains_to_yaml(r.best_gains, std::array{s.kind}, gains_comment(a, line)));
-    json result = to_json(r, names);
+    json result = tuning_result_json(r, names);
     result["scenario"] = s.scenario.name;
     result["scenario_file"] = a.scenario;
     output.add("result.json", result.dump(2) + "\n");
