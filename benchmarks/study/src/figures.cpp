@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
+
+#include "printed.hpp"
 
 namespace fsmc::study {
 
@@ -231,9 +232,7 @@ Figure fuzzy_map_figure(const FuzzySmcGains& fuzzy, const ClassicSmcGains& class
     classic_term.y.push_back(-switching * (s > 0 ? 1.0 : (s < 0 ? -1.0 : 0.0)));
   }
   map.series = {fuzzy_term, classic_term};
-  char alpha[32];
-  std::snprintf(alpha, sizeof alpha, "%.3g", fuzzy.spread_alpha);
-  return Figure{.title = std::string("The diagonal fuzzy controller (spread alpha = ") + alpha + ")",
+  return Figure{.title = "The diagonal fuzzy controller (spread alpha = " + detail::printed(fuzzy.spread_alpha, "%.3g") + ")",
                 .panels = {membership_panel(flc.input(), "input S: SMB ... SPB", "S (normalised: input_scale S)"),
                            membership_panel(flc.output(), "output U: UMB ... UPB", "U (normalised: u_fuzz / output_scale)"), map},
                 .columns = 1, .width_px = 1100, .height_px = 1100};

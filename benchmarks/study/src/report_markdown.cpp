@@ -2,25 +2,17 @@
 // says how it was measured, never what it should be.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
 
 #include "fsmc/study/summary.hpp"
+#include "printed.hpp"
 #include "report_parts.hpp"
 
 namespace fsmc::study::detail {
 
 namespace {
-
-std::string number(double x, const char* format = "%.4g") {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, x);
-  return buffer;
-}
-
-std::string name_of(ControllerKind kind) { return std::string(to_string(kind)); }
 
 //! "| a | b |\n|---|---|\n"
 std::string table_head(const std::vector<std::string>& columns) {
@@ -32,16 +24,16 @@ std::string table_head(const std::vector<std::string>& columns) {
   return head + "\n" + rule + "\n";
 }
 
-//! The value and, when there is a nominal value to compare with, its change: "1.2e-4 (+35 %)".
-std::string with_change(double value, const std::optional<RunSummary>& nominal, double RunSummary::*member) {
-  std::string text = number(value);
-  if (nominal && (*nominal).*member != 0.0) text += " (" + number(100.0 * (value / (*nominal).*member - 1.0), "%+.0f") + " %)";
+//! The value and, when there is a nominal value to compare with (not 0), its change: "1.2e-4 (+35 %)".
+std::string with_change(double value, double nominal) {
+  std::string text = printed(value);
+  if (nominal != 0.0) text += " (" + printed(100.0 * (value / nominal - 1.0), "%+.0f") + " %)";
   return text;
 }
 
 //! "diverged at t = 3.2 s (leg 2)"
 std::string diverged(const RunFailure& failure) {
-  return "diverged at t = " + number(failure.time_s, "%.3g") + " s" +
+  return "diverged at t = " + printed(failure.time_s, "%.3g") + " s" +
          (failure.leg > 0 ? " (leg " + std::to_string(failure.leg) + ")" : std::string(" (legs apart)"));
 }
 
@@ -55,7 +47,7 @@ std::string metric_cells(const ControllerRun& run, const std::optional<RunSummar
   }
   const RunSummary s = summarise(run.metrics);
   for (const SummaryField& field : summary_fields())
-    cells += " " + (nominal ? with_change(s.*field.value, nominal, field.value) : number(s.*field.value)) + " |";
+    cells += " " + with_change(s.*field.value, nominal ? (*nominal).*field.value : 0.0) + " |";
   return cells;
 }
 
@@ -65,18 +57,18 @@ void plant_section(std::ostringstream& md, const StudyResult& r) {
         "back-EMF included), beside the analytic reduction of the paper's formula. The controllers, and the observer of "
         "the position-only case, use the PRBS fit; the simulated plant is the formula's.\n\n"
      << table_head({"plant", "a0", "a1", "a2", "b0", "fit to its record (%)", "formula's fit (%)"}) << "| formula | "
-     << number(f.a0) << " | " << number(f.a1, "%.7g") << " | " << number(f.a2, "%.7g") << " | " << number(f.b0, "%.7g")
+     << printed(f.a0) << " | " << printed(f.a1, "%.7g") << " | " << printed(f.a2, "%.7g") << " | " << printed(f.b0, "%.7g")
      << " | | |\n";
   for (const MotorExperimentFit& fit : r.identification.fits)
-    md << "| " << fit.experiment << " fit | " << number(fit.result.plant.a0) << " | " << number(fit.result.plant.a1, "%.7g")
-       << " | " << number(fit.result.plant.a2, "%.7g") << " | " << number(fit.result.plant.b0, "%.7g") << " | "
-       << number(fit.result.fit_percent, "%.6f") << " | " << number(fit.formula_fit_percent, "%.6f") << " |\n";
+    md << "| " << fit.experiment << " fit | " << printed(fit.result.plant.a0) << " | " << printed(fit.result.plant.a1, "%.7g")
+       << " | " << printed(fit.result.plant.a2, "%.7g") << " | " << printed(fit.result.plant.b0, "%.7g") << " | "
+       << printed(fit.result.fit_percent, "%.6f") << " | " << printed(fit.formula_fit_percent, "%.6f") << " |\n";
   // How far the fits are from the formula, coefficient by coefficient (a0 = 0 is fixed).
   double largest = 0.0;
   for (const MotorExperimentFit& fit : r.identification.fits)
     for (auto [fitted, exact] : {std::pair{fit.result.plant.a1, f.a1}, {fit.result.plant.a2, f.a2}, {fit.result.plant.b0, f.b0}})
       largest = std::max(largest, std::abs(fitted / exact - 1.0));
-  md << "\nThe fits differ from the formula by at most " << number(100.0 * largest, "%.2g") << " % in any coefficient. ";
+  md << "\nThe fits differ from the formula by at most " << printed(100.0 * largest, "%.2g") << " % in any coefficient. ";
   if (largest < 1e-6)
     md << "That is expected here: with its extras (friction, a voltage limit) off, the full-order model is itself of "
           "third order (angle, speed, current), so the identification confirms the formula rather than corrects it; "
@@ -91,11 +83,11 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
     for (const std::string& c : r.tuning_cases) cases += (cases.empty() ? "`" : ", `") + c + "`";
     const Yardstick& y = *r.yardstick;
     md << "Every controller is tuned with the same objective, the same robust set and the same budget. The objective "
-          "is the mean over the cases " << cases << " of J = iae / E_ref + " << number(y.chatter_weight)
-       << " chattering / C_ref + " << number(y.saturation_weight)
-       << " (share of samples at the actuator limit), with one yardstick for all: E_ref = " << number(y.error)
-       << " rad s and C_ref = " << number(y.chattering) << " V/s are the iae and chattering of the paper's own design ("
-       << y.controller << ") on the nominal case, so the paper's design costs " << number(1.0 + y.chatter_weight)
+          "is the mean over the cases " << cases << " of J = iae / E_ref + " << printed(y.chatter_weight)
+       << " chattering / C_ref + " << printed(y.saturation_weight)
+       << " (share of samples at the actuator limit), with one yardstick for all: E_ref = " << printed(y.error)
+       << " rad s and C_ref = " << printed(y.chattering) << " V/s are the iae and chattering of the paper's own design ("
+       << y.controller << ") on the nominal case, so the paper's design costs " << printed(1.0 + y.chatter_weight)
        << " there. Budget: " << r.budget.tuning
        << " evaluations per controller (a global search, then a local one), seed " << r.seed << "; each Pareto point "
        << r.budget.pareto << " more.\n\n";
@@ -106,9 +98,9 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
   for (const ControllerStudy& c : r.controllers) {
     md << "| " << name_of(c.kind) << " | " << c.gains_source << " | ";
     if (c.tuning) {
-      md << c.tuning->evaluations << " | " << number(c.tuning->start.cost) << " | " << number(c.tuning->best.cost) << " | ";
+      md << c.tuning->evaluations << " | " << printed(c.tuning->start.cost) << " | " << printed(c.tuning->best.cost) << " | ";
       for (std::size_t i = 0; i < c.tuning->parameters.size(); ++i)
-        md << (i ? ", " : "") << c.tuning->parameters[i].name << " = " << number(c.tuning->best_values[i]);
+        md << (i ? ", " : "") << c.tuning->parameters[i].name << " = " << printed(c.tuning->best_values[i]);
     } else {
       md << " | | | ";
     }
@@ -151,7 +143,7 @@ void robustness_section(std::ostringstream& md, const StudyResult& r) {
     for (const ControllerStudy& c : r.controllers) {
       const auto run = summarise(c.runs[k]);
       const auto nominal = summarise(c.runs.front());
-      md << " " << (!run ? "diverged" : !nominal ? "-" : number(run->joint_max / nominal->joint_max, "%.3g")) << " |";
+      md << " " << (!run ? "diverged" : !nominal ? "-" : printed(run->joint_max / nominal->joint_max, "%.3g")) << " |";
     }
     md << "\n";
   }
@@ -191,10 +183,10 @@ void verdict_section(std::ostringstream& md, const StudyResult& r, const std::ve
     }
     std::stable_sort(ranking.begin(), ranking.end(), [](const Ranked& a, const Ranked& b) { return a.cost < b.cost; });
     md << "Overall, by the tuning's own objective on the paper case (lower is better; the paper's hand-picked design "
-          "costs " << number(1.0 + y.chatter_weight) << "): ";
+          "costs " << printed(1.0 + y.chatter_weight) << "): ";
     for (std::size_t i = 0; i < ranking.size(); ++i)
       md << (i ? ", " : "") << ranking[i].name << " "
-         << (std::isinf(ranking[i].cost) ? std::string("(diverged)") : number(ranking[i].cost, "%.3g"));
+         << (std::isinf(ranking[i].cost) ? std::string("(diverged)") : printed(ranking[i].cost, "%.3g"));
     md << ".\n\n";
   }
   md << "Each claim of the paper, the measure that tests it, and what the numbers say.\n\n";
@@ -203,7 +195,7 @@ void verdict_section(std::ostringstream& md, const StudyResult& r, const std::ve
     md << "### \"" << claim.claim << "\": " << judged << "\n\n" << claim.measure << ".\n\n"
        << table_head({"controller", "ratio"});
     for (const auto& [name, ratio] : claim.ratios)
-      md << "| " << name << " | " << (std::isnan(ratio) ? std::string("n/a") : number(ratio)) << " |\n";
+      md << "| " << name << " | " << printed(ratio) << " |\n";
     md << "\n" << claim.finding << "\n\n";
   }
 }
@@ -215,11 +207,11 @@ std::string report_markdown(const StudyResult& r, const std::vector<ClaimCheck>&
   std::ostringstream md;
   md << "# Classic vs fuzzy sliding-mode control of the paper's parallel robot\n\n"
      << "Scenario `" << r.scenario.name << "`: the end point moves from (250, 250) mm to (300, 300) mm in "
-     << number(r.scenario.motion.duration_s) << " s under a disturbance of bound " << number(r.scenario.disturbance.bound())
-     << " rad/s^3 on every leg, each leg's controller at " << number(1.0 / r.scenario.simulation.sample_time_s)
+     << printed(r.scenario.motion.duration_s) << " s under a disturbance of bound " << printed(r.scenario.disturbance.bound())
+     << " rad/s^3 on every leg, each leg's controller at " << printed(1.0 / r.scenario.simulation.sample_time_s)
      << " Hz. Controllers: ";
   for (std::size_t i = 0; i < r.controllers.size(); ++i) md << (i ? ", " : "") << name_of(r.controllers[i].kind);
-  md << ". The whole study took " << number(r.time_s, "%.1f") << " s.\n\n";
+  md << ". The whole study took " << printed(r.time_s, "%.1f") << " s.\n\n";
   plant_section(md, r);
   gains_section(md, r);
   nominal_section(md, r);

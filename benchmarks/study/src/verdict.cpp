@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/study/summary.hpp"
+#include "printed.hpp"
 
 namespace fsmc::study {
 
@@ -51,14 +51,9 @@ double joint_excursion(const StudyResult& r) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-std::string num(double x) {
-  if (std::isnan(x)) return "n/a";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
+std::string num(double x) { return detail::printed(x, "%.3g"); }
 
-std::string name_of(ControllerKind kind) { return std::string(to_string(kind)); }
+using detail::name_of;
 
 //! Fills ratios and the fuzzy ratio from `ratio_of(controller)`; lower is better.
 template <typename F>
