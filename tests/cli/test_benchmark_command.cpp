@@ -1,7 +1,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -96,7 +95,7 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
                                       " --out " + (folder / "bad").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, ::testing::HasSubstr("pid.yaml:3"));
-  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_EQ(test::line_count(bad.err), 1u) << bad.err;
   EXPECT_FALSE(fs::exists(folder / "bad"));
 }
 
@@ -109,7 +108,7 @@ TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {
     const auto r = test::run_fuzzysmc("benchmark --quick --quiet " + arguments + " --out " + (folder / "out").string());
     EXPECT_EQ(r.exit_code, 2) << arguments;
     EXPECT_THAT(r.err, ::testing::HasSubstr(message)) << arguments;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
     EXPECT_FALSE(fs::exists(folder / "out")) << arguments;
   }
 }

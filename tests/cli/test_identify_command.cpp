@@ -129,7 +129,7 @@ TEST(IdentifyCommand, ASolverThatDoesNotConvergeExitsThreeAndWritesNothing) {
   const fs::path model = folder / "out" / "model.yaml";
   const auto r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --max-iterations 1 --out " + model.string());
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, HasSubstr("did not converge"));
   EXPECT_THAT(r.err, HasSubstr("Maximum number of iterations"));
   EXPECT_FALSE(fs::exists(model));
@@ -158,7 +158,7 @@ TEST_P(IdentifyCommandBadCsv, FailsWithOneLineNamingFileLineAndColumnExitTwoAndN
   std::ofstream(csv) << GetParam().edit(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"));
   const auto r = test::run_fuzzysmc("identify --data " + csv.string() + " --out " + model.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + csv.string() + ":"));
   EXPECT_THAT(r.err, ContainsRegex(GetParam().message));
   EXPECT_FALSE(fs::exists(model));

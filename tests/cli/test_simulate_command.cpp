@@ -36,7 +36,7 @@ TEST(SimulateCommand, WritesTheTraceAndTheMetricsOfThePaperCase) {
 
   // 11.5 s at 1 kHz: 11501 samples of three legs, plus the header.
   const std::string csv = test::slurp(out / "trace.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3 * 11501 + 1);
+  EXPECT_EQ(test::line_count(csv), 3u * 11501 + 1);
   EXPECT_THAT(csv, StartsWith("t_s,leg,theta_d_rad,theta_rad,e_rad,s,u_v,x_d_mm,y_d_mm,x_mm,y_mm\n"));
 }
 
@@ -57,7 +57,7 @@ TEST_P(SimulateCommandBadInput, FailsWithOneLineExitTwoAndNoOutput) {
   const fs::path out = folder / "out";
   const auto r = test::run_fuzzysmc("simulate --scenario " + file + " --controller classic --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, ContainsRegex(bad.message));
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + file + ":")) << "the message does not name the file";
   EXPECT_FALSE(fs::exists(out)) << "output written for a failed run";
@@ -99,7 +99,7 @@ TEST(SimulateCommand, AZeroTraceStrideIsRefusedInOneLine) {
   const auto r = test::run_fuzzysmc("simulate --trace-every 0 --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--trace-every: Value 0 not in range 1 to 1000000000"));
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

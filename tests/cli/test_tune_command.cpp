@@ -24,7 +24,7 @@ std::string short_scenario(const fs::path& folder) {
                                  {"rest_after_s: 1.0", "rest_after_s: 0.2"}});
 }
 
-std::size_t line_count(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+using test::line_count;
 
 TEST(TuneCommand, HelpListsItsOptions) {
   const auto r = test::run_fuzzysmc("tune --help");
