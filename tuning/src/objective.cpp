@@ -209,7 +209,8 @@ void Objective::run_task_space(const std::vector<std::unique_ptr<Controller>>& c
       cases_[c].task_error_mm(traces_[c], task_error_mm_[c]);
       task_metrics_[c] = error_metrics(task_error_mm_[c], cases_[c].scenario().simulation.sample_time_s);
     } catch (const std::exception&) {
-      // Cannot happen for full traces; a NaN makes score_case treat the case as failed.
+      // The legs ran away without reaching the divergence limit and no longer meet at an end point
+      // (as simulate_robot reports it): the NaN makes score_case count the case as diverged.
       task_metrics_[c] = {.iae = std::nan(""), .max_abs_error = std::nan("")};
     }
   });
