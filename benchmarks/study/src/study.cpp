@@ -90,7 +90,6 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   if (!options.gains_dir) result.yardstick = yardstick_of(tuning_set.front());
 
   // Every gains file is read before anything runs, so that a bad one fails the study at once.
-  std::vector<ControllerStudy> studies;
   for (ControllerKind kind : study_controllers()) {
     ControllerStudy study{.kind = kind, .gains_source = "hand-picked (scenario)", .gains = nominal.gains};
     if (options.gains_dir) {
@@ -100,10 +99,10 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
         study.gains_source = "file " + file.string();
       }
     }
-    studies.push_back(std::move(study));
+    result.controllers.push_back(std::move(study));
   }
 
-  for (ControllerStudy& study : studies) {
+  for (ControllerStudy& study : result.controllers) {
     const ControllerKind kind = study.kind;
     const std::string name(to_string(kind));
     if (!options.gains_dir) {
@@ -128,7 +127,6 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     }
     say(options, "running " + name + " on " + std::to_string(result.cases.size()) + " cases");
     for (const StudyCase& c : result.cases) study.runs.push_back(run_case(c, kind, study.gains));
-    result.controllers.push_back(std::move(study));
   }
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
