@@ -20,6 +20,8 @@ set(FSMC_CORE_TESTS "*.cpp" CACHE STRING "Glob patterns (in tests/core) of the c
 
 # Every dependency is a Debian package found through its own CMake config.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Boost.Odeint (header-only, libboost-dev): the error-controlled integrator of the nonlinear truths.
+find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)

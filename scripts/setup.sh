@@ -21,7 +21,7 @@ done
 
 packages=(
   build-essential cmake ninja-build
-  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
