@@ -100,9 +100,14 @@ Disturbance::Disturbance(std::vector<DisturbanceComponent> components, const std
 }
 
 double Disturbance::operator()(double t) const noexcept {
-  double d = offset_;
+  double d = continuous(t);
   for (const Step& s : steps_)
     if (t >= s.time_s) d += s.amplitude;
+  return d;
+}
+
+double Disturbance::continuous(double t) const noexcept {
+  double d = offset_;
   for (const Sinusoid& s : sinusoids_) d += s.amplitude * std::sin(s.angular_frequency * t + s.phase);
   return d;
 }

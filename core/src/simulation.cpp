@@ -2,12 +2,14 @@
 
 #include <Eigen/LU>
 
-#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
+#include "leg_loop.hpp"
 
 namespace fsmc {
 
@@ -16,39 +18,50 @@ void validate(const SimulationOptions& options, const std::string& field) {
   detail::require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
   detail::require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
   for (int i = 0; i < 3; ++i) detail::require_finite(options.initial_error[i], field + ".initial_error");
+  if (options.delay_samples < 0 || options.delay_samples > 1000)
+    detail::fail(field + ".delay_samples", "an integer in [0, 1000]", options.delay_samples);
   if (options.sensing) validate(*options.sensing, field + ".sensing");
 }
 
 namespace {
 
-[[noreturn]] void report_divergence(int leg_number, double t, const Eigen::Vector3d& x, double error,
-                                    double limit) {
-  std::ostringstream message;
-  message << (leg_number > 0 ? "leg " + std::to_string(leg_number) : std::string("the leg"))
-          << " diverged at t = " << t << " s: ";
-  if (!x.allFinite())
-    message << "the state is no longer finite";
-  else
-    message << "|e| = " << std::abs(error) << " rad exceeds simulation.divergence_limit_rad = " << limit;
-  throw SimulationDiverged(message.str(), t, leg_number);
+void require_covered(const DisturbanceSamples& disturbance, double h, std::size_t samples) {
+  if (disturbance.sample_time_s != h || disturbance.intervals() + 1 < samples)
+    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
 }
 
-void resize(LegTrace& trace, std::size_t n) {
-  for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u})
-    series->resize(n);
+//! C and C' from the three joint angles and speeds, and how well the legs meet.
+void recover_end_points(const ParallelRobot& robot, Trace& trace) {
+  const std::size_t n = trace.size();
+  trace.task_actual_m.resize(n);
+  trace.task_actual_velocity_m_s.resize(n);
+  trace.leg_mismatch_m.resize(n);
+  trace.unconverged_end_points = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k], trace.legs[2].position[k]);
+    // The desired point is within micrometres of the actual one: the best starting guess.
+    ForwardSolution c;
+    Eigen::Matrix<double, 3, 2> j;
+    try {
+      c = robot.forward(theta, trace.task_desired_m[k]);
+      j = robot.joint_jacobian(c.point_m);
+    } catch (const InputError& error) {
+      // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
+      std::ostringstream message;
+      message << "at t = " << trace.time_s[k] << " s the legs' angles have no common end point (" << error.what()
+              << "): the run diverged";
+      throw SimulationDiverged(message.str(), trace.time_s[k], 0);
+    }
+    trace.task_actual_m[k] = c.point_m;
+    trace.leg_mismatch_m[k] = c.residual_m;
+    if (!c.converged) ++trace.unconverged_end_points;
+    const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
+                                    trace.legs[2].velocity[k]);
+    trace.task_actual_velocity_m_s[k] = (j.transpose() * j).inverse() * (j.transpose() * theta_dot);
+  }
 }
 
 }  // namespace
-
-DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sample_time_s,
-                                      std::size_t samples) {
-  detail::require_positive(sample_time_s, "simulation.sample_time_s");
-  DisturbanceSamples result{.sample_time_s = sample_time_s, .values = {}};
-  const std::size_t count = samples == 0 ? 0 : 2 * (samples - 1) + 1;
-  result.values.resize(count);
-  for (std::size_t j = 0; j < count; ++j) result.values[j] = disturbance(0.5 * sample_time_s * static_cast<double>(j));
-  return result;
-}
 
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
@@ -63,92 +76,81 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
   validate(options);
   if (reference.empty()) throw InputError("simulation: the reference has no samples");
   const double h = plant.sample_time_s;
-  if (disturbance.sample_time_s != h || disturbance.values.size() < 2 * (reference.size() - 1) + 1)
-    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
-  const double* d = disturbance.values.data();
-  resize(trace, reference.size());
-  controller.reset();
-
+  require_covered(disturbance, h, reference.size());
+  detail::LegLoop leg(controller, options, plant.continuous, h, leg_number, reference.size(), trace);
   const Eigen::Vector3d start(reference[0].position, reference[0].velocity, reference[0].acceleration);
+  leg.start(start);
   Eigen::Vector3d x = start + options.initial_error;
-
-  // Position-only sensing: the law sees the observer's estimate, which starts where the motion starts.
-  std::optional<Encoder> encoder;
-  std::optional<StateObserver> observer;
-  if (options.sensing) {
-    const PositionSensing& sensing = *options.sensing;
-    encoder.emplace(sensing, sensing.seed + static_cast<std::uint64_t>(leg_number));
-    observer.emplace(sensing.model.value_or(plant.continuous), h, sensing);
-    observer->reset(start);
-  }
-
   for (std::size_t k = 0; k < reference.size(); ++k) {
-    const double t = static_cast<double>(k) * h;
-    const JointReference& r = reference[k];
-    const Eigen::Vector3d measured = observer ? observer->correct(encoder->measure(x[0])) : x;
-    const ControlOutput out = controller.compute({.time_s = t, .state = measured, .reference = r});
-    const double u = std::clamp(out.u, -options.u_max_v, options.u_max_v);
-    const double e = x[0] - r.position;
-    if (!std::isfinite(u) || !x.allFinite() || std::abs(e) > options.divergence_limit_rad)
-      report_divergence(leg_number, t, x, e, options.divergence_limit_rad);
-
-    trace.reference[k] = r.position;
-    trace.position[k] = x[0];
-    trace.velocity[k] = x[1];
-    trace.error[k] = e;
-    trace.surface[k] = out.surface;
-    trace.u[k] = u;
-    if (observer) observer->predict(u);
-    if (k + 1 < reference.size())
-      x = plant.step(x, u, d[2 * k], d[2 * k + 1], d[2 * k + 2]);
+    const double u = leg.sample(k, static_cast<double>(k) * h, x, reference[k]);
+    if (k + 1 < reference.size()) x = reduced_step(plant, x, disturbance.input(k, u));
   }
 }
 
-Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references,
-                     const ThirdOrderPlant& plant, const Disturbance& disturbance,
-                     const Controller& controller, const SimulationOptions& options) {
+Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
+                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
   validate(options);
-  if (std::abs(references.sample_time_s - options.sample_time_s) > 1e-12 * options.sample_time_s)
-    throw InputError("simulation: the references are sampled at a different period than sample_time_s");
-  const DiscretePlant discrete = DiscretePlant::discretise(plant, options.sample_time_s);
-
-  const DisturbanceSamples d = sample_disturbance(disturbance, options.sample_time_s, references.time_s.size());
+  const double h = options.sample_time_s;
+  if (std::abs(references.sample_time_s - h) > 1e-12 * h || std::abs(truth.sample_time_s() - h) > 1e-12 * h)
+    throw InputError("simulation: the references or the truth are sampled at a different period than sample_time_s");
+  const std::size_t n = references.time_s.size();
+  if (n == 0) throw InputError("simulation: the reference has no samples");
+  if (options.sensing && !options.sensing->model)
+    throw InputError("simulation.sensing.model: the observer needs the controllers' model of the plant");
+  const DisturbanceSamples d = sample_disturbance(disturbance, h, n);
+  const double scale = truth.disturbance_scale();
 
   Trace trace;
-  trace.sample_time_s = options.sample_time_s;
+  trace.sample_time_s = h;
   trace.time_s = references.time_s;
-  for (int leg = 0; leg < 3; ++leg) {
-    const auto own = controller.clone();
-    simulate_leg(discrete, d, *own, references.legs[leg], options, leg + 1, trace.legs[leg]);
+  trace.truth = truth.kind();
+  const bool coupled = truth.kind() == TruthKind::mechanism;
+  if (coupled) {
+    trace.internal_torque_nm.resize(n);
+    trace.internal_joule_power_w.resize(n);
+  }
+  std::array<std::unique_ptr<Controller>, 3> own;
+  std::vector<detail::LegLoop> legs;
+  legs.reserve(3);
+  JointStates start;
+  for (std::size_t leg = 0; leg < 3; ++leg) {
+    own[leg] = controller.clone();
+    legs.emplace_back(*own[leg], options, options.sensing ? *options.sensing->model : ThirdOrderPlant{}, h, static_cast<int>(leg) + 1, n, trace.legs[leg]);
+    const JointReference& r = references.legs[leg][0];
+    start[leg] = Eigen::Vector3d(r.position, r.velocity, r.acceleration);
+    legs[leg].start(start[leg]);
+    start[leg] += options.initial_error;
+  }
+  truth.reset(start, references.task_position_m.front());
+
+  std::array<SampleInput, 3> inputs;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const JointStates x = truth.joint_states();
+    if (coupled) {
+      trace.internal_torque_nm[k] = truth.internal_torque_nm();
+      trace.internal_joule_power_w[k] = truth.internal_joule_power_w();
+    }
+    for (std::size_t leg = 0; leg < 3; ++leg) {
+      const double u = legs[leg].sample(k, t, x[leg], references.legs[leg][k]);
+      if (k + 1 < n) inputs[leg] = d.input(k, u, scale);
+    }
+    if (k + 1 < n) truth.advance(inputs);
   }
 
-  const std::size_t n = trace.size();
   trace.task_desired_m = references.task_position_m;
   trace.task_desired_velocity_m_s = references.task_velocity_m_s;
-  trace.task_actual_m.resize(n);
-  trace.task_actual_velocity_m_s.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k],
-                                trace.legs[2].position[k]);
-    // The desired point is within micrometres of the actual one: the best starting guess.
-    Vec2 c;
-    Eigen::Matrix<double, 3, 2> j;
-    try {
-      c = robot.forward(theta, trace.task_desired_m[k]).point_m;
-      j = robot.joint_jacobian(c);
-    } catch (const InputError& error) {
-      // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
-      std::ostringstream message;
-      message << "at t = " << trace.time_s[k] << " s the legs' angles have no common end point (" << error.what()
-              << "): the run diverged";
-      throw SimulationDiverged(message.str(), trace.time_s[k], 0);
-    }
-    trace.task_actual_m[k] = c;
-    const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
-                                    trace.legs[2].velocity[k]);
-    trace.task_actual_velocity_m_s[k] = (j.transpose() * j).inverse() * (j.transpose() * theta_dot);
-  }
+  recover_end_points(robot, trace);
   return trace;
+}
+
+Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, const ThirdOrderPlant& plant,
+                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
+  ReducedTruth truth(plant, options.sample_time_s);
+  SimulationOptions own = options;
+  // The observer of a reduced truth believes the truth itself unless told otherwise.
+  if (own.sensing && !own.sensing->model) own.sensing->model = plant;
+  return simulate_robot(robot, references, truth, disturbance, controller, own);
 }
 
 }  // namespace fsmc

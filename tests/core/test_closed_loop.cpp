@@ -10,6 +10,8 @@
 #include "fsmc/core/simulation.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "leg_fixture.hpp"
+#include "fsmc/core/pid.hpp"
+#include "fsmc/core/reduced_truth.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace fsmc {
@@ -177,8 +179,94 @@ TEST(Simulation, InvalidOptionsNameTheField) {
 TEST(Simulation, SampledDisturbanceHoldsTheValuesAtEveryHalfSample) {
   const Disturbance d = bounded_disturbance();
   const DisturbanceSamples s = sample_disturbance(d, 0.01, 101);
-  ASSERT_EQ(s.values.size(), 201u);
-  for (std::size_t j = 0; j < s.values.size(); ++j) EXPECT_DOUBLE_EQ(s.values[j], d(0.005 * static_cast<double>(j)));
+  ASSERT_EQ(s.intervals(), 100u);
+  for (std::size_t k = 0; k < s.intervals(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    const SampleInput in = s.input(k, 0.0);
+    EXPECT_DOUBLE_EQ(in.d_start, d(t));
+    EXPECT_DOUBLE_EQ(in.d_mid, d(t + 0.005));
+    // The end value is the left limit: d's continuous part plus the steps already acting.
+    EXPECT_NEAR(in.d_end - in.d_start, d.continuous(t + 0.01) - d.continuous(t), 1e-9);
+  }
+}
+
+TEST(Simulation, AStepAtASampleInstantActsFromThatSampleOn) {
+  // The paper's load step at t = 1 s with h = 1 ms: nothing of it in [0.999, 1), all of it after.
+  const Disturbance d({StepDisturbance{.amplitude = 600.0, .time_s = 1.0}});
+  const DisturbanceSamples s = sample_disturbance(d, 1e-3, 2001);
+  EXPECT_EQ(s.input(999, 0.0).d_end, 0.0);
+  EXPECT_EQ(s.input(999, 0.0).d_mid, 0.0);
+  EXPECT_FALSE(s.input(999, 0.0).has_inner_step());
+  EXPECT_EQ(s.input(1000, 0.0).d_start, 600.0);
+  EXPECT_EQ(s.input(1000, 0.0).d_end, 600.0);
+}
+
+TEST(Simulation, AStepInsideASampleIsSplitOutAtItsTime) {
+  const Disturbance d({StepDisturbance{.amplitude = 50.0, .time_s = 0.0123}, ConstantDisturbance{.value = 7.0}});
+  const DisturbanceSamples s = sample_disturbance(d, 1e-3, 101);
+  const SampleInput in = s.input(12, 0.0);
+  ASSERT_TRUE(in.has_inner_step());
+  EXPECT_NEAR(in.step_offset_s, 0.3e-3, 1e-15);
+  EXPECT_EQ(in.step_size, 50.0);
+  EXPECT_EQ(in.d_start, 7.0);
+  EXPECT_EQ(s.input(13, 0.0).d_start, 57.0);
+  EXPECT_EQ(s.input(11, 0.0).d_end, 7.0);
+  // Two steps inside one sample cannot be split at both: refused, naming the time.
+  const Disturbance two({StepDisturbance{.amplitude = 1.0, .time_s = 0.0121}, StepDisturbance{.amplitude = 1.0, .time_s = 0.0127}});
+  EXPECT_THAT([&] { (void)sample_disturbance(two, 1e-3, 101); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("two steps fall inside")));
+}
+
+TEST(Simulation, TheReducedPlantIntegratesAStepInsideASampleExactly) {
+  // Independent path: the sample cut at the step into two exact discretisations of lengths
+  // tau and h - tau, the disturbance constant on each part.
+  const double h = 1e-3, tau = 0.3e-3, level = 200.0, step = 600.0, u = 0.4;
+  const ThirdOrderPlant plant = test::paper_plant();
+  const Eigen::Vector3d x0(0.01, -0.2, 3.0);
+  const SampleInput in{.u = u, .d_start = level, .d_mid = level, .d_end = level, .step_offset_s = tau, .step_size = step};
+  const Eigen::Vector3d split = reduced_step(DiscretePlant::discretise(plant, h), x0, in);
+  const DiscretePlant first = DiscretePlant::discretise(plant, tau);
+  const DiscretePlant second = DiscretePlant::discretise(plant, h - tau);
+  const Eigen::Vector3d expected =
+      second.step(first.step(x0, u, level, level, level), u, level + step, level + step, level + step);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(split[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i]))) << i;
+  // A step spread over the whole sample (what the quadratic through t, t + h/2, t + h did) differs.
+  const Eigen::Vector3d smeared = DiscretePlant::discretise(plant, h).step(x0, u, level, level + step, level + step);
+  EXPECT_GT((smeared - expected).norm(), 1e3 * (split - expected).norm());
+}
+
+TEST(Simulation, TheLoadStepIsNotFeltBeforeItsTime) {
+  // With and without the step at t = 1 s, the state at t = 1 s must be the same.
+  const double h = 1e-3;
+  const auto reference = test::sinusoid_reference(0.0, 1.0, 1.5, h);
+  const DiscretePlant plant = DiscretePlant::discretise(test::paper_plant(), h);
+  Pid law({.kp = 1500, .ki = 0, .kd = 0}, h, std::numeric_limits<double>::infinity(), SlidingSurface{.c0 = 1, .c1 = 1});
+  LegTrace with_step, without;
+  const Disturbance sine({SinusoidDisturbance{.amplitude = 1000.0, .frequency_hz = 1.0}});
+  const Disturbance stepped({SinusoidDisturbance{.amplitude = 1000.0, .frequency_hz = 1.0},
+                             StepDisturbance{.amplitude = 600.0, .time_s = 1.0}});
+  simulate_leg(plant, stepped, law, reference, options(h), 1, with_step);
+  simulate_leg(plant, sine, law, reference, options(h), 1, without);
+  EXPECT_EQ(with_step.position[1000], without.position[1000]);
+  EXPECT_EQ(with_step.u[1000], without.u[1000]);
+  EXPECT_NE(with_step.position[1001], without.position[1001]);
+}
+
+TEST(Simulation, ACommandDelayedByOneSampleShiftsTheAppliedCommand) {
+  const double h = 1e-3;
+  const auto reference = test::sinusoid_reference(0.1, 2.0, 0.5, h);
+  const DiscretePlant plant = DiscretePlant::discretise(test::paper_plant(), h);
+  Pid law({.kp = 1500, .ki = 0, .kd = 0}, h, std::numeric_limits<double>::infinity(), SlidingSurface{.c0 = 1, .c1 = 1});
+  SimulationOptions delayed = options(h);
+  delayed.delay_samples = 1;
+  LegTrace trace;
+  simulate_leg(plant, Disturbance{}, law, reference, delayed, 1, trace);
+  // The applied command at k is the law's output at k - 1: -kp e(k - 1), 0 at the start.
+  EXPECT_EQ(trace.u[0], 0.0);
+  for (std::size_t k = 1; k < 200; ++k) EXPECT_NEAR(trace.u[k], -1500.0 * trace.error[k - 1], 1e-12) << k;
+  SimulationOptions bad = options(h);
+  bad.delay_samples = -1;
+  EXPECT_THAT([&] { validate(bad); }, ::testing::ThrowsMessage<InputError>(HasSubstr("simulation.delay_samples")));
 }
 
 TEST(Simulation, SampledAndContinuousDisturbanceGiveTheSameRun) {

@@ -58,8 +58,18 @@ public:
   explicit Disturbance(std::vector<DisturbanceComponent> components,
                        const std::string& field = "disturbance");
 
-  //! d(t) in rad/s^3. Allocation-free.
+  //! A load step of the signal: `amplitude` added from `time_s` on.
+  struct Step {
+    double amplitude;
+    double time_s;
+  };
+
+  //! d(t) in rad/s^3 (steps counted from their time on). Allocation-free.
   [[nodiscard]] double operator()(double t) const noexcept;
+  //! The continuous part of d(t): everything but the steps, smooth in t. Allocation-free.
+  [[nodiscard]] double continuous(double t) const noexcept;
+  //! The steps, in the order of the components; d(t) = continuous(t) + the steps with time_s <= t.
+  [[nodiscard]] const std::vector<Step>& steps() const noexcept { return steps_; }
   //! \f$ D = \sum_k \bar d_k \f$, the sum of the components' bounds, so \f$ |d(t)| \le D \f$ for all t.
   [[nodiscard]] double bound() const noexcept { return bound_; }
   [[nodiscard]] const std::vector<DisturbanceComponent>& components() const { return components_; }
@@ -75,11 +85,6 @@ private:
     double angular_frequency;  // rad/s
     double phase;              // rad
   };
-  struct Step {
-    double amplitude;
-    double time_s;
-  };
-
   std::vector<DisturbanceComponent> components_;
   double offset_ = 0.0;
   std::vector<Step> steps_;

@@ -1,11 +1,15 @@
-// The closed loop, sampled: at every t_k = k h the controller reads the leg's state and reference,
-// its command is clipped to the actuator limit and held over [t_k, t_k+1) (zero-order hold), and
-// the plant moves on by its exact discretisation, the disturbance integrated within the sample.
+// The closed loop, sampled: at every t_k = k h each leg's controller reads its leg's state (from
+// the truth, or from an observer of the truth's encoder angle) and reference, its command is
+// clipped to the actuator limit, optionally delayed by whole samples, and held over [t_k, t_k+1)
+// (zero-order hold) while the truth (truth.hpp) moves on over the sample, the disturbance
+// integrated within it.
 //
-// simulate_leg runs one leg; simulate_robot runs the three legs (each with its own copy of the
-// controller; the paper decouples them, so they run independently) and recovers the end point C by
-// forward kinematics from the three actual joint angles. Traces are allocated before the loop, so
-// the loop itself allocates nothing.
+// simulate_robot runs the three legs together, time step by time step, because a mechanism truth
+// couples them; each leg has its own copy of the controller (the paper decouples the control),
+// and the end point C is recovered from the three actual joint angles by forward kinematics, with
+// the residual that says how well the legs meet (exactly, for a mechanism; not at all, for
+// independent legs whose errors differ). simulate_leg runs one leg of the reduced plant alone
+// (the tuner's inner loop). Traces are allocated before the loop, so the loop allocates nothing.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,10 +20,12 @@
 
 #include "fsmc/core/controller.hpp"
 #include "fsmc/core/disturbance.hpp"
+#include "fsmc/core/disturbance_samples.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/state_observer.hpp"
 #include "fsmc/core/trajectory.hpp"
+#include "fsmc/core/truth.hpp"
 
 namespace fsmc {
 
@@ -31,7 +37,11 @@ struct SimulationOptions {
   //! The run is declared divergent when |e| exceeds this (rad) or the state is not finite.
   double divergence_limit_rad = 10.0;
   //! Initial error of every leg, (e, e', e'') at t = 0; zero starts the plant on the reference.
+  //! A mechanism truth takes zero only: its legs cannot be displaced independently.
   Eigen::Vector3d initial_error = Eigen::Vector3d::Zero();
+  //! Whole samples between a command's computation and its application (a drive's bus or
+  //! computation delay): the command of t_k is held over [t_{k+d}, t_{k+d+1}); zero before.
+  int delay_samples = 0;
   //! Empty: the controller reads the exact state. Set: it reads an observer's estimate from the
   //! encoder's quantised, noisy angle (the metrics still judge the true error).
   std::optional<PositionSensing> sensing;
@@ -58,20 +68,17 @@ struct Trace {
   std::vector<Vec2> task_desired_velocity_m_s;
   //! C' from the three joint speeds, least squares through the joint Jacobian (theta' = J C').
   std::vector<Vec2> task_actual_velocity_m_s;
+  //! How well the three actual angles meet at one end point: forward kinematics' rms residual
+  //! |B_i C| - l_i, m, at every sample; and the samples where it did not converge.
+  std::vector<double> leg_mismatch_m;
+  std::size_t unconverged_end_points = 0;
+  TruthKind truth = TruthKind::reduced;
+  //! A mechanism truth's antagonistic torque (N m, joint side) and the Joule power it costs (W)
+  //! at every sample; empty for independent legs.
+  std::vector<double> internal_torque_nm;
+  std::vector<double> internal_joule_power_w;
   [[nodiscard]] std::size_t size() const noexcept { return time_s.size(); }
 };
-
-//! d(t) at every half sample, t_j = j h / 2 for j = 0..2(n-1): the start, middle and end values
-//! that the exact discretisation integrates over each of the n-1 intervals of n samples. d(t) does
-//! not depend on the state, so it is sampled once and shared by the legs and by repeated runs
-//! (a band-limited random disturbance costs tens of sines per value).
-struct DisturbanceSamples {
-  double sample_time_s = 0.0;
-  std::vector<double> values;
-};
-
-[[nodiscard]] DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sample_time_s,
-                                                    std::size_t samples);
 
 //! Runs one leg over the whole reference. Throws SimulationDiverged naming `leg_number` (1..3, or
 //! 0 for a lone leg) and the time. `trace` is resized once, then filled without allocating.
@@ -84,10 +91,15 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace);
 
-//! The whole robot: every leg has the same plant and disturbance (as in the paper) and its own
-//! copy of `controller`. Desired and actual end points are filled from the references and by
-//! forward kinematics. Throws SimulationDiverged for a leg that diverges, and (leg 0) when the
-//! legs' angles no longer meet at any end point.
+//! The whole robot on `truth` (reset at the references' start), every leg driven by its own copy
+//! of `controller`. Desired and actual end points are filled from the references and by forward
+//! kinematics. Throws SimulationDiverged for a leg that diverges (or a mechanism that reaches a
+//! singular pose), and (leg 0) when the legs' angles no longer meet at any reachable end point.
+[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
+                                   const Disturbance& disturbance, const Controller& controller,
+                                   const SimulationOptions& options);
+
+//! The same on the reduced truth of `plant` on every leg.
 [[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references,
                                    const ThirdOrderPlant& plant, const Disturbance& disturbance,
                                    const Controller& controller, const SimulationOptions& options);

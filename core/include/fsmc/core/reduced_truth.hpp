@@ -1,0 +1,36 @@
+// The `reduced` truth: the third-order plant of eq. (1) on every leg, the legs independent, each
+// integrated exactly over a sample by DiscretePlant (u held, the disturbance's continuous part as
+// the quadratic through t_k, t_k + h/2, t_k + h). A step of the disturbance strictly inside the
+// sample, at tau_s, adds exactly  step * \int_{tau_s}^{h} e^{A (h - tau)} e_3 d tau
+// = step * Gamma(h - tau_s) / b0, Gamma(delta) the input column of the plant discretised for delta.
+#pragma once
+
+#include "fsmc/core/plant.hpp"
+#include "fsmc/core/truth.hpp"
+
+namespace fsmc {
+
+//! One leg of the reduced plant over one sample from x under `input`. Allocation-free.
+[[nodiscard]] Eigen::Vector3d reduced_step(const DiscretePlant& plant, const Eigen::Vector3d& x,
+                                           const SampleInput& input);
+
+class ReducedTruth final : public Truth {
+public:
+  //! Validates the plant and h (InputError naming "plant" or "sample_time_s").
+  ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s);
+
+  [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::reduced; }
+  void reset(const JointStates& start, const Vec2& start_point_m) override;
+  void advance(const std::array<SampleInput, 3>& inputs) override;
+  [[nodiscard]] JointStates joint_states() const override { return x_; }
+  [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0; }
+  [[nodiscard]] double sample_time_s() const noexcept override { return plant_.sample_time_s; }
+
+  [[nodiscard]] const DiscretePlant& discrete() const noexcept { return plant_; }
+
+private:
+  DiscretePlant plant_;
+  JointStates x_{};
+};
+
+}  // namespace fsmc
