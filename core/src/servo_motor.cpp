@@ -1,8 +1,12 @@
 #include "fsmc/core/servo_motor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/ode_sample.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
@@ -98,6 +102,33 @@ Eigen::Vector3d FullOrderMotor::step(const Eigen::Vector3d& state, double u, dou
     x += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
   return x;
+}
+
+Eigen::Vector3d FullOrderMotor::advance(const Eigen::Vector3d& state, const SampleInput& input,
+                                        double sample_time_s, double start_time_s) const {
+  return advance(state, input, sample_time_s, OdeSampleOptions{}, start_time_s);
+}
+
+Eigen::Vector3d FullOrderMotor::advance(const Eigen::Vector3d& state, const SampleInput& input,
+                                        double sample_time_s, const OdeSampleOptions& options,
+                                        double start_time_s) const {
+  using State = std::array<double, 3>;
+  detail::require_positive(sample_time_s, "sample_time_s");
+  // The amplifier sees u + d(tau): the command and the disturbance in volts, eq. (2) / b0.
+  auto system = [&](const State& x, State& dx, double tau, double piece_start) {
+    const double w_in = input.u + disturbance_on_piece(input, tau, sample_time_s, piece_start);
+    const Eigen::Vector3d d = derivative(Eigen::Vector3d(x[0], x[1], x[2]), w_in);
+    dx = {d(0), d(1), d(2)};
+  };
+  State x{state(0), state(1), state(2)};
+  integrate_sample(system, x, input, sample_time_s, options);
+  const Eigen::Vector3d next(x[0], x[1], x[2]);
+  if (!next.allFinite()) {
+    throw SimulationDiverged("the motor's state left the finite numbers in the sample from t = " +
+                                 std::to_string(start_time_s) + " s",
+                             start_time_s, 0);
+  }
+  return next;
 }
 
 std::vector<Eigen::Vector3d> FullOrderMotor::simulate_states(const std::vector<double>& u,

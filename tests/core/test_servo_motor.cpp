@@ -14,6 +14,7 @@
 #include <random>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/ode_sample.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace fsmc {
@@ -201,6 +202,127 @@ TEST(FullOrderMotor, StepAllocatesNothing) {
   const Eigen::Vector3d y = motor.output_state(x, 0.5);
   EXPECT_EQ(counter.allocations(), 0u);
   EXPECT_TRUE(y.allFinite());
+}
+
+// ---- the motor truth: advance() over one sample with the error-controlled integrator ------------
+
+//! The sample's disturbance, in V: a 7 Hz sinusoid of 0.2 V sampled at the sample's start, middle
+//! and end, as the truths receive it.
+SampleInput sinusoid_input(double u, double t, double h) {
+  const auto d = [](double time) { return 0.2 * std::sin(2.0 * M_PI * 7.0 * time); };
+  return {.u = u, .d_start = d(t), .d_mid = d(t + h / 2.0), .d_end = d(t + h)};
+}
+
+TEST(MotorTruth, WithoutExtrasEqualsTheReducedPlantsExactDiscretisation) {
+  // With no extras the motor is linear: its state mapped to (y, y', y'') must be the reduced
+  // plant's, stepped by the matrix exponential with d = b0 * (the volts at the amplifier).
+  const ServoMotorParameters p;
+  const double h = 1e-3;
+  const FullOrderMotor motor(p);
+  const ThirdOrderPlant plant = reduced_plant(p);
+  const DiscretePlant exact = DiscretePlant::discretise(plant, h);
+  const std::vector<double> u = prbs(1500, 8);
+  Eigen::Vector3d x_motor = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x_plant = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> motor_states{motor.output_state(x_motor)};
+  std::vector<Eigen::Vector3d> plant_states{x_plant};
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    const SampleInput in = sinusoid_input(u[k], static_cast<double>(k) * h, h);
+    x_motor = motor.advance(x_motor, in, h);
+    x_plant = exact.step(x_plant, in.u, plant.b0 * in.d_start, plant.b0 * in.d_mid, plant.b0 * in.d_end);
+    motor_states.push_back(motor.output_state(x_motor));
+    plant_states.push_back(x_plant);
+  }
+  Eigen::Vector3d peak = Eigen::Vector3d::Zero();
+  for (const auto& x : plant_states) peak = peak.cwiseMax(x.cwiseAbs());
+  for (std::size_t k = 0; k < motor_states.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      ASSERT_NEAR(motor_states[k](i), plant_states[k](i), 1e-9 * peak(i)) << "k = " << k << " x" << i;
+}
+
+TEST(MotorTruth, AStepInsideTheSampleIsExactAgainstTheSplitDiscretisation) {
+  // The analytic split: the reduced plant over [0, tau_s) with the quadratic restricted to it,
+  // then over [tau_s, h) with the step added, each by its own exact discretisation.
+  const ServoMotorParameters p;
+  const double h = 1e-3;
+  const double tau_s = 0.37e-3;
+  const FullOrderMotor motor(p);
+  const ThirdOrderPlant plant = reduced_plant(p);
+  const DiscretePlant first = DiscretePlant::discretise(plant, tau_s);
+  const DiscretePlant second = DiscretePlant::discretise(plant, h - tau_s);
+  Eigen::Vector3d x_motor(0.02, 3.0, 0.4);  // moving, current flowing
+  Eigen::Vector3d x_plant = motor.output_state(x_motor);
+  for (int k = 0; k < 20; ++k) {
+    SampleInput in = sinusoid_input(0.5, k * h, h);
+    in.step_offset_s = tau_s;
+    in.step_size = k % 2 == 0 ? 0.8 : -0.8;  // V at the amplifier
+    x_motor = motor.advance(x_motor, in, h);
+    const auto d = [&](double tau, double step) { return plant.b0 * (in.smooth_at(tau, h) + step); };
+    x_plant = first.step(x_plant, in.u, d(0.0, 0.0), d(tau_s / 2.0, 0.0), d(tau_s, 0.0));
+    x_plant = second.step(x_plant, in.u, d(tau_s, in.step_size), d((tau_s + h) / 2.0, in.step_size),
+                          d(h, in.step_size));
+    const Eigen::Vector3d y = motor.output_state(x_motor);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(y(i), x_plant(i), 1e-9 * std::max(1.0, std::abs(x_plant(i)))) << "k = " << k << " x" << i;
+  }
+  // The step matters at that scale: felt from tau = 0 it would move y'' by b0 S tau_s ~ 0.9 rad/s^2.
+  EXPECT_GT(plant.b0 * 0.8 * tau_s, 1e3 * 1e-9 * std::abs(x_plant(2)));
+}
+
+TEST(MotorTruth, WithFrictionAgreesWithFineRk4AndReachesTheClosedFormSpeed) {
+  // Two integrators of the same nonlinear ODE (error-controlled dopri5 against RK4 at 2000
+  // sub-steps, whose own error is ~1e-12 here), then the steady speed of the friction test above.
+  const ServoMotorParameters p;
+  const FullOrderMotor motor(p, {.viscous_friction = 2.0, .coulomb_friction = 5.0});
+  const double h = 1e-3;
+  const double u = 2.0;
+  Eigen::Vector3d x_truth = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x_rk4 = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 600; ++k) {
+    x_truth = motor.advance(x_truth, SampleInput{.u = u}, h);
+    if (k >= 100) continue;  // the transient is over; the steady state is checked in closed form
+    x_rk4 = motor.step(x_rk4, u, h, 2000);
+    for (int i = 0; i < 3; ++i)
+      ASSERT_NEAR(x_truth(i), x_rk4(i), 1e-9 * std::max(1.0, std::abs(x_rk4(i)))) << "k = " << k << " x" << i;
+  }
+  const double r = p.r_p + p.k_a * p.k_i;
+  const double w_steady = (p.k_a * p.k_pre * u - r * 5.0 / p.k_tp) / (p.k_a * p.k_pre * p.k_v + p.k_e + r * 2.0 / p.k_tp);
+  EXPECT_NEAR(x_truth(1), w_steady, 1e-9 * w_steady);
+}
+
+TEST(MotorTruth, TheVoltageLimitsKinkCostsAccuracyOnlyWhereTheAmplifierLeavesIt) {
+  // The clamp makes v(t) a kink where the amplifier leaves saturation (here in sample 8), which
+  // the embedded error estimate under-reads: there the error is ~500x the per-step tolerance,
+  // still < 1e-7 of the state, and it decays after. RK4 at 4000 sub-steps is the reference.
+  const ServoMotorParameters p;
+  const FullOrderMotor motor(p, {.voltage_limit_v = 200.0, .viscous_friction = 2.0, .coulomb_friction = 5.0});
+  const double h = 1e-3;
+  Eigen::Vector3d x_truth = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x_rk4 = Eigen::Vector3d::Zero();
+  double before_kink = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    x_truth = motor.advance(x_truth, SampleInput{.u = 2.0}, h);
+    x_rk4 = motor.step(x_rk4, 2.0, h, 4000);
+    const double error = (x_truth - x_rk4).cwiseAbs().maxCoeff() / std::max(1.0, x_rk4.cwiseAbs().maxCoeff());
+    ASSERT_LT(error, 1e-7) << "k = " << k;
+    if (k < 7) before_kink = std::max(before_kink, error);
+    EXPECT_LE(std::abs(motor.amplifier_voltage(x_truth, 2.0)), 200.0);
+  }
+  EXPECT_LT(before_kink, 1e-9);  // saturated and smooth: the usual accuracy
+}
+
+TEST(MotorTruth, AdvanceAllocatesNothingAndRefusesANonFiniteState) {
+  const FullOrderMotor motor(ServoMotorParameters{}, {.voltage_limit_v = 100.0, .coulomb_friction = 1.0});
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  {
+    test::AllocationCounter counter;
+    for (int k = 0; k < 200; ++k) x = motor.advance(x, sinusoid_input(1.0, k * 1e-3, 1e-3), 1e-3);
+    EXPECT_EQ(counter.allocations(), 0u);
+  }
+  EXPECT_TRUE(x.allFinite());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)motor.advance(Eigen::Vector3d(0.0, nan, 0.0), SampleInput{}, 1e-3, 2.5), SimulationDiverged);
+  EXPECT_THAT(input_error_of([&] { (void)motor.advance(x, SampleInput{}, 0.0); }), HasSubstr("sample_time_s"));
 }
 
 TEST(ServoMotor, ValidationNamesTheField) {

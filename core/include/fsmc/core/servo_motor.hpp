@@ -6,6 +6,11 @@
 // is an angle. FullOrderMotor keeps the state (y, w, I) and can add what the linear model leaves
 // out (amplifier saturation, viscous and Coulomb friction, a load torque) to produce realistic data
 // for identification. Units: V, A, rad, rad/s, N m, kg m^2, H, ohm; torques on the motor side.
+//
+// As the `motor` truth, FullOrderMotor::advance() integrates one control sample with the
+// error-controlled integrator of ode_sample.hpp, the amplifier's input being the held command
+// plus the disturbance in volts (SampleInput), split at a step inside the sample. step() and
+// simulate() keep their fixed-step RK4 for the identification experiments, whose tests pin them.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +19,11 @@
 #include <vector>
 
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sample_input.hpp"
 
 namespace fsmc {
+
+struct OdeSampleOptions;  // ode_sample.hpp (Boost.Odeint): included only where tolerances are chosen
 
 //! Defaults: the paper's values, except k_v and k_e, which the paper does not give.
 struct ServoMotorParameters {
@@ -69,7 +77,7 @@ struct StateSpace {
 };
 
 //! Full-order motor: state (y, w, I) in (rad, rad/s motor side, A). Integrated with fixed-step RK4
-//! sub-steps, u held within a sample.
+//! sub-steps, u held within a sample (step, simulate), or error-controlled (advance).
 class FullOrderMotor {
 public:
   //! Validates both arguments.
@@ -103,6 +111,18 @@ public:
   //! As simulate(), with the whole state (y, w, I) at every t_k.
   [[nodiscard]] std::vector<Eigen::Vector3d> simulate_states(const std::vector<double>& u,
                                                              double sample_time_s, int substeps = 20) const;
+
+  //! The motor truth over one sample [0, h): the amplifier's input is input.u + d(tau), d the
+  //! input's disturbance in V (the quadratic plus its step from step_offset_s on), no load
+  //! torque; error-controlled Dormand-Prince with the default OdeSampleOptions. Throws
+  //! SimulationDiverged (leg 0, at start_time_s) when the state leaves the finite numbers.
+  //! Allocation-free.
+  [[nodiscard]] Eigen::Vector3d advance(const Eigen::Vector3d& state, const SampleInput& input,
+                                        double sample_time_s, double start_time_s = 0.0) const;
+  //! As advance() above, with the integrator's tolerances.
+  [[nodiscard]] Eigen::Vector3d advance(const Eigen::Vector3d& state, const SampleInput& input,
+                                        double sample_time_s, const OdeSampleOptions& options,
+                                        double start_time_s = 0.0) const;
 
   //! The linear part as (A, B, C) on (y, w, I): no voltage limit, no Coulomb friction, viscous
   //! friction kept. With viscous_friction = 0 its transfer function is reduced_plant()'s.
