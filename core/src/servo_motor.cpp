@@ -70,14 +70,19 @@ double FullOrderMotor::amplifier_voltage(const Eigen::Vector3d& state, double u)
   return std::clamp(v, -*extras_.voltage_limit_v, *extras_.voltage_limit_v);
 }
 
+double FullOrderMotor::friction_torque(double w) const noexcept {
+  const double viscous = extras_.viscous_friction * w;
+  // tanh costs more than the rest of a derivative: skipped when there is no Coulomb friction.
+  if (extras_.coulomb_friction == 0.0) return viscous;
+  return viscous + extras_.coulomb_friction * std::tanh(w / extras_.coulomb_smoothing);
+}
+
 Eigen::Vector3d FullOrderMotor::derivative(const Eigen::Vector3d& state, double u,
                                            double load_torque) const noexcept {
   const auto& p = parameters_;
   const double w = state(1);
   const double current = state(2);
-  const double friction =
-      extras_.viscous_friction * w + extras_.coulomb_friction * std::tanh(w / extras_.coulomb_smoothing);
-  return {w / p.gear_ratio, (p.k_tp * current - friction - load_torque) / total_inertia_,
+  return {w / p.gear_ratio, (p.k_tp * current - friction_torque(w) - load_torque) / total_inertia_,
           (amplifier_voltage(state, u) - p.r_p * current - p.k_e * w) / p.l_p};
 }
 

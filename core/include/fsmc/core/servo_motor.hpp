@@ -89,6 +89,9 @@ public:
   //! Amplifier output \f$ v = K_a (K_{pre}(u - K_v w) - K_i I) \f$, clipped to the voltage limit.
   [[nodiscard]] double amplifier_voltage(const Eigen::Vector3d& state, double u) const noexcept;
 
+  //! The friction torque \f$ b w + T_c \tanh(w / w_s) \f$ at motor speed w, N m on the motor side.
+  [[nodiscard]] double friction_torque(double w) const noexcept;
+
   //! \f$ (\dot y, \dot w, \dot I) = (w / i,\ (K_{tp} I - b w - T_c \tanh(w/w_s) - T_L)/J_{tot},
   //!     (v - R_p I - K_e w)/L_p) \f$, with T_L = load_torque (N m, motor side).
   [[nodiscard]] Eigen::Vector3d derivative(const Eigen::Vector3d& state, double u,
