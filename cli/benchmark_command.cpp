@@ -2,11 +2,13 @@
 // tunes every controller alike, runs the robustness set, and writes the report and its figures.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/study/study.hpp"
 
@@ -26,6 +28,9 @@ struct BenchmarkArguments {
 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
+  // Checked and locked before the study, so that a refused folder costs nothing.
+  const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
+  io::OutputFolder output(args.out, inputs);
   study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
   if (!args.gains_dir.empty()) options.gains_dir = args.gains_dir;
   const auto started = std::chrono::steady_clock::now();
@@ -36,7 +41,7 @@ void run_benchmark(const BenchmarkArguments& args) {
     };
   const study::StudyResult result = study::run_study(scenario, options);
   if (options.progress) options.progress("writing the report, results and figures to " + args.out);
-  const std::vector<std::string> files = study::write_study(result, args.out);
+  const std::vector<std::string> files = study::write_study(result, output);
   if (!args.quiet) {
     std::printf("wrote %zu files to %s/ (report.md, results.json, traces/, figures/) in %.1f s\n", files.size(),
                 args.out.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -50,7 +55,7 @@ void add_benchmark_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "benchmark", "The classic-vs-fuzzy SMC study: identify, tune every controller alike, test robustness, report");
   command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
-  command->add_option("--out", args->out, "Output folder (replaced when the study succeeds)")->capture_default_str();
+  command->add_option("--out", args->out, "Output folder (replaced whole when the study succeeds; only a folder fuzzysmc wrote, or an empty one)")->capture_default_str();
   command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning")
       ->check(CLI::ExistingDirectory);
   command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");

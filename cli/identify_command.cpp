@@ -5,12 +5,10 @@
 //                        beside the formula (default: the paper's motor)
 //   --design             expected standard errors of a planned experiment (Fisher information)
 //   --make-sample FILE   a record of the full-order motor with noise, reproducibly from a seed
-// Outputs appear together or not at all; a fit that does not converge writes nothing (exit 3).
-#include <unistd.h>
-
+// Each output file is replaced atomically (io::replace_files), all written before any is renamed;
+// a fit that does not converge writes nothing (exit 3).
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -24,10 +22,10 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/motor_identification.hpp"
 #include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plant_yaml.hpp"
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
-#include "fsmc/io/text_file.hpp"
 
 namespace fsmc::cli {
 
@@ -96,28 +94,6 @@ io::MotorModel motor_model(const IdentifyArguments& a) {
 
 // ---- outputs ------------------------------------------------------------------------------------
 
-//! Files that appear together or not at all, in one folder or several: one StagedOutput per
-//! folder, and when a later folder fails the files already placed are removed again.
-void write_all(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::map<fs::path, io::StagedOutput> folders;
-  for (const auto& [path, content] : files) {
-    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    folders.try_emplace(folder, folder).first->second.add(path.filename().string(), content);
-  }
-  std::vector<fs::path> placed;
-  try {
-    for (auto& [folder, output] : folders) {
-      output.commit();
-      for (const auto& [path, content] : files)
-        if ((path.parent_path().empty() ? fs::path(".") : path.parent_path()) == folder) placed.push_back(path);
-    }
-  } catch (...) {
-    std::error_code ignored;
-    for (const fs::path& p : placed) fs::remove(p, ignored);
-    throw;
-  }
-}
-
 //! The PNG bytes of measured vs fitted output and the residual, drawn in a private folder.
 std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title) {
   if (!io::gnuplot_available()) throw std::runtime_error("--plot: gnuplot is not on the PATH (nothing was written)");
@@ -137,19 +113,7 @@ std::string fit_png(const IoData& data, const IdentificationResult& r, const std
                                         .x_label = "t (s)",
                                         .y_label = "residual (rad)",
                                         .series = {{.title = "residual", .x = data.t, .y = residual}}});
-  std::string pattern = (fs::temp_directory_path() / "fsmc-identify-XXXXXX").string();
-  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("--plot: cannot create a temporary folder");
-  const fs::path folder = pattern;
-  try {
-    io::render_png(figure, folder / "fit.png");
-    std::string bytes = io::read_text_file((folder / "fit.png").string());
-    fs::remove_all(folder);
-    return bytes;
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(folder, ignored);
-    throw;
-  }
+  return io::render_png_bytes(figure);
 }
 
 io::PlantRecord plant_record(const IdentificationResult& r, const std::string& source, const std::string& command) {
@@ -252,7 +216,7 @@ void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const Ide
   std::vector<std::pair<fs::path, std::string>> files;
   if (!a.out.empty()) files.emplace_back(a.out, io::plant_to_yaml(plant_record(r, source, a.command_line)));
   if (!a.plot.empty()) files.emplace_back(a.plot, fit_png(data, r, "fuzzysmc identify: " + source));
-  write_all(files);
+  io::replace_files(files);
 }
 
 void run_fit(const IdentifyArguments& a) {
@@ -333,7 +297,7 @@ void run_make_sample(const IdentifyArguments& a) {
           << (a.motor.empty() ? "the paper's motor" : a.motor) << "), exact to the RK4 integration,\n"
           << "with Gaussian output noise; made reproducibly by\n  fuzzysmc identify " << a.command_line << "\n"
           << "t in s, u in V (held over each sample), y in rad (the output-shaft angle).";
-  write_all({{a.make_sample, io::io_data_to_csv(data, comment.str())}});
+  io::replace_files({{a.make_sample, io::io_data_to_csv(data, comment.str())}});
   std::cout << "wrote " << a.make_sample << " (" << data.size() << " samples)\n";
 }
 
@@ -395,6 +359,10 @@ void add_identify_command(CLI::App& app) {
         line << (line.tellp() > 0 ? " " : "") << option->get_name()
              << (option->get_expected_min() > 0 ? " " + option->as<std::string>() : "");
     a->command_line = line.str();
+    // The outputs are checked before the work: a refused name costs nothing.
+    const fs::path inputs[] = {a->data, a->motor, a->guess, a->plant};
+    for (const auto& [file, option] : {std::pair{&a->out, "--out"}, {&a->plot, "--plot"}, {&a->make_sample, "--make-sample"}})
+      if (c->count(option) > 0) io::check_output_file(*file, inputs, option);
     if (!a->data.empty()) run_fit(*a);
     else if (a->design) run_design(*a);
     else if (!a->make_sample.empty()) run_make_sample(*a);

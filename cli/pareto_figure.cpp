@@ -1,20 +1,15 @@
 #include "pareto_figure.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
-#include <stdexcept>
 
 #include "fsmc/io/plot.hpp"
-#include "fsmc/io/text_file.hpp"
 
 namespace fsmc::cli {
 
 using namespace fsmc::tuning;
 
-//! The figure as PNG bytes, drawn in a private folder so that only StagedOutput writes into DIR.
+//! The figure as PNG bytes, so that only the output folder's publish writes into DIR.
 std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& title) {
   if (!io::gnuplot_available()) {
     std::cerr << "fuzzysmc: gnuplot is not on the PATH: pareto.png is not drawn (the CSV files are written)\n";
@@ -57,19 +52,7 @@ std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& 
                                       .y_range = std::pair{y_lo / 2.0, y_hi * 2.0}}},
                           .width_px = 1000,
                           .height_px = 750};
-  std::string folder = (std::filesystem::temp_directory_path() / "fsmc-pareto-XXXXXX").string();
-  if (::mkdtemp(folder.data()) == nullptr) throw std::runtime_error("pareto: cannot create a temporary folder");
-  const std::filesystem::path png = std::filesystem::path(folder) / "pareto.png";
-  std::string bytes;
-  try {
-    io::render_png(figure, png);
-    bytes = io::read_text_file(png.string());
-  } catch (...) {
-    std::filesystem::remove_all(folder);
-    throw;
-  }
-  std::filesystem::remove_all(folder);
-  return bytes;
+  return io::render_png_bytes(figure);
 }
 
 }  // namespace fsmc::cli

@@ -1,6 +1,7 @@
 // `fuzzysmc simulate`: one scenario under one controller; writes trace.csv and metrics.json and
-// prints the metrics as a table.
+// prints the metrics as a table. The folder is published whole (io::OutputFolder).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -8,9 +9,9 @@
 #include "commands.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
-#include "fsmc/io/text_file.hpp"
 
 namespace fsmc::cli {
 
@@ -47,6 +48,9 @@ void run_simulate(const SimulateArguments& args) {
   Scenario scenario = io::load_scenario(args.scenario);
   if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
+  // Checked and locked before the run, so that a refused folder costs nothing.
+  const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant};
+  io::OutputFolder output(args.out, inputs);
 
   const RunResult result = [&] {
     try {
@@ -62,10 +66,9 @@ void run_simulate(const SimulateArguments& args) {
   metrics["sample_time_s"] = scenario.simulation.sample_time_s;
   metrics["duration_s"] = result.trace.time_s.back();
 
-  io::StagedOutput output(args.out);
-  output.add("trace.csv", io::trace_to_csv(result.trace, args.trace_every));
-  output.add("metrics.json", metrics.dump(2) + "\n");
-  output.commit();
+  output.write("trace.csv", io::trace_to_csv(result.trace, args.trace_every));
+  output.write("metrics.json", metrics.dump(2) + "\n");
+  output.publish();
   if (!args.quiet) {
     print_table(scenario, *kind, result.metrics);
     std::printf("wrote %s/trace.csv and %s/metrics.json\n", args.out.c_str(), args.out.c_str());

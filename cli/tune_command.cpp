@@ -1,7 +1,8 @@
 // `fuzzysmc tune`: a controller's gains found by NLopt on one scenario or on the robust set;
 // writes DIR/gains.yaml (for `simulate --gains`), DIR/result.json and DIR/history.csv, or with
 // --pareto the trade-off between tracking and chattering (pareto.csv, front.csv, pareto.png,
-// result.json and one gains-<k>.yaml per point). All files appear together or not at all.
+// result.json and one gains-<k>.yaml per point). The folder is published whole (io::OutputFolder):
+// all files appear together or not at all.
 //
 // Ctrl-C or SIGTERM stops the search; the best gains so far are still written, then the process
 // ends by the signal it got (exit status 130 or 143 in a shell). A second Ctrl-C ends it at once.
@@ -26,9 +27,9 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/io/gains_yaml.hpp"
+#include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
-#include "fsmc/io/text_file.hpp"
 #include "fsmc/tuning/pareto.hpp"
 #include "fsmc/tuning/progress.hpp"
 #include "fsmc/tuning/report.hpp"
@@ -207,21 +208,20 @@ std::string gains_comment(const TuneArguments& a, const std::string& what) {
          "\n" + what;
 }
 
-void run_pareto(const TuneArguments& a, Setup& s) {
+void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
   const auto names = [&] {
     std::vector<std::string> n;
     for (const TuningCase& c : s.cases) n.push_back(c.name);
     return n;
   }();
   const ParetoResult r = pareto_front(s.kind, std::move(s.cases), s.options, s.pareto);
-  io::StagedOutput output(a.out);
-  output.add("pareto.csv", pareto_csv(r));
-  output.add("front.csv", front_csv(r));
+  output.write("pareto.csv", pareto_csv(r));
+  output.write("front.csv", front_csv(r));
   json points = json::array();
   for (std::size_t i = 0; i < r.points.size(); ++i) {
     const ParetoPoint& p = r.points[i];
     const std::string file = "gains-" + std::to_string(i + 1) + ".yaml";
-    output.add(file, io::gains_to_yaml(p.gains, std::array{s.kind},
+    output.write(file, io::gains_to_yaml(p.gains, std::array{s.kind},
                                        gains_comment(a, "Pareto point " + std::to_string(i + 1) + ": chatter weight " +
                                                             format_number(p.chatter_weight) + ", E/E_ref " +
                                                             format_number(p.error_ratio) + ", C/C_ref " +
@@ -240,10 +240,10 @@ void run_pareto(const TuneArguments& a, Setup& s) {
                        {"start", {{"error_ratio", r.start_error_ratio}, {"chatter_ratio", r.start_chatter_ratio}}},
                        {"points", std::move(points)}, {"front_size", r.front.size()},
                        {"evaluations", r.evaluations}, {"time_s", r.time_s}, {"stopped", r.stopped}};
-  output.add("result.json", result.dump(2) + "\n");
+  output.write("result.json", result.dump(2) + "\n");
   if (auto png = pareto_png(r, s.scenario.name + ", " + a.controller + " controller" + (a.robust ? ", robust set" : "")))
-    output.add("pareto.png", std::move(*png));
-  output.commit();
+    output.write("pareto.png", *png);
+  output.publish();
   if (!a.quiet) {
     std::printf("Pareto front of the %s controller: %zu points, %zu non-dominated evaluations, %d evaluations in %.1f s%s\n",
                 a.controller.c_str(), r.points.size(), r.front.size(), r.evaluations, r.time_s,
@@ -259,13 +259,16 @@ void run_pareto(const TuneArguments& a, Setup& s) {
 
 void run_tune(const TuneArguments& a, const CLI::App& command) {
   Setup s = set_up(a, command);
+  // Checked and locked before the search, so that a refused folder costs nothing.
+  const std::filesystem::path inputs[] = {a.scenario, a.gains, a.plant};
+  io::OutputFolder output(a.out, inputs);
   const StopOnSignal stop_on_signal;
   s.options.search.stop = &stop_requested;
   ProgressPrinter printer(stderr, ::isatty(STDERR_FILENO) == 1);
   if (!a.quiet) s.options.search.progress = &printer;
 
   if (a.pareto) {
-    run_pareto(a, s);
+    run_pareto(a, s, output);
   } else {
     std::vector<std::string> names;
     for (const TuningCase& c : s.cases) names.push_back(c.name);
@@ -273,14 +276,13 @@ void run_tune(const TuneArguments& a, const CLI::App& command) {
     char line[200];
     std::snprintf(line, sizeof line, "cost %.6g -> %.6g in %d evaluations, %.2f s; %s", r.start.cost, r.best.cost,
                   r.evaluations, r.time_s, r.message.c_str());
-    io::StagedOutput output(a.out);
-    output.add("gains.yaml", io::gains_to_yaml(r.best_gains, std::array{s.kind}, gains_comment(a, line)));
+    output.write("gains.yaml", io::gains_to_yaml(r.best_gains, std::array{s.kind}, gains_comment(a, line)));
     json result = tuning_result_json(r, names);
     result["scenario"] = s.scenario.name;
     result["scenario_file"] = a.scenario;
-    output.add("result.json", result.dump(2) + "\n");
-    output.add("history.csv", history_csv(r));
-    output.commit();
+    output.write("result.json", result.dump(2) + "\n");
+    output.write("history.csv", history_csv(r));
+    output.publish();
     if (!a.quiet) {
       std::printf("%s", r.BriefReport().c_str());
       std::printf("wrote %s/gains.yaml, %s/result.json and %s/history.csv\n", a.out.c_str(), a.out.c_str(),

@@ -1,14 +1,20 @@
 #include "fsmc/io/plot.hpp"
 
-#include <algorithm>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
 
@@ -18,12 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-//! A gnuplot string literal: double quotes, with backslashes and double quotes escaped (gnuplot
-//! 5.4 does not accept a doubled quote inside single quotes).
+//! A gnuplot string literal: double quotes, with backslashes, double quotes and backquotes
+//! escaped. gnuplot runs `command` inside a double-quoted string (its command substitution), so
+//! an unescaped backquote in a title or a path (a scenario's name, $TMPDIR) would run a program.
 std::string gnuplot_quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
-    if (c == '\\' || c == '"') out += '\\';
+    if (c == '\\' || c == '"' || c == '`') out += '\\';
     if (c != '\n') out += c;
   }
   return out + "\"";
@@ -40,25 +47,49 @@ const char* style_words(SeriesStyle style) {
   return "lines";
 }
 
-//! A private folder for the data files and the script, removed when the plot is done.
-class ScratchFolder {
+//! A private folder for the data files, the script and the image, removed when the plot is done;
+//! its name carries the PID, so that what a killed run left is removed by the next plot.
+class PlotScratch {
 public:
-  ScratchFolder() {
-    std::string pattern = (fs::temp_directory_path() / "fsmc-plot-XXXXXX").string();
+  PlotScratch() {
+    const fs::path temporary = fs::temp_directory_path();
+    remove_stale_entries(temporary, "fsmc-plot-");
+    std::string pattern = (temporary / ("fsmc-plot-" + std::to_string(::getpid()) + "-XXXXXX")).string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("plot: cannot create a temporary folder");
     path_ = pattern;
   }
-  ~ScratchFolder() {
+  ~PlotScratch() {
     std::error_code ignored;
     fs::remove_all(path_, ignored);
   }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  PlotScratch(const PlotScratch&) = delete;
+  PlotScratch& operator=(const PlotScratch&) = delete;
   [[nodiscard]] const fs::path& path() const noexcept { return path_; }
 
 private:
   fs::path path_;
 };
+
+//! Runs `gnuplot SCRIPT` from an argument vector (no shell: nothing in a path is interpreted),
+//! its stderr into `errors`, and returns its wait status.
+int run_gnuplot(const fs::path& script, const fs::path& errors) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  std::string program = "gnuplot", argument = script.string();
+  char* argv[] = {program.data(), argument.data(), nullptr};
+  pid_t child = 0;
+  const int started = ::posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (started != 0) throw std::runtime_error(std::string("plot: cannot start gnuplot: ") + std::strerror(started));
+  int status = 0;
+  // A signal handler (tune's Ctrl-C) interrupts the wait, not gnuplot.
+  while (::waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("plot: cannot wait for gnuplot: ") + std::strerror(errno));
+  return status;
+}
 
 void write_series(const PlotSeries& series, const fs::path& file) {
   if (series.x.size() != series.y.size())
@@ -129,16 +160,29 @@ void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel
 
 }  // namespace
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+bool gnuplot_available() {
+  const char* path = std::getenv("PATH");
+  std::string_view folders = path != nullptr ? path : "/usr/bin:/bin";
+  while (true) {
+    const auto colon = folders.find(':');
+    const std::string_view folder = folders.substr(0, colon);
+    const fs::path candidate = fs::path(folder.empty() ? "." : std::string(folder)) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return true;
+    if (colon == std::string_view::npos) return false;
+    folders.remove_prefix(colon + 1);
+  }
+}
 
-void render_png(const Figure& figure, const fs::path& png) {
+namespace {
+
+//! The PNG's bytes; `named` (the target file, or "plot") starts the message of a failure.
+std::string render_figure(const Figure& figure, const std::string& named) {
   if (figure.panels.empty()) throw std::invalid_argument("plot: the figure has no panels");
   const int columns = std::max(1, figure.columns);
   const int rows = static_cast<int>((figure.panels.size() + columns - 1) / columns);
 
-  ScratchFolder scratch;
-  // gnuplot writes next to the target, and the result is renamed into place only on success.
-  const fs::path partial = png.string() + ".partial-" + std::to_string(::getpid());
+  PlotScratch scratch;
+  const fs::path partial = scratch.path() / "figure.png";
   std::ostringstream script;
   script << "set terminal pngcairo size " << figure.width_px << "," << figure.height_px
          << " noenhanced font 'DejaVu Sans,10'\n"
@@ -152,23 +196,21 @@ void render_png(const Figure& figure, const fs::path& png) {
   const fs::path script_file = scratch.path() / "figure.gp";
   const fs::path errors = scratch.path() / "gnuplot.err";
   std::ofstream(script_file) << script.str();
-  const std::string command = "gnuplot " + gnuplot_quoted(script_file.string()) + " 2>" + gnuplot_quoted(errors.string());
-  const int status = std::system(command.c_str());
-  std::error_code ignored;
-  if (status != 0) {
-    fs::remove(partial, ignored);
+  const int status = run_gnuplot(script_file, errors);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string message = read_text_file(errors.string());
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
     const auto last_line = message.rfind('\n');
     if (last_line != std::string::npos) message = message.substr(last_line + 1);
-    throw std::runtime_error(png.string() + ": gnuplot failed" + (message.empty() ? "" : ": " + message));
+    throw std::runtime_error(named + ": gnuplot failed" + (message.empty() ? "" : ": " + message));
   }
-  std::error_code renamed;
-  fs::rename(partial, png, renamed);
-  if (renamed) {
-    fs::remove(partial, ignored);
-    throw std::runtime_error(png.string() + ": cannot write the file");
-  }
+  return read_text_file(partial.string());
 }
+
+}  // namespace
+
+std::string render_png_bytes(const Figure& figure) { return render_figure(figure, "plot"); }
+
+void render_png(const Figure& figure, const fs::path& png) { replace_files({{png, render_figure(figure, png.string())}}); }
 
 }  // namespace fsmc::io

@@ -2,9 +2,11 @@
 //
 // A Figure is a grid of panels; each panel has labelled axes (say the units in the label) and
 // any number of series, each with a legend title. render_png writes the data and a gnuplot script
-// to a private temporary folder, runs gnuplot, and moves the PNG into place only when gnuplot
-// succeeded: a failed plot leaves no file behind and throws std::runtime_error with gnuplot's
-// own message.
+// to a private temporary folder (`$TMPDIR/fsmc-plot-PID-*`, removed by the next plot if the run
+// was killed), runs gnuplot from an argument vector (never through a shell; titles and paths are
+// escaped so that gnuplot's own command substitution cannot run either), and moves the PNG into
+// place only when gnuplot succeeded: a failed plot leaves no file behind and throws
+// std::runtime_error with gnuplot's own message.
 #pragma once
 
 #include <filesystem>
@@ -48,8 +50,10 @@ struct Figure {
   int height_px = 800;
 };
 
-//! Renders `figure` to `png` (its folder must exist). Throws std::runtime_error on failure.
+//! Renders `figure` to `png`, replaced atomically (io::replace_files). Throws std::runtime_error on failure.
 void render_png(const Figure& figure, const std::filesystem::path& png);
+//! The PNG's bytes, for outputs that are written together with others.
+[[nodiscard]] std::string render_png_bytes(const Figure& figure);
 
 //! True when a gnuplot executable is on the PATH.
 [[nodiscard]] bool gnuplot_available();

@@ -25,6 +25,10 @@
 #include "fsmc/tuning/pareto.hpp"
 #include "fsmc/tuning/tuner.hpp"
 
+namespace fsmc::io {
+class OutputFolder;
+}
+
 namespace fsmc::study {
 
 struct StudyOptions {
@@ -87,8 +91,8 @@ struct StudyResult {
 
 [[nodiscard]] StudyResult run_study(const Scenario& scenario, const StudyOptions& options);
 
-//! report.md, results.json, traces/<controller>.csv (nominal case), figures/*.png in `out`,
-//! all or nothing. Returns the files written, relative to `out`.
-std::vector<std::string> write_study(const StudyResult& result, const std::filesystem::path& out);
+//! report.md, results.json, traces/<controller>.csv (nominal case), figures/*.png written into
+//! `out`'s staging folder, then published (all or nothing). Returns the files, relative to `out`.
+std::vector<std::string> write_study(const StudyResult& result, io::OutputFolder& out);
 
 }  // namespace fsmc::study

@@ -1,0 +1,287 @@
+#include "fsmc/io/output_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+//! "out/study/" and "out/study/." are "out/study": the name the staging folder is made from.
+fs::path normal_target(const fs::path& target) {
+  fs::path p = target.lexically_normal();
+  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();
+  return p;
+}
+
+fs::path folder_of(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
+
+//! True when `outer` is `inner` or one of its parents (both absolute and canonical).
+bool contains_path(const fs::path& outer, const fs::path& inner) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
+    if (i == inner.end() || *o != *i) return false;
+  return true;
+}
+
+fs::path resolved(const fs::path& p) {
+  std::error_code error;
+  fs::path r = fs::weakly_canonical(fs::absolute(p), error);
+  return error ? fs::absolute(p).lexically_normal() : r;
+}
+
+bool process_alive(long pid) {
+  if (pid <= 0 || pid != static_cast<pid_t>(pid)) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+//! `<prefix><PID>` or `<prefix><PID>-...`: the PID, else 0.
+long pid_in_name(std::string_view name, std::string_view prefix) {
+  if (name.substr(0, prefix.size()) != prefix) return 0;
+  long pid = 0;
+  std::size_t i = prefix.size();
+  for (; i < name.size() && name[i] >= '0' && name[i] <= '9' && pid < 100'000'000; ++i) pid = 10 * pid + (name[i] - '0');
+  if (i == prefix.size() || (i < name.size() && name[i] != '-')) return 0;
+  return pid;
+}
+
+std::string quoted_path(const fs::path& p) { return "'" + p.string() + "'"; }
+
+//! The refusals of the policy, checked before anything is touched.
+void check_target_folder(const fs::path& target, std::span<const fs::path> inputs, const std::string& option) {
+  const std::string name = option + " " + quoted_path(target);
+  auto refuse = [&](const std::string& why) {
+    throw InputError(name + ": " + why + "; nothing was written");
+  };
+  const fs::path where = resolved(target);
+  if (where == where.root_path()) refuse("is the root folder");
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0' && where == resolved(home))
+    refuse("is the home folder");
+  std::error_code error;
+  const fs::path cwd = fs::current_path(error);
+  if (!error && contains_path(where, resolved(cwd)))
+    refuse(where == resolved(cwd) ? "is the current folder" : "contains the current folder");
+  for (const fs::path& input : inputs) {
+    if (input.empty()) continue;
+    const fs::path in = resolved(input);
+    const fs::path holder = fs::is_directory(in) ? in : in.parent_path();
+    if (contains_path(where, holder)) refuse("holds the input " + quoted_path(input) + " of this run");
+  }
+  const fs::file_status status = fs::symlink_status(target, error);
+  if (error || status.type() == fs::file_type::not_found) return;
+  if (status.type() == fs::file_type::symlink) refuse("is a symbolic link (give the folder it points to)");
+  if (status.type() != fs::file_type::directory) refuse("is a file, not a folder");
+  struct stat self {}, parent {};
+  if (::stat(target.c_str(), &self) == 0 && ::stat(folder_of(target).c_str(), &parent) == 0 && self.st_dev != parent.st_dev)
+    refuse("is a mount point");
+  if (fs::exists(target / output_marker, error)) return;
+  const bool empty = fs::is_empty(target, error);
+  if (error) refuse("cannot be read: " + error.message());
+  if (!empty)
+    refuse("exists and was not written by fuzzysmc (it has no " + std::string(output_marker) +
+           " file); choose a new folder, or empty this one");
+}
+
+std::string staging_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-staging-"; }
+std::string old_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-old-"; }
+std::string temporary_prefix(const fs::path& file) { return "." + file.filename().string() + ".fuzzysmc-tmp-"; }
+
+//! The old set a killed fallback publish left (target renamed away, staging not yet in place)
+//! goes back to the target; otherwise it is removed.
+void restore_or_remove_old(const fs::path& target) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder_of(target), error)) {
+    const std::string entry_name = entry.path().filename().string();
+    if (const long pid = pid_in_name(entry_name, old_prefix(target)); pid != 0 && !process_alive(pid)) {
+      std::error_code ignored;
+      if (!fs::exists(fs::symlink_status(target, ignored)))
+        fs::rename(entry.path(), target, ignored);
+      else
+        fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
+void write_whole_file(const fs::path& file, std::string_view content, const fs::path& named) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (!out) throw std::runtime_error(named.string() + ": cannot write the file");
+}
+
+}  // namespace
+
+void remove_stale_entries(const fs::path& folder, std::string_view prefix) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    const long pid = pid_in_name(entry.path().filename().string(), prefix);
+    if (pid == 0 || process_alive(pid)) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+}
+
+OutputFolder::OutputFolder(fs::path target, std::span<const fs::path> inputs, std::string option)
+    : target_(normal_target(target)) {
+  if (target.empty()) throw InputError(option + ": expected a folder name, got ''");
+  check_target_folder(target_, inputs, option);
+
+  // The parents that do not exist yet are created now and removed again if nothing is published.
+  const fs::path parent = folder_of(target_);
+  for (fs::path p = parent; !p.empty() && !fs::exists(fs::symlink_status(p)); p = p.parent_path())
+    created_parents_.insert(created_parents_.begin(), p);
+  try {
+    set_up(parent, option);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
+  std::error_code error;
+  fs::create_directories(parent, error);
+  if (error) throw std::runtime_error(parent.string() + ": cannot create the folder: " + error.message());
+
+  // flock on a file beside the target; the file is removed when done, so the lock taken must be
+  // on the file that is still at that name (another run may have removed the one we opened).
+  lock_file_ = parent / ("." + target_.filename().string() + ".fuzzysmc-lock");
+  while (true) {
+    lock_fd_ = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0)
+      throw std::runtime_error(lock_file_.string() + ": cannot create the lock file: " + std::strerror(errno));
+    if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      char holder[32] = {};
+      const ssize_t n = ::pread(lock_fd_, holder, sizeof holder - 1, 0);
+      ::close(lock_fd_);
+      lock_fd_ = -1;
+      std::string pid(holder, n > 0 ? static_cast<std::size_t>(n) : 0);
+      while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+      throw InputError(option + " " + quoted_path(target_) + ": another fuzzysmc run" +
+                       (pid.empty() ? "" : " (pid " + pid + ")") +
+                       " is writing this folder; wait for it to end or choose another folder");
+    }
+    struct stat opened {}, named {};
+    if (::fstat(lock_fd_, &opened) == 0 && ::stat(lock_file_.c_str(), &named) == 0 && opened.st_ino == named.st_ino &&
+        opened.st_dev == named.st_dev)
+      break;
+    ::close(lock_fd_);
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0) {
+    // The PID only improves the message of a second run; the lock holds without it.
+  }
+
+  restore_or_remove_old(target_);
+  remove_stale_entries(parent, staging_prefix(target_));
+  staging_ = parent / (staging_prefix(target_) + std::to_string(::getpid()));
+  fs::remove_all(staging_, error);  // ours by name: a dead process of the same PID left it
+  fs::create_directory(staging_, error);
+  if (error) throw std::runtime_error(staging_.string() + ": cannot create the folder: " + error.message());
+}
+
+OutputFolder::~OutputFolder() { release(); }
+
+void OutputFolder::release() noexcept {
+  std::error_code ignored;
+  if (!staging_.empty()) fs::remove_all(staging_, ignored);
+  if (lock_fd_ >= 0) {
+    ::unlink(lock_file_.c_str());
+    ::close(lock_fd_);
+  }
+  if (!published_)
+    for (auto p = created_parents_.rbegin(); p != created_parents_.rend(); ++p) fs::remove(*p, ignored);  // if empty
+  staging_.clear();
+  lock_fd_ = -1;
+}
+
+void OutputFolder::write(const fs::path& relative, std::string_view content) const {
+  const fs::path file = staging_ / relative;
+  std::error_code error;
+  fs::create_directories(file.parent_path(), error);
+  write_whole_file(file, content, target_ / relative);
+}
+
+void OutputFolder::publish() {
+  write(fs::path(output_marker),
+        "This folder was written by fuzzysmc. A later run with the same output folder replaces it whole.\n");
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(target_, error))) {
+    if (::rename(staging_.c_str(), target_.c_str()) != 0)
+      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + std::strerror(errno));
+  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (errno != EINVAL && errno != ENOSYS)
+      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + std::strerror(errno));
+    // A file system without the exchange: two renames. A kill between them leaves the old set
+    // under `.NAME.fuzzysmc-old-PID`, which the next run puts back (restore_or_remove_old).
+    const fs::path old = folder_of(target_) / (old_prefix(target_) + std::to_string(::getpid()));
+    if (::rename(target_.c_str(), old.c_str()) != 0 || ::rename(staging_.c_str(), target_.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      std::error_code ignored;
+      if (!fs::exists(fs::symlink_status(target_, ignored))) fs::rename(old, target_, ignored);
+      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + why);
+    }
+    staging_ = old;
+  }
+  // After the exchange the staging name holds the old set.
+  published_ = true;
+  fs::remove_all(staging_, error);
+  staging_.clear();
+}
+
+void check_output_file(const fs::path& file, std::span<const fs::path> inputs, std::string_view option) {
+  const std::string name = std::string(option) + " " + quoted_path(file);
+  if (file.empty()) throw InputError(std::string(option) + ": expected a file name, got ''");
+  if (!file.has_filename() || file.filename() == "." || file.filename() == "..")
+    throw InputError(name + ": expected a file name, not a folder");
+  std::error_code error;
+  const fs::file_status status = fs::status(file, error);
+  if (status.type() == fs::file_type::directory) throw InputError(name + ": is a folder, not a file");
+  if (fs::exists(status) && status.type() != fs::file_type::regular)
+    throw InputError(name + ": is not a regular file (a device, a pipe, ...); nothing was written");
+  for (const fs::path& input : inputs)
+    if (!input.empty() && fs::exists(status) && fs::equivalent(file, input, error))
+      throw InputError(name + ": is an input of this run; choose another file");
+}
+
+void replace_files(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<fs::path> temporaries;
+  auto remove_temporaries = [&] {
+    std::error_code ignored;
+    for (const fs::path& t : temporaries) fs::remove(t, ignored);
+  };
+  try {
+    for (const auto& [file, content] : files) {
+      const fs::path folder = folder_of(file);
+      std::error_code error;
+      fs::create_directories(folder, error);
+      if (error) throw std::runtime_error(folder.string() + ": cannot create the folder: " + error.message());
+      remove_stale_entries(folder, temporary_prefix(file));
+      temporaries.push_back(folder / (temporary_prefix(file) + std::to_string(::getpid())));
+      write_whole_file(temporaries.back(), content, file);
+    }
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0)
+        throw std::runtime_error(files[i].first.string() + ": cannot write the file: " + std::strerror(errno));
+  } catch (...) {
+    remove_temporaries();
+    throw;
+  }
+}
+
+}  // namespace fsmc::io

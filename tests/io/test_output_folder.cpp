@@ -1,0 +1,242 @@
+// The output policy (output_folder.hpp): what may be replaced, that a publish is whole, that a
+// second run is locked out, and that what killed runs left is cleaned.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "fsmc/io/output_folder.hpp"
+#include "fsmc/io/text_file.hpp"
+#include "support/input_error.hpp"
+#include "support/scratch_folder.hpp"
+
+namespace fsmc::io {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using test::input_error_of;
+
+//! Every file below `root` (hidden ones too) with its contents: the state a refusal must not change.
+std::map<std::string, std::string> tree_of(const fs::path& root) {
+  std::map<std::string, std::string> tree;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    const std::string name = fs::relative(entry.path(), root).string();
+    tree[name] = entry.is_regular_file() ? read_text_file(entry.path().string()) : std::string("<folder>");
+  }
+  return tree;
+}
+
+//! The PID of a process that has ended (a child that exited at once and was reaped).
+long dead_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+void publish_set(const fs::path& target, const std::map<std::string, std::string>& files) {
+  OutputFolder out(target, {});
+  for (const auto& [name, content] : files) out.write(name, content);
+  out.publish();
+}
+
+TEST(OutputFolder, PublishesANewFolderWithTheMarkerAndLeavesNothingBeside) {
+  const test::ScratchFolder scratch("output-new");
+  const fs::path target = scratch / "a" / "b" / "result";
+  publish_set(target, {{"x.txt", "x\n"}, {"sub/y.csv", "1,2\n"}});
+  EXPECT_EQ(tree_of(target), (std::map<std::string, std::string>{
+                                 {std::string(output_marker), read_text_file((target / output_marker).string())},
+                                 {"sub", "<folder>"},
+                                 {"sub/y.csv", "1,2\n"},
+                                 {"x.txt", "x\n"}}));
+  EXPECT_EQ(tree_of(scratch / "a" / "b").size(), tree_of(target).size() + 1) << "staging or lock left beside";
+}
+
+TEST(OutputFolder, ReplacesAFolderItWroteWhole) {
+  const test::ScratchFolder scratch("output-replace");
+  const fs::path target = scratch / "result";
+  publish_set(target, {{"old.txt", "old\n"}, {"kept-name.txt", "old\n"}});
+  publish_set(target, {{"kept-name.txt", "new\n"}});
+  EXPECT_FALSE(fs::exists(target / "old.txt")) << "the old set must go whole";
+  EXPECT_EQ(read_text_file((target / "kept-name.txt").string()), "new\n");
+  EXPECT_EQ(tree_of(scratch).size(), 3u) << "only result/, its marker and its file";
+}
+
+TEST(OutputFolder, AcceptsAnEmptyFolder) {
+  const test::ScratchFolder scratch("output-empty");
+  fs::create_directory(scratch / "empty");
+  publish_set(scratch / "empty", {{"x.txt", "x\n"}});
+  EXPECT_TRUE(fs::exists(scratch / "empty" / "x.txt"));
+}
+
+TEST(OutputFolder, WithoutAPublishNothingIsLeftNotEvenTheParentsItCreated) {
+  const test::ScratchFolder scratch("output-abandon");
+  {
+    OutputFolder out(scratch / "new" / "deeper" / "result", {});
+    out.write("x.txt", "x\n");
+    EXPECT_TRUE(fs::exists(out.staging() / "x.txt"));
+  }
+  EXPECT_TRUE(tree_of(scratch).empty());
+}
+
+TEST(OutputFolder, AFailedRunLeavesTheOldSetAsItWas) {
+  const test::ScratchFolder scratch("output-keep");
+  const fs::path target = scratch / "result";
+  publish_set(target, {{"old.txt", "old\n"}});
+  const auto before = tree_of(scratch);
+  {
+    OutputFolder out(target, {});
+    out.write("new.txt", "new\n");
+  }  // the run failed before publish()
+  EXPECT_EQ(tree_of(scratch), before);
+}
+
+struct Refusal {
+  const char* name;
+  const char* why;  //!< in the message
+};
+
+void PrintTo(const Refusal& r, std::ostream* os) { *os << r.name; }
+
+class OutputFolderRefuses : public ::testing::TestWithParam<Refusal> {};
+
+//! Builds the case's folder in `scratch` and returns the target (and the run's inputs).
+std::pair<fs::path, std::vector<fs::path>> refusal_case(const std::string& name, const fs::path& scratch) {
+  fs::create_directories(scratch / "d");
+  std::ofstream(scratch / "d" / "notes.txt") << "precious\n";
+  std::ofstream(scratch / "d" / "paper.yaml") << "name: x\n";
+  std::ofstream(scratch / "afile") << "a file\n";
+  fs::create_directory_symlink(scratch / "d", scratch / "link");
+  if (name == "foreign_folder") return {scratch / "d", {}};
+  if (name == "a_file") return {scratch / "afile", {}};
+  if (name == "the_input_s_folder") return {scratch / "d", {scratch / "d" / "paper.yaml"}};
+  if (name == "a_parent_of_the_input") return {scratch, {scratch / "d" / "paper.yaml"}};
+  if (name == "a_symbolic_link") return {scratch / "link", {}};
+  if (name == "the_current_folder") return {".", {}};
+  if (name == "a_parent_of_the_current_folder") return {"..", {}};
+  if (name == "the_root") return {"/", {}};
+  if (name == "empty_text") return {"", {}};
+  return {scratch / "home", {}};
+}
+
+TEST_P(OutputFolderRefuses, WithAnInputErrorAndTouchesNothing) {
+  const test::ScratchFolder scratch(std::string("output-refuse-") + GetParam().name);
+  const auto [target, inputs] = refusal_case(GetParam().name, scratch);
+  fs::create_directories(scratch / "home" / "me");
+  const std::optional<std::string> home = std::getenv("HOME") ? std::optional<std::string>(std::getenv("HOME")) : std::nullopt;
+  ::setenv("HOME", (scratch / "home").c_str(), 1);
+  const auto before = tree_of(scratch);
+  const std::string message = input_error_of([&] { OutputFolder out(target, inputs); });
+  if (home) ::setenv("HOME", home->c_str(), 1);
+  EXPECT_THAT(message, HasSubstr(GetParam().why));
+  EXPECT_EQ(message.find('\n'), std::string::npos) << "one line";
+  EXPECT_EQ(tree_of(scratch), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Policy, OutputFolderRefuses,
+    ::testing::Values(Refusal{"foreign_folder", "was not written by fuzzysmc"}, Refusal{"a_file", "is a file"},
+                      Refusal{"the_input_s_folder", "holds the input"}, Refusal{"a_parent_of_the_input", "holds the input"},
+                      Refusal{"a_symbolic_link", "symbolic link"}, Refusal{"the_current_folder", "is the current folder"},
+                      Refusal{"a_parent_of_the_current_folder", "contains the current folder"},
+                      Refusal{"the_root", "root folder"}, Refusal{"empty_text", "expected a folder name"},
+                      Refusal{"the_home_folder", "home folder"}),
+    [](const auto& test_info) { return std::string(test_info.param.name); });
+
+TEST(OutputFolder, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstHoldsTheLock) {
+  const test::ScratchFolder scratch("output-lock");
+  const fs::path target = scratch / "result";
+  {
+    OutputFolder first(target, {});
+    EXPECT_THAT(input_error_of([&] { OutputFolder second(target, {}); }),
+                HasSubstr("another fuzzysmc run (pid " + std::to_string(::getpid()) + ") is writing this folder"));
+    first.write("x.txt", "first\n");
+    first.publish();
+  }
+  publish_set(target, {{"x.txt", "third\n"}});  // the lock is free again
+  EXPECT_EQ(read_text_file((target / "x.txt").string()), "third\n");
+}
+
+TEST(OutputFolder, RemovesTheStagingFoldersOfRunsThatEndedAndKeepsThoseOfLiveOnes) {
+  const test::ScratchFolder scratch("output-stale");
+  const fs::path dead = scratch / (".result.fuzzysmc-staging-" + std::to_string(dead_pid()));
+  const fs::path live = scratch / ".result.fuzzysmc-staging-1";  // init never ends
+  const fs::path other = scratch / (".other.fuzzysmc-staging-" + std::to_string(dead_pid()));
+  for (const fs::path& p : {dead, live, other}) {
+    fs::create_directories(p);
+    std::ofstream(p / "half.csv") << "1,";
+  }
+  publish_set(scratch / "result", {{"x.txt", "x\n"}});
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other)) << "another target's staging is not this run's business";
+}
+
+TEST(OutputFolder, PutsBackTheOldSetThatAKilledTwoRenamePublishLeft) {
+  const test::ScratchFolder scratch("output-restore");
+  const fs::path old = scratch / (".result.fuzzysmc-old-" + std::to_string(dead_pid()));
+  fs::create_directories(old);
+  std::ofstream(old / output_marker) << "marker\n";
+  std::ofstream(old / "old.txt") << "old\n";
+  {
+    OutputFolder out(scratch / "result", {});
+    EXPECT_EQ(read_text_file((scratch / "result" / "old.txt").string()), "old\n");
+  }
+  EXPECT_FALSE(fs::exists(old));
+}
+
+TEST(ReplaceFiles, WritesEachFileWholeAndLeavesNoTemporary) {
+  const test::ScratchFolder scratch("replace-files");
+  std::ofstream(scratch / "plant.yaml") << "old\n";
+  replace_files({{scratch / "plant.yaml", "new\n"}, {scratch / "new" / "fit.png", "png"}});
+  EXPECT_EQ(read_text_file((scratch / "plant.yaml").string()), "new\n");
+  EXPECT_EQ(read_text_file((scratch / "new" / "fit.png").string()), "png");
+  EXPECT_EQ(tree_of(scratch).size(), 3u);
+}
+
+TEST(ReplaceFiles, AFailureBeforeTheRenamesLeavesTheOldFilesAndNoTemporary) {
+  const test::ScratchFolder scratch("replace-files-fail");
+  std::ofstream(scratch / "plant.yaml") << "old\n";
+  fs::create_directories(scratch / "blocked");
+  std::ofstream(scratch / "blocked" / "x") << "";
+  const auto before = tree_of(scratch);
+  // "blocked/x/fit.png": its folder is a file, so it cannot be written.
+  EXPECT_THROW(replace_files({{scratch / "plant.yaml", "new\n"}, {scratch / "blocked" / "x" / "fit.png", "png"}}),
+               std::runtime_error);
+  EXPECT_EQ(tree_of(scratch), before);
+}
+
+TEST(ReplaceFiles, RemovesTheTemporariesOfRunsThatEnded) {
+  const test::ScratchFolder scratch("replace-files-stale");
+  const fs::path stale = scratch / (".plant.yaml.fuzzysmc-tmp-" + std::to_string(dead_pid()));
+  std::ofstream(stale) << "half";
+  replace_files({{scratch / "plant.yaml", "new\n"}});
+  EXPECT_FALSE(fs::exists(stale));
+}
+
+TEST(CheckOutputFile, RefusesAFolderADeviceAnInputAndNoName) {
+  const test::ScratchFolder scratch("check-output-file");
+  std::ofstream(scratch / "data.csv") << "t,u,y\n";
+  const fs::path inputs[] = {scratch / "data.csv"};
+  EXPECT_THAT(input_error_of([&] { check_output_file(scratch.path(), inputs, "--out"); }), HasSubstr("is a folder"));
+  EXPECT_THAT(input_error_of([&] { check_output_file("/dev/null", inputs, "--out"); }), HasSubstr("not a regular file"));
+  EXPECT_THAT(input_error_of([&] { check_output_file(scratch / "." / "data.csv", inputs, "--plot"); }),
+              HasSubstr("--plot '" + (scratch / "." / "data.csv").string() + "': is an input of this run"));
+  EXPECT_THAT(input_error_of([&] { check_output_file("", inputs, "--out"); }), HasSubstr("expected a file name"));
+  check_output_file(scratch / "plant.yaml", inputs, "--out");  // a new file is fine
+}
+
+}  // namespace
+}  // namespace fsmc::io
