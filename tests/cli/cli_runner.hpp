@@ -36,11 +36,12 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-//! `fuzzysmc <arguments>` run from the source folder (so scenarios/ paths work).
-inline CommandResult run_fuzzysmc(const std::string& arguments) {
+//! `fuzzysmc <arguments>` run from `folder` with `environment` ("NAME='value' ..." words) before it.
+inline CommandResult run_fuzzysmc_in(const std::filesystem::path& folder, const std::string& environment,
+                                     const std::string& arguments) {
   const ScratchFolder scratch("capture");
-  const std::string command = "cd '" FSMC_SOURCE_DIR "' && '" FSMC_EXECUTABLE "' " + arguments + " >'" +
-                              (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "'";
+  const std::string command = "cd '" + folder.string() + "' && " + environment + " '" FSMC_EXECUTABLE "' " + arguments +
+                              " >'" + (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "'";
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -48,6 +49,9 @@ inline CommandResult run_fuzzysmc(const std::string& arguments) {
   r.err = slurp(scratch / "err");
   return r;
 }
+
+//! `fuzzysmc <arguments>` run from the source folder (so scenarios/ paths work).
+inline CommandResult run_fuzzysmc(const std::string& arguments) { return run_fuzzysmc_in(FSMC_SOURCE_DIR, "", arguments); }
 
 inline std::string paper_yaml() { return slurp(FSMC_SOURCE_DIR "/scenarios/paper.yaml"); }
 

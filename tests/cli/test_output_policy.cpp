@@ -137,5 +137,19 @@ TEST(OutputPolicy, IdentifyReplacesItsFilesButRefusesAFolderADeviceAndItsInput) 
   EXPECT_EQ(tree_of(scratch).size(), 1u) << "no temporary left";
 }
 
+// Issue 11, finding 5: gnuplot was started through `sh -c` with $TMPDIR in the command line.
+TEST(OutputPolicy, APlotRunsNothingThatTheTemporaryFolderSNameSays) {
+  const test::ScratchFolder scratch("policy-tmpdir");
+  const fs::path tmpdir = scratch / "u$(touch PWNED)`touch PWNED2`";
+  fs::create_directories(tmpdir);
+  const auto r = test::run_fuzzysmc_in(scratch, "TMPDIR='" + tmpdir.string() + "'",
+                                       "identify --data " FSMC_SOURCE_DIR "/scenarios/servo-step.csv --plot p.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(scratch / "p.png"));
+  EXPECT_FALSE(fs::exists(scratch / "PWNED"));
+  EXPECT_FALSE(fs::exists(scratch / "PWNED2"));
+  EXPECT_TRUE(fs::is_empty(tmpdir)) << "the plot's scratch folder is gone";
+}
+
 }  // namespace
 }  // namespace fsmc

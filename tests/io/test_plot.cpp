@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/text_file.hpp"
@@ -63,6 +65,36 @@ TEST(RenderPng, AnEmptyPanelStillRenders) {
   Figure figure{.title = "nothing yet", .panels = {PlotPanel{.title = "empty", .x_label = "x", .y_label = "y"}}};
   render_png(figure, dir / "empty.png");
   EXPECT_TRUE(fs::exists(dir / "empty.png"));
+}
+
+// Issue 11, finding 5: gnuplot runs `command` inside a double-quoted string; a title (a
+// scenario's name) or a path must never run one.
+TEST(RenderPng, ABackquoteInATitleOrALabelRunsNothing) {
+  const test::ScratchFolder dir("plot-backquote");
+  const fs::path witness = dir / "PWNED";
+  Figure figure = two_panels();
+  figure.title = "`touch " + witness.string() + "`";
+  figure.panels[0].x_label = "t `touch " + witness.string() + "` (s)";
+  figure.panels[0].series[0].title = "\\`touch " + witness.string() + "`";
+  render_png(figure, dir / "figure.png");
+  EXPECT_TRUE(fs::exists(dir / "figure.png"));
+  EXPECT_FALSE(fs::exists(witness));
+}
+
+TEST(GnuplotAvailable, LooksForAnExecutableOnThePathItself) {
+  const test::ScratchFolder dir("plot-path");
+  fs::create_directories(dir / "bin");
+  fs::create_directories(dir / "empty" / "gnuplot");  // a folder of that name is not the program
+  std::ofstream(dir / "bin" / "gnuplot") << "#!/bin/sh\n";
+  fs::permissions(dir / "bin" / "gnuplot", fs::perms::owner_all);
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", (dir / "empty").c_str(), 1);
+  const bool without = gnuplot_available();
+  ::setenv("PATH", ((dir / "empty").string() + ":" + (dir / "bin").string()).c_str(), 1);
+  const bool with = gnuplot_available();
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_FALSE(without);
+  EXPECT_TRUE(with);
 }
 
 }  // namespace
