@@ -28,6 +28,13 @@ double IoData::sample_time_s() const noexcept {
   return (t.back() - t.front()) / static_cast<double>(t.size() - 1);
 }
 
+bool IoData::uniformly_sampled(double relative_tolerance) const noexcept {
+  const double h = sample_time_s();
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (!(std::abs(t[k] - t[k - 1] - h) <= relative_tolerance * h)) return false;
+  return true;
+}
+
 IoData make_io_data(double sample_time_s, std::vector<double> u, std::vector<double> y, double t0_s) {
   if (u.size() != y.size())
     throw InputError("io data: u has " + std::to_string(u.size()) + " samples but y has " +
@@ -74,21 +81,20 @@ std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequiremen
       return issue(IoColumn::t, k,
                    "time must increase strictly, got " + number_text(data.t[k]) + " after " + number_text(data.t[k - 1]));
   const double h = data.sample_time_s();
-  for (std::size_t k = 1; k < n; ++k) {
+  for (std::size_t k = 1; requirements.sampling_tolerance && k < n; ++k) {
     const double step = data.t[k] - data.t[k - 1];
-    if (std::abs(step - h) > requirements.sampling_tolerance * h) {
+    if (std::abs(step - h) > *requirements.sampling_tolerance * h) {
       std::ostringstream what;
       what << "irregular sampling: step " << step << " s differs from the mean step " << h << " s by "
-           << 100.0 * std::abs(step - h) / h << " % (at most " << 100.0 * requirements.sampling_tolerance
+           << 100.0 * std::abs(step - h) / h << " % (at most " << 100.0 * *requirements.sampling_tolerance
            << " % is accepted)";
       return issue(IoColumn::t, k, what.str());
     }
   }
-  const auto [lowest, highest] = std::minmax_element(data.u.begin(), data.u.end());
-  if (*lowest == *highest)
+  // A constant non-zero u is a step at t_0 from rest, and informative; u = 0 throughout is not.
+  if (std::all_of(data.u.begin(), data.u.end(), [](double v) { return v == 0.0; }))
     return issue(IoColumn::u, 0,
-                 "the input is constant (u = " + number_text(*lowest) +
-                     " on every sample): it excites nothing, so there is nothing to identify");
+                 "the input is zero on every sample: from rest nothing is excited, so there is nothing to identify");
   return std::nullopt;
 }
 

@@ -133,7 +133,7 @@ ExperimentDesign design_experiment(const ThirdOrderPlant& nominal, const Experim
     c.standard_error = coefficient_cov.standard_error(unit);
   }
   d.combinations = detail::combinations(plan.a0, d.nominal, coefficient_cov);
-  d.warnings = detail::uncertainty_warnings(d.coefficients, d.combinations, d.nominal,
+  d.warnings = detail::uncertainty_warnings(d.coefficients, d.combinations, servo_model_of(d.nominal),
                                             detail::facts_of(u, h, d.noise_std_rad), plan.warn_relative_standard_error,
                                             true);
   return d;

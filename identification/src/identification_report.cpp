@@ -8,41 +8,29 @@
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <limits>
 
 namespace fsmc::detail {
 
 namespace {
 
-std::string printf_string(const char* format, auto... values) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, format, values...);
-  return buffer;
-}
-
-std::string percent(double fraction) {
-  if (!std::isfinite(fraction)) return "inf %";
-  return printf_string(fraction < 0.01 ? "%.2g %%" : "%.3g %%", 100.0 * fraction);
-}
-
-std::string pole_text(std::complex<double> p) {
-  // The polynomial solver leaves rounding-sized parts (1e-25 rad/s for a0 = 0): show them as 0.
-  if (std::abs(p.real()) < 1e-9) p.real(0.0);
-  if (std::abs(p.imag()) < 1e-9) p.imag(0.0);
-  if (p.imag() == 0.0) return printf_string("%.6g", p.real());
-  return printf_string("%.6g %c %.6gi", p.real(), p.imag() < 0.0 ? '-' : '+', std::abs(p.imag()));
-}
-
-std::string pole_list(const ThirdOrderPlant& plant) {
+std::string pole_list(const ServoModel& model) {
   std::string s;
-  for (const auto& p : plant.poles()) s += (s.empty() ? "" : ", ") + pole_text(p);
+  for (const auto& p : model.poles()) s += (s.empty() ? "" : ", ") + pole_text(p);
   return s;
 }
 
-double fastest_pole(const ThirdOrderPlant& plant) {
+double fastest_pole(const ServoModel& model) {
   double fastest = 0.0;
-  for (const auto& p : plant.poles()) fastest = std::max(fastest, std::abs(p));
+  for (const auto& p : model.poles()) fastest = std::max(fastest, std::abs(p));
   return fastest;
+}
+
+std::string join_words(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return s;
 }
 
 }  // namespace
@@ -61,6 +49,21 @@ InverseInformation invert_information(const Eigen::MatrixXd& information, double
   const Eigen::MatrixXd v = eigen.eigenvectors().rightCols(kept);
   out.covariance = v * lambda.tail(kept).cwiseInverse().asDiagonal() * v.transpose();
   out.null_space = eigen.eigenvectors().leftCols(null);
+  return out;
+}
+
+InverseInformation invert_jacobian(const Eigen::MatrixXd& jacobian, double reciprocal_condition) {
+  InverseInformation out;
+  if (jacobian.size() == 0 || !jacobian.allFinite()) return out;
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();  // descending
+  if (!(s(0) > 0.0)) return out;
+  // J^T J's eigenvalues are s^2: the same test on its reciprocal condition number.
+  Eigen::Index kept = 0;
+  while (kept < s.size() && s(kept) * s(kept) > reciprocal_condition * s(0) * s(0)) ++kept;
+  const Eigen::MatrixXd& v = svd.matrixV();
+  out.covariance = v.leftCols(kept) * s.head(kept).cwiseAbs2().cwiseInverse().asDiagonal() * v.leftCols(kept).transpose();
+  out.null_space = v.rightCols(s.size() - kept);
   return out;
 }
 
@@ -126,24 +129,70 @@ Eigen::MatrixXd correlation_of(const Eigen::MatrixXd& covariance) {
   return r;
 }
 
-std::vector<DerivedQuantity> combinations(A0Mode a0, const ThirdOrderPlant& plant,
+std::vector<DerivedQuantity> combinations(const ModelStructure& structure, const ServoModel& model,
                                           const CoefficientCovariance& covariance) {
+  const Eigen::Vector4d theta(model.a0, model.a1, model.a2, model.b0);
+  auto quantity = [&](const char* name, const char* formula, const char* unit, double value,
+                      const Eigen::Vector4d& gradient) {
+    return DerivedQuantity{.name = name, .formula = formula, .unit = unit, .value = value,
+                           .standard_error = covariance.standard_error(gradient)};
+  };
   // The ratio x/y of two coefficients, by the delta method: grad = (1/y, -x/y^2) on (x, y).
   auto ratio = [&](const char* name, const char* formula, const char* unit, int x, int y) {
-    const Eigen::Vector4d theta(plant.a0, plant.a1, plant.a2, plant.b0);
     Eigen::Vector4d grad = Eigen::Vector4d::Zero();
     grad(x) = 1.0 / theta(y);
     grad(y) = -theta(x) / (theta(y) * theta(y));
-    return DerivedQuantity{.name = name,
-                           .formula = formula,
-                           .unit = unit,
-                           .value = theta(x) / theta(y),
-                           .standard_error = covariance.standard_error(grad)};
+    return quantity(name, formula, unit, theta(x) / theta(y), grad);
   };
-  if (a0 == A0Mode::zero)
-    return {ratio("velocity_gain", "b0/a1", "rad/s per V", 3, 1), ratio("lag", "a2/a1", "s", 2, 1)};
-  if (plant.a0 == 0.0) return {};
-  return {ratio("dc_gain", "b0/a0", "rad/V", 3, 0), ratio("time_constant", "a1/a0", "s", 1, 0)};
+  if (structure.estimates_a0()) {
+    if (model.a0 == 0.0) return {};
+    return {ratio("dc_gain", "b0/a0", "rad/V", 3, 0), ratio("time_constant", "a1/a0", "s", 1, 0)};
+  }
+  if (structure.order == ModelOrder::first) {
+    Eigen::Vector4d grad = Eigen::Vector4d::Zero();
+    grad(1) = -1.0 / (model.a1 * model.a1);
+    return {ratio("velocity_gain", "b0/a1", "rad/s per V", 3, 1),
+            quantity("time_constant", "1/a1", "s", 1.0 / model.a1, grad)};
+  }
+  return {ratio("velocity_gain", "b0/a1", "rad/s per V", 3, 1), ratio("lag", "a2/a1", "s", 2, 1)};
+}
+
+std::vector<DerivedQuantity> combinations(A0Mode a0, const ThirdOrderPlant& plant,
+                                          const CoefficientCovariance& covariance) {
+  return combinations(ModelStructure{.a0 = a0}, servo_model_of(plant), covariance);
+}
+
+double transient_timescale(const ServoModel& m) {
+  double lag = 0.0;
+  switch (m.order) {
+    case ModelOrder::first: lag = 1.0 / m.a1; break;
+    case ModelOrder::second: lag = m.a1 / m.a0; break;
+    case ModelOrder::third: lag = m.a2 / m.a1; break;
+  }
+  if (std::isfinite(lag) && lag > 0.0) return lag;
+  const double fastest = fastest_pole(m);
+  return fastest > 0.0 ? 1.0 / fastest : std::numeric_limits<double>::infinity();
+}
+
+std::string identifiability_sentence(const std::array<CoefficientEstimate, 4>& coefficients,
+                                     const std::vector<DerivedQuantity>& combos, double threshold, bool planned) {
+  std::vector<std::string> names, apart, not_apart;
+  for (const CoefficientEstimate& c : coefficients) {
+    if (!c.estimated) continue;
+    names.push_back(c.name);
+    (c.relative_standard_error() <= threshold ? apart : not_apart).push_back(c.name + " (" + percent(c.relative_standard_error()) + ")");
+  }
+  const std::string subject = planned ? "This experiment would determine " : "The record determines ";
+  if (not_apart.empty()) return subject + join_words(names) + " each apart: " + join_words(apart) + ".";
+  std::vector<std::string> determined;
+  for (const DerivedQuantity& d : combos)
+    if (d.value != 0.0 && d.standard_error / std::abs(d.value) <= threshold)
+      determined.push_back(d.name + " " + d.formula + " (" + percent(d.standard_error / std::abs(d.value)) + ")");
+  std::string s = (planned ? "This experiment would not determine " : "The record does not determine ") +
+                  join_words(names) + " apart (" + join_words(not_apart) + " above " + percent(threshold) + ")";
+  if (determined.empty()) return s + ", nor any of their combinations.";
+  return s + "; it determines only the combination" + (determined.size() > 1 ? "s " : " ") + join_words(determined) +
+         (apart.empty() ? "" : ", and " + join_words(apart)) + ".";
 }
 
 ExperimentFacts facts_of(std::span<const double> u, double sample_time_s, double noise_std_rad) {
@@ -159,7 +208,7 @@ ExperimentFacts facts_of(std::span<const double> u, double sample_time_s, double
 }
 
 std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstimate, 4>& coefficients,
-                                              const std::vector<DerivedQuantity>& combos, const ThirdOrderPlant& plant,
+                                              const std::vector<DerivedQuantity>& combos, const ServoModel& model,
                                               const ExperimentFacts& facts, double threshold, bool planned) {
   std::vector<std::string> poor, errors, undetermined;
   for (const CoefficientEstimate& c : coefficients) {
@@ -172,11 +221,7 @@ std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstima
     }
   }
   if (poor.empty() && undetermined.empty()) return {};
-  auto join = [](const std::vector<std::string>& items) {
-    std::string s;
-    for (std::size_t i = 0; i < items.size(); ++i) s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
-    return s;
-  };
+  const auto& join = join_words;
   std::ostringstream w;
   if (!poor.empty())
     w << (planned ? "This experiment would not determine " : "The data do not determine ") << join(poor)
@@ -185,7 +230,7 @@ std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstima
   if (!undetermined.empty())
     w << (poor.empty() ? "" : " ") << (planned ? "This experiment would not determine " : "The data do not determine ")
       << join(undetermined) << " at all: the fit can move along a direction that leaves the output unchanged"
-      << (planned ? "." : " (here the poles are at " + pole_list(plant) + " rad/s).");
+      << (planned ? "." : " (here the poles are at " + pole_list(model) + " rad/s).");
   std::vector<std::string> determined;
   for (const DerivedQuantity& d : combos)
     if (d.value != 0.0 && d.standard_error / std::abs(d.value) <= threshold)
@@ -194,16 +239,20 @@ std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstima
 
   // The timescale of the transient: the lag a2/a1 (the sum of the fast time constants), which the
   // data determine even when the poles run away; the fastest pole when there is no lag to speak of.
-  const double lag = plant.a1 > 0.0 && plant.a2 > 0.0 ? plant.a2 / plant.a1 : 1.0 / fastest_pole(plant);
+  // A lag that ran away below a sample (a2 -> 0 gave "a chirp up to 2.2e+38 Hz") is held to one
+  // sample: no experiment at this sample rate shows anything faster.
+  const double h = facts.sample_time_s;
+  const double timescale = transient_timescale(model);
+  const double lag = std::isfinite(timescale) ? std::max(timescale, h) : h;
   if (facts.input_changes <= 3) {
     // A step, or a few: the ramp y ~ (b0/a1)(t - a2/a1) and a transient of a few time constants.
-    const double h = facts.sample_time_s;
     const double clock = std::max(h, std::round(1.25 * lag / h) * h);
     w << " The input changes only " << facts.input_changes << (facts.input_changes == 1 ? " time" : " times")
-      << ": a step of this plant mostly shows a ramp, whose slope gives b0/a1 and whose lag a2/a1, while the"
-      << " transient that separates the coefficients lasts only a few milliseconds. To separate them, use a PRBS"
+      << ": a step of this plant mostly shows a ramp, whose slope gives the velocity gain and whose lag the"
+      << " transient's timescale, while the transient that separates the coefficients lasts only "
+      << printf_string("%.3g", 1e3 * 4.0 * lag) << " ms. To separate them, use a PRBS"
       << " input switching about every " << printf_string("%.3g", 1e3 * clock) << " ms or a chirp up to about "
-      << printf_string("%.3g", 0.4 / lag) << " Hz";
+      << printf_string("%.3g", std::min(0.4 / lag, 0.4 / h)) << " Hz";
   } else if (facts.sample_time_s > lag / 3.0) {
     w << " The transient (lag a2/a1 = " << printf_string("%.3g", 1e3 * lag) << " ms) spans only "
       << printf_string("%.2g", lag / facts.sample_time_s) << " samples: sample faster";
@@ -238,18 +287,24 @@ void complete_result(const IoData& data, const CovarianceInput& input, Identific
     r.noise_std_rad = 1.4826 * a[n / 2];
   }
 
+  const ModelStructure& structure = input.map.structure();
   const char* names[4] = {"a0", "a1", "a2", "b0"};
-  const double values[4] = {r.plant.a0, r.plant.a1, r.plant.a2, r.plant.b0};
+  const double values[4] = {r.model.a0, r.model.a1, r.model.a2, r.model.b0};
+  const bool estimated[4] = {structure.estimates_a0(), true, structure.order == ModelOrder::third, true};
   for (std::size_t i = 0; i < 4; ++i)
     r.coefficients[i] = CoefficientEstimate{
-        .name = names[i], .value = values[i], .standard_error = 0.0, .estimated = i != 0 || r.options.a0 == A0Mode::free};
+        .name = names[i], .value = values[i], .standard_error = 0.0, .estimated = estimated[i]};
 
   CoefficientCovariance coefficient_cov;
   r.covariance_available = input.unscaled.covariance.size() > 0;
   if (r.covariance_available) {
-    const double sigma = r.noise_std_rad / input.scale;  // in the solver's normalised units
     InverseInformation scaled = input.unscaled;
-    scaled.covariance *= sigma * sigma;
+    if (input.sandwich.size() > 0) {
+      scaled.covariance = input.sandwich;
+    } else {
+      const double sigma = r.noise_std_rad / input.scale;  // in the solver's normalised units
+      scaled.covariance *= sigma * sigma;
+    }
     const QuantityCovariance q = to_quantities(input.map, input.p, scaled);
     r.parameter_names = q.names;
     r.correlation = correlation_of(q.covariance);
@@ -260,16 +315,21 @@ void complete_result(const IoData& data, const CovarianceInput& input, Identific
       const bool determined = q.null_space.cols() == 0 || q.null_space.row(d).norm() < 1e-6;
       const double se = determined ? std::sqrt(std::max(q.covariance(d, d), 0.0))
                                    : std::numeric_limits<double>::infinity();
-      if (q.columns[i] <= col_b0) r.coefficients[q.columns[i]].standard_error = se;
-      else r.initial_state_standard_errors(static_cast<Eigen::Index>(q.columns[i] - col_y0)) = se;
+      const std::size_t c = q.columns[i];
+      if (c <= col_b0) r.coefficients[c].standard_error = se;
+      else if (c == col_offset) r.input_offset_standard_error = se;
+      else if (c == col_dead_zone) r.dead_zone_standard_error = se;
+      else r.initial_state_standard_errors(static_cast<Eigen::Index>(c - col_y0)) = se;
     }
   } else {
     for (CoefficientEstimate& c : r.coefficients)
       if (c.estimated) c.standard_error = std::numeric_limits<double>::infinity();
     coefficient_cov.null_space = Eigen::Matrix4d::Identity();
   }
-  r.combinations = combinations(r.options.a0, r.plant, coefficient_cov);
-  r.warnings = uncertainty_warnings(r.coefficients, r.combinations, r.plant,
+  r.combinations = combinations(structure, r.model, coefficient_cov);
+  r.identifiability = identifiability_sentence(r.coefficients, r.combinations, r.options.warn_relative_standard_error,
+                                               false);
+  r.warnings = uncertainty_warnings(r.coefficients, r.combinations, r.model,
                                     facts_of(data.u, data.sample_time_s(), r.noise_std_rad),
                                     r.options.warn_relative_standard_error, false);
   if (!r.covariance_available)
@@ -279,42 +339,3 @@ void complete_result(const IoData& data, const CovarianceInput& input, Identific
 }
 
 }  // namespace fsmc::detail
-
-namespace fsmc {
-
-std::string IdentificationResult::brief_report() const {
-  using detail::percent;
-  std::ostringstream out;
-  out << "third-order plant y''' + a2 y'' + a1 y' + a0 y = b0 u from " << samples << " samples at "
-      << detail::printf_string("%.6g", 1.0 / sample_time_s) << " Hz";
-  if (options.estimate_delay || delay_samples > 0) out << ", input delay " << delay_samples << " samples";
-  out << "\n";
-  for (const CoefficientEstimate& c : coefficients) {
-    if (!c.estimated) {
-      out << detail::printf_string("  %-4s = %-14.9g (fixed)\n", c.name.c_str(), c.value);
-      continue;
-    }
-    out << detail::printf_string("  %-4s = %-14.9g +- %-11.4g (%s)\n", c.name.c_str(), c.value, c.standard_error,
-                                 percent(c.relative_standard_error()).c_str());
-  }
-  for (const DerivedQuantity& d : combinations)
-    out << detail::printf_string("  %s %s = %.9g +- %.4g %s (%s)\n", d.name.c_str(), d.formula.c_str(), d.value,
-                                 d.standard_error, d.unit.c_str(),
-                                 percent(d.value != 0.0 ? d.standard_error / std::abs(d.value) : 0.0).c_str());
-  if (options.estimate_initial_state)
-    out << detail::printf_string("  x(0) = (%.6g, %.6g, %.6g) +- (%.3g, %.3g, %.3g) (rad, rad/s, rad/s^2)\n",
-                                 initial_state(0), initial_state(1), initial_state(2), initial_state_standard_errors(0),
-                                 initial_state_standard_errors(1), initial_state_standard_errors(2));
-  out << "  poles (rad/s):";
-  for (const auto& p : plant.poles()) out << " " << detail::pole_text(p) << ";";
-  out << "\n"
-      << detail::printf_string("  fit %.4f %%, residual rms %.4g rad, noise %.4g rad\n", fit_percent, residual_rms_rad,
-                               noise_std_rad)
-      << "  solver: " << to_string(termination) << " after " << iterations << " iterations in " << fits
-      << (fits == 1 ? " fit" : " fits") << detail::printf_string(", %.3g ms", 1e3 * time_s) << ": " << message << "\n"
-      << "  start: " << start << "\n";
-  for (const std::string& w : warnings) out << "warning: " << w << "\n";
-  return out.str();
-}
-
-}  // namespace fsmc

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <complex>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,6 +17,29 @@
 #include "fsmc/identification/model_structure.hpp"
 
 namespace fsmc::detail {
+
+//! printf into a string of whatever length the text needs.
+inline std::string printf_string(const char* format, auto... values) {
+  const int size = std::snprintf(nullptr, 0, format, values...);
+  if (size <= 0) return {};
+  std::string text(static_cast<std::size_t>(size) + 1, '\0');
+  std::snprintf(text.data(), text.size(), format, values...);
+  text.pop_back();
+  return text;
+}
+
+inline std::string percent(double fraction) {
+  if (!std::isfinite(fraction)) return "inf %";
+  return printf_string(fraction < 0.01 ? "%.2g %%" : "%.3g %%", 100.0 * fraction);
+}
+
+inline std::string pole_text(std::complex<double> p) {
+  // The polynomial solver leaves rounding-sized parts (1e-25 rad/s for a0 = 0): show them as 0.
+  if (std::abs(p.real()) < 1e-9) p.real(0.0);
+  if (std::abs(p.imag()) < 1e-9) p.imag(0.0);
+  if (p.imag() == 0.0) return printf_string("%.6g", p.real());
+  return printf_string("%.6g %c %.6gi", p.real(), p.imag() < 0.0 ? '-' : '+', std::abs(p.imag()));
+}
 
 //! The inverse of an information matrix (J^T J, or the Fisher information) that may be singular:
 //! the pseudo-inverse on the directions the data determine, and a basis of those they do not
@@ -25,6 +51,9 @@ struct InverseInformation {
 };
 [[nodiscard]] InverseInformation invert_information(const Eigen::MatrixXd& information,
                                                     double reciprocal_condition = 1e-14);
+//! The same for information = J^T J from J itself (thin SVD, J = U S V^T: V S^-2 V^T), which keeps
+//! the digits that forming J^T J squares away in ill-conditioned directions (as ceres::Covariance).
+[[nodiscard]] InverseInformation invert_jacobian(const Eigen::MatrixXd& jacobian, double reciprocal_condition = 1e-14);
 
 //! The covariance of the estimated quantities in SI, in the natural order a0 (when free), a1, a2,
 //! b0, y(0), y'(0), y''(0) (when estimated), with the undetermined directions in the same
@@ -53,10 +82,23 @@ struct CoefficientCovariance {
 
 [[nodiscard]] Eigen::MatrixXd correlation_of(const Eigen::MatrixXd& covariance);
 
-//! velocity_gain b0/a1 and lag a2/a1 (a0 = 0), or dc_gain b0/a0 and time_constant a1/a0 (a0 free),
-//! with standard errors by the delta method.
+//! velocity_gain b0/a1 and lag a2/a1 (third order, a0 = 0), velocity_gain b0/a1 and
+//! time_constant 1/a1 (first order), or dc_gain b0/a0 and time_constant a1/a0 (a0 free), with
+//! standard errors by the delta method.
+[[nodiscard]] std::vector<DerivedQuantity> combinations(const ModelStructure& structure, const ServoModel& model,
+                                                        const CoefficientCovariance& covariance);
 [[nodiscard]] std::vector<DerivedQuantity> combinations(A0Mode a0, const ThirdOrderPlant& plant,
                                                         const CoefficientCovariance& covariance);
+
+//! The timescale of the model's transient: the lag a2/a1 (third order), tau = 1/a1 (first order),
+//! a1/a0 (second order); 1/fastest pole when that is not positive and finite.
+[[nodiscard]] double transient_timescale(const ServoModel& model);
+
+//! One sentence: whether the record determines each estimated coefficient apart (relative
+//! standard error within `threshold`), or only which combinations.
+[[nodiscard]] std::string identifiability_sentence(const std::array<CoefficientEstimate, 4>& coefficients,
+                                                   const std::vector<DerivedQuantity>& combinations,
+                                                   double threshold, bool planned);
 
 //! What the experiment looked like, for the advice.
 struct ExperimentFacts {
@@ -71,7 +113,7 @@ struct ExperimentFacts {
 //! an empty list), what the data did determine, and the experiment that would fix it.
 [[nodiscard]] std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstimate, 4>& coefficients,
                                                             const std::vector<DerivedQuantity>& combinations,
-                                                            const ThirdOrderPlant& plant, const ExperimentFacts& facts,
+                                                            const ServoModel& model, const ExperimentFacts& facts,
                                                             double threshold, bool planned);
 
 struct CovarianceInput {
@@ -79,10 +121,18 @@ struct CovarianceInput {
   std::span<const double> p;
   double scale = 1.0;          //!< the residuals' normalisation s_y, rad
   InverseInformation unscaled;  //!< of J^T J of the normalised residuals; empty: not available
+  //! The sandwich covariance of p in the normalised units (noise included); empty: sigma^2 unscaled.
+  Eigen::MatrixXd sandwich;
 };
 
+//! The checks of a finished fit in plain words (fit_warnings.cpp): a fit below
+//! options.warn_fit_percent, a delay on the search limit, a first sample or an estimated
+//! initial state that no plant at rest before the record can have, residual tests that fail.
+[[nodiscard]] std::vector<std::string> fit_warnings(const IoData& data, const IdentificationResult& result,
+                                                    bool delay_at_limit);
+
 //! Fills the coefficients, initial state, correlation, combinations, fit figures and warnings of
-//! `result`, whose plant, initial state, fitted output, delay and options are set.
+//! `result`, whose model, plant, initial state, fitted output, delay and options are set.
 void complete_result(const IoData& data, const CovarianceInput& input, IdentificationResult& result);
 
 }  // namespace fsmc::detail

@@ -11,11 +11,11 @@
 #include <numeric>
 #include <sstream>
 
+#include "coloured_noise.hpp"
+#include "fit_engine.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/initial_estimate.hpp"
 #include "identification_report.hpp"
-#include "output_error_cost.hpp"
-#include "robust_statistics.hpp"
 
 namespace fsmc {
 
@@ -43,6 +43,15 @@ std::string_view to_string(TerminationType type) {
   return "failure";
 }
 
+ModelStructure IdentificationOptions::structure() const {
+  return {.a0 = a0,
+          .estimate_initial_state = estimate_initial_state,
+          .order = order,
+          .output = output,
+          .estimate_input_offset = estimate_input_offset,
+          .estimate_dead_zone = estimate_dead_zone};
+}
+
 bool IdentificationOptions::is_valid(std::string* error) const {
   auto fail = [error](const std::string& what) {
     if (error != nullptr) *error = what;
@@ -58,6 +67,10 @@ bool IdentificationOptions::is_valid(std::string* error) const {
   if (loss_scale_rad && (!std::isfinite(*loss_scale_rad) || *loss_scale_rad <= 0.0))
     return fail("loss_scale_rad must be finite and > 0");
   if (estimate_delay && max_delay_samples > 1000) return fail("max_delay_samples must be <= 1000");
+  if (delay_s && (!std::isfinite(*delay_s) || *delay_s < 0.0)) return fail("delay_s must be finite and >= 0");
+  if (!std::isfinite(restart_below_fit_percent)) return fail("restart_below_fit_percent must be finite");
+  if (!std::isfinite(warn_fit_percent)) return fail("warn_fit_percent must be finite");
+  if (residual_lags < 1) return fail("residual_lags must be >= 1");
   if (initial_plant) {
     const ThirdOrderPlant& p = *initial_plant;
     if (!std::isfinite(p.a0) || !std::isfinite(p.b0) || p.b0 == 0.0 || !(p.a1 > 0.0) || !(p.a2 > 0.0) ||
@@ -76,121 +89,92 @@ double CoefficientEstimate::relative_standard_error() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::Fit;
+using detail::Fitter;
+using detail::FitProblem;
 
 //! Below this reciprocal condition number of J^T J the covariance is not computed: its inverse
 //! would be rounding noise (Ceres' own default threshold). Checked before ceres::Covariance is
 //! asked too, which would otherwise log its refusal to stderr.
 constexpr double covariance_reciprocal_condition = 1e-14;
 
-struct Fit {
-  std::vector<double> p;
-  double cost = std::numeric_limits<double>::infinity();
-  ceres::Solver::Summary summary;
+//! Where a fit starts, and what to call it.
+struct Start {
+  ServoModel model;
+  Eigen::Vector3d x0 = Eigen::Vector3d::Zero();
+  std::string name;
 };
 
-TerminationType termination_of(ceres::TerminationType type) {
-  switch (type) {
-    case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS: return TerminationType::convergence;
-    case ceres::NO_CONVERGENCE: return TerminationType::no_convergence;
-    default: return TerminationType::failure;
+//! A third-order plant as a start of the structure's order: itself, or its slow part
+//! (s^3 + a2 s^2 + a1 s + a0 ~ a2 (s^2 + (a1/a2) s + a0/a2) when the third pole is fast).
+ServoModel start_model_of(const ThirdOrderPlant& plant, const ModelStructure& structure) {
+  ServoModel m = servo_model_of(plant);
+  if (structure.order != ModelOrder::third)
+    m = {.order = structure.order, .a0 = plant.a0 / plant.a2, .a1 = plant.a1 / plant.a2, .b0 = plant.b0 / plant.a2};
+  if (!structure.estimates_a0()) m.a0 = 0.0;
+  return m;
+}
+
+Start primary_start(const IoData& data, const IdentificationOptions& options, const ModelStructure& structure,
+                    std::size_t whole_delay) {
+  if (options.initial_plant) {
+    Start s{.model = start_model_of(*options.initial_plant, structure), .name = "given plant"};
+    if (structure.estimate_initial_state && structure.output == OutputKind::angle) s.x0(0) = data.y.front();
+    if (structure.estimate_initial_state && structure.output == OutputKind::speed) s.x0(1) = data.y.front();
+    return s;
   }
+  const InitialEstimate e = estimate_initial_plant(data, structure, whole_delay);
+  std::ostringstream name;
+  name << "state-variable filter estimate (lambda = " << e.filter_bandwidth_rad_s << " rad/s, " << e.candidates
+       << " candidates)";
+  return {.model = e.model, .x0 = e.initial_state, .name = name.str()};
 }
 
-//! The problem of one fit; the cost function is owned by the problem.
-struct FitProblem {
-  ceres::Problem problem;
-  detail::OutputErrorCost* cost = nullptr;
-
-  FitProblem(const IoData& data, const ParameterMap& map, std::size_t delay, double scale,
-             std::shared_ptr<const ceres::LossFunction> loss, std::vector<double>& p) {
-    cost = new detail::OutputErrorCost(data, map, delay, scale, std::move(loss));
-    problem.AddResidualBlock(cost, nullptr, p.data());
+//! The starts of the restart: the other estimates, and for the third order the integrator + first
+//! order fit lifted by a fast pole (two choices of the pole).
+std::vector<Start> other_starts(const IoData& data, const IdentificationOptions& options,
+                                const ModelStructure& structure, double delay_s) {
+  const double h = data.sample_time_s();
+  const auto whole = static_cast<std::size_t>(std::lround(delay_s / h));
+  std::vector<Start> starts;
+  for (const InitialEstimate& e : alternative_starts(data, structure, whole))
+    starts.push_back({.model = e.model,
+                      .x0 = e.initial_state,
+                      .name = e.method == "ARX" ? std::string("ARX estimate")
+                                                : detail::printf_string("state-variable filter candidate (lambda = %.4g rad/s)",
+                                                                        e.filter_bandwidth_rad_s)});
+  if (structure.order == ModelOrder::third) {
+    IdentificationOptions low = options;
+    low.order = ModelOrder::first;
+    low.restart = false;
+    low.estimate_delay = false;
+    low.delay_s = delay_s;
+    low.initial_plant.reset();
+    low.loss = RobustLoss::none;
+    low.estimate_dead_zone = low.estimate_input_offset = false;
+    const IdentificationResult first = identify(data, low);
+    if (first.model.a1 > 0.0 && std::isfinite(first.model.b0)) {
+      for (const double pole : {4.0 * first.model.a1, 0.5 / h}) {
+        ServoModel lifted = servo_model_of(first.model.third_order_plant(pole));
+        if (structure.estimates_a0()) lifted.a0 = 0.0;
+        starts.push_back({.model = lifted,
+                          .x0 = first.initial_state,
+                          .name = detail::printf_string("first-order fit lifted by a pole at %.4g rad/s", pole)});
+      }
+    }
   }
-};
-
-Fit solve(const IoData& data, const ParameterMap& map, std::size_t delay, double scale,
-          const std::shared_ptr<const ceres::LossFunction>& loss, std::vector<double> start,
-          const IdentificationOptions& options) {
-  Fit fit;
-  fit.p = std::move(start);
-  FitProblem fp(data, map, delay, scale, loss, fit.p);
-  ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.gradient_tolerance = options.gradient_tolerance;
-  so.parameter_tolerance = options.parameter_tolerance;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
-  so.num_threads = 1;
-  ceres::Solve(so, &fp.problem, &fit.summary);
-  fit.cost = fit.summary.final_cost;
-  return fit;
-}
-
-//! (y_sim - y) in rad for parameters p.
-std::vector<double> residuals_of(const IoData& data, const ParameterMap& map, std::size_t delay,
-                                 std::span<const double> p) {
-  ThirdOrderPlant plant;
-  Eigen::Vector3d x0;
-  map.to_model(p, plant, x0);
-  std::vector<double> r = simulate_output(plant, data.sample_time_s(), data.u, x0, delay);
-  for (std::size_t k = 0; k < r.size(); ++k) r[k] -= data.y[k];
-  return r;
-}
-
-//! 1.4826 MAD: the standard deviation of Gaussian residuals, unmoved by a few outliers.
-double robust_spread(const std::vector<double>& r) {
-  const double centre = detail::median(r);
-  std::vector<double> deviation(r.size());
-  std::transform(r.begin(), r.end(), deviation.begin(), [centre](double v) { return std::abs(v - centre); });
-  return 1.4826 * detail::median(std::move(deviation));
-}
-
-std::shared_ptr<const ceres::LossFunction> make_loss(RobustLoss loss, double scale) {
-  switch (loss) {
-    case RobustLoss::huber: return std::make_shared<ceres::HuberLoss>(scale);
-    case RobustLoss::cauchy: return std::make_shared<ceres::CauchyLoss>(scale);
-    case RobustLoss::none: break;
-  }
-  return nullptr;
-}
-
-//! Spread of y about its mean (falls back to its size, then 1, for a flat record), rad.
-double output_scale(const std::vector<double>& y) {
-  const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
-  double sum = 0.0, peak = 0.0;
-  for (const double v : y) {
-    sum += (v - mean) * (v - mean);
-    peak = std::max(peak, std::abs(v));
-  }
-  const double spread = std::sqrt(sum / static_cast<double>(y.size()));
-  if (spread > 0.0) return spread;
-  return peak > 0.0 ? peak : 1.0;
-}
-
-//! (J^T J)^-1 by ceres::Covariance (dense SVD of J); empty when Ceres declines.
-Eigen::MatrixXd ceres_covariance(ceres::Problem& problem, std::vector<double>& p) {
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = 0;
-  co.min_reciprocal_condition_number = covariance_reciprocal_condition;
-  co.apply_loss_function = true;
-  ceres::Covariance covariance(co);
-  const std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
-  if (!covariance.Compute(blocks, &problem)) return {};
-  const auto m = static_cast<Eigen::Index>(p.size());
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values(m, m);
-  covariance.GetCovarianceBlock(p.data(), p.data(), values.data());
-  return values;
+  return starts;
 }
 
 }  // namespace
 
 IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options) {
+  IdentificationOptions third = options;
+  third.order = ModelOrder::third;
+  return identify(data, third);
+}
+
+IdentificationResult identify(const IoData& data, const IdentificationOptions& options) {
   const auto started = Clock::now();
   std::string error;
   if (!options.is_valid(&error)) throw InputError("identification options: " + error);
@@ -200,96 +184,146 @@ IdentificationResult identify_third_order(const IoData& data, const Identificati
   result.options = options;
   result.samples = data.size();
   result.sample_time_s = data.sample_time_s();
-  const ModelStructure structure{.a0 = options.a0, .estimate_initial_state = options.estimate_initial_state};
+  result.uniformly_sampled = data.uniformly_sampled();
+  const ModelStructure structure = options.structure();
   const double h = data.sample_time_s();
   const double duration = h * static_cast<double>(data.size() - 1);
-  const double scale = output_scale(data.y);
+  const double scale = detail::output_scale(data.y);
 
   // Where to start.
-  ThirdOrderPlant start_plant;
-  Eigen::Vector3d start_state = Eigen::Vector3d::Zero();
-  const std::size_t first_delay = options.estimate_delay ? 0 : options.delay_samples;
-  if (options.initial_plant) {
-    start_plant = *options.initial_plant;
-    if (structure.a0 == A0Mode::zero) start_plant.a0 = 0.0;
-    if (structure.estimate_initial_state) start_state(0) = data.y.front();
-    result.start = "given plant";
-  } else {
-    const InitialEstimate estimate = estimate_initial_plant(data, structure, first_delay);
-    start_plant = estimate.plant;
-    start_state = estimate.initial_state;
-    std::ostringstream method;
-    method << "state-variable filter estimate (lambda = " << estimate.filter_bandwidth_rad_s << " rad/s, "
-           << estimate.candidates << " candidates)";
-    result.start = method.str();
-  }
-  result.initial_plant = start_plant;
+  const double first_delay_s =
+      options.estimate_delay ? 0.0 : options.delay_s.value_or(h * static_cast<double>(options.delay_samples));
+  Start start = primary_start(data, options, structure, static_cast<std::size_t>(std::lround(first_delay_s / h)));
+  result.start = start.name;
 
-  // a0 may be 0 or negative: a linear parameter, one unit of which is a pole at about 1/T.
-  const double a0_scale = std::max(std::abs(start_plant.a0), start_plant.a1 / duration);
-  const ParameterMap map(structure, h, a0_scale, start_plant.b0);
-  std::vector<double> p = map.to_parameters(start_plant, start_state);
+  // a0 may be 0 or negative: a linear parameter, one unit of which is a pole at about 1/T. The
+  // offset and the dead zone: one unit is the input's RMS.
+  const double a0_scale = std::max(std::abs(start.model.a0), start.model.a1 / duration);
+  double input_rms = 0.0;
+  for (const double v : data.u) input_rms += v * v;
+  input_rms = std::sqrt(input_rms / static_cast<double>(data.size()));
+  const ParameterMap map(structure, h, a0_scale, start.model.b0, input_rms > 0.0 ? input_rms : 1.0);
+  Fitter fitter(data, map, scale, options);
 
-  // Least squares, for each candidate delay when it is estimated, each started from the best fit.
-  Fit best;
-  std::size_t best_delay = first_delay;
-  const std::size_t last_delay = options.estimate_delay ? options.max_delay_samples : first_delay;
-  std::size_t worse_in_a_row = 0;
-  for (std::size_t delay = first_delay; delay <= last_delay; ++delay) {
-    Fit fit = solve(data, map, delay, scale, nullptr, best.p.empty() ? p : best.p, options);
-    ++result.fits;
-    result.iterations += fit.summary.num_successful_steps + fit.summary.num_unsuccessful_steps;
-    if (best.p.empty() || fit.cost < best.cost) {
-      best = std::move(fit);
-      best_delay = delay;
-      worse_in_a_row = 0;
-    } else if (++worse_in_a_row == 2) {
-      break;  // past the true delay the fit only gets worse: stop looking
+  // Least squares at the options' delay (searched when asked).
+  Fit best = fitter.solve_with_delay(map.parameters_of(start.model, start.x0));
+  ServoModel started_from = start.model;
+
+  // The restart, when the local fit failed: every other start at the delay found, the best kept.
+  auto failed = [&](const Fit& f) {
+    return detail::termination_of(f.summary.termination_type) != TerminationType::convergence ||
+           fitter.fit_percent(f) < options.restart_below_fit_percent;
+  };
+  if (options.restart && failed(best)) {
+    const std::vector<Start> starts = other_starts(data, options, structure, best.delay_s);
+    for (const Start& s : starts) {
+      if (!(s.model.b0 * start.model.b0 > 0.0) || !(s.model.a1 > 0.0) ||
+          (s.model.degree() == 3 && !(s.model.a2 > 0.0)))
+        continue;  // outside the map's domain
+      ++result.restarts;
+      Fit fit = fitter.solve(best.delay_s, map.parameters_of(s.model, s.x0));
+      if (Fitter::better(fit, best)) {
+        best = std::move(fit);
+        started_from = s.model;
+        result.start = s.name + " (restart " + std::to_string(result.restarts) + " after the first start, " +
+                       start.name + ", failed)";
+      }
+      if (!failed(best)) break;
     }
   }
-  result.delay_samples = best_delay;
+  result.initial_plant = started_from.third_order_plant(default_lift_pole_rad_s(started_from));
+  result.delay_s = best.delay_s;
+  result.delay_samples = static_cast<std::size_t>(std::lround(best.delay_s / h));
 
   // The robust stage, on the residuals of the least-squares fit.
   std::shared_ptr<const ceres::LossFunction> loss;
   if (options.loss != RobustLoss::none) {
     const double tuning = options.loss == RobustLoss::huber ? 1.345 : 2.385;
     double spread = options.loss_scale_rad.value_or(0.0);
-    if (!options.loss_scale_rad) spread = tuning * robust_spread(residuals_of(data, map, best_delay, best.p));
+    if (!options.loss_scale_rad)
+      spread = tuning * detail::robust_spread(detail::residuals_of(data, map, best.delay_s, best.p));
     if (!(spread > 0.0)) spread = 1e-12 * scale;  // an exact fit: any positive scale will do
     result.loss_scale_rad = spread;
-    loss = make_loss(options.loss, spread / scale);
-    Fit fit = solve(data, map, best_delay, scale, loss, best.p, options);
-    ++result.fits;
-    result.iterations += fit.summary.num_successful_steps + fit.summary.num_unsuccessful_steps;
-    best = std::move(fit);
+    loss = detail::make_loss(options.loss, spread / scale);
+    best = fitter.solve(best.delay_s, best.p, loss);
   }
-  result.termination = termination_of(best.summary.termination_type);
+  result.termination = detail::termination_of(best.summary.termination_type);
   result.message = best.summary.message;
+  result.fits = fitter.fits;
+  result.iterations = fitter.iterations;
 
   // The fit, the output, and its uncertainty.
-  map.to_model(best.p, result.plant, result.initial_state);
-  FitProblem final_problem(data, map, best_delay, scale, loss, best.p);
-  // The output, and (J^T J)^-1 at the fit. J^T J's eigen-decomposition decides the rank (the test
-  // Ceres makes: its reciprocal condition number) and gives the (pseudo-)inverse; ceres::Covariance
+  result.model.delay_s = best.delay_s;
+  map.to_servo_model(best.p, result.model, result.initial_state);
+  result.lift_pole_rad_s = structure.order == ModelOrder::third ? 0.0 : default_lift_pole_rad_s(result.model);
+  result.plant = result.model.third_order_plant(result.lift_pole_rad_s);
+  FitProblem final_problem(data, map, best.delay_s, scale, loss, best.p);
+  result.distinct_intervals = final_problem.simulator.distinct_lengths();
+  // The output, and (J^T J)^-1 at the fit. J's thin SVD decides the rank (the test Ceres makes:
+  // J^T J's reciprocal condition number) and gives the (pseudo-)inverse; ceres::Covariance
   // computes the same matrix on request, from its own evaluation of J.
   detail::CovarianceInput covariance_input{.map = map, .p = best.p, .scale = scale};
   {
-    const std::size_t m = map.size();
-    std::vector<double> r(data.size()), jacobian(data.size() * m);
+    const std::size_t n = data.size(), m = map.size();
+    std::vector<double> r(n), jacobian(n * m);
     const double* parameters = best.p.data();
     double* jacobians[] = {jacobian.data()};
     const bool evaluated = final_problem.cost->Evaluate(&parameters, r.data(), jacobians);
     result.fitted_output = final_problem.cost->simulated();
     const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
-        jacobian.data(), static_cast<Eigen::Index>(data.size()), static_cast<Eigen::Index>(m));
+        jacobian.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
     if (evaluated && j.allFinite()) {
-      covariance_input.unscaled = detail::invert_information(j.transpose() * j, covariance_reciprocal_condition);
+      covariance_input.unscaled = detail::invert_jacobian(j, covariance_reciprocal_condition);
       // ceres::Covariance only for a full-rank J (it would log its refusal of any other to stderr).
       if (options.covariance == CovarianceMethod::ceres && covariance_input.unscaled.null_space.cols() == 0)
-        covariance_input.unscaled.covariance = ceres_covariance(final_problem.problem, best.p);
+        covariance_input.unscaled.covariance =
+            detail::ceres_covariance(final_problem.problem, best.p, covariance_reciprocal_condition);
+      // The sandwich for coloured residuals (identify.hpp): P (J^T Sigma J) P, all normalised.
+      if (options.standard_errors == StandardErrors::coloured && options.loss == RobustLoss::none &&
+          covariance_input.unscaled.covariance.size() > 0) {
+        const detail::ArNoise noise = detail::fit_ar_noise(r, m);
+        const Eigen::MatrixXd& pinv = covariance_input.unscaled.covariance;
+        covariance_input.sandwich = pinv * detail::coloured_information(jacobian, n, m, noise) * pinv;
+        result.noise_model = {.ar_coefficients = noise.phi,
+                              .innovation_std_rad = std::sqrt(noise.innovation_variance) * scale};
+      }
     }
   }
   detail::complete_result(data, covariance_input, result);
+  if (result.noise_model.innovation_std_rad == 0.0) result.noise_model.innovation_std_rad = result.noise_std_rad;
+
+  // The checks of the fit: residual tests, information criteria, warnings.
+  std::vector<double> residuals(data.size());
+  double ssr = 0.0;
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    residuals[k] = result.fitted_output[k] - data.y[k];
+    ssr += residuals[k] * residuals[k];
+  }
+  result.residual_tests = test_residuals(residuals, data.u, options.residual_lags);
+  result.estimated_parameters = map.size() + (options.estimate_delay ? 1 : 0);
+  const double dn = static_cast<double>(data.size());
+  const double log_likelihood_term = dn * std::log(std::max(ssr / dn, std::numeric_limits<double>::min()));
+  result.aic = log_likelihood_term + 2.0 * static_cast<double>(result.estimated_parameters);
+  result.bic = log_likelihood_term + std::log(dn) * static_cast<double>(result.estimated_parameters);
+  std::vector<std::string> checks = detail::fit_warnings(data, result, fitter.delay_at_limit);
+  result.warnings.insert(result.warnings.end(), checks.begin(), checks.end());
+  // Speed data fitted as an angle: a poor angle fit that the derivative model does far better.
+  if (options.output == OutputKind::angle && result.fit_percent < options.warn_fit_percent) {
+    IdentificationOptions as_speed = options;
+    as_speed.output = OutputKind::speed;
+    as_speed.restart = false;
+    as_speed.initial_plant.reset();
+    try {
+      const IdentificationResult speed = identify(data, as_speed);
+      if (speed.converged() && speed.fit_percent > result.fit_percent + 20.0)
+        result.warnings.push_back(detail::printf_string(
+            "y looks like a speed, not an angle: fitted as the derivative of the angle model (--output speed) the "
+            "fit is %.1f %% instead of %.1f %%. An angle model cannot follow a speed: it integrates what it sees.",
+            speed.fit_percent, result.fit_percent));
+    } catch (const InputError&) {
+      // the speed interpretation is not fittable either: nothing to say
+    }
+  }
   result.time_s = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }

@@ -3,15 +3,13 @@
 #include <cmath>
 #include <span>
 
-#include "fsmc/identification/output_sensitivity.hpp"
-
 namespace fsmc::detail {
 
-OutputErrorCost::OutputErrorCost(const IoData& data, const ParameterMap& map, std::size_t delay_samples,
+OutputErrorCost::OutputErrorCost(const IoData& data, const ParameterMap& map, RecordSimulator& simulator,
                                  double output_scale, std::shared_ptr<const ceres::LossFunction> loss)
     : data_(data),
       map_(map),
-      delay_(delay_samples),
+      simulator_(&simulator),
       scale_(output_scale),
       loss_(std::move(loss)),
       y_(data.size()),
@@ -24,20 +22,14 @@ bool OutputErrorCost::Evaluate(double const* const* parameters, double* residual
   const std::size_t n = data_.size();
   const std::size_t m = map_.size();
   const std::span<const double> p(parameters[0], m);
-  ThirdOrderPlant plant;
+  ServoModel model;
   Eigen::Vector3d x0;
-  map_.to_model(p, plant, x0);
+  map_.to_servo_model(p, model, x0);
   double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
-
-  SensitivityDiscretisation model;
-  try {
-    model = SensitivityDiscretisation::discretise(plant, data_.sample_time_s());
-  } catch (const std::exception&) {
-    return false;  // exp(A h) overflowed: Ceres rejects the step and shrinks its trust region
-  }
-  const auto columns = map_.columns();
-  simulate_output(model, data_.u, x0, delay_, y_,
-                  jacobian != nullptr ? std::span<double>(jacobian, n * m) : std::span<double>(), columns);
+  // exp(A h) overflowed: Ceres rejects the step and shrinks its trust region.
+  if (!simulator_->set_model(model, jacobian != nullptr)) return false;
+  simulator_->simulate(data_.u, x0, y_, jacobian != nullptr ? std::span<double>(jacobian, n * m) : std::span<double>(),
+                       map_.columns());
   map_.chain_factors(p, factors_);
   const double inverse_scale = 1.0 / scale_;
 

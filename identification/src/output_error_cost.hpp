@@ -1,5 +1,5 @@
 // Internal: the output-error residuals of a record as one Ceres residual block with its exact
-// Jacobian (output_sensitivity.hpp through the ParameterMap's chain rule).
+// Jacobian (record_simulator.hpp through the ParameterMap's chain rule).
 //
 // A robust loss is applied here, sample by sample, rather than by Ceres: Ceres applies a loss to
 // the squared norm of a whole block, and splitting the record into n blocks would simulate it n
@@ -15,13 +15,15 @@
 
 #include "fsmc/core/io_data.hpp"
 #include "fsmc/identification/model_structure.hpp"
+#include "fsmc/identification/record_simulator.hpp"
 
 namespace fsmc::detail {
 
 class OutputErrorCost final : public ceres::CostFunction {
 public:
-  //! `data` must outlive the cost. Residuals are (y_sim - y) / output_scale; `loss` may be null.
-  OutputErrorCost(const IoData& data, const ParameterMap& map, std::size_t delay_samples, double output_scale,
+  //! `data` and `simulator` (built for the record's times and the fit's delay) must outlive the
+  //! cost. Residuals are (y_sim - y) / output_scale; `loss` may be null.
+  OutputErrorCost(const IoData& data, const ParameterMap& map, RecordSimulator& simulator, double output_scale,
                   std::shared_ptr<const ceres::LossFunction> loss);
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
@@ -32,7 +34,7 @@ public:
 private:
   const IoData& data_;
   ParameterMap map_;
-  std::size_t delay_;
+  RecordSimulator* simulator_;
   double scale_;
   std::shared_ptr<const ceres::LossFunction> loss_;
   // Work space of Evaluate, sized once: the hot loop allocates nothing.

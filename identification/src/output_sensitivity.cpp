@@ -8,37 +8,58 @@
 
 namespace fsmc {
 
+bool companion_transition(int degree, const std::array<double, 3>& alpha, double tau, bool with_derivatives,
+                          CompanionTransition& out) noexcept {
+  const int n = degree;
+  const int last = n - 1;  // the row that carries -alpha and the forcing
+  if (!with_derivatives) {
+    // (z, v): z' = F z + e_n v, v' = 0.
+    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+    for (int i = 0; i < last; ++i) m(i, i + 1) = tau;
+    for (int j = 0; j < n; ++j) m(last, j) = -alpha[static_cast<std::size_t>(j)] * tau;
+    m(last, 3) = tau;
+    const Eigen::Matrix4d e = m.exp();
+    out.phi = e.block<3, 3>(0, 0);
+    out.gamma = e.block<3, 1>(0, 3);
+    return e.allFinite();
+  }
+  // State (z, dz/dalpha_0, dz/dalpha_1, dz/dalpha_2, v) with v the forcing, constant over the interval:
+  //   z' = F z + e_n v,   (dz/dalpha_i)' = F dz/dalpha_i - e_n z_i,   v' = 0.
+  Eigen::Matrix<double, 13, 13> m = Eigen::Matrix<double, 13, 13>::Zero();
+  for (int block = 0; block < 4; ++block) {
+    const int o = 3 * block;
+    for (int i = 0; i < last; ++i) m(o + i, o + i + 1) = tau;
+    for (int j = 0; j < n; ++j) m(o + last, o + j) = -alpha[static_cast<std::size_t>(j)] * tau;
+  }
+  m(last, 12) = tau;
+  for (int i = 0; i < n; ++i) m(3 * (i + 1) + last, i) = -tau;
+  const Eigen::Matrix<double, 13, 13> e = m.exp();
+  out.phi = e.block<3, 3>(0, 0);
+  out.gamma = e.block<3, 1>(0, 12);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int o = 3 * static_cast<int>(i + 1);
+    out.dphi[i] = e.block<3, 3>(o, 0);
+    out.dgamma[i] = e.block<3, 1>(o, 12);
+  }
+  return e.allFinite();
+}
+
 SensitivityDiscretisation SensitivityDiscretisation::discretise(const ThirdOrderPlant& plant, double sample_time_s) {
   validate(plant);
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
     throw InputError("sample_time_s must be finite and > 0, got " + std::to_string(sample_time_s));
   const double h = sample_time_s;
   const std::array<double, 3> alpha = {plant.a0 * h * h * h, plant.a1 * h * h, plant.a2 * h};
-
-  // State (z, dz/dalpha_0, dz/dalpha_1, dz/dalpha_2, v) with v the forcing, constant over a sample:
-  //   z' = F z + e3 v,   (dz/dalpha_i)' = F dz/dalpha_i - e3 z_i,   v' = 0.
-  Eigen::Matrix<double, 13, 13> m = Eigen::Matrix<double, 13, 13>::Zero();
-  for (int block = 0; block < 4; ++block) {
-    const int o = 3 * block;
-    m(o + 0, o + 1) = 1.0;
-    m(o + 1, o + 2) = 1.0;
-    for (int j = 0; j < 3; ++j) m(o + 2, o + j) = -alpha[static_cast<std::size_t>(j)];
-  }
-  m(2, 12) = 1.0;
-  for (int i = 0; i < 3; ++i) m(3 * (i + 1) + 2, i) = -1.0;
-  const Eigen::Matrix<double, 13, 13> e = m.exp();
-
+  CompanionTransition transition;
+  const bool finite = companion_transition(3, alpha, 1.0, true, transition);
   SensitivityDiscretisation d;
   d.sample_time_s = h;
   d.beta = plant.b0 * h * h * h;
-  d.phi = e.block<3, 3>(0, 0);
-  d.gamma = e.block<3, 1>(0, 12);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const int o = 3 * static_cast<int>(i + 1);
-    d.dphi[i] = e.block<3, 3>(o, 0);
-    d.dgamma[i] = e.block<3, 1>(o, 12);
-  }
-  if (!e.allFinite())
+  d.phi = transition.phi;
+  d.gamma = transition.gamma;
+  d.dphi = transition.dphi;
+  d.dgamma = transition.dgamma;
+  if (!finite)
     throw InputError("sample_time_s " + std::to_string(h) + " is too long for this plant: exp(A h) overflows");
   return d;
 }

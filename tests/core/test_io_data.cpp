@@ -78,17 +78,27 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"nan", [](IoData& d) { d.y[17] = std::nan(""); }, IoColumn::y, 17, "expected a finite number, got nan"},
         Case{"inf", [](IoData& d) { d.u[3] = std::numeric_limits<double>::infinity(); }, IoColumn::u, 3, "got inf"},
         Case{"not_increasing", [](IoData& d) { d.t[20] = d.t[19]; }, IoColumn::t, 20, "time must increase strictly"},
-        Case{"irregular", [](IoData& d) { d.t[30] += 0.02e-3; }, IoColumn::t, 30, "irregular sampling"},
-        Case{"constant", [](IoData& d) { d.u.assign(d.u.size(), 1.0); }, IoColumn::u, 0, "the input is constant"}),
+        Case{"zero_input", [](IoData& d) { d.u.assign(d.u.size(), 0.0); }, IoColumn::u, 0, "zero on every sample"}),
     [](const auto& p) { return std::string(p.param.name); });
 
-TEST(IoData, SamplingWithinTheToleranceIsAccepted) {
+TEST(IoData, IrregularSamplingIsAcceptedUnlessTheCallerAsksForATolerance) {
   IoData d = good();
-  d.t[30] += 0.005e-3;  // 0.5 % of h: jitter a real logger has
+  d.t[30] += 0.02e-3;  // 2 % of h: an event-driven log
   EXPECT_FALSE(find_issue(d).has_value());
+  EXPECT_FALSE(d.uniformly_sampled());
+  EXPECT_TRUE(good().uniformly_sampled());
   // The tolerance is the caller's to set.
-  EXPECT_TRUE(find_issue(d, {.sampling_tolerance = 0.001}).has_value());
+  const auto issue = find_issue(d, {.sampling_tolerance = 0.01});
+  ASSERT_TRUE(issue.has_value());
+  EXPECT_EQ(issue->index, 30u);
+  EXPECT_THAT(issue->what, HasSubstr("irregular sampling"));
   EXPECT_FALSE(find_issue(good(20), {.min_samples = 20}).has_value());
+}
+
+TEST(IoData, AConstantNonZeroInputIsAStepFromRest) {
+  IoData d = good();
+  d.u.assign(d.u.size(), 12.0);
+  EXPECT_FALSE(find_issue(d).has_value());
 }
 
 TEST(IoData, ColumnsHaveTheirNames) {

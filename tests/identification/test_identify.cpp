@@ -163,9 +163,12 @@ TEST(Identify, FreeA0IsEstimated) {
 
 TEST(Identify, CeresCovarianceAgreesWithTheJacobians) {
   const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.001), 11);
-  const IdentificationResult ours = identify_third_order(data, {.estimate_initial_state = true});
-  const IdentificationResult ceres =
-      identify_third_order(data, {.estimate_initial_state = true, .covariance = CovarianceMethod::ceres});
+  // The two computations of (J^T J)^-1, compared through sigma^2 (J^T J)^-1 (the sandwich of the
+  // coloured standard errors multiplies their ~1e-10 difference by J^T J's condition number).
+  const IdentificationResult ours =
+      identify_third_order(data, {.estimate_initial_state = true, .standard_errors = StandardErrors::white});
+  const IdentificationResult ceres = identify_third_order(
+      data, {.estimate_initial_state = true, .covariance = CovarianceMethod::ceres, .standard_errors = StandardErrors::white});
   for (std::size_t i = 1; i < 4; ++i)
     EXPECT_NEAR(ours.coefficients[i].standard_error, ceres.coefficients[i].standard_error,
                 1e-6 * ours.coefficients[i].standard_error);

@@ -1,14 +1,20 @@
 // A sampled input-output record of one servo, the data that identification fits: times t_k (s),
-// the command u_k (V) held over [t_k, t_k+1) (zero-order hold) and the measured output y_k (rad)
-// at t_k. It lives in core because io reads it (CSV) and identification consumes it, and neither
-// of those may depend on the other.
+// the command u_k (V) held over [t_k, t_k+1) (zero-order hold) and the measured output y_k at t_k
+// (rad for an angle, rad/s for a speed). It lives in core because io reads it (CSV) and
+// identification consumes it, and neither of those may depend on the other.
+//
+// A record is taken as it comes: before t_0 the plant is at rest with u = 0 (unless the fit
+// estimates the initial state), so a record whose u is constant and non-zero from the first
+// sample is a step applied at t_0, the most common step record there is. The times may be
+// irregular (an event-driven encoder log): the fit discretises the zero-order hold exactly for
+// each interval.
 //
 // What a record must satisfy to be identified from (find_issue): the three columns of one
-// length, at least `min_samples` rows, every value finite, t strictly increasing and uniformly
-// sampled (each step within `sampling_tolerance` of the mean step h = (t_n-1 - t_0) / (n - 1)),
-// and an input that is not constant (a constant u excites nothing but a ramp, which cannot
-// separate the coefficients). An issue names the column and the sample, so the CSV reader can
-// translate it into a file:line:column message.
+// length, at least `min_samples` rows, every value finite, t strictly increasing (and, only when
+// the caller asks for it, uniformly sampled within `sampling_tolerance` of the mean step), and an
+// input that is not zero on every sample (from rest, such a record shows nothing but the rest).
+// An issue names the column and the sample, so the CSV reader can translate it into a
+// file:line:column message.
 #pragma once
 
 #include <cstddef>
@@ -20,13 +26,15 @@
 namespace fsmc {
 
 struct IoData {
-  std::vector<double> t;  //!< s, strictly increasing and uniformly spaced
+  std::vector<double> t;  //!< s, strictly increasing (not necessarily uniformly spaced)
   std::vector<double> u;  //!< V, held from t_k to t_k+1
-  std::vector<double> y;  //!< rad, measured at t_k
+  std::vector<double> y;  //!< rad (or rad/s for a speed record), measured at t_k
 
   [[nodiscard]] std::size_t size() const noexcept { return t.size(); }
   //! The mean step h = (t_n-1 - t_0) / (n - 1), s; 0 with fewer than two samples.
   [[nodiscard]] double sample_time_s() const noexcept;
+  //! True when every step t_k+1 - t_k is within `relative_tolerance` of the mean step.
+  [[nodiscard]] bool uniformly_sampled(double relative_tolerance = 1e-9) const noexcept;
 };
 
 //! t_k = t0 + k h for the given u and y (which must have one length; InputError otherwise).
@@ -39,9 +47,9 @@ enum class IoColumn { t, u, y };
 struct IoDataRequirements {
   //! Fewer samples than this cannot pin a third-order model with its initial state and noise.
   std::size_t min_samples = 50;
-  //! Largest accepted |t_k+1 - t_k - h| / h: the model is discretised for one h, so a record
-  //! sampled irregularly would be fitted with the wrong dynamics.
-  double sampling_tolerance = 0.01;
+  //! Largest accepted |t_k+1 - t_k - h| / h, for a consumer that needs one sample time; none (the
+  //! default): any strictly increasing times, as identification discretises every interval.
+  std::optional<double> sampling_tolerance;
 };
 
 //! What is wrong with a record: the column and the sample it was found at, and why.
@@ -52,7 +60,8 @@ struct IoDataIssue {
 };
 
 //! The first problem found, in the order: lengths, size, finiteness (row by row), time order,
-//! uniform sampling, constant input; nullopt for a record fit to identify from.
+//! uniform sampling (when asked), an input zero on every sample; nullopt for a record fit to
+//! identify from.
 [[nodiscard]] std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequirements& requirements = {});
 
 //! Throws InputError "`field`.<column>[<index>]: <what>" (or "`field`: <what>") on the first issue.

@@ -1,15 +1,35 @@
 // identify_third_order: the servo's plant y''' + a2 y'' + a1 y' + a0 y = b0 u fitted to a sampled
-// record (t, u, y) by output error, with its uncertainty and what the data can and cannot tell.
+// record (t, u, y) by output error, with its uncertainty and what the data can and cannot tell;
+// identify() does the same for any model of servo_model.hpp (first, second or third order, a
+// fractional input delay, an input offset and dead zone, a speed output).
+//
+// Records as they come: the plant is at rest with u = 0 before the first sample unless the
+// initial state is estimated, so a record whose u is constant from the first sample is a step at
+// t_0; the sampling may be irregular (the zero-order hold is discretised exactly for every
+// distinct interval, record_simulator.hpp).
 //
 // The candidate plant is simulated over the record with the exact zero-order-hold discretisation
 // (output_sensitivity.hpp), so a record made by a sampled input is fitted exactly; Ceres'
 // Levenberg-Marquardt minimises sum_k rho(r_k^2), r_k = (y_sim,k - y_k) / s_y (s_y the spread of
 // y, so that the tolerances are relative), on the scaled parameters of model_structure.hpp, with
 // exact derivatives. It starts from a given plant or from the state-variable-filter estimate
-// (initial_estimate.hpp). The covariance is sigma^2 (J^T J)^-1 at the fit, sigma^2 the residual
-// variance, with (J^T J)^-1 from the exact Jacobian or from ceres::Covariance (CovarianceMethod);
-// a direction J cannot see (reciprocal condition below 1e-14) gets an infinite standard error for
-// whatever depends on it, while the combinations that do not keep theirs.
+// (initial_estimate.hpp); when that fit fails (no convergence, or a fit below
+// restart_below_fit_percent) it restarts from the other estimates (a finer ladder of filter
+// bandwidths, ARX, and for the third order the integrator + first order fit lifted by a fast
+// pole) and keeps the best.
+//
+// Standard errors that stay honest when the residuals are coloured (StandardErrors::coloured,
+// the default): the sandwich (J^T J)^-1 J^T Sigma J (J^T J)^-1, Sigma the covariance of an AR(p)
+// model of the residuals (Levinson-Durbin, p <= 10 chosen by BIC; J^T Sigma J = s^2 K^T K with K
+// the Jacobian filtered backwards by the inverse AR filter, O(n p) per column). Chosen over
+// Newey-West, whose Bartlett kernel at the usual bandwidth (~4 (N/100)^(2/9) lags) truncates the
+// slowly decaying correlation of noise through a servo's dynamics and under-covers, and over a
+// block bootstrap, which costs hundreds of refits and so breaks the milliseconds budget. For
+// white residuals BIC picks p = 0 and this is sigma^2 (J^T J)^-1, the Cramer-Rao bound at the fit.
+// (J^T J)^-1 comes from the exact Jacobian or from ceres::Covariance (CovarianceMethod); a
+// direction J cannot see (reciprocal condition below 1e-14) gets an infinite standard error for
+// whatever depends on it, while the combinations that do not keep theirs. The residuals are also
+// tested for whiteness and for independence from past inputs (residual_tests.hpp).
 // These are the essentials of MATLAB's tfest (initialisation without a guess, estimated initial
 // conditions, fit percentage, covariance), on parameters and with derivatives made for this
 // plant family.
@@ -32,6 +52,8 @@
 #include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/identification/model_structure.hpp"
+#include "fsmc/identification/residual_tests.hpp"
+#include "fsmc/identification/servo_model.hpp"
 
 namespace fsmc {
 
@@ -50,6 +72,11 @@ enum class CovarianceMethod {
   //! ceres::Covariance (dense SVD): the same matrix (to ~1e-10), but it rebuilds the problem's
   //! Jacobian and workspaces, and costs more than the whole fit; kept as a cross-check.
   ceres,
+};
+
+enum class StandardErrors {
+  coloured,  //!< the AR sandwich: honest for white and coloured residuals alike (the default)
+  white,     //!< sigma^2 (J^T J)^-1: right only when the residuals are white
 };
 
 struct IdentificationOptions {
@@ -87,6 +114,29 @@ struct IdentificationOptions {
   //! A coefficient whose standard error exceeds this fraction of its value draws a warning.
   double warn_relative_standard_error = 0.10;
 
+  // Records as they come, and other models (identify(); identify_third_order fits the third order).
+  //! The model's order (servo_model.hpp).
+  ModelOrder order = ModelOrder::third;
+  //! What y is: the angle, or its derivative (then the model is the angle model's derivative).
+  OutputKind output = OutputKind::angle;
+  //! A known input delay in seconds, not only whole samples (overrides delay_samples).
+  std::optional<double> delay_s;
+  //! With estimate_delay: refine the best whole-sample delay to ~1 % of a sample (golden section).
+  bool fractional_delay = false;
+  //! Estimate an input offset u0 (v = u - u0) and a dead zone w (v = sign(x) max(|x| - w, 0)).
+  bool estimate_input_offset = false;
+  bool estimate_dead_zone = false;
+  StandardErrors standard_errors = StandardErrors::coloured;
+  //! Restart from other estimates when the fit does not converge or fits below this percentage.
+  bool restart = true;
+  double restart_below_fit_percent = 80.0;
+  //! A fit below this percentage draws a warning.
+  double warn_fit_percent = 80.0;
+  //! Lags of the residual tests (residual_tests.hpp).
+  std::size_t residual_lags = 25;
+
+  //! The structure these options fit.
+  [[nodiscard]] ModelStructure structure() const;
   //! False, with the reason in *error, when an option is out of range.
   [[nodiscard]] bool is_valid(std::string* error) const;
 };
@@ -115,6 +165,12 @@ struct DerivedQuantity {
   std::string unit;     //!< "rad/s per V"
   double value = 0.0;
   double standard_error = 0.0;
+};
+
+//! What the standard errors assume about the residuals: e_k + phi_1 e_k-1 + ... = w_k.
+struct ResidualNoiseModel {
+  std::vector<double> ar_coefficients;  //!< phi_1..phi_p; empty: white
+  double innovation_std_rad = 0.0;      //!< of w
 };
 
 struct IdentificationResult {
@@ -155,7 +211,28 @@ struct IdentificationResult {
   int fits = 0;         //!< solver runs: 1, plus one per extra delay candidate, plus the robust stage
   double time_s = 0.0;  //!< wall time of the whole identification, estimate included
 
+  // Models other than the third order, records as they come, and the checks of the fit.
+  ServoModel model;             //!< the fitted model; `plant` is its third-order form
+  double lift_pole_rad_s = 0.0;  //!< the pole that lifted a lower order to `plant` (0: third order)
+  double delay_s = 0.0;         //!< the input delay used, s (delay_samples is its whole part, rounded)
+  double input_offset_standard_error = 0.0;  //!< V; 0 when not estimated
+  double dead_zone_standard_error = 0.0;     //!< V; 0 when not estimated
+  bool uniformly_sampled = true;
+  std::size_t distinct_intervals = 1;  //!< discretisations per model (1 for a uniform record)
+  int restarts = 0;                    //!< starts tried after the first fit failed
+  ResidualNoiseModel noise_model;      //!< what the standard errors assume
+  ResidualTests residual_tests;
+  //! 2 log-likelihood terms for Gaussian residuals: N ln(SSR/N) + 2 k and + k ln N, k the
+  //! estimated quantities (the delay counted when estimated).
+  std::size_t estimated_parameters = 0;
+  double aic = 0.0;
+  double bic = 0.0;
+  //! One sentence: which of a1, a2, b0 the record determines apart, or only which combinations.
+  std::string identifiability;
+
   [[nodiscard]] bool converged() const noexcept { return termination == TerminationType::convergence; }
+  //! "third order, angle", "first order K/(s(tau s + 1)), speed, dead zone, delay" ...
+  [[nodiscard]] std::string structure_name() const;
   //! A few lines: the coefficients with their standard errors, the combinations, the fit, how the
   //! solver ended, and the warnings.
   [[nodiscard]] std::string brief_report() const;
@@ -165,5 +242,8 @@ struct IdentificationResult {
 //! fsmc::find_issue, or naming the option that is out of range). Does not throw when the solver
 //! fails: the result says so (termination, message).
 [[nodiscard]] IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options = {});
+
+//! The same for the model the options name (order, output, delay, offset, dead zone).
+[[nodiscard]] IdentificationResult identify(const IoData& data, const IdentificationOptions& options = {});
 
 }  // namespace fsmc

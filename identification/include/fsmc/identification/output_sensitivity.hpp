@@ -31,6 +31,21 @@ namespace fsmc {
 inline constexpr std::size_t sensitivity_columns = 7;
 enum SensitivityColumn : std::size_t { col_a0 = 0, col_a1, col_a2, col_b0, col_y0, col_dy0, col_ddy0 };
 
+//! The zero-order-hold transition over tau time units of the scaled companion system of degree n
+//! (2 or 3: z' = F z + e_n v, F's last row -alpha_0 .. -alpha_n-1, the rows below n zero), with
+//! its derivatives with respect to alpha_i (i < n): the building block of every discretisation here
+//! (one per distinct interval of a record, see record_simulator.hpp).
+struct CompanionTransition {
+  Eigen::Matrix3d phi = Eigen::Matrix3d::Identity();  //!< e^{F tau}
+  Eigen::Vector3d gamma = Eigen::Vector3d::Zero();    //!< \f$ \int_0^\tau e^{F s} ds\, e_n \f$
+  std::array<Eigen::Matrix3d, 3> dphi{};              //!< d phi / d alpha_i (zero unless asked for)
+  std::array<Eigen::Vector3d, 3> dgamma{};            //!< d gamma / d alpha_i
+};
+//! Fills `out`; false when the exponential is not finite (an unstable candidate over a long
+//! interval). Without derivatives only the 4x4 bordered exponential is computed. Allocation-free.
+[[nodiscard]] bool companion_transition(int degree, const std::array<double, 3>& alpha, double tau,
+                                        bool with_derivatives, CompanionTransition& out) noexcept;
+
 //! The plant discretised for one sample time, in the scaled coordinates, with the derivatives of
 //! the transition with respect to alpha_i = a_i h^(3-i).
 struct SensitivityDiscretisation {

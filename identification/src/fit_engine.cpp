@@ -1,0 +1,175 @@
+#include "fit_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "robust_statistics.hpp"
+
+namespace fsmc::detail {
+
+TerminationType termination_of(ceres::TerminationType type) {
+  switch (type) {
+    case ceres::CONVERGENCE:
+    case ceres::USER_SUCCESS: return TerminationType::convergence;
+    case ceres::NO_CONVERGENCE: return TerminationType::no_convergence;
+    default: return TerminationType::failure;
+  }
+}
+
+FitProblem::FitProblem(const IoData& data, const ParameterMap& map, double delay_s, double scale,
+                       std::shared_ptr<const ceres::LossFunction> loss, std::vector<double>& p)
+    : simulator(data.t, delay_s, map.structure().order, map.structure().output) {
+  cost = new OutputErrorCost(data, map, simulator, scale, std::move(loss));
+  problem.AddResidualBlock(cost, nullptr, p.data());
+  if (const std::size_t i = map.index_of(col_dead_zone); i < map.size())
+    problem.SetParameterLowerBound(p.data(), static_cast<int>(i), 0.0);
+}
+
+Fitter::Fitter(const IoData& data, const ParameterMap& map, double scale, const IdentificationOptions& options)
+    : data_(data), map_(map), scale_(scale), spread_(0.0), options_(options) {
+  const double mean = std::accumulate(data.y.begin(), data.y.end(), 0.0) / static_cast<double>(data.size());
+  for (const double v : data.y) spread_ += (v - mean) * (v - mean);
+}
+
+Fit Fitter::solve(double delay_s, std::vector<double> start, const std::shared_ptr<const ceres::LossFunction>& loss) {
+  Fit fit;
+  fit.p = std::move(start);
+  fit.delay_s = delay_s;
+  FitProblem fp(data_, map_, delay_s, scale_, loss, fit.p);
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options_.max_iterations;
+  so.function_tolerance = options_.function_tolerance;
+  so.gradient_tolerance = options_.gradient_tolerance;
+  so.parameter_tolerance = options_.parameter_tolerance;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.num_threads = 1;
+  ceres::Solve(so, &fp.problem, &fit.summary);
+  fit.cost = fit.summary.final_cost;
+  ++fits;
+  iterations += fit.summary.num_successful_steps + fit.summary.num_unsuccessful_steps;
+  return fit;
+}
+
+Fit Fitter::solve_with_delay(std::vector<double> start) {
+  const double h = data_.sample_time_s();
+  if (!options_.estimate_delay)
+    return solve(options_.delay_s.value_or(h * static_cast<double>(options_.delay_samples)), std::move(start));
+  Fit best;
+  std::size_t best_whole = 0, worse_in_a_row = 0;
+  for (std::size_t delay = 0; delay <= options_.max_delay_samples; ++delay) {
+    Fit fit = solve(h * static_cast<double>(delay), best.p.empty() ? start : best.p);
+    if (best.p.empty() || fit.cost < best.cost) {
+      best = std::move(fit);
+      best_whole = delay;
+      worse_in_a_row = 0;
+    } else if (++worse_in_a_row == 2) {
+      break;  // past the true delay the fit only gets worse: stop looking
+    }
+  }
+  delay_at_limit = options_.max_delay_samples > 0 && best_whole == options_.max_delay_samples;
+  if (!options_.fractional_delay) return best;
+  // Golden section on [best - 1, best + 1] samples (within the search range), each fit started
+  // from the best so far; to 0.02 samples, ~9 fits.
+  constexpr double g = 0.6180339887498949;
+  double a = best_whole > 0 ? static_cast<double>(best_whole) - 1.0 : 0.0;
+  double b = std::min(static_cast<double>(best_whole) + 1.0, static_cast<double>(options_.max_delay_samples));
+  if (b - a <= 0.02) return best;
+  auto cost_at = [&](double samples) {
+    Fit fit = solve(h * samples, best.p);
+    const double cost = fit.cost;
+    if (fit.cost < best.cost) best = std::move(fit);
+    return cost;
+  };
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = cost_at(c), fd = cost_at(d);
+  while (b - a > 0.02) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = cost_at(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = cost_at(d);
+    }
+  }
+  return best;
+}
+
+double Fitter::fit_percent(const Fit& fit) const {
+  const double ssr = 2.0 * fit.cost * scale_ * scale_;
+  if (!(spread_ > 0.0)) return ssr == 0.0 ? 100.0 : 0.0;
+  return 100.0 * (1.0 - std::sqrt(ssr / spread_));
+}
+
+bool Fitter::better(const Fit& a, const Fit& b) {
+  const bool ca = termination_of(a.summary.termination_type) == TerminationType::convergence;
+  const bool cb = termination_of(b.summary.termination_type) == TerminationType::convergence;
+  if (ca != cb) return ca;
+  return a.cost < b.cost;
+}
+
+std::vector<double> residuals_of(const IoData& data, const ParameterMap& map, double delay_s,
+                                 std::span<const double> p) {
+  ServoModel model;
+  Eigen::Vector3d x0;
+  map.to_servo_model(p, model, x0);
+  model.delay_s = delay_s;
+  std::vector<double> r = simulate_servo(model, data.t, data.u, map.structure().output, x0);
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] -= data.y[k];
+  return r;
+}
+
+double robust_spread(const std::vector<double>& r) {
+  const double centre = median(r);
+  std::vector<double> deviation(r.size());
+  std::transform(r.begin(), r.end(), deviation.begin(), [centre](double v) { return std::abs(v - centre); });
+  return 1.4826 * median(std::move(deviation));
+}
+
+std::shared_ptr<const ceres::LossFunction> make_loss(RobustLoss loss, double scale) {
+  switch (loss) {
+    case RobustLoss::huber: return std::make_shared<ceres::HuberLoss>(scale);
+    case RobustLoss::cauchy: return std::make_shared<ceres::CauchyLoss>(scale);
+    case RobustLoss::none: break;
+  }
+  return nullptr;
+}
+
+double output_scale(const std::vector<double>& y) {
+  const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
+  double sum = 0.0, peak = 0.0;
+  for (const double v : y) {
+    sum += (v - mean) * (v - mean);
+    peak = std::max(peak, std::abs(v));
+  }
+  const double spread = std::sqrt(sum / static_cast<double>(y.size()));
+  if (spread > 0.0) return spread;
+  return peak > 0.0 ? peak : 1.0;
+}
+
+Eigen::MatrixXd ceres_covariance(ceres::Problem& problem, std::vector<double>& p, double reciprocal_condition) {
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = 0;
+  co.min_reciprocal_condition_number = reciprocal_condition;
+  co.apply_loss_function = true;
+  ceres::Covariance covariance(co);
+  const std::vector<std::pair<const double*, const double*>> blocks = {{p.data(), p.data()}};
+  if (!covariance.Compute(blocks, &problem)) return {};
+  const auto m = static_cast<Eigen::Index>(p.size());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values(m, m);
+  covariance.GetCovarianceBlock(p.data(), p.data(), values.data());
+  return values;
+}
+
+}  // namespace fsmc::detail

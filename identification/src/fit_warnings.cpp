@@ -1,0 +1,124 @@
+// The checks of a finished fit (identification_report.hpp): what a user should hear before they
+// trust the plant.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "identification_report.hpp"
+
+namespace fsmc::detail {
+
+namespace {
+
+//! The L1 norms of the impulse responses from v to y^(j), j = 0, 1, 2 (those the model has as
+//! states; +inf for the angle of an integrating model): the largest |y^(j)| that any input with
+//! |v| <= 1 can produce from rest (the BIBO bound, attained by a bang-bang input).
+std::array<double, 3> impulse_l1(const ServoModel& model) {
+  const int n = model.degree();
+  double fastest = 0.0, slowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : model.poles()) {
+    if (std::abs(p) < 1e-12) continue;
+    if (p.real() >= 0.0) return {INFINITY, INFINITY, INFINITY};  // unstable: no bound
+    fastest = std::max(fastest, std::abs(p));
+    slowest = std::min(slowest, std::abs(p.real()));
+  }
+  if (!(fastest > 0.0)) return {INFINITY, INFINITY, INFINITY};
+  const double step = 0.02 / fastest;
+  const auto steps = static_cast<std::size_t>(std::min(2e5, 25.0 / slowest / step));
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  for (int i = 0; i + 1 < n; ++i) a(i, i + 1) = 1.0;
+  const double coefficients[3] = {model.a0, model.a1, model.a2};
+  for (int j = 0; j < n; ++j) a(n - 1, j) = -coefficients[j];
+  const Eigen::Matrix3d phi = (a * step).exp();
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  x(n - 1) = model.b0;
+  std::array<double, 3> l1{};
+  for (std::size_t k = 0; k < steps; ++k) {
+    for (int j = 0; j < n; ++j) l1[static_cast<std::size_t>(j)] += std::abs(x(j)) * step;
+    x = phi * x;
+  }
+  if (model.a0 == 0.0) l1[0] = INFINITY;
+  for (int j = n; j < 3; ++j) l1[static_cast<std::size_t>(j)] = INFINITY;
+  return l1;
+}
+
+}  // namespace
+
+std::vector<std::string> fit_warnings(const IoData& data, const IdentificationResult& r, bool delay_at_limit) {
+  std::vector<std::string> w;
+  const IdentificationOptions& o = r.options;
+  const bool speed = o.output == OutputKind::speed;
+  const ResidualTests& tests = r.residual_tests;
+
+  if (r.fit_percent < o.warn_fit_percent) {
+    std::string s = printf_string("The fit is only %.1f %% (below %.0f %%): the model reproduces little of the record. ",
+                                  r.fit_percent, o.warn_fit_percent);
+    s += !tests.independence.passed()
+             ? "Its residuals follow the input, so it misses dynamics the input excites: try another structure "
+               "(--structure auto), a delay (--delay) or a dead zone (--dead-zone)."
+             : "Its residuals do not follow the input: the record is mostly noise or disturbance, or the output is "
+               "not what --output says.";
+    w.push_back(s);
+  }
+  if (delay_at_limit)
+    w.push_back(printf_string("The estimated delay (%.4g ms, %zu samples) is at the search limit (--max-delay %zu): "
+                              "the true delay may be longer; raise --max-delay.",
+                              1e3 * r.delay_s, r.delay_samples, o.max_delay_samples));
+
+  // The start: at rest before the record (x0 = 0), or an estimated state that rest must allow.
+  if (!o.estimate_initial_state) {
+    const double first = data.y.front();
+    const double noise = std::max(r.noise_std_rad, 1e-12);
+    if (std::abs(first) > 5.0 * noise && std::abs(first) > 0.01 * std::max(std::abs(r.fitted_output.back()), 1e-12))
+      w.push_back(speed ? printf_string("The record starts at a speed of %.4g rad/s, which no plant at rest before the "
+                                        "record can have (the model starts at 0): estimate the initial state "
+                                        "(--initial-state) or cut the record where the plant rests.",
+                                        first)
+                        : printf_string("The record starts at y = %.4g rad, but a plant at rest before the record "
+                                        "starts at 0 (the model assumes rest with u = 0 before the first sample): "
+                                        "subtract the starting angle, or estimate the initial state (--initial-state).",
+                                        first));
+  } else {
+    double peak_input = 0.0;
+    for (const double u : data.u) peak_input = std::max(peak_input, std::abs(r.model.effective_input(u)));
+    const std::array<double, 3> l1 = impulse_l1(r.model);
+    const char* names[3] = {"y(0)", "y'(0)", "y''(0)"};
+    const char* units[3] = {"rad", "rad/s", "rad/s^2"};
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double bound = peak_input * l1[j];
+      const double value = r.initial_state(static_cast<Eigen::Index>(j));
+      const double se = r.initial_state_standard_errors(static_cast<Eigen::Index>(j));
+      if (!std::isfinite(bound) || !std::isfinite(se)) continue;
+      if (std::abs(value) > 1.05 * bound + 3.0 * se)
+        w.push_back(printf_string(
+            "The estimated initial state %s = %.4g %s is more than any input within this record's range (|v| <= "
+            "%.4g V) can produce from rest (at most %.4g %s): no plant at rest before the record can have it. The "
+            "record probably does not start where the model thinks (a delay at its limit, an output offset, or "
+            "the wrong structure).",
+            names[j], value, units[j], peak_input, bound, units[j]));
+    }
+  }
+
+  if (!tests.whiteness.passed() && tests.samples > 0) {
+    std::string noise = "an AR(" + std::to_string(r.noise_model.ar_coefficients.size()) + ") model of the residuals";
+    w.push_back(printf_string(
+        "The residuals are not white (Ljung-Box Q = %.4g over %zu lags, 99 %% limit %.4g; largest autocorrelation "
+        "%.3g at lag %zu, band +-%.3g): the noise is coloured, or the model misses dynamics. ",
+        tests.whiteness.statistic, tests.whiteness.values.size(), tests.whiteness.threshold, tests.whiteness.largest,
+        tests.whiteness.largest_lag, tests.whiteness.band) +
+                (o.standard_errors == StandardErrors::coloured && o.loss == RobustLoss::none
+                     ? "The standard errors account for the colour (" + noise + ")."
+                     : std::string("The standard errors assume white residuals and are too small.")));
+  }
+  if (!tests.independence.passed() && tests.samples > 0)
+    w.push_back(printf_string(
+        "The residuals correlate with past inputs (Q = %.4g over %zu lags, 99 %% limit %.4g; largest "
+        "cross-correlation %.3g at lag %zu, band +-%.3g): the model misses dynamics the input excites; try a "
+        "higher order, a delay or a dead zone (--structure auto), or check the record for feedback.",
+        tests.independence.statistic, tests.independence.values.size(), tests.independence.threshold,
+        tests.independence.largest, tests.independence.largest_lag, tests.independence.band));
+  return w;
+}
+
+}  // namespace fsmc::detail

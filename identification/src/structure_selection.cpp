@@ -1,0 +1,86 @@
+#include "fsmc/identification/structure_selection.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "fsmc/core/errors.hpp"
+#include "identification_report.hpp"
+
+namespace fsmc {
+
+StructureSelection select_structure(const IoData& data, const IdentificationOptions& base,
+                                    std::span<const IoData> validation, std::span<const std::string> validation_names,
+                                    const StructureSelectionOptions& selection) {
+  const auto started = std::chrono::steady_clock::now();
+  StructureSelection out;
+  const std::vector<bool> delays = base.estimate_delay || !selection.try_delay ? std::vector<bool>{base.estimate_delay}
+                                                                               : std::vector<bool>{false, true};
+  const std::vector<bool> zones = base.estimate_dead_zone || !selection.try_dead_zone
+                                      ? std::vector<bool>{base.estimate_dead_zone}
+                                      : std::vector<bool>{false, true};
+  for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third})
+    for (const bool delay : delays)
+      for (const bool zone : zones) {
+        StructureCandidate c;
+        c.options = base;
+        c.options.order = order;
+        c.options.estimate_delay = delay;
+        c.options.estimate_dead_zone = zone;
+        c.name = std::string(to_string(order)) + (delay ? " + delay" : "") + (zone ? " + dead zone" : "");
+        c.result = identify(data, c.options);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < validation.size(); ++i) {
+          const std::string name = i < validation_names.size() ? validation_names[i] : "validation " + std::to_string(i + 1);
+          c.validation.push_back(validate_fit(c.result, validation[i], name));
+          sum += c.validation.back().fit_percent;
+        }
+        c.mean_validation_fit_percent =
+            validation.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(validation.size());
+        out.candidates.push_back(std::move(c));
+      }
+
+  // The choice, among the converged fits.
+  double best_validation = -std::numeric_limits<double>::infinity();
+  for (const StructureCandidate& c : out.candidates)
+    if (c.result.converged() && !validation.empty()) best_validation = std::max(best_validation, c.mean_validation_fit_percent);
+  bool found = false;
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+    const StructureCandidate& c = out.candidates[i];
+    if (!c.result.converged()) continue;
+    if (!validation.empty() && c.mean_validation_fit_percent < best_validation - selection.tie_percent) continue;
+    if (!found || c.result.bic < out.candidates[out.chosen].result.bic) out.chosen = i;
+    found = true;
+  }
+  if (!found) throw InputError("structure auto: no candidate structure converged on this record");
+  const StructureCandidate& chosen = out.best();
+  out.reason = validation.empty()
+                   ? detail::printf_string("lowest BIC (%.6g) of the %zu candidates", chosen.result.bic,
+                                           out.candidates.size())
+                   : detail::printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
+                                           "%.2g points broken by the lowest BIC, %.6g)",
+                                           chosen.mean_validation_fit_percent, best_validation, selection.tie_percent,
+                                           chosen.result.bic);
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+std::string StructureSelection::table() const {
+  std::ostringstream out;
+  const bool validated = !candidates.empty() && !candidates.front().validation.empty();
+  out << detail::printf_string("  %-26s %3s %10s %12s %12s %10s  %s\n", "structure", "k", "fit %", "AIC", "BIC",
+                               validated ? "valid. %" : "", "solver");
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const StructureCandidate& c = candidates[i];
+    out << detail::printf_string("%s %-26s %3zu %10.4f %12.6g %12.6g %10s  %s\n", i == chosen ? "*" : " ",
+                                 c.name.c_str(), c.result.estimated_parameters, c.result.fit_percent, c.result.aic,
+                                 c.result.bic,
+                                 validated ? detail::printf_string("%.3f", c.mean_validation_fit_percent).c_str() : "",
+                                 std::string(to_string(c.result.termination)).c_str());
+  }
+  out << "  chosen (*): " << candidates.at(chosen).name << ", " << reason << "\n";
+  return out.str();
+}
+
+}  // namespace fsmc
