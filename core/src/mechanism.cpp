@@ -5,6 +5,9 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Geometry>  // cross
+#include <Eigen/LU>        // determinant
+
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
 
@@ -28,28 +31,33 @@ struct LegMotion {
   Vec2 gradient{0.0, 0.0};  // g_i
   double speed = 0.0;       // theta_i'
   double curvature = 0.0;   // k_i = C'^T H_i C'
-  double sin_elbow = 0.0;   // |sin| of the angle at B_i, r h / (p l); 0 when unreachable
+  bool reachable = false;   // within reach and |sin| of the angle at B_i above the tolerance
 };
 
-LegMotion leg_motion(const LegGeometry& leg, const Vec2& c, const Vec2& v) {
+//! tolerance: the robot's singularity tolerance on |sin| of the elbow angle; below it (or out of
+//! reach) the motion is left zero and `reachable` false. Two square roots and two divisions:
+//! this runs 3 times per derivative.
+LegMotion leg_motion(const LegGeometry& leg, const Vec2& c, const Vec2& v, double tolerance) {
   const Vec2 d = c - leg.base_m;
   const double r2 = d.squaredNorm();
   const double r = std::sqrt(r2);
   const double p = leg.proximal_m;
   const double l = leg.distal_m;
-  const double a = (p * p - l * l + r2) / (2.0 * r);
+  const double inv_r = 1.0 / r;
+  const double a = 0.5 * (p * p - l * l + r2) * inv_r;
   const double h2 = p * p - a * a;
   LegMotion m;
-  if (!(h2 > 0.0)) return m;  // out of reach, C on A_i or not finite: sin_elbow = 0
+  if (!(h2 > 0.0)) return m;  // out of reach, C on A_i or not finite
   const double h = std::sqrt(h2);
-  m.sin_elbow = r * h / (p * l);
-  const Vec2 b = (a * d + leg.elbow * h * Vec2{-d.y(), d.x()}) / r;
+  m.reachable = r * h >= tolerance * p * l;  // sin of the elbow angle = r h / (p l)
+  if (!m.reachable) return m;
+  const Vec2 b = (a * d + leg.elbow * h * Vec2{-d.y(), d.x()}) * inv_r;
   const Vec2 e = d - b;
-  const double cross = b.x() * e.y() - b.y() * e.x();
-  m.gradient = e / cross;
+  const double inv_cross = 1.0 / (b.x() * e.y() - b.y() * e.x());
+  m.gradient = e * inv_cross;
   m.speed = m.gradient.dot(v);
   const Vec2 relative = v - m.speed * Vec2{-b.y(), b.x()};  // C' - B_i'
-  m.curvature = (m.speed * m.speed * e.dot(b) + relative.squaredNorm()) / cross;
+  m.curvature = (m.speed * m.speed * e.dot(b) + relative.squaredNorm()) * inv_cross;
   return m;
 }
 
@@ -114,6 +122,7 @@ Mechanism::Mechanism(ParallelRobot robot, std::array<ServoMotorParameters, 3> mo
     joint_inertia_[i] = m.gear_ratio * m.gear_ratio * m.j_motor + m.j_load +
                         parameters_.proximal_mass_kg[i] * p * p / 3.0 + 0.5 * parameters_.distal_mass_kg[i] * p * p;
     end_point_mass_ += 0.5 * parameters_.distal_mass_kg[i];
+    current_per_torque_[i] = 1.0 / (m.gear_ratio * m.k_tp);  // I = tau / (i Ktp)
   }
 }
 
@@ -132,8 +141,8 @@ Mechanism::Dynamics Mechanism::evaluate(const Vec2& c, const Vec2& v, const std:
   Eigen::Vector3d gx = Eigen::Vector3d::Zero();  // G e_x and G e_y, the Jacobian's columns
   Eigen::Vector3d gy = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
-    const LegMotion& m = dyn.legs[i] = leg_motion(robot_.geometry().legs[i], c, v);
-    if (!(m.sin_elbow >= robot_.singularity_tolerance())) {
+    const LegMotion& m = dyn.legs[i] = leg_motion(robot_.geometry().legs[i], c, v, robot_.singularity_tolerance());
+    if (!m.reachable) {
       const int leg = static_cast<int>(i);
       const std::string why = robot_.describe(leg, c, robot_.leg_reach(leg, c));
       throw SimulationDiverged("leg " + std::to_string(i + 1) + ": " +
@@ -154,14 +163,14 @@ Mechanism::Dynamics Mechanism::evaluate(const Vec2& c, const Vec2& v, const std:
     gy(static_cast<Eigen::Index>(i)) = m.gradient.y();
   }
   const Eigen::Vector3d n = gx.cross(gy);
-  const double n_norm = n.norm();
-  if (!(n_norm > rank_tolerance * gx.norm() * gy.norm())) {
+  const double n2 = n.squaredNorm();
+  if (!(n2 > rank_tolerance * rank_tolerance * gx.squaredNorm() * gy.squaredNorm())) {
     throw SimulationDiverged("the three legs' Jacobian lost rank (a forward singularity) at (" +
                                  std::to_string(c.x() * 1e3) + ", " + std::to_string(c.y() * 1e3) + ") mm" +
                                  at_time(time_s),
                              time_s, 0);
   }
-  dyn.direction = n / n_norm;
+  dyn.direction = n / std::sqrt(n2);
   // M is symmetric positive definite (m_C > 0 or G of full rank, checked above): its adjugate.
   const double det = mass(0, 0) * mass(1, 1) - mass(0, 1) * mass(1, 0);
   dyn.acceleration = Vec2{mass(1, 1) * force.x() - mass(0, 1) * force.y(),
@@ -201,14 +210,14 @@ MechanismState Mechanism::advance(const MechanismState& state, const std::array<
       if (powered_[i]) {
         // v = Ka (Kpre (u + d - Kv w) - Ki I), clipped;  Lp I' = v - Rp I - Ke w.
         const double w_in = inputs[i].u + disturbance_on_piece(inputs[i], tau, h, piece_start);
-        const double v = motors_[i].amplifier_voltage(Eigen::Vector3d{0.0, w, current}, w_in);
+        const double v = motors_[i].amplifier_voltage(w, current, w_in);
         di = (v - p.r_p * current - p.k_e * w) / p.l_p;
         supplied += v * current;
         joule += p.r_p * current * current;
       }
       dx[4 + i] = di;
       friction += dyn.friction[i] * w;
-      const double i_internal = tau_internal * dyn.direction(static_cast<Eigen::Index>(i)) / (p.gear_ratio * p.k_tp);
+      const double i_internal = tau_internal * dyn.direction(static_cast<Eigen::Index>(i)) * current_per_torque_[i];
       internal += p.r_p * i_internal * i_internal;
     }
     dx[7] = supplied;
@@ -251,7 +260,8 @@ double Mechanism::kinetic_energy(const MechanismState& state) const {
   (void)robot_.inverse(state.position_m);  // InputError when unreachable
   double t = 0.5 * end_point_mass_ * state.velocity_m_s.squaredNorm();
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
-    const double speed = leg_motion(robot_.geometry().legs[i], state.position_m, state.velocity_m_s).speed;
+    const double speed =
+        leg_motion(robot_.geometry().legs[i], state.position_m, state.velocity_m_s, robot_.singularity_tolerance()).speed;
     t += 0.5 * joint_inertia_[i] * speed * speed;
   }
   return t;
@@ -276,9 +286,8 @@ InternalTorque Mechanism::internal_torque(const MechanismState& state) const {
   internal.direction = dyn.direction;
   internal.torque_n_m = dyn.direction.dot(dyn.torque);
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
-    const ServoMotorParameters& p = motors_[i].parameters();
-    const double current = internal.torque_n_m * dyn.direction(static_cast<Eigen::Index>(i)) / (p.gear_ratio * p.k_tp);
-    internal.joule_power_w += p.r_p * current * current;
+    const double current = internal.torque_n_m * dyn.direction(static_cast<Eigen::Index>(i)) * current_per_torque_[i];
+    internal.joule_power_w += motors_[i].parameters().r_p * current * current;
   }
   return internal;
 }

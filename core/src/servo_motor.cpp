@@ -63,20 +63,6 @@ FullOrderMotor::FullOrderMotor(ServoMotorParameters parameters, MotorExtras extr
       extras_(validated(extras)),
       total_inertia_(parameters_.total_inertia()) {}
 
-double FullOrderMotor::amplifier_voltage(const Eigen::Vector3d& state, double u) const noexcept {
-  const auto& p = parameters_;
-  const double v = p.k_a * (p.k_pre * (u - p.k_v * state(1)) - p.k_i * state(2));
-  if (!extras_.voltage_limit_v) return v;
-  return std::clamp(v, -*extras_.voltage_limit_v, *extras_.voltage_limit_v);
-}
-
-double FullOrderMotor::friction_torque(double w) const noexcept {
-  const double viscous = extras_.viscous_friction * w;
-  // tanh costs more than the rest of a derivative: skipped when there is no Coulomb friction.
-  if (extras_.coulomb_friction == 0.0) return viscous;
-  return viscous + extras_.coulomb_friction * std::tanh(w / extras_.coulomb_smoothing);
-}
-
 Eigen::Vector3d FullOrderMotor::derivative(const Eigen::Vector3d& state, double u,
                                            double load_torque) const noexcept {
   const auto& p = parameters_;

@@ -336,7 +336,8 @@ TEST(Mechanism, AnUnpoweredLegCarriesNoCurrentAndIsMovedByTheOthers) {
   s.current_a[1] = 3.0;  // an open winding: ignored
   for (int k = 0; k < 50; ++k) s = mech.advance(s, held(1.0, 5.0, -1.0), 1e-3);
   EXPECT_EQ(s.current_a[1], 0.0);
-  EXPECT_EQ(mech.magnetic_energy(s), 0.5 * 0.03837 * (s.current_a[0] * s.current_a[0] + s.current_a[2] * s.current_a[2]));
+  EXPECT_DOUBLE_EQ(mech.magnetic_energy(s),
+                   0.5 * 0.03837 * (s.current_a[0] * s.current_a[0] + s.current_a[2] * s.current_a[2]));
   EXPECT_GT(std::abs(mech.joint_states(s)[1](1)), 1e-3);  // rad/s
 }
 

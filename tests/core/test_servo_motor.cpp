@@ -272,6 +272,8 @@ TEST(MotorTruth, AStepInsideTheSampleIsExactAgainstTheSplitDiscretisation) {
 TEST(MotorTruth, WithFrictionAgreesWithFineRk4AndReachesTheClosedFormSpeed) {
   // Two integrators of the same nonlinear ODE (error-controlled dopri5 against RK4 at 2000
   // sub-steps, whose own error is ~1e-12 here), then the steady speed of the friction test above.
+  // 5e-9: the Coulomb term's tanh is steep while w crosses its smoothing speed (1e-3 rad/s) at the
+  // start, where the global error reaches ~1.5 relative_tolerance.
   const ServoMotorParameters p;
   const FullOrderMotor motor(p, {.viscous_friction = 2.0, .coulomb_friction = 5.0});
   const double h = 1e-3;
@@ -283,7 +285,7 @@ TEST(MotorTruth, WithFrictionAgreesWithFineRk4AndReachesTheClosedFormSpeed) {
     if (k >= 100) continue;  // the transient is over; the steady state is checked in closed form
     x_rk4 = motor.step(x_rk4, u, h, 2000);
     for (int i = 0; i < 3; ++i)
-      ASSERT_NEAR(x_truth(i), x_rk4(i), 1e-9 * std::max(1.0, std::abs(x_rk4(i)))) << "k = " << k << " x" << i;
+      ASSERT_NEAR(x_truth(i), x_rk4(i), 5e-9 * std::max(1.0, std::abs(x_rk4(i)))) << "k = " << k << " x" << i;
   }
   const double r = p.r_p + p.k_a * p.k_i;
   const double w_steady = (p.k_a * p.k_pre * u - r * 5.0 / p.k_tp) / (p.k_a * p.k_pre * p.k_v + p.k_e + r * 2.0 / p.k_tp);
@@ -292,8 +294,8 @@ TEST(MotorTruth, WithFrictionAgreesWithFineRk4AndReachesTheClosedFormSpeed) {
 
 TEST(MotorTruth, TheVoltageLimitsKinkCostsAccuracyOnlyWhereTheAmplifierLeavesIt) {
   // The clamp makes v(t) a kink where the amplifier leaves saturation (here in sample 8), which
-  // the embedded error estimate under-reads: there the error is ~500x the per-step tolerance,
-  // still < 1e-7 of the state, and it decays after. RK4 at 4000 sub-steps is the reference.
+  // the embedded error estimate under-reads: there the error jumps from ~1e-11 to ~4e-8 of the
+  // state, and it decays after. RK4 at 4000 sub-steps is the reference.
   const ServoMotorParameters p;
   const FullOrderMotor motor(p, {.voltage_limit_v = 200.0, .viscous_friction = 2.0, .coulomb_friction = 5.0});
   const double h = 1e-3;

@@ -146,6 +146,7 @@ private:
   OdeSampleOptions integration_;
   std::array<double, 3> joint_inertia_{};
   double end_point_mass_ = 0.0;
+  std::array<double, 3> current_per_torque_{};  // 1 / (i Ktp), A per N m on the slow side
 };
 
 }  // namespace fsmc

@@ -28,20 +28,22 @@ namespace fsmc {
 
 //! Odeint's step control: a step is accepted when, for every component,
 //! \f$ |err_i| \le \epsilon_{abs} + \epsilon_{rel} (|x_i| + \Delta t\, |\dot x_i|) \f$.
-//! The defaults keep the truths' samples within ~1e-9 of the exact solution relative to the
-//! signal's size over a whole run (the motor truth against the exact discretisation of the
-//! reduced plant: see test_servo_motor.cpp); they cost ~5-10 dopri5 steps per 1 ms sample for
-//! the paper's servo (poles at |s| ~ 350 rad/s).
+//! With the defaults the global error stays ~0.2 epsilon_rel of the signal's peak over a whole
+//! run: 2e-10 for the motor truth against the exact discretisation of the reduced plant over
+//! 11 500 samples of a PRBS (test_servo_motor.cpp), ~1e-12 for the mechanism, whose inertia is
+//! large. They cost ~7 dopri5 steps per 1 ms sample for the paper's servo (poles at
+//! |s| ~ 350-480 rad/s); ten times tighter costs ~1.5x. Where the right-hand side has a kink
+//! (an amplifier entering or leaving its voltage limit) the embedded error estimate under-reads
+//! it: there the error reaches ~4e-8 of the state (test_servo_motor.cpp), then decays.
 struct OdeSampleOptions {
   //! Floor of the tolerance, in the state's own units (rad, rad/s, A, m, J): what "zero" means
-  //! for a component at rest. Lower it only for states far below 1e-3 in size.
+  //! for a component passing through zero. Lower it only for states far below 1e-3 in size.
   double absolute_tolerance = 1e-12;
-  //! Local error per step relative to the component's size; the global error over a sample is
-  //! a few times this.
-  double relative_tolerance = 1e-10;
+  //! Local error per step relative to the component's size.
+  double relative_tolerance = 1e-9;
   //! The first trial step of each piece, as a fraction of the piece's length, in (0, 1]; the
-  //! controller then adapts it. A good guess saves one or two rejected steps per sample.
-  double first_step_fraction = 0.2;
+  //! controller then adapts it. Near the step the tolerance settles on, it saves rejected steps.
+  double first_step_fraction = 0.15;
 };
 
 //! Throws InputError naming `field`.<member> unless both tolerances are finite and > 0 and the

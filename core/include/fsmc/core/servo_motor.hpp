@@ -14,6 +14,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,10 +89,24 @@ public:
   [[nodiscard]] const MotorExtras& extras() const noexcept { return extras_; }
 
   //! Amplifier output \f$ v = K_a (K_{pre}(u - K_v w) - K_i I) \f$, clipped to the voltage limit.
-  [[nodiscard]] double amplifier_voltage(const Eigen::Vector3d& state, double u) const noexcept;
+  [[nodiscard]] double amplifier_voltage(const Eigen::Vector3d& state, double u) const noexcept {
+    return amplifier_voltage(state(1), state(2), u);
+  }
+  //! The same at motor speed w and current I; inline, the mechanism truth calls it per derivative.
+  [[nodiscard]] double amplifier_voltage(double w, double current, double u) const noexcept {
+    const auto& p = parameters_;
+    const double v = p.k_a * (p.k_pre * (u - p.k_v * w) - p.k_i * current);
+    if (!extras_.voltage_limit_v) return v;
+    return std::clamp(v, -*extras_.voltage_limit_v, *extras_.voltage_limit_v);
+  }
 
   //! The friction torque \f$ b w + T_c \tanh(w / w_s) \f$ at motor speed w, N m on the motor side.
-  [[nodiscard]] double friction_torque(double w) const noexcept;
+  [[nodiscard]] double friction_torque(double w) const noexcept {
+    const double viscous = extras_.viscous_friction * w;
+    // tanh costs more than the rest of a derivative: skipped when there is no Coulomb friction.
+    if (extras_.coulomb_friction == 0.0) return viscous;
+    return viscous + extras_.coulomb_friction * std::tanh(w / extras_.coulomb_smoothing);
+  }
 
   //! \f$ (\dot y, \dot w, \dot I) = (w / i,\ (K_{tp} I - b w - T_c \tanh(w/w_s) - T_L)/J_{tot},
   //!     (v - R_p I - K_e w)/L_p) \f$, with T_L = load_torque (N m, motor side).
