@@ -45,9 +45,17 @@ fs::path resolved(const fs::path& p) {
   return error ? fs::absolute(p).lexically_normal() : r;
 }
 
+//! A process that has ended but not been reaped (a zombie: its parent was killed too, and the
+//! container's PID 1 may never reap it) is dead for our purpose, though kill(pid, 0) finds it.
 bool process_alive(long pid) {
   if (pid <= 0 || pid != static_cast<pid_t>(pid)) return false;
-  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line)) return true;
+  const auto name_end = line.rfind(')');  // "pid (name) state ...": the name may hold spaces
+  return name_end == std::string::npos || name_end + 2 >= line.size() ||
+         (line[name_end + 2] != 'Z' && line[name_end + 2] != 'X');
 }
 
 //! `<prefix><PID>` or `<prefix><PID>-...`: the PID, else 0.
@@ -102,12 +110,12 @@ std::string old_prefix(const fs::path& target) { return "." + target.filename().
 std::string temporary_prefix(const fs::path& file) { return "." + file.filename().string() + ".fuzzysmc-tmp-"; }
 
 //! The old set a killed fallback publish left (target renamed away, staging not yet in place)
-//! goes back to the target; otherwise it is removed.
+//! goes back to the target; otherwise it is removed. Called under the lock.
 void restore_or_remove_old(const fs::path& target) {
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(folder_of(target), error)) {
     const std::string entry_name = entry.path().filename().string();
-    if (const long pid = pid_in_name(entry_name, old_prefix(target)); pid != 0 && !process_alive(pid)) {
+    if (pid_in_name(entry_name, old_prefix(target)) != 0) {
       std::error_code ignored;
       if (!fs::exists(fs::symlink_status(target, ignored)))
         fs::rename(entry.path(), target, ignored);
@@ -187,10 +195,12 @@ void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
     // The PID only improves the message of a second run; the lock holds without it.
   }
 
+  // Every run into this target holds the lock while its staging folder exists, so under the lock
+  // each one there is what a killed run left, whatever its PID (which may have been reused).
   restore_or_remove_old(target_);
-  remove_stale_entries(parent, staging_prefix(target_));
+  for (const auto& entry : fs::directory_iterator(parent, error))
+    if (pid_in_name(entry.path().filename().string(), staging_prefix(target_)) != 0) fs::remove_all(entry.path(), error);
   staging_ = parent / (staging_prefix(target_) + std::to_string(::getpid()));
-  fs::remove_all(staging_, error);  // ours by name: a dead process of the same PID left it
   fs::create_directory(staging_, error);
   if (error) throw std::runtime_error(staging_.string() + ": cannot create the folder: " + error.message());
 }

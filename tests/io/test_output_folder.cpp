@@ -169,19 +169,33 @@ TEST(OutputFolder, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstHoldsTheLock
   EXPECT_EQ(read_text_file((target / "x.txt").string()), "third\n");
 }
 
-TEST(OutputFolder, RemovesTheStagingFoldersOfRunsThatEndedAndKeepsThoseOfLiveOnes) {
+TEST(OutputFolder, RemovesEveryStagingFolderOfItsTargetThatKilledRunsLeft) {
   const test::ScratchFolder scratch("output-stale");
+  // Under the lock every staging folder of the target is stale: a dead PID, or one reused since.
   const fs::path dead = scratch / (".result.fuzzysmc-staging-" + std::to_string(dead_pid()));
-  const fs::path live = scratch / ".result.fuzzysmc-staging-1";  // init never ends
+  const fs::path reused = scratch / ".result.fuzzysmc-staging-1";
   const fs::path other = scratch / (".other.fuzzysmc-staging-" + std::to_string(dead_pid()));
-  for (const fs::path& p : {dead, live, other}) {
+  for (const fs::path& p : {dead, reused, other}) {
     fs::create_directories(p);
     std::ofstream(p / "half.csv") << "1,";
   }
   publish_set(scratch / "result", {{"x.txt", "x\n"}});
   EXPECT_FALSE(fs::exists(dead));
-  EXPECT_TRUE(fs::exists(live));
+  EXPECT_FALSE(fs::exists(reused));
   EXPECT_TRUE(fs::exists(other)) << "another target's staging is not this run's business";
+}
+
+TEST(RemoveStaleEntries, RemovesThoseOfEndedProcessesZombiesIncludedAndKeepsTheLiving) {
+  const test::ScratchFolder scratch("stale-entries");
+  const pid_t zombie = ::fork();
+  if (zombie == 0) ::_exit(0);
+  ::usleep(100'000);  // ended, not reaped yet: kill(pid, 0) still finds it
+  for (const std::string& pid : {std::to_string(dead_pid()), std::to_string(zombie), std::string("1")})
+    fs::create_directories(scratch / ("fsmc-plot-" + pid + "-abc"));
+  remove_stale_entries(scratch, "fsmc-plot-");
+  int status = 0;
+  ::waitpid(zombie, &status, 0);
+  EXPECT_EQ(tree_of(scratch), (std::map<std::string, std::string>{{"fsmc-plot-1-abc", "<folder>"}}));
 }
 
 TEST(OutputFolder, PutsBackTheOldSetThatAKilledTwoRenamePublishLeft) {

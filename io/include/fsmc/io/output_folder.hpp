@@ -14,7 +14,9 @@
 //   - exists, is not empty and has no marker (fuzzysmc did not write it).
 // A lock (flock on `.NAME.fuzzysmc-lock` beside the target) is held from the check to the
 // publish: a second run into the same folder fails at once (exit 2) instead of racing the first.
-// Staging folders and temporaries of processes that have ended are removed by the next run.
+// What killed runs left is removed by the next run: under the lock, every staging folder of the
+// target (each belonged to a run that held the lock, so it has ended); temporaries and plot
+// scratch folders when the process named by the PID in their name has ended.
 //
 // Single output files (`identify --out plant.yaml`, `--plot fit.png`, `--make-sample`) are
 // replace_files(): each written to `.NAME.fuzzysmc-tmp-PID` in its own folder, then renamed over

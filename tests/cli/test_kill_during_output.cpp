@@ -1,0 +1,198 @@
+// Issue 11, finding 2: a run killed with SIGKILL must leave its output folder either the old
+// complete set or the new complete set, never a mix or nothing; and the next run removes what the
+// killed one left (its staging folder, the plot's scratch folder in $TMPDIR).
+//
+// Each command is killed at seeded random moments, and at the publish itself through strace's
+// syscall tampering: on entering the exchange (renameat2), and right after it (the exit of
+// renameat2 is held back and the process killed while the old set still waits to be removed).
+// strace is optional: without it (or without ptrace) only the random kills run, and the test says so.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace fsmc {
+namespace {
+
+namespace fs = std::filesystem;
+using Set = std::map<std::string, std::string>;
+
+//! The folder's files and contents, with the wall times each run prints set aside (two runs of
+//! the same command write the same bytes otherwise).
+Set set_of(const fs::path& folder) {
+  static const std::regex times(R"(("time_s": )[-+0-9.e]+|(took )[0-9.]+( s)|(, )[0-9.]+( s;))");
+  Set set;
+  if (!fs::exists(folder)) return set;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file())
+      set[fs::relative(entry.path(), folder).string()] = std::regex_replace(test::slurp(entry.path()), times, "$1$2$4T$3$5");
+  return set;
+}
+
+std::string listing(const Set& set) {
+  std::string names;
+  for (const auto& [name, content] : set) names += name + " (" + std::to_string(content.size()) + " bytes) ";
+  return names.empty() ? "(nothing)" : names;
+}
+
+//! Starts `program arguments...` from the source folder with TMPDIR set, its output discarded.
+pid_t start(const std::vector<std::string>& command, const fs::path& tmpdir) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (::chdir(FSMC_SOURCE_DIR) != 0) ::_exit(126);
+    ::setenv("TMPDIR", tmpdir.c_str(), 1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (const std::string& word : command) argv.push_back(const_cast<char*>(word.c_str()));
+    argv.push_back(nullptr);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return child;
+}
+
+int wait_for(pid_t child) {
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+bool strace_works() {
+  static const bool works = [] {
+    const pid_t child = start({"strace", "-qq", "-o", "/dev/null", "true"}, fs::temp_directory_path());
+    const int status = wait_for(child);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }();
+  return works;
+}
+
+ino_t inode_of(const fs::path& p) {
+  struct stat s {};
+  return ::stat(p.c_str(), &s) == 0 ? s.st_ino : 0;
+}
+
+struct KillPlan {
+  const char* name;
+  std::vector<std::string> arguments;  //!< the command killed, without --out
+  int random_kills;
+  double longest_s;  //!< the random moments are drawn in [0, longest_s)
+  unsigned seed;
+};
+
+void PrintTo(const KillPlan& p, std::ostream* os) { *os << p.name; }
+
+class KillDuringOutput : public ::testing::TestWithParam<KillPlan> {};
+
+TEST_P(KillDuringOutput, LeavesTheOldOrTheNewCompleteSetAndTheNextRunCleansUp) {
+  const KillPlan& plan = GetParam();
+  const test::ScratchFolder scratch(std::string("kill-") + plan.name);
+  const fs::path tmpdir = scratch / "tmp", parent = scratch / "out", target = parent / "t";
+  fs::create_directories(tmpdir);
+  auto command = [&](std::vector<std::string> prefix) {
+    prefix.push_back(FSMC_EXECUTABLE);
+    prefix.insert(prefix.end(), plan.arguments.begin(), plan.arguments.end());
+    prefix.insert(prefix.end(), {"--out", target.string()});
+    return prefix;
+  };
+
+  // The old set: another command's result, so that a mix of old and new files shows in the list.
+  ASSERT_EQ(test::run_fuzzysmc("simulate --quiet --controller classic --out " + target.string()).exit_code, 0);
+  const Set old_set = set_of(target);
+  ASSERT_GE(old_set.size(), 3u);
+
+  std::vector<std::pair<std::string, Set>> after_kills;  // what each kill left, judged at the end
+  std::mt19937 random(plan.seed);
+  std::uniform_real_distribution<double> moment(0.0, plan.longest_s);
+  for (int k = 0; k < plan.random_kills; ++k) {
+    const double at_s = moment(random);
+    const pid_t child = start(command({}), tmpdir);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at_s));
+    ::kill(child, SIGKILL);
+    wait_for(child);
+    after_kills.emplace_back("random kill at " + std::to_string(at_s) + " s", set_of(target));
+  }
+
+  bool exchange_killed = false;
+  Set staged_old;  // what the staging folder held after the exchange: the set it replaced
+  if (strace_works()) {
+    // On entering the exchange: the new set is complete beside the old, which stays.
+    const Set before = set_of(target);
+    const pid_t tracer = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
+                                        "inject=renameat2:signal=KILL:when=1"}),
+                               tmpdir);
+    wait_for(tracer);
+    EXPECT_EQ(set_of(target), before) << "killed as the exchange began";
+    after_kills.emplace_back("killed entering the exchange", set_of(target));
+
+    // Right after the exchange, before the old set is removed: the process is held in the
+    // syscall's exit and killed there.
+    const ino_t old_inode = inode_of(target);
+    const pid_t held = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
+                                      "inject=renameat2:delay_exit=20000000"}),
+                             tmpdir);
+    int status = 0;
+    while (inode_of(target) == old_inode && ::waitpid(held, &status, WNOHANG) == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const std::string lock = test::slurp(parent / ".t.fuzzysmc-lock");
+    ASSERT_FALSE(lock.empty()) << "the lock file names the run";
+    const pid_t run = static_cast<pid_t>(std::stol(lock));
+    ::kill(run, SIGKILL);
+    ::kill(held, SIGKILL);  // strace would otherwise sit out the delay it was told to hold
+    wait_for(held);
+    exchange_killed = true;
+    after_kills.emplace_back("killed right after the exchange", set_of(target));
+    staged_old = set_of(parent / (".t.fuzzysmc-staging-" + std::to_string(run)));
+    EXPECT_EQ(staged_old, before) << "the old set waits beside, whole, for the next run to remove it";
+  } else {
+    std::cerr << "note: strace is missing or ptrace is not allowed: only the random kills ran\n";
+  }
+
+  // The next run completes, and removes what the killed ones left.
+  const pid_t last = start(command({}), tmpdir);
+  const int status = wait_for(last);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the run after the kills failed";
+  const Set new_set = set_of(target);
+  EXPECT_NE(new_set, old_set);
+  std::vector<std::string> beside, scratch_left;
+  for (const auto& entry : fs::directory_iterator(parent)) beside.push_back(entry.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"t"}) << "stale staging or lock left beside the target";
+  for (const auto& entry : fs::directory_iterator(tmpdir)) scratch_left.push_back(entry.path().filename().string());
+  EXPECT_THAT(scratch_left, ::testing::IsEmpty()) << "plot scratch folders of killed runs left in TMPDIR";
+
+  for (const auto& [when, set] : after_kills) {
+    EXPECT_TRUE(set == old_set || set == new_set)
+        << when << " left " << listing(set) << "; the old set: " << listing(old_set) << "; the new: " << listing(new_set);
+  }
+  if (exchange_killed) {
+    EXPECT_EQ(after_kills.back().second, new_set) << "after the exchange the target is the new set";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Commands, KillDuringOutput,
+    ::testing::Values(KillPlan{"simulate", {"simulate", "--quiet", "--controller", "fuzzy"}, 6, 0.15, 11},
+                      KillPlan{"tune", {"tune", "--quiet", "--controller", "classic", "--max-evals", "300"}, 5, 0.9, 12},
+                      KillPlan{"benchmark", {"benchmark", "--quick", "--quiet", "--tuning-evals", "2"}, 2, 6.0, 13}),
+    [](const auto& test_info) { return std::string(test_info.param.name); });
+
+}  // namespace
+}  // namespace fsmc
