@@ -7,6 +7,8 @@
 //   --make-sample FILE   a record of the full-order motor with noise, reproducibly from a seed
 // Each output file is replaced atomically (io::replace_files), all written before any is renamed;
 // a fit that does not converge writes nothing (exit 3).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -18,6 +20,7 @@
 
 #include "commands.hpp"
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/identification/experiment_design.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/motor_identification.hpp"
@@ -204,11 +207,36 @@ json result_json(const IdentificationResult& r) {
 
 // ---- the modes ----------------------------------------------------------------------------------
 
+//! A fit is a success only when it converged to numbers: a non-finite coefficient, fit or
+//! residual (an output of 1e300 overflows the squares), a NaN standard error or b0 = 0 is a
+//! failed fit (exit 3), and nothing is written. (An infinite standard error is the library's
+//! word for an undetermined coefficient, which the report warns about.)
 void require_converged(const IdentificationResult& r, const std::string& source) {
-  if (r.converged()) return;
-  throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + " after " +
-                     std::to_string(r.iterations) + " iterations): " + r.message +
-                     "; nothing was written (try --max-iterations or a --guess plant)");
+  if (!r.converged())
+    throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + " after " +
+                       std::to_string(r.iterations) + " iterations): " + r.message +
+                       "; nothing was written (try --max-iterations or a --guess plant)");
+  auto fail = [&](const std::string& what) {
+    throw SolverFailed(source + ": the fit failed: " + what + "; nothing was written");
+  };
+  for (const CoefficientEstimate& c : r.coefficients) {
+    if (!std::isfinite(c.value)) fail(c.name + " is " + format_number(c.value));
+    if (std::isnan(c.standard_error)) fail("the standard error of " + c.name + " is not a number");
+  }
+  if (r.plant.b0 == 0.0) fail("b0 = 0 (the input has no effect on the output)");
+  for (const auto& [name, value] : {std::pair{"fit_percent", r.fit_percent}, {"residual_rms_rad", r.residual_rms_rad},
+                                    {"noise_std_rad", r.noise_std_rad}})
+    if (!std::isfinite(value)) fail(std::string(name) + " is " + format_number(value) + " (check the units of y)");
+  for (const double y : r.fitted_output)
+    if (!std::isfinite(y)) fail("the fitted output is not finite");
+}
+
+//! An output that does not vary carries nothing to fit (any b0 "fits" a zero output).
+void require_varying_output(const IoData& data, const std::string& source) {
+  const auto [low, high] = std::minmax_element(data.y.begin(), data.y.end());
+  if (low != data.y.end() && *low == *high)
+    throw InputError(source + ": column 'y': the output does not vary (every sample is " + format_number(*low) +
+                     "): there is nothing to fit");
 }
 
 void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const IdentificationResult& r,
@@ -222,6 +250,7 @@ void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const Ide
 void run_fit(const IdentifyArguments& a) {
   const IdentificationOptions options = fit_options(a);
   const IoData data = io::load_io_data_csv(a.data);
+  require_varying_output(data, a.data);
   const IdentificationResult r = identify_third_order(data, options);
   require_converged(r, a.data);
   write_fit_outputs(a, data, r, a.data);

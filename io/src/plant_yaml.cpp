@@ -1,6 +1,7 @@
 #include "fsmc/io/plant_yaml.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <set>
 
 #include "fsmc/core/errors.hpp"
@@ -37,6 +38,18 @@ std::string yaml_quoted(const std::string& text) {
     }
   }
   return out + "\"";
+}
+
+//! A number as YAML reads it back: the shortest round trip, `.inf` for infinity (an undetermined
+//! standard error), `.nan` only where `nan_allowed` (a correlation of a fixed quantity); a NaN
+//! elsewhere is a failed computation and never written.
+std::string yaml_number(double value, const std::string& field, bool nan_allowed = false) {
+  if (std::isnan(value)) {
+    if (nan_allowed) return ".nan";
+    throw InputError(field + ": expected a number, got nan (a failed computation is not written)");
+  }
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  return format_number(value);
 }
 
 void append_comment(std::string& out, const std::string& comment) {
@@ -80,7 +93,7 @@ std::string plant_to_yaml(const PlantRecord& record) {
       const auto& [name, value] = section.values[i];
       require_key(name, section.key);
       if (!names.insert(name).second) throw InputError(section.key + ": key '" + name + "' repeats");
-      out += (i == 0 ? "" : ", ") + name + ": " + format_number(value);
+      out += (i == 0 ? "" : ", ") + name + ": " + yaml_number(value, section.key + "." + name);
     }
     out += "}\n";
   }
@@ -96,7 +109,7 @@ std::string plant_to_yaml(const PlantRecord& record) {
       if (row.size() != n)
         throw InputError("correlation: expected rows of " + std::to_string(n) + " values, got " + std::to_string(row.size()));
       out += "    - [";
-      for (std::size_t j = 0; j < n; ++j) out += (j == 0 ? "" : ", ") + format_number(row[j]);
+      for (std::size_t j = 0; j < n; ++j) out += (j == 0 ? "" : ", ") + yaml_number(row[j], "correlation", true);
       out += "]\n";
     }
   }

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_runner.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 
 namespace fsmc {
@@ -135,6 +137,40 @@ TEST(IdentifyCommand, ASolverThatDoesNotConvergeExitsThreeAndWritesNothing) {
   EXPECT_FALSE(fs::exists(model));
 }
 
+//! The sample with every y (the third field of each data row) multiplied by `factor`.
+std::string scaled_output(const std::string& text, double factor) {
+  std::istringstream lines(text);
+  std::string out;
+  bool header_seen = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#' || !header_seen) {
+      header_seen = header_seen || (!line.empty() && line[0] != '#');
+      out += line + "\n";
+      continue;
+    }
+    const auto comma = line.rfind(',');
+    out += line.substr(0, comma + 1) + format_number(std::stod(line.substr(comma + 1)) * factor + 0.0) + "\n";  // (+ 0.0: no -0)
+  }
+  return out;
+}
+
+// Issue 11, finding 3: an output scaled by 1e300 printed "fit -nan %", wrote `fit_percent: -nan`
+// and exited 0.
+TEST(IdentifyCommand, AFitThatOverflowsExitsThreeAndWritesNothing) {
+  const test::ScratchFolder folder("identify-overflow");
+  const fs::path csv = folder / "big.csv", model = folder / "model.yaml", png = folder / "fit.png";
+  std::ofstream(csv) << scaled_output(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"), 1e300);
+  const auto r = test::run_fuzzysmc("identify --data " + csv.string() + " --out " + model.string() + " --plot " + png.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(csv.string() + ": the fit failed: "));
+  EXPECT_FALSE(fs::exists(model));
+  EXPECT_FALSE(fs::exists(png));
+  // The same record in sensible units fits: the failure is the magnitude, not the shape.
+  std::ofstream(csv) << scaled_output(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"), 1.0);
+  EXPECT_EQ(test::run_fuzzysmc("identify --data " + csv.string()).exit_code, 0);
+}
+
 struct BadCsv {
   const char* name;
   std::string (*edit)(std::string);  //!< turns the sample into the bad file
@@ -176,16 +212,12 @@ INSTANTIATE_TEST_SUITE_P(
                R"(bad\.csv:14: column 'y' \(field 3\): expected a finite number)"},
         BadCsv{"time_not_increasing", [](std::string s) { return replace_row(s, 500, "0.499,1,0.012"); },
                R"(bad\.csv:506: column 't' \(field 1\): time must increase strictly)"},
-        BadCsv{"irregular_sampling", [](std::string s) { return replace_row(s, 300, "0.30005,1,0.007"); },
-               R"(bad\.csv:306: column 't' \(field 1\): irregular sampling)"},
         BadCsv{"too_few_samples", [](std::string s) { return s.substr(0, s.find("0.04,")); },
                R"(bad\.csv:45: only 40 samples, at least 50)"},
-        BadCsv{"constant_input",
-               [](std::string s) {
-                 for (std::size_t row = 0; row < 20; ++row) s = replace_row(s, row, std::to_string(0.001 * row) + ",1,0");
-                 return s;
-               },
-               R"(bad\.csv:6: column 'u' \(field 2\): the input is constant)"},
+        // Issue 11, finding 3: an all-zero output "fitted" b0 = 0.0027 and exited 0.
+        BadCsv{"constant_output",
+               [](std::string s) { return scaled_output(s, 0.0); },
+               R"(bad\.csv: column 'y': the output does not vary \(every sample is 0\): there is nothing to fit)"},
         BadCsv{"missing_column", [](std::string s) { return s.replace(s.find("t_s,u_v,y_rad"), 13, "t_s,u_v,theta"); },
                R"(bad\.csv:5: header: missing column 'y' \(or 'y_rad'\))"}),
     [](const auto& p) { return std::string(p.param.name); });

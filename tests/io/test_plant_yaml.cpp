@@ -8,7 +8,9 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 
 #include "fsmc/io/scenario_yaml.hpp"
@@ -91,6 +93,19 @@ TEST(PlantYaml, RefusesWhatCouldNotBeReadBack) {
   bad = full_record();
   bad.correlation[1].pop_back();
   EXPECT_THAT(input_error_of([&] { (void)plant_to_yaml(bad); }), HasSubstr("rows of 3 values"));
+}
+
+// Issue 11, finding 3: a failed fit wrote `fit_percent: -nan` and `a1: inf`, which YAML reads
+// as text. A NaN is never written; an infinite standard error (undetermined) is YAML's `.inf`.
+TEST(PlantYaml, WritesNoNaNAndInfinityAsYamlReadsIt) {
+  PlantRecord record = full_record();
+  record.sections[0].values[1].second = std::numeric_limits<double>::infinity();
+  record.correlation[0][1] = std::numeric_limits<double>::quiet_NaN();  // the correlation of a fixed quantity
+  const YAML::Node root = YAML::Load(plant_to_yaml(record));
+  EXPECT_EQ(root["standard_errors"]["a1"].as<double>(), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(root["correlation"]["matrix"][0][1].as<double>()));
+  record.sections[1].values[0].second = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT(input_error_of([&] { (void)plant_to_yaml(record); }), HasSubstr("fit.fit_percent: expected a number, got nan"));
 }
 
 TEST(MotorYaml, ThePaperScenarioIsAMotorFile) {
