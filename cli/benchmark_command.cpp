@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "flag_checks.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/study/study.hpp"
@@ -59,7 +60,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning")
       ->check(CLI::ExistingDirectory);
   command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");
-  command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str();
+  command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str()->check(seed_value());
   command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
       ->check(CLI::Range(0, 1'000'000'000));
   command->add_flag("--quiet", args->quiet, "No progress, no summary");

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "flag_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/identification/experiment_design.hpp"
@@ -347,13 +348,17 @@ void add_identify_command(CLI::App& app) {
   c->add_option("--a0", a->a0, "zero (an integrating plant, y the shaft angle) | free")->capture_default_str();
   c->add_flag("--initial-state", a->initial_state, "Estimate the state (y, y', y'') at the first sample");
   c->add_flag("--delay", a->delay, "Estimate an input delay in whole samples (0 to --max-delay)");
-  c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")->capture_default_str();
+  c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")
+      ->capture_default_str()
+      ->check(whole_in(0, 100'000));
   c->add_option("--robust", a->robust, "Loss against outliers: huber (also --robust alone) | cauchy | none")
       ->expected(0, 1)
       ->default_str("huber");
   c->add_option("--guess", a->guess, "Start the fit from this plant YAML instead of the automatic estimate")
       ->check(CLI::ExistingFile);
-  c->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations per fit")->capture_default_str();
+  c->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations per fit")
+      ->capture_default_str()
+      ->check(whole_in(1, 1'000'000));
   c->add_option("--covariance", a->covariance, "jacobian | ceres (ceres::Covariance, same result, slower)")
       ->capture_default_str();
   c->add_option("--out", a->out, "Write the fitted plant YAML (for simulate/tune --plant)");
@@ -362,18 +367,31 @@ void add_identify_command(CLI::App& app) {
   c->add_option("--plant", a->plant, "--design: the nominal plant YAML (default: the motor's formula)")
       ->check(CLI::ExistingFile);
   c->add_option("--input", a->input, "--design, --make-sample: step | prbs | chirp")->capture_default_str();
-  c->add_option("--duration-s", a->duration_s, "Record length, s (default: 1 for a step, 2 otherwise)");
-  c->add_option("--sample-rate-hz", a->sample_rate_hz, "Sample rate, Hz")->capture_default_str();
-  c->add_option("--amplitude-v", a->amplitude_v, "Input amplitude, V")->capture_default_str();
-  c->add_option("--rest-s", a->rest_s, "u = 0 for this long at the start of the record, s")->capture_default_str();
-  c->add_option("--clock-ms", a->clock_ms, "PRBS clock period, ms")->capture_default_str();
-  c->add_option("--chirp-start-hz", a->chirp_start_hz, "Chirp start frequency, Hz")->capture_default_str();
-  c->add_option("--chirp-end-hz", a->chirp_end_hz, "Chirp end frequency, Hz")->capture_default_str();
+  c->add_option("--duration-s", a->duration_s, "Record length, s (default: 1 for a step, 2 otherwise)")
+      ->check(finite_in(0.0, 1e6, Lowest::excluded));
+  c->add_option("--sample-rate-hz", a->sample_rate_hz, "Sample rate, Hz")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1e7, Lowest::excluded));
+  c->add_option("--amplitude-v", a->amplitude_v, "Input amplitude, V")->capture_default_str()->check(finite_in(-1e6, 1e6));
+  c->add_option("--rest-s", a->rest_s, "u = 0 for this long at the start of the record, s")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1e6));
+  c->add_option("--clock-ms", a->clock_ms, "PRBS clock period, ms")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1e6, Lowest::excluded));
+  c->add_option("--chirp-start-hz", a->chirp_start_hz, "Chirp start frequency, Hz")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1e7, Lowest::excluded));
+  c->add_option("--chirp-end-hz", a->chirp_end_hz, "Chirp end frequency, Hz")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1e7, Lowest::excluded));
   c->add_option("--noise-percent", a->noise_percent,
-                "Output noise, % of the peak |y| (default: 1 for --design, 0.1 for --make-sample, 0 for --motor)");
-  c->add_option("--noise-rad", a->noise_rad, "Output noise standard deviation, rad (instead of --noise-percent)");
-  c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str();
-  c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str();
+                "Output noise, % of the peak |y| (default: 1 for --design, 0.1 for --make-sample, 0 for --motor)")
+      ->check(finite_in(0.0, 100.0));
+  c->add_option("--noise-rad", a->noise_rad, "Output noise standard deviation, rad (instead of --noise-percent)")
+      ->check(finite_in(0.0, 1e6));
+  c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str()->check(seed_value());
+  c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str()->check(seed_value());
   c->callback([a, c] {
     const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
     if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "flag_checks.hpp"
 #include "pareto_figure.hpp"
 #include "tuning_json.hpp"
 #include "fsmc/core/errors.hpp"
@@ -135,12 +136,6 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   const auto kind = parse_controller_kind(a.controller);
   if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + a.controller + "'");
   s.kind = *kind;
-  if (a.max_evals < 1) throw InputError("--max-evals: the evaluation budget must be >= 1, got " + std::to_string(a.max_evals));
-  if (command.count("--max-time") && !(a.max_time > 0.0))
-    throw InputError("--max-time: the time budget must be > 0 s, got " + format_number(a.max_time));
-  if (command.count("--max-error") && !(a.max_error > 0.0))
-    throw InputError("--max-error: the goal must be > 0, got " + format_number(a.max_error));
-  if (command.count("--max-u") && !(a.max_u > 0.0)) throw InputError("--max-u: the goal must be > 0 V, got " + format_number(a.max_u));
 
   ObjectiveOptions& o = s.options.objective;
   const bool hard_goal = command.count("--max-error") || command.count("--max-u");
@@ -305,21 +300,26 @@ void add_tune_command(CLI::App& app) {
   c->add_option("--weights", a->weights, "Cost weights error=W,chatter=W[,saturation=W], each >= 0")->capture_default_str();
   c->add_option("--measure", a->measure, "Tracking measure: iae | ise | itae | rms | max_abs_error")->capture_default_str();
   c->add_flag("--task-space", a->task_space, "Measure the end point's error |C - C_d| (mm) instead of the joints' (rad)");
-  c->add_option("--max-error", a->max_error, "Hard goal max |e| <= E (rad; mm with --task-space): minimise chattering under it");
-  c->add_option("--max-u", a->max_u, "Hard goal peak |u| <= U (V)");
+  c->add_option("--max-error", a->max_error, "Hard goal max |e| <= E (rad; mm with --task-space): minimise chattering under it")
+      ->check(finite_in(0.0, 1e9, Lowest::excluded));
+  c->add_option("--max-u", a->max_u, "Hard goal peak |u| <= U (V)")->check(finite_in(0.0, 1e9, Lowest::excluded));
   c->add_flag("--robust", a->robust, "Tune on the robust set: nominal, model +-20 %, disturbance x2, sensor noise");
   c->add_option("--aggregate", a->aggregate, "How the robust set's costs combine: mean | worst")->capture_default_str();
-  c->add_option("--max-evals", a->max_evals, "Evaluation budget (per point with --pareto)")->capture_default_str();
-  c->add_option("--max-time", a->max_time, "Wall-time budget, s (default: none)");
-  c->add_option("--seed", a->seed, "Seed of the stochastic stages")->capture_default_str();
+  c->add_option("--max-evals", a->max_evals, "Evaluation budget (per point with --pareto)")
+      ->capture_default_str()
+      ->check(whole_in(1, 1'000'000'000));
+  c->add_option("--max-time", a->max_time, "Wall-time budget, s (default: none)")->check(finite_in(0.0, 1e9, Lowest::excluded));
+  c->add_option("--seed", a->seed, "Seed of the stochastic stages")->capture_default_str()->check(seed_value());
   c->add_option("--global", a->global, "Global stage: crs2_lm | direct_l | isres | esch | none")->capture_default_str();
   c->add_option("--local", a->local, "Local stage: bobyqa | sbplx | neldermead | cobyla | none")->capture_default_str();
-  c->add_option("--starts", a->starts, "Local polishes from distinct points (multi-start)")->capture_default_str();
-  c->add_option("--threads", a->threads, "Threads per evaluation (0: all cores)")->capture_default_str();
+  c->add_option("--starts", a->starts, "Local polishes from distinct points (multi-start)")
+      ->capture_default_str()
+      ->check(whole_in(1, 10'000));
+  c->add_option("--threads", a->threads, "Threads per evaluation (0: all cores)")->capture_default_str()->check(whole_in(0, 4096));
   c->add_option("--param", a->params, "Bounds and scale of a parameter, NAME=LOWER:UPPER[:log|linear] (repeatable)");
   c->add_option("--fix", a->fixes, "Hold a parameter at a value, NAME=VALUE (repeatable)");
   c->add_flag("--pareto", a->pareto, "Sweep the chatter weight and write the Pareto front (CSV and figure)");
-  c->add_option("--pareto-points", a->pareto_points, "Points of the sweep")->capture_default_str();
+  c->add_option("--pareto-points", a->pareto_points, "Points of the sweep")->capture_default_str()->check(whole_in(2, 1000));
   c->add_option("--pareto-weights", a->pareto_weights, "Chatter weights swept, LOWEST:HIGHEST (log grid)")->capture_default_str();
   c->add_option("--out", a->out, "Output folder")->required();
   c->add_flag("--quiet", a->quiet, "No progress on stderr and no report on stdout");
