@@ -29,6 +29,14 @@ struct BenchmarkArguments {
 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
+  // <dir>/<controller>.yaml must hold that controller (the study would label the scenario's
+  // gains "file" otherwise); checked here, before the study, at once.
+  if (!args.gains_dir.empty())
+    for (ControllerKind kind : all_controller_kinds) {
+      const std::filesystem::path file = std::filesystem::path(args.gains_dir) / (std::string(to_string(kind)) + ".yaml");
+      ControllerGains unused = scenario.gains;
+      if (std::filesystem::exists(file)) io::load_gains(file.string(), unused, kind);
+    }
   // Checked and locked before the study, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
   io::OutputFolder output(args.out, inputs);

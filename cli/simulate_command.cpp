@@ -46,7 +46,7 @@ void run_simulate(const SimulateArguments& args) {
   const auto kind = parse_controller_kind(args.controller);
   if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + args.controller + "'");
   Scenario scenario = io::load_scenario(args.scenario);
-  if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains);
+  if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, *kind);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
   // Checked and locked before the run, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant};

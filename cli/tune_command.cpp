@@ -189,7 +189,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   }
 
   s.scenario = io::load_scenario(a.scenario);
-  if (!a.gains.empty()) io::load_gains(a.gains, s.scenario.gains);
+  if (!a.gains.empty()) io::load_gains(a.gains, s.scenario.gains, s.kind);
   if (!a.plant.empty()) s.scenario.plant = io::load_plant(a.plant);
   if (a.robust)
     s.cases = robust_cases(s.scenario);

@@ -133,6 +133,7 @@ MotorModel parse_motor(const std::string& yaml_text, const std::string& source_n
     model.parameters = read_motor_section(root.section("motor"));
     if (auto extras = root.optional_section("motor_extras")) model.extras = read_extras(*extras);
     // Other top-level keys (a scenario's geometry, motion, ...) are not this reader's business.
+    root.finish_ignoring_the_rest();
     validate(model.parameters);
     validate(model.extras);
   } catch (const InputError& error) {

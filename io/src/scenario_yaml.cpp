@@ -1,6 +1,9 @@
 #include "fsmc/io/scenario_yaml.hpp"
 
+#include <cmath>
+
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/io/text_file.hpp"
 #include "fsmc/io/yaml_reader.hpp"
 
@@ -164,13 +167,16 @@ PidGains read_pid(YamlSection s) {
   return g;
 }
 
-//! Reads the controllers present; with `all_required` every one must be there.
-void read_controllers(YamlSection section, ControllerGains& gains, bool all_required) {
+//! Reads the controllers present; with `all_required` every one must be there. Returns how many.
+int read_controllers(YamlSection section, ControllerGains& gains, bool all_required) {
+  int read_count = 0;
   auto read = [&](const char* key, auto reader, auto& target) {
-    if (all_required || section.has(key))
+    if (all_required || section.has(key)) {
       target = reader(section.section(key));
-    else
+      ++read_count;
+    } else {
       section.allow(key);
+    }
   };
   read("classic", read_classic, gains.classic);
   read("boundary", read_boundary, gains.boundary);
@@ -178,6 +184,7 @@ void read_controllers(YamlSection section, ControllerGains& gains, bool all_requ
   read("super_twisting", read_super_twisting, gains.super_twisting);
   read("pid", read_pid, gains.pid);
   section.finish();
+  return read_count;
 }
 
 //! Core validation names core fields; prefix the file so the user knows where to look.
@@ -222,6 +229,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     scenario.motor = read_motor_section(root.section("motor"));
     const auto plant = root.optional_section("plant");
     scenario.plant = plant ? read_plant(*plant) : reduced_plant(scenario.motor);
+    // The plant derived from the motor is not in the file: a failure there is the motor's.
+    if (!plant && !(std::isfinite(scenario.plant.a1) && std::isfinite(scenario.plant.a2) &&
+                    std::isfinite(scenario.plant.b0) && scenario.plant.b0 != 0.0))
+      root.fail("motor", "its values give no finite plant (a1 = " + format_number(scenario.plant.a1) +
+                             ", a2 = " + format_number(scenario.plant.a2) + ", b0 = " + format_number(scenario.plant.b0) +
+                             "): check their magnitudes and units");
     if (auto model = root.optional_section("controller_model")) scenario.controller_model = read_plant(*model);
     scenario.disturbance = read_disturbance(root, "disturbance");
     scenario.simulation = read_simulation(root.section("simulation"));
@@ -234,11 +247,16 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
 
 Scenario load_scenario(const std::string& file) { return parse_scenario(read_text_file(file), file); }
 
-void load_gains(const std::string& file, ControllerGains& gains) {
+void load_gains(const std::string& file, ControllerGains& gains, std::optional<ControllerKind> used_for) {
   with_source(file, [&] {
     YamlSection root = YamlSection::load_file(file);
     ControllerGains updated = gains;
-    read_controllers(root.section("controllers"), updated, false);
+    YamlSection controllers = root.section("controllers");
+    // A gains file that holds nothing, or not the controller it is given for, would silently
+    // leave the scenario's gains in place.
+    if (used_for && !controllers.has(std::string(to_string(*used_for))))
+      root.fail("controllers", "holds no gains for the " + std::string(to_string(*used_for)) + " controller");
+    if (read_controllers(controllers, updated, false) == 0) root.fail("controllers", "holds no controller's gains");
     root.finish();
     gains = updated;
   });
@@ -250,6 +268,7 @@ ThirdOrderPlant load_plant(const std::string& file) {
     YamlSection root = YamlSection::load_file(file);
     // Other top-level keys carry what produced the plant (fit, uncertainty) and are not needed here.
     plant = read_plant(root.section("plant"));
+    root.finish_ignoring_the_rest();
   });
   return plant;
 }

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string_view>
 #include <vector>
+
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/text_file.hpp"
 
@@ -16,14 +19,39 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
 }
 
 YamlSection parse_root(const std::string& text, const std::string& source, auto make) {
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& error) {
     throw InputError(location(source, error.mark) + ": malformed YAML: " + error.msg);
   }
-  if (!root.IsMap()) throw InputError(source + ": expected a YAML mapping at the top level");
-  return make(root);
+  // A second document would be ignored by every reader: an error, as an unknown key is.
+  if (documents.size() > 1)
+    throw InputError(location(source, documents[1].Mark()) + ": a second YAML document ('---'); a file holds one");
+  if (documents.empty() || !documents.front().IsMap())
+    throw InputError(source + ": expected a YAML mapping at the top level");
+  return make(documents.front());
+}
+
+//! The byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and code
+//! points above U+10FFFF included), or npos when the text is valid.
+std::size_t invalid_utf8_at(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xe ? 3 : (byte >> 3) == 0x1e ? 4 : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    char32_t code = length == 1 ? byte : byte & (0x7f >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next >> 6) != 0x2) return i;
+      code = (code << 6) | (next & 0x3f);
+    }
+    const char32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return i;
+    i += length;
+  }
+  return std::string_view::npos;
 }
 
 const char* rule_text(NumberRule rule) {
@@ -72,7 +100,16 @@ std::string scalar_text(const YAML::Node& node) {
 }  // namespace
 
 YamlSection::YamlSection(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
-    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {}
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+  // yaml-cpp keeps both entries of a repeated key and answers with the first: an error here.
+  std::map<std::string, int> lines;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) fail_at(entry.first, "?", "expected a plain key, got " + scalar_text(entry.first));
+    const auto [at, inserted] = lines.emplace(entry.first.Scalar(), entry.first.Mark().line + 1);
+    if (!inserted)
+      fail_at(entry.first, at->first, "the key appears twice (first at line " + std::to_string(at->second) + ")");
+  }
+}
 
 YamlSection YamlSection::parse(const std::string& text, const std::string& source_name) {
   auto source = std::make_shared<const std::string>(source_name);
@@ -98,15 +135,31 @@ bool YamlSection::has(const std::string& key) const { return node_[key].IsDefine
 
 YAML::Node YamlSection::require(const std::string& key) {
   used_.insert(key);
+  if (suspect_ && suspect_->present == key) throw_missing(false);  // a real key after all
   YAML::Node value = node_[key];
   if (value.IsDefined() && !value.IsNull()) return value;
-  // A key missing next to one that is spelled almost like it is most likely a typo: say so.
+  if (suspect_) throw_missing(false);
+  // A key missing next to one spelt almost like it may be a typo, or a key the reader asks for
+  // later (k_i missing beside k_a). Which it is shows when the reader is done: until then the
+  // near key stands in, and finish() (or the reader asking for it) throws the missing key.
   for (const auto& entry : node_) {
     const std::string present = entry.first.Scalar();
-    if (present != key && edit_distance(present, key) <= 2 && !used_.contains(present))
-      fail_at(entry.first, key, "missing key (is '" + present + "' a typo?)");
+    if (present != key && edit_distance(present, key) <= 2 && !used_.contains(present)) {
+      suspect_ = Suspect{.missing = key, .present = present};
+      return entry.second;
+    }
   }
   fail_at(node_, key, "missing key");
+}
+
+void YamlSection::throw_missing(bool typo) const {
+  const YAML::Node near_key = [&] {
+    for (const auto& entry : node_)
+      if (entry.first.Scalar() == suspect_->present) return entry.first;
+    return node_;
+  }();
+  fail_at(typo ? near_key : node_, suspect_->missing,
+          typo ? "missing key (is '" + suspect_->present + "' a typo?)" : std::string("missing key"));
 }
 
 double YamlSection::number(const std::string& key, NumberRule rule) {
@@ -136,6 +189,8 @@ int YamlSection::integer(const std::string& key) {
 std::string YamlSection::text(const std::string& key) {
   const YAML::Node value = require(key);
   if (!value.IsScalar()) fail_at(value, key, "expected text, got " + scalar_text(value));
+  if (const auto at = invalid_utf8_at(value.Scalar()); at != std::string_view::npos)
+    fail_at(value, key, "expected UTF-8 text, got an invalid byte sequence at byte " + std::to_string(at + 1));
   return value.Scalar();
 }
 
@@ -177,7 +232,17 @@ std::vector<YamlSection> YamlSection::sections(const std::string& key) {
   return result;
 }
 
+void YamlSection::allow(const std::string& key) const {
+  if (suspect_ && suspect_->present == key) throw_missing(false);
+  used_.insert(key);
+}
+
+void YamlSection::finish_ignoring_the_rest() const {
+  if (suspect_) throw_missing(true);
+}
+
 void YamlSection::finish() const {
+  if (suspect_) throw_missing(true);
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (used_.contains(key)) continue;

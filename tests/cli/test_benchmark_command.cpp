@@ -60,6 +60,20 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
     EXPECT_NE(report.find("](figures/" + entry.path().filename().string() + ")"), std::string::npos) << entry.path();
 }
 
+// Issue 11, finding 6: `--gains-dir` with classic.yaml holding another controller labelled the
+// scenario's classic gains "file".
+TEST(BenchmarkCommand, AGainsDirFileMustHoldItsControllerAndIsCheckedAtOnce) {
+  const test::ScratchFolder folder("benchmark-gains-for");
+  fs::create_directories(folder / "gains");
+  std::ofstream(folder / "gains" / "classic.yaml") << "controllers:\n  pid: {kp: 1, ki: 0, kd: 0}\n";
+  const auto r = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + (folder / "gains").string() + " --out " +
+                                    (folder / "study").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("classic.yaml:2: controllers: holds no gains for the classic controller"));
+  EXPECT_FALSE(fs::exists(folder / "study"));
+}
+
 TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) {
   const test::ScratchFolder folder("benchmark-gains");
   fs::create_directories(folder / "gains");

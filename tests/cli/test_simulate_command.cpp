@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -80,8 +81,42 @@ INSTANTIATE_TEST_SUITE_P(
                  R"(controllers\.classic\.surface\.c0: expected a finite number > 0, got 0)"},
         BadInput{"diverges", {{"    k: 0.2\n    epsilon: 0.1", "    k: 5\n    epsilon: 0.1"}, {"u_max_v: 10 ", "u_max_v: .inf "}},
                  R"(leg 1 diverged at t = [0-9.]+ s)"},
-        BadInput{"malformed", {{"motion:\n", "motion: [\n"}}, R"(malformed YAML)"}),
+        BadInput{"malformed", {{"motion:\n", "motion: [\n"}}, R"(malformed YAML)"},
+        // Issue 11, finding 6: repeated keys (first won), a second document (ignored), invalid
+        // UTF-8 in name: (a raw json exception after the whole run).
+        BadInput{"repeated_key", {{"name: paper\n", "name: paper\nname: again\n"}},
+                 R"(bad\.yaml:[0-9]+: name: the key appears twice \(first at line [0-9]+\))"},
+        BadInput{"repeated_controller", {{"controllers:\n", "controllers:\n  pid: {kp: 1, ki: 0, kd: 0}\n"}},
+                 R"(controllers\.pid: the key appears twice)"},
+        BadInput{"second_document", {{"name: paper\n", "name: paper\n---\nname: other\n"}},
+                 R"(bad\.yaml:[0-9]+: a second YAML document)"},
+        BadInput{"invalid_utf8_name", {{"name: paper", "name: \"pa\xffper\""}},
+                 R"(name: expected UTF-8 text, got an invalid byte sequence at byte 3)"},
+        // Issue 11, finding 8: a 1e308 motor value blamed plant.a1, a key not in the file, and a
+        // missing k_i was "is 'k_a' a typo?" though k_a is spelt right.
+        BadInput{"huge_motor_value", {{"k_pre: 88", "k_pre: 1e308"}}, R"(bad\.yaml:[0-9]+: motor: its values give no finite plant)"},
+        BadInput{"missing_key_beside_a_near_one", {{"  k_i: 2.2                        # current feedback gain\n", ""}},
+                 R"(motor\.k_i: missing key[[:space:]]*$)"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// Issue 11, finding 6: a gains file for another controller, or `controllers: {}`, was silently
+// ignored (the scenario's gains ran).
+TEST(SimulateCommand, AGainsFileMustHoldTheControllerItIsGivenFor) {
+  const test::ScratchFolder scratch("simulate-gains-for");
+  std::ofstream(scratch / "pid.yaml") << "controllers:\n  pid: {kp: 1, ki: 0, kd: 0}\n";
+  std::ofstream(scratch / "none.yaml") << "controllers: {}\n";
+  for (const char* file : {"pid.yaml", "none.yaml"}) {
+    const auto r = test::run_fuzzysmc("simulate --controller fuzzy --gains " + (scratch / file).string() + " --out " +
+                                      (scratch / "out").string());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(std::string(file) + ":"));
+    EXPECT_THAT(r.err, HasSubstr(": controllers: holds no gains for the fuzzy controller"));
+  }
+  const auto r = test::run_fuzzysmc("simulate --quiet --controller pid --gains " + (scratch / "pid.yaml").string() +
+                                    " --out " + (scratch / "out").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
 
 TEST(SimulateCommand, RejectsAnUnknownControllerAndAMissingFile) {
   auto r = test::run_fuzzysmc("simulate --controller smc --out /tmp/never");

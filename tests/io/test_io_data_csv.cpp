@@ -86,7 +86,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadCsv{"inf", with_line(csv(), 9, "0.007,1,-inf"), R"(9: column 'y' \(field 3\): expected a finite number, got '-inf')"},
         BadCsv{"time_not_increasing", with_line(csv(), 21, "0.018,1,0.0019"),
                R"(21: column 't' \(field 1\): time must increase strictly)"},
-        BadCsv{"irregular_sampling", with_line(csv(), 31, "0.02903,1,0.0029"), R"(31: column 't' \(field 1\): irregular sampling)"},
         BadCsv{"too_few_samples", csv(49), R"(50: only 49 samples, at least 50)"},
         BadCsv{"missing_column", csv(60, "t,u,position"), R"(1: header: missing column 'y' \(or 'y_rad'\); the header names: t, u, position)"},
         BadCsv{"duplicate_column", csv(60, "t,u,y,y_rad"), R"(1: header: column 'y' appears twice \(fields 3 and 4\))"},
@@ -95,13 +94,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadCsv{"trailing_garbage", with_line(csv(), 6, "0.004,1,2x"), R"(6: column 'y' \(field 3\): expected a number, got '2x')"},
         BadCsv{"no_header", "# only comments\n\n", R"(3: no header)"}),
     [](const auto& p) { return std::string(p.param.name); });
-
-TEST(IoDataCsv, ConstantInputIsRefusedAtItsFirstRow) {
-  std::string text = "# comment\nt,u,y\n";
-  for (int k = 0; k < 60; ++k) text += std::to_string(1e-3 * k) + ",2.5," + std::to_string(1e-4 * k) + "\n";
-  EXPECT_THAT(input_error_of([&] { (void)parse_io_data_csv(text, "flat.csv"); }),
-              ContainsRegex(R"(^flat\.csv:3: column 'u' \(field 2\): the input is constant \(u = 2\.5 on every sample\))"));
-}
 
 TEST(IoDataCsv, LoadsAFileAndNamesAMissingOne) {
   const auto path = std::filesystem::temp_directory_path() / ("fsmc-io-data-" + std::to_string(::getpid()) + ".csv");

@@ -102,6 +102,25 @@ TEST(LoadGains, AnIncompleteControllerIsAnErrorAndChangesNothing) {
   fs::remove(file);
 }
 
+TEST(LoadGains, AFileMustHoldAControllerAndTheOneItIsUsedFor) {
+  const fs::path empty = write_file("empty-gains.yaml", "controllers: {}\n");
+  const fs::path pid = write_file("pid-gains.yaml", "controllers:\n  pid: {kp: 1, ki: 2, kd: 0}\n");
+  ControllerGains gains = Scenario::paper().gains;
+  EXPECT_THAT(input_error_of([&] { load_gains(empty.string(), gains); }), HasSubstr("controllers: holds no controller's gains"));
+  EXPECT_THAT(input_error_of([&] { load_gains(pid.string(), gains, ControllerKind::fuzzy); }),
+              HasSubstr("pid-gains.yaml:2: controllers: holds no gains for the fuzzy controller"));
+  load_gains(pid.string(), gains, ControllerKind::pid);
+  EXPECT_EQ(gains.pid.ki, 2.0);
+  fs::remove(empty);
+  fs::remove(pid);
+}
+
+TEST(LoadPlant, ATypoOfThePlantKeyIsAnErrorThoughTheRestIsIgnored) {
+  const fs::path file = write_file("typo-plant.yaml", "plnt: {a0: 0, a1: 1, a2: 2, b0: 3}\nfit: {fit_percent: 99}\n");
+  EXPECT_THAT(input_error_of([&] { (void)load_plant(file.string()); }), HasSubstr("plant: missing key (is 'plnt' a typo?)"));
+  fs::remove(file);
+}
+
 TEST(LoadPlant, ReadsThePlantMappingAndIgnoresProvenance) {
   const fs::path file = write_file("plant.yaml", "source: identify\nfit_percent: 99.9\nplant: {a0: 0, a1: 120000, a2: 470, b0: 3000}\n");
   const ThirdOrderPlant p = load_plant(file.string());

@@ -62,10 +62,51 @@ TEST(YamlSection, FinishRejectsKeysNobodyRead) {
   EXPECT_NO_THROW(root.finish());
 }
 
-TEST(YamlSection, AMissingKeyBesideANearMissIsCalledATypo) {
+TEST(YamlSection, AMissingKeyBesideANearMissIsCalledATypoWhenTheReaderNeverAsksForIt) {
   YamlSection root = YamlSection::parse("k: 1\nepsilom: 2\n", "t.yaml");
-  EXPECT_EQ(input_error_of([&] { (void)root.number("epsilon"); }), "t.yaml:2: epsilon: missing key (is 'epsilom' a typo?)");
-  EXPECT_EQ(input_error_of([&] { (void)root.number("disturbance_bound"); }), "t.yaml:1: disturbance_bound: missing key");
+  (void)root.number("k");
+  (void)root.number("epsilon");  // the near key stands in until the reader is done
+  EXPECT_EQ(input_error_of([&] { root.finish(); }), "t.yaml:2: epsilon: missing key (is 'epsilom' a typo?)");
+  YamlSection other = YamlSection::parse("k: 1\n", "t.yaml");
+  EXPECT_EQ(input_error_of([&] { (void)other.number("disturbance_bound"); }), "t.yaml:1: disturbance_bound: missing key");
+}
+
+// Issue 11, finding 8: "is 'k_a' a typo?" when k_i was missing and k_a, read later, was right.
+TEST(YamlSection, ANearKeyTheReaderAsksForLaterIsNoTypo) {
+  YamlSection root = YamlSection::parse("k_pre: 1\nk_a: 2\nk_v: 3\n", "m.yaml");
+  (void)root.number("k_pre");
+  (void)root.number("k_i");
+  EXPECT_EQ(input_error_of([&] { (void)root.number("k_a"); }), "m.yaml:1: k_i: missing key");
+  YamlSection allowed = YamlSection::parse("c0: 1\n", "s.yaml");
+  (void)allowed.number("c1");
+  EXPECT_EQ(input_error_of([&] { allowed.allow("c0"); }), "s.yaml:1: c1: missing key");
+}
+
+// Issue 11, finding 6: yaml-cpp keeps both entries of a repeated key and answers with the first;
+// a second document was ignored; invalid UTF-8 in `name:` failed at the end of a run.
+TEST(YamlSection, ARepeatedKeyIsAnErrorAtItsSecondLine) {
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml:3: a: the key appears twice (first at line 1)");
+  YamlSection root = YamlSection::parse("s:\n  x: 1\n  x: 2\n", "d.yaml");
+  EXPECT_EQ(input_error_of([&] { (void)root.section("s"); }), "d.yaml:3: s.x: the key appears twice (first at line 2)");
+  EXPECT_THAT(input_error_of([] { (void)YamlSection::parse("? [a, b]\n: 1\n", "d.yaml"); }),
+              HasSubstr("expected a plain key, got a list"));
+}
+
+TEST(YamlSection, ASecondDocumentIsAnError) {
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("a: 1\n---\nb: 2\n", "two.yaml"); }),
+            "two.yaml:3: a second YAML document ('---'); a file holds one");
+  EXPECT_NO_THROW((void)YamlSection::parse("---\na: 1\n", "one.yaml"));
+}
+
+TEST(YamlSection, TextMustBeValidUtf8) {
+  YamlSection root = YamlSection::parse("name: \"caf\xc3\xa9 \xe2\x82\xac\"\nbad: \"x\xc3\x28\"\nlong: \"\xc0\xaf\"\n"
+                                        "surrogate: \"\xed\xa0\x80\"\n", "u.yaml");
+  EXPECT_EQ(root.text("name"), "caf\xc3\xa9 \xe2\x82\xac");
+  EXPECT_EQ(input_error_of([&] { (void)root.text("bad"); }),
+            "u.yaml:2: bad: expected UTF-8 text, got an invalid byte sequence at byte 2");
+  EXPECT_THAT(input_error_of([&] { (void)root.text("long"); }), HasSubstr("long: expected UTF-8 text"));  // overlong '/'
+  EXPECT_THAT(input_error_of([&] { (void)root.text("surrogate"); }), HasSubstr("surrogate: expected UTF-8 text"));
 }
 
 TEST(YamlSection, MalformedYamlNamesTheLine) {

@@ -4,6 +4,7 @@
 // (default: the plant) and `simulation.initial_error`; unknown keys are errors.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "fsmc/core/scenario.hpp"
@@ -18,8 +19,9 @@ namespace fsmc::io {
 //! The `motor:` mapping (the paper's parameters, keys as in scenarios/paper.yaml), every key required.
 [[nodiscard]] ServoMotorParameters read_motor_section(YamlSection section);
 
-//! Overrides the gains of the controllers the file lists under `controllers:` (each listed one whole).
-void load_gains(const std::string& file, ControllerGains& gains);
+//! Overrides the gains of the controllers the file lists under `controllers:` (each listed one
+//! whole). InputError when it lists none, or not the controller `used_for` it is given for.
+void load_gains(const std::string& file, ControllerGains& gains, std::optional<ControllerKind> used_for = std::nullopt);
 
 //! The `plant: {a0, a1, a2, b0}` mapping of a file (as `identify` writes it); other top-level keys
 //! (what produced the plant) are ignored.

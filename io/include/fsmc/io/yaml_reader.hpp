@@ -3,7 +3,8 @@
 // one line that says where and what:
 //   scenarios/paper.yaml:41: controllers.classic.k: expected a finite number, got 'fast'
 // `finish()` rejects keys nobody asked for, so a mistyped key is an error rather than a silently
-// ignored setting.
+// ignored setting. Also errors: a key that appears twice in a mapping, a second YAML document in
+// the file, text that is not valid UTF-8.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -39,9 +40,12 @@ public:
   //! The mappings of a sequence, e.g. the legs.
   [[nodiscard]] std::vector<YamlSection> sections(const std::string& key);
   //! Marks an optional key as known without reading it.
-  void allow(const std::string& key) const { used_.insert(key); }
-  //! Throws naming the first key that was never read.
+  void allow(const std::string& key) const;
+  //! Throws naming the first key that was never read, or a required key that is missing.
   void finish() const;
+  //! For a mapping whose other keys are not this reader's business (a plant file's record, a
+  //! scenario read as a motor file): throws only for a required key that is missing.
+  void finish_ignoring_the_rest() const;
 
   //! "file:line: path.key: what" as an InputError.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
@@ -53,11 +57,21 @@ private:
   [[nodiscard]] YAML::Node require(const std::string& key);
   [[nodiscard]] std::string key_path(const std::string& key) const;
   [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key, const std::string& what) const;
+  //! The missing key of suspect_, as a typo of the near key (`typo`) or plainly missing.
+  [[noreturn]] void throw_missing(bool typo) const;
+
+  //! A required key that is missing, and the near key standing in for it until the reader shows
+  //! whether that one is a typo (never asked for) or a real key (asked for later).
+  struct Suspect {
+    std::string missing;
+    std::string present;
+  };
 
   YAML::Node node_;
   std::string path_;                            // "controllers.classic"
   std::shared_ptr<const std::string> source_;  // the file name, shared by every section of the file
   mutable std::set<std::string> used_;
+  std::optional<Suspect> suspect_;
 };
 
 }  // namespace fsmc::io
