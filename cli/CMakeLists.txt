@@ -2,4 +2,4 @@
 file(GLOB FSMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fuzzysmc ${FSMC_CLI_SOURCES})
 target_link_libraries(fuzzysmc PRIVATE fsmc::core fsmc::io fsmc::identification fsmc::tuning fsmc::study CLI11::CLI11
-                      fsmc_warnings)
+                      glog::glog fsmc_warnings)

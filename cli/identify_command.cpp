@@ -252,7 +252,13 @@ void run_fit(const IdentifyArguments& a) {
   const IdentificationOptions options = fit_options(a);
   const IoData data = io::load_io_data_csv(a.data);
   require_varying_output(data, a.data);
-  const IdentificationResult r = identify_third_order(data, options);
+  const IdentificationResult r = [&] {
+    try {
+      return identify_third_order(data, options);
+    } catch (const InputError& error) {  // what the record cannot give, said of the record
+      throw InputError(a.data + ": " + error.what());
+    }
+  }();
   require_converged(r, a.data);
   write_fit_outputs(a, data, r, a.data);
   if (a.json) {

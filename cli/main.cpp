@@ -1,4 +1,6 @@
 // fuzzysmc: design, identify, tune and benchmark sliding-mode controllers for servo mechanisms.
+#include <glog/logging.h>
+
 #include <exception>
 #include <iostream>
 
@@ -6,6 +8,10 @@
 #include "fsmc/core/errors.hpp"
 
 int main(int argc, char** argv) {
+  // Ceres logs through glog to stderr (ERROR and up, whatever its own logging_type), which turned
+  // the one line of a failed fit into three; the solver's words reach the user in its summary.
+  FLAGS_minloglevel = google::GLOG_FATAL;
+
   CLI::App app{"fuzzysmc: simulate, identify, tune and benchmark classic and fuzzy sliding-mode "
                "control of servo-driven mechanisms"};
   app.require_subcommand(1);

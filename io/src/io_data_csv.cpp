@@ -22,14 +22,30 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
+//! The fields of a line, each trimmed; a field in double quotes (as spreadsheets write headers,
+//! RFC 4180) is its inside, which may hold commas (a doubled quote inside stays two: neither our
+//! column names nor numbers hold one). Text after a closing quote keeps the field as written, so
+//! that the message shows it.
 std::vector<std::string_view> split(std::string_view line) {
+  constexpr auto npos = std::string_view::npos;
   std::vector<std::string_view> fields;
-  std::size_t start = 0;
+  std::size_t from = 0;
   while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
+    std::size_t end = line.find(',', from);
+    std::string_view field = trim(line.substr(from, end - from));
+    if (!field.empty() && field.front() == '"') {
+      const std::size_t open = static_cast<std::size_t>(field.data() - line.data());
+      std::size_t close = open + 1;
+      while ((close = line.find('"', close)) != npos && close + 1 < line.size() && line[close + 1] == '"') close += 2;
+      if (close != npos) {
+        end = line.find(',', close);
+        const bool clean = trim(line.substr(close + 1, end - close - 1)).empty();
+        field = clean ? line.substr(open + 1, close - open - 1) : trim(line.substr(from, end - from));
+      }
+    }
+    fields.push_back(field);
+    if (end == npos) return fields;
+    from = end + 1;
   }
 }
 
@@ -56,7 +72,8 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source) {
   std::size_t header_fields = 0, header_line = 0, line_number = 0;
   bool have_header = false;
 
-  std::size_t start = 0;
+  // A UTF-8 byte order mark, as some spreadsheets write, is not part of the first column's name.
+  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
   while (start <= text.size()) {
     const auto end = text.find('\n', start);
     std::string_view line(text.data() + start, (end == std::string::npos ? text.size() : end) - start);

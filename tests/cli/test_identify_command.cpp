@@ -171,6 +171,18 @@ TEST(IdentifyCommand, AFitThatOverflowsExitsThreeAndWritesNothing) {
   EXPECT_EQ(test::run_fuzzysmc("identify --data " + csv.string()).exit_code, 0);
 }
 
+// Issue 11, finding 8: Ceres' glog lines made the one line of a failed fit three.
+TEST(IdentifyCommand, AFailedFitIsOneLineWithoutTheSolverSLog) {
+  const test::ScratchFolder folder("identify-glog");
+  const fs::path csv = folder / "big.csv";
+  std::ofstream(csv) << scaled_output(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"), 1e300);
+  const auto r = test::run_fuzzysmc("identify --data " + csv.string() +
+                                    " --max-iterations 1000 --covariance ceres --a0 free --initial-state --robust cauchy");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + csv.string() + ": "));
+}
+
 struct BadCsv {
   const char* name;
   std::string (*edit)(std::string);  //!< turns the sample into the bad file

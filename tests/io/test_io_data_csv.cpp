@@ -95,6 +95,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadCsv{"no_header", "# only comments\n\n", R"(3: no header)"}),
     [](const auto& p) { return std::string(p.param.name); });
 
+// Issue 11, finding 8: a UTF-8 byte order mark or a quoted header (as spreadsheets save CSV)
+// was refused.
+TEST(IoDataCsv, AByteOrderMarkAndQuotedFieldsAreRead) {
+  const IoData plain = parse_io_data_csv(csv(), "plain.csv");
+  for (const std::string& text : {"\xEF\xBB\xBF" + csv(), csv(60, "\"t\",\"u\",\"y\""), csv(60, "\"t\", \"u\" , \"y\""),
+                                  with_line(csv(), 2, "\"0\",\"0\",\"0\"")}) {
+    const IoData d = parse_io_data_csv(text, "quoted.csv");
+    EXPECT_EQ(d.t, plain.t);
+    EXPECT_EQ(d.u, plain.u);
+    EXPECT_EQ(d.y, plain.y);
+  }
+  std::string with_note = "\"note, with a comma\",t,u,y\n";
+  for (int k = 0; k < 60; ++k) with_note += "\"a, b\"," + std::to_string(1e-3 * k) + ",1,0\n";
+  EXPECT_EQ(parse_io_data_csv(with_note, "note.csv").size(), 60u);
+  EXPECT_THAT(input_error_of([] { (void)parse_io_data_csv(with_line(csv(), 4, "0.002,\"1\"x,0"), "q.csv"); }),
+              HasSubstr("q.csv:4: column 'u' (field 2): expected a number, got '\"1\"x'"));
+}
+
 TEST(IoDataCsv, LoadsAFileAndNamesAMissingOne) {
   const auto path = std::filesystem::temp_directory_path() / ("fsmc-io-data-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << csv();

@@ -6,7 +6,8 @@
 //   0.001,0,0,0.002
 //
 // The header names the columns; t (or t_s), u (or u_v) and y (or y_rad) are read, in any order,
-// and any other column is ignored. Units: t in s, u in V, y in rad. Every problem is one
+// and any other column is ignored; a field may be written in double quotes ("t_s"), and a UTF-8
+// byte order mark before the header is skipped. Units: t in s, u in V, y in rad. Every problem is one
 // InputError line that names the file, the line and the column, e.g.
 //   step.csv:17: column 'y' (field 3): expected a number, got 'abc'
 // including what fsmc::find_issue finds in the record as a whole (too few samples, time not
