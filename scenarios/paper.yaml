@@ -3,7 +3,8 @@
 # (a third-order plant) closed by its own controller at 1 kHz.
 #
 # Units: lengths in mm (as in the paper; keys say so), everything else SI: s, rad, V.
-# Every key is required except `plant`, `controller_model` and `simulation.initial_error`.
+# Every key is required except `truth` (default: the reduced plant), `plant`, `controller_model`,
+# `simulation.initial_error` and `simulation.delay_samples`.
 name: paper
 
 geometry:
@@ -35,6 +36,19 @@ motor:                            # the paper's servo; k_v and k_e are our assum
   j_load: 0.1                     # load inertia on the slow side, kg m^2
   k_v: 1.0                        # velocity feedback, V/(rad/s) (not given in the paper)
   k_e: 3.41                       # back-EMF, V/(rad/s) (= k_tp in SI; not given in the paper)
+
+# The robot being simulated (the truth), apart from what the controllers believe:
+#   reduced    the third-order plant below on every leg (exact), legs independent
+#   motor      every leg's full-order servo (current loop, back-EMF, friction, voltage limit)
+#   mechanism  the three legs as one rigid mechanism on the end point C (2 degrees of freedom),
+#              the motors' electrical dynamics per leg
+# Friction is on the motor side; the masses are assumptions (the paper gives none).
+truth:
+  kind: mechanism
+  friction: {viscous: 0.01, coulomb: 0.1, coulomb_smoothing: 0.001}   # N m s/rad, N m, rad/s
+  voltage_limit_v: .inf           # the amplifier's output limit, V
+  mechanism: {proximal_mass_kg: 0.5, distal_mass_kg: 0.5, end_effector_mass_kg: 1.0}
+  encoder: {counts_per_rev: 131072, noise_rad: 1.0e-6}   # per motor revolution; noise at the joint
 
 # Optional: a plant that replaces the reduced plant of the motor (as `identify` writes it).
 # plant: {a0: 0, a1: 121076, a2: 476.674, b0: 3007.48}

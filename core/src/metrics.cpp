@@ -55,6 +55,16 @@ Metrics compute_metrics(const Trace& trace, double u_max_v) {
   for (std::size_t k = 0; k < trace.size(); ++k)
     task_error_mm[k] = 1e3 * (trace.task_actual_m[k] - trace.task_desired_m[k]).norm();
   m.task_mm = error_metrics(task_error_mm, trace.sample_time_s);
+  for (double r : trace.leg_mismatch_m) m.max_leg_mismatch_mm = std::max(m.max_leg_mismatch_mm, 1e3 * r);
+  m.unconverged_end_points = trace.unconverged_end_points;
+  if (!trace.internal_torque_nm.empty()) {
+    double square_sum = 0.0;
+    for (double tau : trace.internal_torque_nm) square_sum += tau * tau;
+    m.internal_torque_rms_nm = std::sqrt(square_sum / static_cast<double>(trace.internal_torque_nm.size()));
+    // The rectangle rule over the held samples, as for the command's energy.
+    for (std::size_t k = 0; k + 1 < trace.internal_joule_power_w.size(); ++k)
+      m.internal_joule_j += trace.internal_joule_power_w[k] * trace.sample_time_s;
+  }
   return m;
 }
 

@@ -1,6 +1,12 @@
 #include "fsmc/core/scenario.hpp"
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/mechanism_truth.hpp"
+#include "fsmc/core/motor_truth.hpp"
+#include "fsmc/core/reduced_truth.hpp"
+#include "fsmc/core/validation.hpp"
+
+#include <numbers>
 
 namespace fsmc {
 
@@ -44,6 +50,17 @@ void validate(const Scenario& scenario) {
   validate(scenario.plant, "plant");
   if (scenario.controller_model) validate(*scenario.controller_model, "controller_model");
   validate(scenario.simulation);
+  if (scenario.truth.motors)
+    for (std::size_t leg = 0; leg < 3; ++leg)
+      validate((*scenario.truth.motors)[leg], "truth.motors[" + std::to_string(leg) + "]");
+  for (std::size_t leg = 0; leg < 3; ++leg)
+    validate(scenario.truth.extras[leg], "truth.extras[" + std::to_string(leg) + "]");
+  validate(scenario.truth.mechanism, "truth.mechanism");
+  detail::require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
+  detail::require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
+  if (scenario.truth.kind == TruthKind::mechanism && !scenario.simulation.initial_error.isZero())
+    throw InputError("simulation.initial_error: must be zero with the mechanism truth (its three legs cannot be "
+                     "displaced independently)");
   validate(scenario.gains.classic, "controllers.classic");
   validate(scenario.gains.boundary, "controllers.boundary");
   validate(scenario.gains.fuzzy, "controllers.fuzzy");
@@ -74,6 +91,29 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario&
   throw InputError("unknown controller kind");
 }
 
+std::array<ServoMotorParameters, 3> Scenario::truth_motors() const {
+  return truth.motors.value_or(std::array<ServoMotorParameters, 3>{motor, motor, motor});
+}
+
+double Scenario::encoder_quantum_rad() const {
+  return 2.0 * std::numbers::pi / (truth.encoder_counts_per_rev * motor.gear_ratio);
+}
+
+std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
+  const double h = scenario.simulation.sample_time_s;
+  switch (scenario.truth.kind) {
+    case TruthKind::reduced: return std::make_unique<ReducedTruth>(scenario.plant, h);
+    case TruthKind::motor:
+      return std::make_unique<MotorTruth>(scenario.truth_motors(), scenario.truth.extras,
+                                          reduced_plant(scenario.motor).b0, h);
+    case TruthKind::mechanism:
+      return std::make_unique<MechanismTruth>(ParallelRobot(scenario.geometry), scenario.truth_motors(),
+                                              scenario.truth.extras, scenario.truth.mechanism,
+                                              reduced_plant(scenario.motor).b0, h);
+  }
+  throw InputError("truth.kind: " + std::string(to_string(scenario.truth.kind)) + " is not available");
+}
+
 RunResult run(const Scenario& scenario, ControllerKind kind) {
   validate(scenario);
   const ParallelRobot robot(scenario.geometry);
@@ -84,7 +124,8 @@ RunResult run(const Scenario& scenario, ControllerKind kind) {
   // The observer knows what the controllers know.
   if (options.sensing && !options.sensing->model) options.sensing->model = scenario.model();
   RunResult result;
-  result.trace = simulate_robot(robot, references, scenario.plant, scenario.disturbance, *controller, options);
+  const std::unique_ptr<Truth> truth = make_truth(scenario);
+  result.trace = simulate_robot(robot, references, *truth, scenario.disturbance, *controller, options);
   result.metrics = compute_metrics(result.trace, scenario.simulation.u_max_v);
   return result;
 }

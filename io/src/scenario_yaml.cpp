@@ -111,8 +111,52 @@ SimulationOptions read_simulation(YamlSection section) {
   } else {
     section.allow("initial_error");
   }
+  if (section.has("delay_samples")) {
+    s.delay_samples = section.integer("delay_samples");
+  } else {
+    section.allow("delay_samples");
+  }
   section.finish();
   return s;
+}
+
+//! The `truth:` section: what is simulated (truth.hpp); friction and the voltage limit apply to
+//! every leg's motor.
+TruthSpec read_truth(YamlSection section) {
+  TruthSpec t;
+  const std::string kind = section.text("kind");
+  const auto parsed = parse_truth_kind(kind);
+  if (!parsed) section.fail("kind", "expected reduced, motor or mechanism, got '" + kind + "'");
+  t.kind = *parsed;
+  MotorExtras extras;
+  if (auto friction = section.optional_section("friction")) {
+    extras.viscous_friction = friction->number("viscous", NumberRule::non_negative);
+    extras.coulomb_friction = friction->number("coulomb", NumberRule::non_negative);
+    extras.coulomb_smoothing = friction->number("coulomb_smoothing", NumberRule::positive);
+    friction->finish();
+  }
+  if (section.has("voltage_limit_v")) {
+    const double limit = section.number("voltage_limit_v", NumberRule::positive_or_infinite);
+    if (std::isfinite(limit)) extras.voltage_limit_v = limit;
+  } else {
+    section.allow("voltage_limit_v");
+  }
+  t.extras = {extras, extras, extras};
+  if (auto mechanism = section.optional_section("mechanism")) {
+    const double proximal = mechanism->number("proximal_mass_kg", NumberRule::non_negative);
+    const double distal = mechanism->number("distal_mass_kg", NumberRule::non_negative);
+    t.mechanism.proximal_mass_kg = {proximal, proximal, proximal};
+    t.mechanism.distal_mass_kg = {distal, distal, distal};
+    t.mechanism.end_effector_mass_kg = mechanism->number("end_effector_mass_kg", NumberRule::non_negative);
+    mechanism->finish();
+  }
+  if (auto encoder = section.optional_section("encoder")) {
+    t.encoder_counts_per_rev = encoder->number("counts_per_rev", NumberRule::positive);
+    t.encoder_noise_rad = encoder->number("noise_rad", NumberRule::non_negative);
+    encoder->finish();
+  }
+  section.finish();
+  return t;
 }
 
 SlidingSurface read_surface(YamlSection section) {
@@ -236,6 +280,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
                              ", a2 = " + format_number(scenario.plant.a2) + ", b0 = " + format_number(scenario.plant.b0) +
                              "): check their magnitudes and units");
     if (auto model = root.optional_section("controller_model")) scenario.controller_model = read_plant(*model);
+    if (auto truth = root.optional_section("truth")) scenario.truth = read_truth(*truth);
     scenario.disturbance = read_disturbance(root, "disturbance");
     scenario.simulation = read_simulation(root.section("simulation"));
     read_controllers(root.section("controllers"), scenario.gains, true);

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -21,8 +23,9 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   const fs::path out = scratch / "study";
   const auto r = test::run_fuzzysmc("benchmark --quick --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (ControllerKind kind : all_controller_kinds)
-    EXPECT_TRUE(fs::exists(out / ("traces/" + std::string(to_string(kind)) + ".csv"))) << to_string(kind);
+  const std::vector<std::string> controllers = {"classic", "boundary", "fuzzy", "fuzzy_paper", "super_twisting", "pid"};
+  for (const std::string& controller : controllers)
+    EXPECT_TRUE(fs::exists(out / ("traces/" + controller + ".csv"))) << controller;
   for (const char* file : {"report.md", "results.json", "figures/fig6_task_velocity.png", "figures/fig7_limb_A1B1C.png",
                            "figures/fig8_limb_A2B2C.png", "figures/fig9_limb_A3B3C.png", "figures/tracking_errors.png",
                            "figures/control_u.png", "figures/sliding_variable.png", "figures/path.png",
@@ -30,10 +33,21 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
 
   const auto results = nlohmann::json::parse(test::slurp(out / "results.json"));
-  const std::vector<std::string> cases = {"nominal", "model_+20", "model_-20", "model_+40", "model_-40",
-                                          "disturbance_x2", "actuator_limit", "period_2ms", "position_only"};
-  for (ControllerKind kind : all_controller_kinds) {
-    const std::string controller(to_string(kind));
+  EXPECT_EQ(results["truth"], "mechanism");
+  std::vector<std::string> cases;
+  for (const auto& c : results["cases"]) cases.push_back(c["name"]);
+  EXPECT_EQ(cases.size(), 14u);
+  // The tuner's cases and the judges' are disjoint.
+  for (const auto& t : results["tuning_cases"])
+    EXPECT_EQ(std::find(cases.begin(), cases.end(), t["name"].get<std::string>()), cases.end()) << t["name"];
+  for (const char* fit : {"step", "prbs"}) {
+    const auto& f = results["plant"]["fits"][fit];
+    ASSERT_TRUE(f["converged"].get<bool>()) << fit;
+    for (const char* c : {"a1", "a2", "b0"}) EXPECT_GT(f["standard_errors"][c].get<double>(), 0.0) << fit << " " << c;
+    EXPECT_GT(f["validation_fit_percent"].get<double>(), 95.0) << fit;
+  }
+  EXPECT_EQ(results["monte_carlo"]["truths"], 8);
+  for (const std::string& controller : controllers) {
     ASSERT_TRUE(results["controllers"].contains(controller)) << controller;
     for (const std::string& name : cases) {
       const auto& run = results["controllers"][controller]["cases"][name];
@@ -43,7 +57,7 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
           EXPECT_TRUE(leg[key].is_number() && std::isfinite(leg[key].get<double>())) << controller << " " << name << " " << key;
       for (const char* key : {"joint_iae_rad_s", "joint_rms_rad", "joint_max_abs_error_rad", "task_iae_mm_s",
                               "task_rms_mm", "task_max_abs_error_mm", "chattering_v_s", "energy_v2_s", "peak_u_v",
-                              "saturated_fraction"}) {
+                              "saturated_fraction", "leg_mismatch_mm", "internal_torque_rms_n_m", "internal_joule_j"}) {
         const auto& value = run["summary"][key];
         EXPECT_TRUE(value.is_number() && std::isfinite(value.get<double>())) << controller << " " << name << " " << key;
       }
@@ -52,7 +66,7 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   ASSERT_EQ(results["verdict"].size(), 4u);
   for (const auto& claim : results["verdict"]) {
     EXPECT_TRUE(std::isfinite(claim["fuzzy_ratio"].get<double>())) << claim["claim"];
-    EXPECT_EQ(claim["ratios"].size(), all_controller_kinds.size()) << claim["claim"];
+    EXPECT_EQ(claim["ratios"].size(), controllers.size()) << claim["claim"];
   }
   // The report links every figure it lists, and every figure it links exists.
   const std::string report = test::slurp(out / "report.md");
@@ -80,19 +94,26 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   std::ofstream(folder / "gains" / "boundary.yaml") << "controllers:\n  boundary:\n    surface: {c0: 20000, c1: 250}\n"
                                                        "    k: 0.1\n    epsilon: 0.1\n    disturbance_bound: 2000\n"
                                                        "    phi: 4\n";
-  const auto r = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + (folder / "gains").string() + " --out " +
-                                    (folder / "study").string());
+  // A scenario whose divergence limit is below what the hand-picked laws reach: their runs
+  // diverge, and the study must report that and go on.
+  std::string scenario = test::slurp(fs::path(FSMC_SOURCE_DIR) / "scenarios" / "paper.yaml");
+  const std::string limit = "divergence_limit_rad: 10";
+  scenario.replace(scenario.find(limit), limit.size(), "divergence_limit_rad: 3.0e-5");
+  std::ofstream(folder / "tight.yaml") << scenario;
+  const auto r = test::run_fuzzysmc("benchmark --quick --quiet --scenario " + (folder / "tight.yaml").string() +
+                                    " --gains-dir " + (folder / "gains").string() + " --out " + (folder / "study").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(test::slurp(folder / "study" / "results.json"));
   EXPECT_THAT(results["controllers"]["boundary"]["gains_source"].get<std::string>(), ::testing::StartsWith("file "));
   EXPECT_EQ(results["controllers"]["fuzzy"]["gains_source"], "hand-picked (scenario)");
-  // The paper's hand-picked fuzzy gains lose the robot with a model 20 % off: the study reports
-  // that run as diverged and goes on.
-  const auto& lost = results["controllers"]["fuzzy"]["cases"]["model_+20"];
-  ASSERT_TRUE(lost.contains("diverged")) << lost.dump();
-  EXPECT_GT(lost["diverged"]["time_s"].get<double>(), 0.0);
-  EXPECT_FALSE(lost.contains("summary"));
-  EXPECT_TRUE(results["controllers"]["fuzzy"]["cases"]["nominal"].contains("summary"));
+  std::string lost_name;
+  for (const auto& [name, run] : results["controllers"]["fuzzy"]["cases"].items())
+    if (run.contains("diverged") && lost_name.empty()) {
+      lost_name = name;
+      EXPECT_GT(run["diverged"]["time_s"].get<double>(), 0.0);
+      EXPECT_FALSE(run.contains("summary"));
+    }
+  ASSERT_FALSE(lost_name.empty()) << "no fuzzy run exceeded the divergence limit";
   for (const auto& [name, controller] : results["controllers"].items()) {
     EXPECT_FALSE(controller.contains("tuning")) << name;
     EXPECT_FALSE(controller.contains("pareto")) << name;
@@ -101,7 +122,7 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   EXPECT_FALSE(fs::exists(folder / "study" / "figures" / "pareto.png"));
   const std::string report = test::slurp(folder / "study" / "report.md");
   EXPECT_THAT(report, ::testing::HasSubstr("The gains were read, not tuned"));
-  EXPECT_THAT(report, ::testing::HasSubstr("fuzzy on `model_+20`: "));
+  EXPECT_THAT(report, ::testing::HasSubstr("fuzzy on `" + lost_name + "`: "));
 
   // A malformed gains file is named with its line, and nothing is written.
   std::ofstream(folder / "gains" / "pid.yaml") << "controllers:\n  pid:\n    kp: fast\n    ki: 1\n    kd: 0\n";

@@ -183,8 +183,9 @@ TEST(Simulation, SampledDisturbanceHoldsTheValuesAtEveryHalfSample) {
   for (std::size_t k = 0; k < s.intervals(); ++k) {
     const double t = 0.01 * static_cast<double>(k);
     const SampleInput in = s.input(k, 0.0);
-    EXPECT_DOUBLE_EQ(in.d_start, d(t));
-    EXPECT_DOUBLE_EQ(in.d_mid, d(t + 0.005));
+    // The samples are taken at j h / 2, which rounds differently from t + h / 2.
+    EXPECT_NEAR(in.d_start, d(t), 1e-9);
+    EXPECT_NEAR(in.d_mid, d(t + 0.005), 1e-9);
     // The end value is the left limit: d's continuous part plus the steps already acting.
     EXPECT_NEAR(in.d_end - in.d_start, d.continuous(t + 0.01) - d.continuous(t), 1e-9);
   }

@@ -12,8 +12,15 @@ namespace {
 
 using ::testing::HasSubstr;
 
-//! A run whose every leg has max |e| = max_error and the given chattering, on a motion whose
-//! references sweep 0.2 rad.
+//! The largest joint excursion of the paper's motion, from the end points' inverse kinematics
+//! (each joint moves monotonically along the straight path).
+double paper_excursion() {
+  const Scenario s = Scenario::paper();
+  const ParallelRobot robot(s.geometry);
+  return (robot.inverse(s.motion.end_m) - robot.inverse(s.motion.start_m)).cwiseAbs().maxCoeff();
+}
+
+//! A run whose every leg has max |e| = max_error and the given chattering.
 ControllerRun run_with(const std::string& controller, double max_error, double chattering) {
   ControllerRun run{.controller = controller};
   for (LegMetrics& leg : run.metrics.legs) {
@@ -24,34 +31,41 @@ ControllerRun run_with(const std::string& controller, double max_error, double c
   return run;
 }
 
-//! Classic and fuzzy on the cases the claims read; `fuzzy_error[case]` and the same for classic.
+//! The judging cases the claims read, in this order.
+const std::vector<std::string> case_names = {"nominal",      "inertia_x0.5", "inertia_x2",    "friction_x3",
+                                             "amplifier_+20", "amplifier_-20", "disturbance_x2", "position_only",
+                                             "model_+20",    "model_-20"};
+
+//! Classic, fuzzy and fuzzy_paper on the cases the claims read; `fuzzy_error[case]` and the same
+//! for classic (fuzzy_paper runs as fuzzy does).
 StudyResult study_with(const std::vector<double>& classic_error, const std::vector<double>& fuzzy_error) {
   StudyResult r;
   r.model = r.scenario.plant;
-  for (const char* name : {"nominal", "model_+20", "model_-20", "model_+40", "model_-40", "disturbance_x2", "position_only"})
-    r.cases.push_back({.name = name});
-  ControllerStudy classic{.kind = ControllerKind::classic};
-  ControllerStudy fuzzy{.kind = ControllerKind::fuzzy};
+  for (const std::string& name : case_names) r.cases.push_back({.name = name});
+  ControllerStudy classic{.kind = ControllerKind::classic, .name = "classic"};
+  ControllerStudy fuzzy{.kind = ControllerKind::fuzzy, .name = "fuzzy"};
   for (std::size_t k = 0; k < r.cases.size(); ++k) {
     classic.runs.push_back(run_with("classic", classic_error[k], 1000.0));
     fuzzy.runs.push_back(run_with("fuzzy", fuzzy_error[k], k == 0 ? 50.0 : 300.0));
   }
-  r.controllers = {classic, fuzzy};
+  ControllerStudy paper = fuzzy;
+  paper.name = "fuzzy_paper";
+  r.controllers = {classic, fuzzy, paper};
   return r;
 }
 
 TEST(CheckClaims, EachClaimIsTheRatioItsMeasureNamesAgainstItsThreshold) {
-  //                       nominal  +20    -20    +40    -40    d x2   position
-  const StudyResult r = study_with({1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4},
-                                   {1e-3, 1.2e-3, 1.6e-3, 9e-3, 2e-3, 2.5e-3, 1e-3});
+  //       nominal  J/2   J x2  fric  Ka+   Ka-   d x2  pos   model+ model-
+  const StudyResult r = study_with({1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4},
+                                   {1e-3, 1.2e-3, 1.6e-3, 1e-3, 1e-3, 1.1e-3, 2.5e-3, 1e-3, 9e-3, 2e-3});
   const std::vector<ClaimCheck> claims = check_claims(r);
   ASSERT_EQ(claims.size(), 4u);
   // smooth: fuzzy chattering / classic chattering on the nominal case
   EXPECT_DOUBLE_EQ(claims[0].fuzzy_ratio, 50.0 / 1000.0);
   EXPECT_TRUE(claims[0].supported);
   EXPECT_THAT(claims[0].finding, HasSubstr("300 V/s"));  // the position-only chattering is reported
-  // superposed: max |e| / the joint excursion (0.3 - 0.1 = 0.2 rad)
-  EXPECT_DOUBLE_EQ(claims[1].fuzzy_ratio, 1e-3 / 0.2);
+  // superposed: max |e| / the joint excursion of the motion
+  EXPECT_NEAR(claims[1].fuzzy_ratio, 1e-3 / paper_excursion(), 1e-12);
   EXPECT_TRUE(claims[1].supported);
   // rejection: doubled / nominal
   EXPECT_DOUBLE_EQ(claims[2].fuzzy_ratio, 2.5);
@@ -59,37 +73,48 @@ TEST(CheckClaims, EachClaimIsTheRatioItsMeasureNamesAgainstItsThreshold) {
   EXPECT_THAT(claims[2].finding, HasSubstr("Below the threshold: classic."));
   // The fuzzy term's reach (hand-picked: output_scale 0.4 V times the centroid at the edge) against D / b0.
   EXPECT_THAT(claims[2].finding, HasSubstr("against the D / b0 = 0.665 V"));
-  // insensitive: the worse of +-20 % over nominal; +-40 % only in the finding
+  EXPECT_THAT(claims[2].finding, HasSubstr("fuzzy_paper"));
+  // insensitive: the worst of the plant cases over nominal, never the model cases (9e-3 there)
   EXPECT_DOUBLE_EQ(claims[3].fuzzy_ratio, 1.6);
   EXPECT_FALSE(claims[3].supported);
-  EXPECT_THAT(claims[3].finding, HasSubstr("At +-40 % the ratio is 9 for fuzzy SMC"));
+  EXPECT_THAT(claims[3].finding, HasSubstr("the ratio is 9 for fuzzy SMC"));
   for (const ClaimCheck& claim : claims) {
-    ASSERT_EQ(claim.ratios.size(), 2u);
+    ASSERT_EQ(claim.ratios.size(), 3u);
     EXPECT_EQ(claim.ratios[1].first, "fuzzy");
     EXPECT_EQ(claim.ratios[1].second, claim.fuzzy_ratio);
+    EXPECT_EQ(claim.ratios[2].first, "fuzzy_paper");
     EXPECT_THAT(claim.finding, HasSubstr(claim.supported ? "is supported" : "is not supported"));
   }
   EXPECT_DOUBLE_EQ(claims[0].ratios[0].second, 1.0);  // classic against itself
 }
 
 TEST(CheckClaims, ARunThatDivergedFailsItsClaimAndAReferenceThatDivergedLeavesItUnjudged) {
-  StudyResult r = study_with({1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4}, {1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3});
-  r.controllers[1].runs[1].failure = RunFailure{.time_s = 2.0, .leg = 1, .message = "lost"};  // fuzzy, model_+20
+  StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
+  r.controllers[1].runs[2].failure = RunFailure{.time_s = 2.0, .leg = 1, .message = "lost"};  // fuzzy, inertia_x2
   r.controllers[0].runs[0].failure = RunFailure{.time_s = 1.0, .leg = 0, .message = "lost"};  // classic, nominal
   const std::vector<ClaimCheck> claims = check_claims(r);
   ASSERT_EQ(claims.size(), 4u);
   EXPECT_TRUE(std::isnan(claims[0].fuzzy_ratio));  // smooth is measured against classic's nominal run
   EXPECT_FALSE(claims[0].supported);
   EXPECT_THAT(claims[0].finding, HasSubstr("cannot be judged"));
-  EXPECT_TRUE(std::isinf(claims[3].fuzzy_ratio));  // insensitive: the worse of +-20 % diverged
+  EXPECT_TRUE(std::isinf(claims[3].fuzzy_ratio));  // insensitive: a plant case diverged
   EXPECT_FALSE(claims[3].supported);
-  EXPECT_DOUBLE_EQ(claims[1].fuzzy_ratio, 1e-3 / 0.2);  // the excursion comes from a run that completed
+  EXPECT_NEAR(claims[1].fuzzy_ratio, 1e-3 / paper_excursion(), 1e-12);  // the excursion is the motion's
 }
 
-TEST(CheckClaims, NeedsClassicAndFuzzyToJudgeAnything) {
-  StudyResult r = study_with({1, 1, 1, 1, 1, 1, 1}, {1, 1, 1, 1, 1, 1, 1});
+TEST(CheckClaims, AMissingCaseOrControllerFailsLoudlyInsteadOfFallingBackToNominal) {
+  for (const std::string& missing : case_names) {
+    StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
+    std::size_t index = 0;
+    while (r.cases[index].name != missing) ++index;
+    r.cases.erase(r.cases.begin() + static_cast<std::ptrdiff_t>(index));
+    for (ControllerStudy& c : r.controllers) c.runs.erase(c.runs.begin() + static_cast<std::ptrdiff_t>(index));
+    EXPECT_THAT([&] { (void)check_claims(r); }, ::testing::ThrowsMessage<std::logic_error>(HasSubstr("'" + missing + "'")))
+        << missing;
+  }
+  StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
   r.controllers.pop_back();
-  EXPECT_TRUE(check_claims(r).empty());
+  EXPECT_THAT([&] { (void)check_claims(r); }, ::testing::ThrowsMessage<std::logic_error>(HasSubstr("'fuzzy_paper'")));
 }
 
 TEST(SummaryFields, ListEveryMemberOfTheSummaryOnceWithAUnitInItsKey) {
@@ -107,10 +132,10 @@ TEST(SummaryFields, ListEveryMemberOfTheSummaryOnceWithAUnitInItsKey) {
   }
   EXPECT_EQ(keys.size(), summary_fields().size());
   for (double member : {s.joint_iae, s.joint_rms, s.joint_max, s.task_iae, s.task_rms, s.task_max, s.chattering,
-                        s.energy, s.peak_u, s.saturated_fraction})
+                        s.energy, s.peak_u, s.saturated_fraction, s.leg_mismatch, s.internal_torque, s.internal_joule})
     EXPECT_NE(member, 0.0);
   EXPECT_EQ(s.joint_iae + s.joint_rms + s.joint_max + s.task_iae + s.task_rms + s.task_max + s.chattering + s.energy +
-                s.peak_u + s.saturated_fraction,
+                s.peak_u + s.saturated_fraction + s.leg_mismatch + s.internal_torque + s.internal_joule,
             bit - 1.0);
 }
 

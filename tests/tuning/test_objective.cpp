@@ -83,7 +83,8 @@ TEST(Objective, MeasuresWhatCoreReportsForTheSameGains) {
     EXPECT_DOUBLE_EQ(c.error, e) << to_string(measure);
     EXPECT_EQ(objective.error_reference(), e_ref);
     EXPECT_DOUBLE_EQ(c.chattering, mean_over_legs(m, [](const LegMetrics& l) { return l.chattering; }));
-    EXPECT_EQ(objective.chatter_reference(),
+    // The same three values summed in another order: equal to rounding.
+    EXPECT_DOUBLE_EQ(objective.chatter_reference(),
               mean_over_legs(start.metrics, [](const LegMetrics& l) { return l.chattering; }));
     EXPECT_DOUBLE_EQ(ev.cost, c.error / e_ref + 0.25 * c.chattering / objective.chatter_reference() +
                                    10.0 * c.saturated_fraction);

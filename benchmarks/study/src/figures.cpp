@@ -19,6 +19,7 @@ std::string colour_of(const std::string& controller) {
   if (controller == "classic") return "#d62728";
   if (controller == "boundary") return "#ff7f0e";
   if (controller == "fuzzy") return "#1f77b4";
+  if (controller == "fuzzy_paper") return "#17becf";
   if (controller == "pid") return "#2ca02c";
   if (controller == "super_twisting") return "#9467bd";
   return "#7f7f7f";

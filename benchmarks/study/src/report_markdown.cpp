@@ -14,16 +14,6 @@ namespace fsmc::study::detail {
 
 namespace {
 
-//! "| a | b |\n|---|---|\n"
-std::string table_head(const std::vector<std::string>& columns) {
-  std::string head = "|", rule = "|";
-  for (const std::string& c : columns) {
-    head += " " + c + " |";
-    rule += "---|";
-  }
-  return head + "\n" + rule + "\n";
-}
-
 //! The value and, when there is a nominal value to compare with (not 0), its change: "1.2e-4 (+35 %)".
 std::string with_change(double value, double nominal) {
   std::string text = printed(value);
@@ -51,36 +41,11 @@ std::string metric_cells(const ControllerRun& run, const std::optional<RunSummar
   return cells;
 }
 
-void plant_section(std::ostringstream& md, const StudyResult& r) {
-  const ThirdOrderPlant& f = r.identification.formula;
-  md << "## 1. The plant\n\nThe servo identified from the full-order motor model's records (current loop and "
-        "back-EMF included), beside the analytic reduction of the paper's formula. The controllers, and the observer of "
-        "the position-only case, use the PRBS fit; the simulated plant is the formula's.\n\n"
-     << table_head({"plant", "a0", "a1", "a2", "b0", "fit to its record (%)", "formula's fit (%)"}) << "| formula | "
-     << printed(f.a0) << " | " << printed(f.a1, "%.7g") << " | " << printed(f.a2, "%.7g") << " | " << printed(f.b0, "%.7g")
-     << " | | |\n";
-  for (const MotorExperimentFit& fit : r.identification.fits)
-    md << "| " << fit.experiment << " fit | " << printed(fit.result.plant.a0) << " | " << printed(fit.result.plant.a1, "%.7g")
-       << " | " << printed(fit.result.plant.a2, "%.7g") << " | " << printed(fit.result.plant.b0, "%.7g") << " | "
-       << printed(fit.result.fit_percent, "%.6f") << " | " << printed(fit.formula_fit_percent, "%.6f") << " |\n";
-  // How far the fits are from the formula, coefficient by coefficient (a0 = 0 is fixed).
-  double largest = 0.0;
-  for (const MotorExperimentFit& fit : r.identification.fits)
-    for (auto [fitted, exact] : {std::pair{fit.result.plant.a1, f.a1}, {fit.result.plant.a2, f.a2}, {fit.result.plant.b0, f.b0}})
-      largest = std::max(largest, std::abs(fitted / exact - 1.0));
-  md << "\nThe fits differ from the formula by at most " << printed(100.0 * largest, "%.2g") << " % in any coefficient. ";
-  if (largest < 1e-6)
-    md << "That is expected here: with its extras (friction, a voltage limit) off, the full-order model is itself of "
-          "third order (angle, speed, current), so the identification confirms the formula rather than corrects it; "
-          "`fuzzysmc identify --motor` shows what friction and saturation do to the fit.";
-  md << "\n\n";
-}
-
 void gains_section(std::ostringstream& md, const StudyResult& r) {
   md << "## 2. The gains\n\n";
   if (r.yardstick) {
     std::string cases;
-    for (const std::string& c : r.tuning_cases) cases += (cases.empty() ? "`" : ", `") + c + "`";
+    for (const auto& c : r.tuning_cases) cases += (cases.empty() ? "`" : ", `") + c.first + "`";
     const Yardstick& y = *r.yardstick;
     md << "Every controller is tuned with the same objective, the same robust set and the same budget. The objective "
           "is the mean over the cases " << cases << " of J = iae / E_ref + " << printed(y.chatter_weight)
@@ -90,13 +55,18 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
        << y.controller << ") on the nominal case, so the paper's design costs " << printed(1.0 + y.chatter_weight)
        << " there. Budget: " << r.budget.tuning
        << " evaluations per controller (a global search, then a local one), seed " << r.seed << "; each Pareto point "
-       << r.budget.pareto << " more.\n\n";
+       << r.budget.pareto << " more. `fuzzy_paper` is the fuzzy law tuned as the paper means it: its spread is held "
+          "at the paper's and its output scale bounded below so that the fuzzy term reaches D / b0 + epsilon = "
+       << printed(r.paper_fuzzy_reach_v, "%.3g") << " V, as the switching term of eq. (4) does.\n\n"
+       << "The cases the tuner saw (none of them judges a claim):\n\n";
+    for (const auto& [name, description] : r.tuning_cases) md << "- `" << name << "`: " << description << "\n";
+    md << "\n";
   } else {
     md << "The gains were read, not tuned (`--gains-dir`); the source of each is below.\n\n";
   }
   md << table_head({"controller", "source", "evaluations", "cost at start", "cost tuned", "parameters"});
   for (const ControllerStudy& c : r.controllers) {
-    md << "| " << name_of(c.kind) << " | " << c.gains_source << " | ";
+    md << "| " << c.name << " | " << c.gains_source << " | ";
     if (c.tuning) {
       md << c.tuning->evaluations << " | " << printed(c.tuning->start.cost) << " | " << printed(c.tuning->best.cost) << " | ";
       for (std::size_t i = 0; i < c.tuning->parameters.size(); ++i)
@@ -116,18 +86,21 @@ std::vector<std::string> metric_columns(const std::string& first) {
 }
 
 void nominal_section(std::ostringstream& md, const StudyResult& r) {
-  md << "## 3. The paper case\n\nJoint errors e = theta - theta_d (rad; iae and energy are the legs' mean, rms over "
+  md << "## 3. The paper case, on the truth\n\nJoint errors e = theta - theta_d (rad; iae and energy are the legs' mean, rms over "
         "the legs, max the worst leg), the end point's error |C - C_d| (mm), chattering (the legs' mean total "
         "variation of u per second), energy (integral of u^2), peak |u| and the share of samples at the limit.\n\n"
      << table_head(metric_columns("controller"));
   for (const ControllerStudy& c : r.controllers)
-    md << "| " << name_of(c.kind) << " |" << metric_cells(c.runs.front(), std::nullopt) << "\n";
+    md << "| " << c.name << " |" << metric_cells(c.runs.front(), std::nullopt) << "\n";
   md << "\n";
 }
 
 void robustness_section(std::ostringstream& md, const StudyResult& r) {
-  md << "## 4. Robustness\n\nThe cases:\n\n";
-  for (const StudyCase& c : r.cases) md << "- `" << c.name << "`: " << c.description << "\n";
+  md << "## 4. Robustness, on cases the tuner never saw\n\nEvery case runs on the truth; every controller keeps its "
+        "design (its gains and the identified model). The cases, by family (`plant`: the truth changed; `model`: the "
+        "truth as given and the controllers' model wrong, which is not a change of the object):\n\n";
+  for (const StudyCase& c : r.cases)
+    md << "- `" << c.name << "` (" << to_string(c.family) << "): " << c.description << "\n";
   md << "\nIn `position_only` the laws cannot read e' and e'': a steady-state Kalman observer on the identified model, "
         "with the disturbance as an extra random-walk state, estimates y', y'' and d from the encoder's angle. An "
         "observer and not Levant's robust exact differentiator, because the plant is known (identified), so nothing "
@@ -136,7 +109,7 @@ void robustness_section(std::ostringstream& md, const StudyResult& r) {
         "the model, is what the `model_*` cases measure.\n\n"
      << "### max |e| relative to the nominal case\n\n";
   std::vector<std::string> columns = {"case"};
-  for (const ControllerStudy& c : r.controllers) columns.push_back(name_of(c.kind));
+  for (const ControllerStudy& c : r.controllers) columns.push_back(c.name);
   md << table_head(columns);
   for (std::size_t k = 0; k < r.cases.size(); ++k) {
     md << "| " << r.cases[k].name << " |";
@@ -154,20 +127,20 @@ void robustness_section(std::ostringstream& md, const StudyResult& r) {
       if (c.runs[k].failure) {
         if (!any_failure) md << "Runs that diverged (their rows below say when):\n\n";
         any_failure = true;
-        md << "- " << name_of(c.kind) << " on `" << r.cases[k].name << "`: " << c.runs[k].failure->message << "\n";
+        md << "- " << c.name << " on `" << r.cases[k].name << "`: " << c.runs[k].failure->message << "\n";
       }
   if (any_failure) md << "\n";
   for (std::size_t k = 1; k < r.cases.size(); ++k) {
     md << "### " << r.cases[k].name << ": every metric, and its change from nominal\n\n"
        << table_head(metric_columns("controller"));
     for (const ControllerStudy& c : r.controllers)
-      md << "| " << name_of(c.kind) << " |" << metric_cells(c.runs[k], summarise(c.runs.front())) << "\n";
+      md << "| " << c.name << " |" << metric_cells(c.runs[k], summarise(c.runs.front())) << "\n";
     md << "\n";
   }
 }
 
 void verdict_section(std::ostringstream& md, const StudyResult& r, const std::vector<ClaimCheck>& claims) {
-  md << "## 5. Verdict\n\n";
+  md << "## 7. Verdict\n\n";
   if (r.yardstick) {
     struct Ranked {
       std::string name;
@@ -177,7 +150,7 @@ void verdict_section(std::ostringstream& md, const StudyResult& r, const std::ve
     std::vector<Ranked> ranking;
     for (const ControllerStudy& c : r.controllers) {
       const auto s = summarise(c.runs.front());
-      ranking.push_back({name_of(c.kind), s ? s->joint_iae / y.error + y.chatter_weight * s->chattering / y.chattering +
+      ranking.push_back({c.name, s ? s->joint_iae / y.error + y.chatter_weight * s->chattering / y.chattering +
                                                   y.saturation_weight * s->saturated_fraction
                                             : std::numeric_limits<double>::infinity()});
     }
@@ -202,22 +175,38 @@ void verdict_section(std::ostringstream& md, const StudyResult& r, const std::ve
 
 }  // namespace
 
+std::string table_head(const std::vector<std::string>& columns) {
+  std::string head = "|", rule = "|";
+  for (const std::string& c : columns) {
+    head += " " + c + " |";
+    rule += "---|";
+  }
+  return head + "\n" + rule + "\n";
+}
+
 std::string report_markdown(const StudyResult& r, const std::vector<ClaimCheck>& claims,
                             const std::vector<FigureEntry>& figures) {
   std::ostringstream md;
   md << "# Classic vs fuzzy sliding-mode control of the paper's parallel robot\n\n"
-     << "Scenario `" << r.scenario.name << "`: the end point moves from (250, 250) mm to (300, 300) mm in "
+     << "Scenario `" << r.scenario.name << "`: the end point moves from (" << printed(1e3 * r.scenario.motion.start_m.x(), "%g")
+     << ", " << printed(1e3 * r.scenario.motion.start_m.y(), "%g") << ") mm to (" << printed(1e3 * r.scenario.motion.end_m.x(), "%g")
+     << ", " << printed(1e3 * r.scenario.motion.end_m.y(), "%g") << ") mm in "
      << printed(r.scenario.motion.duration_s) << " s under a disturbance of bound " << printed(r.scenario.disturbance.bound())
      << " rad/s^3 on every leg, each leg's controller at " << printed(1.0 / r.scenario.simulation.sample_time_s)
      << " Hz. Controllers: ";
-  for (std::size_t i = 0; i < r.controllers.size(); ++i) md << (i ? ", " : "") << name_of(r.controllers[i].kind);
-  md << ". The whole study took " << printed(r.time_s, "%.1f") << " s.\n\n";
+  for (std::size_t i = 0; i < r.controllers.size(); ++i) md << (i ? ", " : "") << r.controllers[i].name;
+  md << ". The simulated robot (the truth) is the `" << to_string(r.scenario.truth.kind)
+     << "` truth; the controllers know only the model identified from experiments on it. The whole study took "
+     << printed(r.time_s, "%.1f") << " s.\n\n";
   plant_section(md, r);
   gains_section(md, r);
   nominal_section(md, r);
   robustness_section(md, r);
+  monte_carlo_section(md, r);
+  matched_section(md, r);
   verdict_section(md, r, claims);
-  md << "## 6. Figures\n\n";
+  assumptions_section(md, r);
+  md << "## 9. Figures\n\n";
   for (const FigureEntry& f : figures) md << "**" << f.caption << "**\n\n![" << f.caption << "](" << f.file << ")\n\n";
   return md.str();
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,16 @@ struct FigureEntry {
   std::string file;
   std::string caption;
 };
+
+//! Sections of report.md (report_evidence.cpp): 1. the plant identified on the truth; 5. the Monte
+//! Carlo spread; 6. the comparison at matched chattering and the disturbance-sensitivity front;
+//! 8. what was assumed.
+void plant_section(std::ostringstream& md, const StudyResult& r);
+void monte_carlo_section(std::ostringstream& md, const StudyResult& r);
+void matched_section(std::ostringstream& md, const StudyResult& r);
+void assumptions_section(std::ostringstream& md, const StudyResult& r);
+//! "| a | b |\n|---|---|\n"
+[[nodiscard]] std::string table_head(const std::vector<std::string>& columns);
 
 //! results.json: the plant, the gains and tuning of every controller, every metric of every run,
 //! the summaries, the Pareto fronts and the verdict.

@@ -1,4 +1,5 @@
 #include "fsmc/io/results.hpp"
+#include "fsmc/study/comparison.hpp"
 #include "fsmc/study/summary.hpp"
 #include "report_parts.hpp"
 
@@ -25,17 +26,52 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
   j["budget"] = {{"tuning_evaluations", r.budget.tuning},
                  {"pareto_evaluations_per_point", r.budget.pareto},
                  {"pareto_points", r.budget.pareto_points}};
-  j["tuning_cases"] = r.tuning_cases;
+  j["truth"] = std::string(to_string(r.scenario.truth.kind));
+  for (const auto& [name, description] : r.tuning_cases)
+    j["tuning_cases"].push_back({{"name", name}, {"description", description}});
   if (r.yardstick)
     j["yardstick"] = {{"controller", r.yardstick->controller},
                       {"error_reference", r.yardstick->error},
                       {"chatter_reference_v_s", r.yardstick->chattering}};
-  j["plant"] = {{"formula", plant_json(r.identification.formula)}, {"controllers_model", plant_json(r.model)}};
-  for (const MotorExperimentFit& fit : r.identification.fits)
-    j["plant"]["fits"][fit.experiment] = {{"plant", plant_json(fit.result.plant)},
-                                          {"fit_percent", fit.result.fit_percent},
-                                          {"formula_fit_percent", fit.formula_fit_percent}};
-  for (const StudyCase& c : r.cases) j["cases"].push_back({{"name", c.name}, {"description", c.description}});
+  const PlantIdentification& id = r.identification;
+  j["plant"] = {{"formula", plant_json(id.formula)},
+                {"formula_validation_fit_percent", id.formula_validation_fit_percent},
+                {"controllers_model", plant_json(r.model)},
+                {"controllers_model_source", id.model_source},
+                {"legs_held", id.legs_held},
+                {"encoder_quantum_rad", id.encoder_quantum_rad},
+                {"encoder_noise_rad", id.encoder_noise_rad}};
+  for (const ExperimentRecord& rec : id.records)
+    j["plant"]["records"][std::string(to_string(rec.experiment))] = {{"input", rec.input}, {"samples", rec.data.size()}};
+  for (const PlantFit& fit : id.fits) {
+    nlohmann::json f = {{"converged", fit.result.converged()}, {"message", fit.result.message}};
+    if (fit.result.converged()) {
+      f["plant"] = plant_json(fit.result.plant);
+      for (const CoefficientEstimate& c : fit.result.coefficients) f["standard_errors"][c.name] = c.standard_error;
+      f["fit_percent"] = fit.result.fit_percent;
+      f["validation_fit_percent"] = fit.validation_fit_percent;
+      f["warnings"] = fit.result.warnings;
+    }
+    j["plant"]["fits"][std::string(to_string(fit.experiment))] = std::move(f);
+  }
+  j["paper_fuzzy_reach_v"] = r.paper_fuzzy_reach_v;
+  for (const StudyCase& c : r.cases)
+    j["cases"].push_back({{"name", c.name}, {"family", std::string(to_string(c.family))}, {"description", c.description}});
+  j["monte_carlo"]["truths"] = r.monte_carlo_cases.size();
+  for (const MonteCarloSpread& s : monte_carlo_spreads(r))
+    j["monte_carlo"]["controllers"][s.controller] = {
+        {"diverged", s.diverged},
+        {"max_abs_error_rad", {{"median", s.max_error_rad.median}, {"p95", s.max_error_rad.p95}}},
+        {"chattering_v_s", {{"median", s.chattering_v_s.median}, {"p95", s.chattering_v_s.p95}}},
+        {"peak_u_v", {{"median", s.peak_u_v.median}, {"p95", s.peak_u_v.p95}}}};
+  const MatchedComparison matched = matched_comparison(r);
+  for (const MatchedLevel& level : matched.levels) {
+    nlohmann::json iae = nlohmann::json::object();
+    for (const auto& [name, value] : level.iae) iae[name] = value;
+    j["matched_chattering"]["levels"].push_back({{"chattering_v_s", level.chattering}, {"iae_rad_s", std::move(iae)}});
+  }
+  j["matched_chattering"]["shared_levels_fuzzy_boundary"] = matched.shared_levels;
+  j["matched_chattering"]["fuzzy_better_than_boundary_at_v_s"] = matched.fuzzy_better_than_boundary;
   for (const ControllerStudy& c : r.controllers) {
     nlohmann::json controller;
     controller["gains_source"] = c.gains_source;
@@ -59,7 +95,14 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
       controller["cases"][r.cases[i].name] = std::move(j_run);
     }
     if (c.pareto) controller["pareto"] = {{"error", c.pareto->error}, {"chattering_v_s", c.pareto->chattering}};
-    j["controllers"][std::string(to_string(c.kind))] = std::move(controller);
+    for (const HeldOutPoint& p : c.held_out_front)
+      controller["held_out_front"].push_back({{"diverged", p.diverged},
+                                              {"iae_rad_s", p.iae},
+                                              {"chattering_v_s", p.chattering},
+                                              {"max_abs_error_doubled_d_rad", p.max_error_doubled_d},
+                                              {"chattering_doubled_d_v_s", p.chattering_doubled_d}});
+    controller["kind"] = std::string(to_string(c.kind));
+    j["controllers"][c.name] = std::move(controller);
   }
   for (const ClaimCheck& claim : claims) {
     nlohmann::json ratios = nlohmann::json::object();

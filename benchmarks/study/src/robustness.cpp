@@ -1,40 +1,181 @@
 #include "fsmc/study/robustness.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include "fsmc/tuning/cases.hpp"
+#include "printed.hpp"
 
 namespace fsmc::study {
 
-std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model) {
+namespace {
+
+using detail::printed;
+
+//! Uniform in [lo, hi) from the top 53 bits: specified bit for bit, unlike std distributions.
+double uniform(std::mt19937_64& generator, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(generator() >> 11) * 0x1.0p-53;
+}
+
+void scale_friction(Scenario& s, double factor) {
+  for (MotorExtras& e : s.truth.extras) {
+    e.viscous_friction *= factor;
+    e.coulomb_friction *= factor;
+  }
+}
+
+void scale_masses(MechanismParameters& m, double factor) {
+  for (double& mass : m.proximal_mass_kg) mass *= factor;
+  for (double& mass : m.distal_mass_kg) mass *= factor;
+  m.end_effector_mass_kg *= factor;
+}
+
+StudyCase plant_case(const Scenario& base, std::string name, std::string description) {
+  return {.name = std::move(name), .description = std::move(description), .family = CaseFamily::plant, .scenario = base};
+}
+
+}  // namespace
+
+Disturbance another_realisation(const Disturbance& d, std::uint64_t seed, double step_time_s, double phase_rad) {
+  std::vector<DisturbanceComponent> components = d.components();
+  for (DisturbanceComponent& c : components) {
+    if (auto* r = std::get_if<BandLimitedRandomDisturbance>(&c)) r->seed = seed;
+    if (auto* step = std::get_if<StepDisturbance>(&c)) step->time_s = step_time_s;
+    if (auto* sine = std::get_if<SinusoidDisturbance>(&c)) sine->phase_rad += phase_rad;
+  }
+  return Disturbance(std::move(components));
+}
+
+std::string_view to_string(CaseFamily family) noexcept {
+  switch (family) {
+    case CaseFamily::nominal: return "nominal";
+    case CaseFamily::plant: return "plant";
+    case CaseFamily::model: return "model";
+    case CaseFamily::monte_carlo: return "monte_carlo";
+  }
+  return "unknown";
+}
+
+void scale_inertia(Scenario& scenario, double factor) {
+  std::array<ServoMotorParameters, 3> motors = scenario.truth_motors();
+  for (ServoMotorParameters& m : motors) {
+    m.j_motor *= factor;
+    m.j_load *= factor;
+  }
+  scenario.truth.motors = motors;
+  scale_masses(scenario.truth.mechanism, factor);
+}
+
+std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model,
+                                        const RobustnessOptions& options) {
   Scenario base = nominal;
   base.controller_model = model;
   std::vector<StudyCase> cases;
-  cases.push_back({"nominal", "the paper case, controllers on the identified model", base});
-  for (double error : {0.2, -0.2, 0.4, -0.4}) {
-    StudyCase c{.name = std::string("model_") + (error > 0 ? "+" : "-") + std::to_string(std::lround(100 * std::abs(error))),
-                .description = "controllers' model off by " + std::to_string(std::lround(100 * error)) +
-                               " % (a_i x (1 + e), b0 x (1 - e))",
+  cases.push_back({.name = "nominal",
+                   .description = "the " + std::string(to_string(base.truth.kind)) +
+                                  " truth as the scenario gives it; the controllers on the identified model",
+                   .family = CaseFamily::nominal,
+                   .scenario = base});
+  for (double factor : {0.5, 2.0}) {
+    StudyCase c = plant_case(base, "inertia_x" + printed(factor, "%g"),
+                             "every moving inertia (rotors, loads, links, payload) x " + printed(factor, "%g"));
+    scale_inertia(c.scenario, factor);
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "friction_x3", "viscous and Coulomb friction x 3");
+    scale_friction(c.scenario, 3.0);
+    cases.push_back(std::move(c));
+  }
+  for (double change : {0.2, -0.2}) {
+    StudyCase c = plant_case(base, std::string("amplifier_") + (change > 0 ? "+" : "-") + "20",
+                             "the power amplifier's gain Ka x " + printed(1.0 + change, "%g"));
+    std::array<ServoMotorParameters, 3> motors = c.scenario.truth_motors();
+    for (ServoMotorParameters& m : motors) m.k_a *= 1.0 + change;
+    c.scenario.truth.motors = motors;
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "delay_1", "one more sample between computing a command and applying it");
+    c.scenario.simulation.delay_samples += 1;
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "voltage_limit",
+                             "the amplifier's output limited to " + printed(options.voltage_limit_v, "%g") + " V");
+    for (MotorExtras& e : c.scenario.truth.extras) e.voltage_limit_v = options.voltage_limit_v;
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "actuator_limit", "|u| <= " + printed(options.actuator_limit_v, "%g") + " V");
+    c.scenario.simulation.u_max_v = options.actuator_limit_v;
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "period_2ms", "control period 2 ms");
+    c.scenario.simulation.sample_time_s = 2.0 * base.simulation.sample_time_s;
+    c.description = "control period " + printed(1e3 * c.scenario.simulation.sample_time_s, "%g") + " ms";
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "position_only",
+                             "the encoder's angle only (" + printed(base.encoder_quantum_rad(), "%.2g") +
+                                 " rad quantum, " + printed(base.truth.encoder_noise_rad, "%.2g") +
+                                 " rad noise); an observer on the controllers' model estimates y', y''");
+    c.scenario.simulation.sensing = PositionSensing{.quantisation_rad = base.encoder_quantum_rad(),
+                                                    .noise_rad = base.truth.encoder_noise_rad,
+                                                    .seed = 11};
+    cases.push_back(std::move(c));
+  }
+  {
+    StudyCase c = plant_case(base, "disturbance_x2", "every disturbance component doubled");
+    c.scenario.disturbance = tuning::scaled_disturbance(base.disturbance, 2.0);
+    cases.push_back(std::move(c));
+  }
+  for (double error : {0.2, -0.2}) {
+    StudyCase c{.name = std::string("model_") + (error > 0 ? "+" : "-") + "20",
+                .description = "the truth unchanged, the controllers' model off: a_i x " + printed(1.0 + error, "%g") +
+                               ", b0 x " + printed(1.0 - error, "%g"),
+                .family = CaseFamily::model,
                 .scenario = base};
     c.scenario.controller_model = tuning::perturbed_model(model, error);
     cases.push_back(std::move(c));
   }
-  StudyCase twice{.name = "disturbance_x2", .description = "every disturbance component doubled", .scenario = base};
-  twice.scenario.disturbance = tuning::scaled_disturbance(base.disturbance, 2.0);
-  cases.push_back(std::move(twice));
-  StudyCase limit{.name = "actuator_limit", .description = "|u| <= 2 V", .scenario = base};
-  limit.scenario.simulation.u_max_v = 2.0;
-  cases.push_back(std::move(limit));
-  StudyCase slow{.name = "period_2ms", .description = "control period 2 ms", .scenario = base};
-  slow.scenario.simulation.sample_time_s = 2e-3;
-  cases.push_back(std::move(slow));
-  StudyCase sensed{.name = "position_only",
-                   .description = "encoder angle only (1.2e-6 rad quantum, 1e-6 rad noise), observer estimates y', y''",
-                   .scenario = base};
-  sensed.scenario.simulation.sensing = PositionSensing{.quantisation_rad = 2.0 * 3.141592653589793 / 131072.0 / 40.0,
-                                                       .noise_rad = 1e-6,
-                                                       .seed = 11};
-  cases.push_back(std::move(sensed));
+  return cases;
+}
+
+std::vector<StudyCase> monte_carlo_cases(const Scenario& nominal, const ThirdOrderPlant& model, std::size_t count,
+                                         std::uint64_t seed, const MonteCarloRanges& ranges) {
+  std::vector<StudyCase> cases;
+  std::mt19937_64 generator(seed ^ 0xC0FFEE5EEDULL);
+  const std::array<ServoMotorParameters, 3> nominal_motors = nominal.truth_motors();
+  for (std::size_t i = 0; i < count; ++i) {
+    Scenario s = nominal;
+    s.controller_model = model;
+    std::array<ServoMotorParameters, 3> motors = nominal_motors;
+    for (std::size_t leg = 0; leg < 3; ++leg) {
+      ServoMotorParameters& m = motors[leg];
+      const double inertia = uniform(generator, ranges.inertia_low, ranges.inertia_high);
+      m.j_motor *= inertia;
+      m.j_load *= inertia;
+      const double torque = uniform(generator, ranges.torque_constant_low, ranges.torque_constant_high);
+      m.k_tp *= torque;
+      m.k_e *= torque;
+      m.k_a *= uniform(generator, ranges.amplifier_low, ranges.amplifier_high);
+      m.r_p *= uniform(generator, ranges.resistance_low, ranges.resistance_high);
+      const double friction = uniform(generator, ranges.friction_low, ranges.friction_high);
+      s.truth.extras[leg].viscous_friction *= friction;
+      s.truth.extras[leg].coulomb_friction *= friction;
+    }
+    s.truth.motors = motors;
+    s.disturbance = another_realisation(nominal.disturbance, generator(),
+                                        uniform(generator, ranges.step_time_low_s, ranges.step_time_high_s),
+                                        uniform(generator, 0.0, 2.0 * std::numbers::pi));
+    char name[32];
+    std::snprintf(name, sizeof name, "mc_%03zu", i + 1);
+    cases.push_back({.name = name, .description = "a drawn truth", .family = CaseFamily::monte_carlo, .scenario = std::move(s)});
+  }
   return cases;
 }
 

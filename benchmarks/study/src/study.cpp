@@ -1,11 +1,19 @@
 #include "fsmc/study/study.hpp"
 
+#include <atomic>
 #include <chrono>
-#include <sstream>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/tuning/objective.hpp"
+#include "fsmc/tuning/parameters.hpp"
 
 namespace fsmc::study {
 
@@ -48,14 +56,55 @@ Yardstick yardstick_of(const tuning::TuningCase& nominal) {
           .saturation_weight = paper_design.options().saturation_weight};
 }
 
+//! The tuner's world: the identified model as a reduced truth (the controllers' model too), with
+//! a disturbance of the same kind as the scenario's but another realisation (its random part
+//! reseeded, its step at another time, its sinusoid at another phase), a robust set of its own
+//! magnitudes (1.5 x d, not the judges' 2 x) and its own noise seed.
+std::vector<tuning::TuningCase> tuning_set_of(const Scenario& scenario, const ThirdOrderPlant& model,
+                                              std::uint64_t seed) {
+  Scenario s = scenario;
+  s.truth = TruthSpec{};
+  s.plant = model;
+  s.controller_model = model;
+  s.simulation.sensing.reset();
+  double step_time = 1.0;
+  for (const Disturbance::Step& step : scenario.disturbance.steps()) step_time = step.time_s;
+  s.disturbance = another_realisation(scenario.disturbance, 0x7E57ULL + seed, step_time + 0.75, std::numbers::pi / 3.0);
+  tuning::RobustSetOptions robust;
+  robust.disturbance_factor = 1.5;
+  robust.noise.seed = 1000 + seed;
+  std::vector<tuning::TuningCase> set = tuning::robust_cases(s, robust);
+  for (tuning::TuningCase& c : set) c.name = "tuning_" + c.name;
+  return set;
+}
+
+std::string tuning_case_description(const tuning::TuningCase& c) {
+  const std::string base = "identified model as a reduced plant, another disturbance realisation";
+  if (c.name == "tuning_nominal") return base;
+  if (c.name == "tuning_model_high") return base + "; the controllers' model +20 % off it";
+  if (c.name == "tuning_model_low") return base + "; the controllers' model -20 % off it";
+  if (c.name == "tuning_disturbance_x2") return base + ", every component x 1.5";
+  if (c.name == "tuning_noise") return base + "; noisy sensors (own seed)";
+  return base;
+}
+
+//! The gains at a Pareto point: every parameter's value (table order) written into `base`.
+ControllerGains gains_at(ControllerKind kind, ControllerGains base, const std::vector<double>& values) {
+  const auto table = tuning::parameter_table(kind);
+  for (std::size_t i = 0; i < table.size() && i < values.size(); ++i) table[i].field(base) = values[i];
+  return base;
+}
+
 //! A run that diverges is a result of the study (the law fails that case), not an error of it.
-ControllerRun run_case(const StudyCase& c, ControllerKind kind, const ControllerGains& gains) {
+ControllerRun run_case(const StudyCase& c, const ControllerStudy& controller, const ControllerGains& gains,
+                       bool keep_trace) {
+  const ControllerKind kind = controller.kind;
   Scenario s = c.scenario;
   s.gains = gains;
-  ControllerRun out{.controller = std::string(to_string(kind))};
+  ControllerRun out{.controller = controller.name};
   try {
     RunResult r = run(s, kind);
-    out.trace = std::move(r.trace);
+    if (keep_trace) out.trace = std::move(r.trace);
     out.metrics = r.metrics;
   } catch (const SimulationDiverged& diverged) {
     out.failure = RunFailure{.time_s = diverged.time_s(), .leg = diverged.leg(), .message = diverged.what()};
@@ -63,10 +112,59 @@ ControllerRun run_case(const StudyCase& c, ControllerKind kind, const Controller
   return out;
 }
 
+//! Runs every job on `threads` threads; each job writes only its own result. The first exception
+//! a job throws is rethrown after all have stopped.
+void run_all(std::vector<std::function<void()>>& jobs, int threads) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      try {
+        jobs[i]();
+      } catch (...) {
+        const std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+    worker();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+//! The largest push the diagonal fuzzy term can give (output_scale = 1) for these gains.
+double fuzzy_reach_per_volt(const ThirdOrderPlant& model, FuzzySmcGains gains) {
+  gains.output_scale = 1.0;
+  const FuzzySmc law(model, gains);
+  return std::abs(law.fuzzy_term(1e3 * 3.0 / gains.input_scale));
+}
+
 }  // namespace
 
-std::vector<ControllerKind> study_controllers() {
-  return {all_controller_kinds.begin(), all_controller_kinds.end()};
+std::vector<std::pair<ControllerKind, std::string>> study_controllers() {
+  std::vector<std::pair<ControllerKind, std::string>> list;
+  for (ControllerKind kind : all_controller_kinds) {
+    list.emplace_back(kind, std::string(to_string(kind)));
+    if (kind == ControllerKind::fuzzy) list.emplace_back(kind, "fuzzy_paper");
+  }
+  return list;
+}
+
+const ControllerStudy& controller_named(const StudyResult& result, std::string_view name) {
+  for (const ControllerStudy& c : result.controllers)
+    if (c.name == name) return c;
+  throw std::logic_error("the study has no controller '" + std::string(name) + "'");
+}
+
+std::size_t case_named(const StudyResult& result, std::string_view name) {
+  for (std::size_t i = 0; i < result.cases.size(); ++i)
+    if (result.cases[i].name == name) return i;
+  throw std::logic_error("the study has no case '" + std::string(name) + "'");
 }
 
 StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
@@ -77,23 +175,25 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   result.budget = budget;
   result.seed = options.seed;
 
-  say(options, "identifying the servo from the full-order motor's step and PRBS records");
-  result.identification = identify_motor(scenario.motor);
-  result.model = result.identification.formula;
-  for (const MotorExperimentFit& fit : result.identification.fits)
-    if (fit.experiment == "prbs" && fit.result.converged()) result.model = fit.result.plant;
+  say(options, "experiments on the " + std::string(to_string(scenario.truth.kind)) +
+                   " truth: a step, a PRBS and a validation PRBS on leg 1, fitted with the automatic start");
+  result.identification = identify_on_truth(scenario, options.seed);
+  result.model = result.identification.model;
 
+  const std::vector<tuning::TuningCase> tuning_set = tuning_set_of(scenario, result.model, options.seed);
+  for (const tuning::TuningCase& c : tuning_set) result.tuning_cases.emplace_back(c.name, tuning_case_description(c));
   result.cases = robustness_cases(scenario, result.model);
-  const Scenario& nominal = result.cases.front().scenario;
-  const std::vector<tuning::TuningCase> tuning_set = tuning::robust_cases(nominal);
-  for (const tuning::TuningCase& c : tuning_set) result.tuning_cases.push_back(c.name);
+  const std::size_t truths = options.monte_carlo_truths > 0 ? static_cast<std::size_t>(options.monte_carlo_truths)
+                                                            : (options.quick ? 8 : 50);
+  result.monte_carlo_cases = monte_carlo_cases(scenario, result.model, truths, options.seed, result.monte_carlo_ranges);
   if (!options.gains_dir) result.yardstick = yardstick_of(tuning_set.front());
+  result.paper_fuzzy_reach_v = scenario.disturbance.bound() / result.model.b0 + scenario.gains.classic.epsilon;
 
   // Every gains file is read before anything runs, so that a bad one fails the study at once.
-  for (ControllerKind kind : study_controllers()) {
-    ControllerStudy study{.kind = kind, .gains_source = "hand-picked (scenario)", .gains = nominal.gains};
+  for (const auto& [kind, name] : study_controllers()) {
+    ControllerStudy study{.kind = kind, .name = name, .gains_source = "hand-picked (scenario)", .gains = scenario.gains};
     if (options.gains_dir) {
-      const std::filesystem::path file = *options.gains_dir / (std::string(to_string(kind)) + ".yaml");
+      const std::filesystem::path file = *options.gains_dir / (name + ".yaml");
       if (std::filesystem::exists(file)) {
         io::load_gains(file.string(), study.gains);
         study.gains_source = "file " + file.string();
@@ -102,32 +202,75 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     result.controllers.push_back(std::move(study));
   }
 
-  for (ControllerStudy& study : result.controllers) {
-    const ControllerKind kind = study.kind;
-    const std::string name(to_string(kind));
-    if (!options.gains_dir) {
-      say(options, "tuning " + name + " (" + std::to_string(budget.tuning) + " evaluations on " +
-                       std::to_string(tuning_set.size()) + " cases)");
-      study.tuning = tuning::tune_gains(kind, tuning_set, tuning_options(options, *result.yardstick, budget.tuning));
-      study.gains = study.tuning->best_gains;
-      study.gains_source = "tuned";
-
-      say(options, "Pareto front of " + name + " (" + std::to_string(budget.pareto_points) + " weights)");
-      tuning::TuningOptions pareto_options = tuning_options(options, *result.yardstick, budget.pareto);
-      std::vector<tuning::TuningCase> start_set = tuning_set;
-      for (tuning::TuningCase& c : start_set) c.scenario.gains = study.gains;
-      const tuning::ParetoResult front = tuning::pareto_front(
-          kind, start_set, pareto_options, {.points = budget.pareto_points, .min_chatter_weight = 1e-2, .max_chatter_weight = 10.0});
-      ParetoFront points{.controller = name};
-      for (const tuning::FrontPoint& p : front.front) {
-        points.error.push_back(p.error_ratio * front.error_reference);
-        points.chattering.push_back(p.chatter_ratio * front.chatter_reference);
-      }
-      study.pareto = std::move(points);
+  std::vector<std::vector<tuning::FrontPoint>> fronts(result.controllers.size());
+  for (std::size_t i = 0; i < result.controllers.size(); ++i) {
+    ControllerStudy& study = result.controllers[i];
+    if (options.gains_dir) break;
+    tuning::TuningOptions t = tuning_options(options, *result.yardstick, budget.tuning);
+    std::string goal;
+    if (study.name == "fuzzy_paper") {
+      // The paper's law: the fuzzy term must reach D / b0 + epsilon, as the switching term of
+      // eq. (4) does; its spread stays the paper's, so that reach = output_scale x max|U|.
+      const double per_volt = fuzzy_reach_per_volt(result.model, study.gains.fuzzy);
+      const double lowest = result.paper_fuzzy_reach_v / per_volt;
+      t.parameters.push_back({.name = "spread_alpha", .fixed = study.gains.fuzzy.spread_alpha});
+      t.parameters.push_back({.name = "output_scale", .lower = lowest, .upper = std::max(100.0, 10.0 * lowest)});
+      goal = ", output_scale >= " + std::to_string(lowest);
     }
-    say(options, "running " + name + " on " + std::to_string(result.cases.size()) + " cases");
-    for (const StudyCase& c : result.cases) study.runs.push_back(run_case(c, kind, study.gains));
+    say(options, "tuning " + study.name + " on the identified model (" + std::to_string(budget.tuning) +
+                     " evaluations on " + std::to_string(tuning_set.size()) + " cases" + goal + ")");
+    study.tuning = tuning::tune_gains(study.kind, tuning_set, t);
+    study.gains = study.tuning->best_gains;
+    study.gains_source = "tuned";
+
+    say(options, "Pareto front of " + study.name + " (" + std::to_string(budget.pareto_points) + " weights)");
+    tuning::TuningOptions pareto_options = t;
+    pareto_options.search.max_evaluations = budget.pareto;
+    std::vector<tuning::TuningCase> start_set = tuning_set;
+    for (tuning::TuningCase& c : start_set) c.scenario.gains = study.gains;
+    const tuning::ParetoResult front = tuning::pareto_front(
+        study.kind, start_set, pareto_options,
+        {.points = budget.pareto_points, .min_chatter_weight = 1e-2, .max_chatter_weight = 10.0});
+    ParetoFront points{.controller = study.name};
+    for (const tuning::FrontPoint& p : front.front) {
+      points.error.push_back(p.error_ratio * front.error_reference);
+      points.chattering.push_back(p.chatter_ratio * front.chatter_reference);
+    }
+    study.pareto = std::move(points);
+    fronts[i] = front.front;
   }
+
+  // The judgement: every run on the truth is independent, so they run in parallel, each into
+  // its own slot.
+  const std::size_t doubled = case_named(result, "disturbance_x2");
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t i = 0; i < result.controllers.size(); ++i) {
+    ControllerStudy* study = &result.controllers[i];
+    const StudyResult* r = &result;
+    study->runs.resize(result.cases.size());
+    study->monte_carlo.resize(result.monte_carlo_cases.size());
+    study->held_out_front.resize(fronts[i].size());
+    for (std::size_t c = 0; c < result.cases.size(); ++c)
+      jobs.push_back([study, r, c] { study->runs[c] = run_case(r->cases[c], *study, study->gains, c == 0); });
+    for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
+      jobs.push_back([study, r, m] {
+        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, false));
+      });
+    for (std::size_t p = 0; p < fronts[i].size(); ++p)
+      jobs.push_back([study, r, values = fronts[i][p].values, p, doubled] {
+        const ControllerGains gains = gains_at(study->kind, study->gains, values);
+        const auto nominal = summarise(run_case(r->cases[0], *study, gains, false));
+        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, false));
+        HeldOutPoint& out = study->held_out_front[p];
+        out.diverged = !nominal || !twice;
+        if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;
+        if (twice) out.max_error_doubled_d = twice->joint_max, out.chattering_doubled_d = twice->chattering;
+      });
+  }
+  say(options, "judging on the " + std::string(to_string(scenario.truth.kind)) + " truth: " +
+                   std::to_string(result.cases.size()) + " cases, " + std::to_string(result.monte_carlo_cases.size()) +
+                   " Monte Carlo truths and the Pareto points, " + std::to_string(jobs.size()) + " runs");
+  run_all(jobs, options.threads);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }

@@ -25,6 +25,9 @@ RunSummary summarise(const Metrics& m) {
   s.task_iae = m.task_mm.iae;
   s.task_rms = m.task_mm.rms;
   s.task_max = m.task_mm.max_abs_error;
+  s.leg_mismatch = m.max_leg_mismatch_mm;
+  s.internal_torque = m.internal_torque_rms_nm;
+  s.internal_joule = m.internal_joule_j;
   return s;
 }
 
@@ -34,7 +37,7 @@ std::optional<RunSummary> summarise(const ControllerRun& run) {
 }
 
 namespace {
-constexpr std::array<SummaryField, 10> fields{{
+constexpr std::array<SummaryField, 13> fields{{
     {"joint_iae_rad_s", "iae (rad s)", &RunSummary::joint_iae},
     {"joint_rms_rad", "rms (rad)", &RunSummary::joint_rms},
     {"joint_max_abs_error_rad", "max abs e (rad)", &RunSummary::joint_max},
@@ -45,6 +48,9 @@ constexpr std::array<SummaryField, 10> fields{{
     {"energy_v2_s", "energy (V^2 s)", &RunSummary::energy},
     {"peak_u_v", "peak abs u (V)", &RunSummary::peak_u},
     {"saturated_fraction", "saturated (fraction)", &RunSummary::saturated_fraction},
+    {"leg_mismatch_mm", "legs apart (mm)", &RunSummary::leg_mismatch},
+    {"internal_torque_rms_n_m", "internal torque (N m)", &RunSummary::internal_torque},
+    {"internal_joule_j", "its copper loss (J)", &RunSummary::internal_joule},
 }};
 }  // namespace
 

@@ -6,24 +6,13 @@
 #include <sstream>
 
 #include "fsmc/core/sliding_mode.hpp"
+#include "fsmc/study/comparison.hpp"
 #include "fsmc/study/summary.hpp"
 #include "printed.hpp"
 
 namespace fsmc::study {
 
 namespace {
-
-std::size_t case_index(const StudyResult& r, const std::string& name) {
-  for (std::size_t i = 0; i < r.cases.size(); ++i)
-    if (r.cases[i].name == name) return i;
-  return 0;
-}
-
-const ControllerStudy* find(const StudyResult& r, ControllerKind kind) {
-  for (const ControllerStudy& c : r.controllers)
-    if (c.kind == kind) return &c;
-  return nullptr;
-}
 
 //! The run's summary; a run that diverged has every measure infinite (it is as bad as it gets).
 RunSummary summary_of(const ControllerStudy& c, std::size_t case_index) {
@@ -36,32 +25,30 @@ RunSummary summary_of(const ControllerStudy& c, std::size_t case_index) {
 //! a / b, undefined (NaN) when the reference b diverged: nothing can be judged against it.
 double ratio(double a, double b) { return std::isinf(b) ? std::numeric_limits<double>::quiet_NaN() : a / b; }
 
-//! The largest change of any joint reference over the motion, rad, from any run that completed.
+//! The largest change of any joint reference over the motion, rad: from the references of the
+//! nominal case itself, whatever the runs did.
 double joint_excursion(const StudyResult& r) {
-  for (const ControllerStudy& c : r.controllers)
-    for (const ControllerRun& run : c.runs) {
-      if (run.failure) continue;
-      double excursion = 0.0;
-      for (const LegTrace& leg : run.trace.legs) {
-        const auto [lo, hi] = std::minmax_element(leg.reference.begin(), leg.reference.end());
-        excursion = std::max(excursion, *hi - *lo);
-      }
-      return excursion;
-    }
-  return std::numeric_limits<double>::quiet_NaN();
+  const Scenario& s = r.cases.front().scenario;
+  const ReferenceTable references = sample_references(ParallelRobot(s.geometry), s.motion, s.simulation.sample_time_s);
+  double excursion = 0.0;
+  for (const auto& leg : references.legs) {
+    const auto [lo, hi] = std::minmax_element(leg.begin(), leg.end(), [](const JointReference& a, const JointReference& b) {
+      return a.position < b.position;
+    });
+    excursion = std::max(excursion, hi->position - lo->position);
+  }
+  return excursion;
 }
 
 std::string num(double x) { return detail::printed(x, "%.3g"); }
-
-using detail::name_of;
 
 //! Fills ratios and the fuzzy ratio from `ratio_of(controller)`; lower is better.
 template <typename F>
 void rate(const StudyResult& r, ClaimCheck& check, F&& ratio_of) {
   for (const ControllerStudy& c : r.controllers) {
     const double value = ratio_of(c);
-    check.ratios.emplace_back(name_of(c.kind), value);
-    if (c.kind == ControllerKind::fuzzy) check.fuzzy_ratio = value;
+    check.ratios.emplace_back(c.name, value);
+    if (c.name == "fuzzy") check.fuzzy_ratio = value;
   }
   check.supported = check.fuzzy_ratio < check.threshold;
 }
@@ -102,33 +89,61 @@ std::string judgement(const ClaimCheck& check) {
          best_of(check) + ". " + passing(check);
 }
 
+
+//! The Monte Carlo spread of `measure` for fuzzy SMC and the best other law, in words.
+std::string spread_sentence(const std::vector<MonteCarloSpread>& spreads, Spread MonteCarloSpread::*measure,
+                            const char* what, const char* unit) {
+  if (spreads.empty() || spreads.front().truths == 0) return "";
+  std::ostringstream f;
+  f << " Over " << spreads.front().truths << " Monte Carlo truths, " << what << " (median / 95th percentile, " << unit
+    << "):";
+  for (const MonteCarloSpread& s : spreads)
+    f << " " << s.controller << " " << num((s.*measure).median) << " / " << num((s.*measure).p95)
+      << (s.diverged ? " (" + std::to_string(s.diverged) + " diverged)" : "") << (&s == &spreads.back() ? "." : ";");
+  return f.str();
+}
+
+std::string matched_sentence(const MatchedComparison& matched) {
+  if (matched.shared_levels == 0) return " The fuzzy and boundary-layer fronts judged on the truth share no range of chattering.";
+  std::ostringstream f;
+  f << " At matched chattering on the truth (Pareto points tuned on the model), fuzzy SMC's iae is below the boundary "
+       "layer's at "
+    << matched.fuzzy_better_than_boundary.size() << " of " << matched.shared_levels << " shared levels"
+    << (matched.fuzzy_better_than_boundary.empty() ? ": it dominates nowhere on the front." : ".");
+  return f.str();
+}
+
 }  // namespace
 
 std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   std::vector<ClaimCheck> checks;
-  const ControllerStudy* fuzzy = find(r, ControllerKind::fuzzy);
-  const ControllerStudy* classic = find(r, ControllerKind::classic);
-  if (!fuzzy || !classic || r.cases.empty()) return checks;
-  const std::size_t nominal = 0;
+  if (r.cases.empty()) return checks;
+  const ControllerStudy& fuzzy_study = controller_named(r, "fuzzy");
+  const ControllerStudy& classic_study = controller_named(r, "classic");
+  const ControllerStudy* fuzzy = &fuzzy_study;
+  const ControllerStudy* classic = &classic_study;
+  const std::vector<MonteCarloSpread> spreads = monte_carlo_spreads(r);
+  const MatchedComparison matched = matched_comparison(r);
+  const std::size_t nominal = case_named(r, "nominal");
   const RunSummary fuzzy_nominal = summary_of(*fuzzy, nominal);
   const RunSummary classic_nominal = summary_of(*classic, nominal);
 
   ClaimCheck smooth{.claim = "the output of the fuzzy variable structure controller is smooth, and has no obvious oscillation",
-                    .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal case",
+                    .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal truth",
                     .threshold = 0.1};
   rate(r, smooth, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).chattering, classic_nominal.chattering); });
   {
-    const std::size_t sensed = case_index(r, "position_only");
+    const std::size_t sensed = case_named(r, "position_only");
     std::ostringstream f;
     f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(fuzzy_nominal.chattering) << " V/s against classic SMC's "
       << num(classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
       << "other laws without sgn(S) in u (boundary layer, super-twisting, PID). From an encoder and an observer "
       << "(position_only) fuzzy SMC's chattering is "
       << num(summary_of(*fuzzy, sensed).chattering) << " V/s and classic SMC's " << num(summary_of(*classic, sensed).chattering)
-      << " V/s.";
+      << " V/s." << spread_sentence(spreads, &MonteCarloSpread::chattering_v_s, "chattering", "V/s")
+      << matched_sentence(matched);
     smooth.finding = f.str();
   }
-
   const double excursion = joint_excursion(r);
   ClaimCheck superposed{.claim = "the expectation and the actual angular displacement curves superpose nearly",
                         .measure = "max |e| over the legs relative to the largest joint excursion of the motion (" +
@@ -148,10 +163,11 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
     else
       f << "fuzzy SMC is " << num(classic_nominal.joint_max / fuzzy_nominal.joint_max)
         << " times as accurate as classic SMC.";
+    f << spread_sentence(spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
     superposed.finding = f.str();
   }
 
-  const std::size_t doubled = case_index(r, "disturbance_x2");
+  const std::size_t doubled = case_named(r, "disturbance_x2");
   ClaimCheck rejection{.claim = "the anti-interference ability of the system is strong",
                        .measure = "max |e| with every disturbance component doubled relative to nominal (a loop whose "
                                   "error is proportional to d gives 2, one invariant to d gives 1)",
@@ -171,26 +187,39 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
       << " V, against the D / b0 = " << num(needed) << " V a switching term needs to dominate the nominal disturbance"
       << (reach < needed ? ", so beyond it the law rejects d only through -k S, as a linear loop does." : ".")
       << " The switching gains of classic and boundary-layer SMC are designed for D, which twice d exceeds.";
+    const ControllerStudy& paper = controller_named(r, "fuzzy_paper");
+    const FuzzySmc paper_law(r.model, paper.gains.fuzzy);
+    const double paper_reach = std::abs(paper_law.fuzzy_term(10.0 * 3.0 / paper.gains.fuzzy.input_scale));
+    f << " Tuned as the paper means it (fuzzy_paper: its fuzzy term must reach D / b0 + epsilon = "
+      << num(r.paper_fuzzy_reach_v) << " V; it reaches " << num(paper_reach) << " V), the ratio is "
+      << num(ratio(summary_of(paper, doubled).joint_max, summary_of(paper, nominal).joint_max)) << ", at "
+      << num(summary_of(paper, nominal).chattering) << " V/s of chattering on the nominal truth.";
     rejection.finding = f.str();
   }
 
-  const std::size_t high = case_index(r, "model_+20");
-  const std::size_t low = case_index(r, "model_-20");
-  const std::size_t high40 = case_index(r, "model_+40");
-  const std::size_t low40 = case_index(r, "model_-40");
-  auto worst_of = [](const ControllerStudy& c, std::size_t a, std::size_t b) {
-    return std::max(summary_of(c, a).joint_max, summary_of(c, b).joint_max);
+  const std::vector<std::string> plant_cases = {"inertia_x0.5", "inertia_x2", "friction_x3", "amplifier_+20",
+                                                 "amplifier_-20"};
+  std::vector<std::size_t> plant_indices;
+  for (const std::string& name : plant_cases) plant_indices.push_back(case_named(r, name));
+  auto worst_of = [](const ControllerStudy& c, const std::vector<std::size_t>& indices) {
+    double worst = 0.0;
+    for (std::size_t i : indices) worst = std::max(worst, summary_of(c, i).joint_max);
+    return worst;
   };
+  const std::vector<std::size_t> model_indices = {case_named(r, "model_+20"), case_named(r, "model_-20")};
   ClaimCheck insensitive{.claim = "the change to the object's parameters is insensitive",
-                         .measure = "worst max |e| with the controllers' model off by +-20 % relative to nominal",
+                         .measure = "worst max |e| over the truths with the object's parameters changed (inertia x0.5 "
+                                    "and x2, friction x3, amplifier gain +-20 %) relative to the nominal truth",
                          .threshold = 1.5};
-  rate(r, insensitive, [&](const ControllerStudy& c) { return ratio(worst_of(c, high, low), summary_of(c, nominal).joint_max); });
+  rate(r, insensitive, [&](const ControllerStudy& c) { return ratio(worst_of(c, plant_indices), summary_of(c, nominal).joint_max); });
   {
     std::ostringstream f;
-    f << judgement(insensitive) << " At +-40 % the ratio is " << num(ratio(worst_of(*fuzzy, high40, low40), fuzzy_nominal.joint_max))
-      << " for fuzzy SMC and " << num(ratio(worst_of(*classic, high40, low40), classic_nominal.joint_max))
-      << " for classic SMC. A wrong model spoils the cancellation in u_eq, and what is left acts on S like an extra "
-      << "disturbance that grows with the motion's acceleration.";
+    f << judgement(insensitive) << " With the plant unchanged and the controllers' model off by +-20 % instead, the "
+      << "ratio is " << num(ratio(worst_of(*fuzzy, model_indices), fuzzy_nominal.joint_max)) << " for fuzzy SMC and "
+      << num(ratio(worst_of(*classic, model_indices), classic_nominal.joint_max))
+      << " for classic SMC. A plant that differs from the model spoils the cancellation in u_eq, and what is left "
+      << "acts on S like an extra disturbance that grows with the motion's acceleration."
+      << spread_sentence(spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
     insensitive.finding = f.str();
   }
 

@@ -34,7 +34,7 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
   for (const ControllerStudy& c : r.controllers) {
     if (c.runs.front().failure) continue;
     nominal.push_back(c.runs.front());
-    const std::string csv = "traces/" + std::string(to_string(c.kind)) + ".csv";
+    const std::string csv = "traces/" + c.name + ".csv";
     write_text(staging / csv, io::trace_to_csv(c.runs.front().trace));
     files.push_back(csv);
   }
@@ -64,7 +64,7 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
       {{"figures/path.png", "The end point's path in the workspace, and its distance from the desired point"},
        path_figure(nominal, r.scenario.geometry)}};
   for (const ControllerStudy& c : r.controllers)
-    if (c.kind == ControllerKind::fuzzy)
+    if (c.name == "fuzzy")
       figures.push_back({{"figures/fuzzy_map.png", "The tuned fuzzy law: membership functions and u_fuzz(S)"},
                          fuzzy_map_figure(c.gains.fuzzy, c.gains.classic, r.model.b0)});
   std::vector<ParetoFront> fronts;
@@ -76,6 +76,11 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
 
   std::vector<detail::FigureEntry> entries;
   for (const Planned& planned : figures) {
+    // A figure of runs that all diverged has nothing to draw; the report's tables say why.
+    const bool has_data = std::any_of(planned.figure.panels.begin(), planned.figure.panels.end(), [](const io::PlotPanel& p) {
+      return std::any_of(p.series.begin(), p.series.end(), [](const io::PlotSeries& s) { return !s.x.empty(); });
+    });
+    if (!has_data) continue;
     io::render_png(planned.figure, staging / planned.entry.file);
     entries.push_back(planned.entry);
     files.push_back(planned.entry.file);

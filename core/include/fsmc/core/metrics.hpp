@@ -33,6 +33,14 @@ struct LegMetrics {
 struct Metrics {
   std::array<LegMetrics, 3> legs;
   ErrorMetrics task_mm;  //!< of |C - C_d| in mm
+  //! How well the three actual angles meet at one end point: the largest forward-kinematics
+  //! residual, mm, and the samples where it did not converge (0 and 0 for one rigid mechanism).
+  double max_leg_mismatch_mm = 0.0;
+  std::size_t unconverged_end_points = 0;
+  //! A mechanism truth's antagonistic torque, rms over the run (N m, joint side), and the copper
+  //! loss its currents cost over the run (J); 0 for independent legs.
+  double internal_torque_rms_nm = 0.0;
+  double internal_joule_j = 0.0;
 };
 
 //! Error metrics of samples e_k at t_k = k h, k = 0..n.

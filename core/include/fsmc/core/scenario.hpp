@@ -15,6 +15,7 @@
 
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/kinematics.hpp"
+#include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/metrics.hpp"
 #include "fsmc/core/pid.hpp"
 #include "fsmc/core/plant.hpp"
@@ -23,6 +24,7 @@
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/super_twisting.hpp"
 #include "fsmc/core/trajectory.hpp"
+#include "fsmc/core/truth.hpp"
 
 namespace fsmc {
 
@@ -49,6 +51,21 @@ struct ControllerGains {
   PidGains pid;
 };
 
+//! The robot being simulated (truth.hpp), apart from what the controllers believe.
+struct TruthSpec {
+  TruthKind kind = TruthKind::reduced;
+  //! Each leg's servo (motor and mechanism truths); empty: the scenario's `motor` on every leg.
+  std::optional<std::array<ServoMotorParameters, 3>> motors;
+  //! What the reduced plant leaves out, per leg (motor and mechanism truths).
+  std::array<MotorExtras, 3> extras{};
+  //! The links' and the end effector's masses (mechanism truth).
+  MechanismParameters mechanism;
+  //! The encoder on each motor shaft, for experiments and position-only sensing: counts per
+  //! motor revolution (the joint's quantum is 2 pi / (counts i)), and its noise, rad at the joint.
+  double encoder_counts_per_rev = 131072.0;
+  double encoder_noise_rad = 1e-6;
+};
+
 struct Scenario {
   std::string name = "paper";
   RobotGeometry geometry = RobotGeometry::paper();
@@ -58,13 +75,23 @@ struct Scenario {
   ThirdOrderPlant plant = reduced_plant(motor);
   //! What the controllers believe the plant is; empty means they know it exactly.
   std::optional<ThirdOrderPlant> controller_model;
+  //! The simulated robot; the default is the reduced plant `plant` on every leg.
+  TruthSpec truth;
   Disturbance disturbance = Disturbance::paper_default();
   SimulationOptions simulation;
   ControllerGains gains;
 
   [[nodiscard]] static Scenario paper();
   [[nodiscard]] ThirdOrderPlant model() const { return controller_model.value_or(plant); }
+  //! The truth's servo of every leg: truth.motors, or `motor` three times.
+  [[nodiscard]] std::array<ServoMotorParameters, 3> truth_motors() const;
+  //! The encoder's quantum at the joint, rad: 2 pi / (counts per revolution x the gear ratio).
+  [[nodiscard]] double encoder_quantum_rad() const;
 };
+
+//! The truth the scenario names, ready to run at its sample time. The motors' disturbance is
+//! scaled by the b0 of reduced_plant(motor), the scenario's nominal servo.
+[[nodiscard]] std::unique_ptr<Truth> make_truth(const Scenario& scenario);
 
 //! Every part of the scenario; InputError names the field.
 void validate(const Scenario& scenario);

@@ -43,6 +43,10 @@ public:
   //! Moves on by one control sample, each leg driven by its input (SampleInput's units: V, and
   //! the disturbance already scaled by disturbance_scale()). Allocation-free.
   virtual void advance(const std::array<SampleInput, 3>& inputs) = 0;
+  //! Enables or disables each leg's amplifier (all enabled at construction); call before reset(). A disabled leg carries
+  //! no current and its motor is moved by the mechanism: how one leg of a parallel robot is
+  //! excited alone for identification. Independent legs need nothing: an idle leg at rest stays.
+  virtual void set_powered(const std::array<bool, 3>& /*powered*/) {}
   //! What each leg's sensors would read now: (y, y', y'') in rad, rad/s, rad/s^2.
   [[nodiscard]] virtual JointStates joint_states() const = 0;
   //! The antagonistic torque of three actuators on two degrees of freedom, N m (joint side), and

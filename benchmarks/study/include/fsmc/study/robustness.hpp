@@ -1,17 +1,25 @@
-// The study's robustness set: the paper claims its law is "insensitive to parameter changes" and
-// rejects disturbances strongly; these are the perturbations that test it, each a full scenario.
-//   nominal         the paper case; the controllers use the identified model
-//   model_+20/-20   the controllers' model off by +-20 %: a0, a1, a2 x (1 +- e) and b0 x (1 -+ e)
-//   model_+40/-40   the same at +-40 %
-//   disturbance_x2  every disturbance component doubled (the switching gains' D stays as designed)
-//   actuator_limit  |u| <= 2 V, below the ~2.6 V the fastest leg needs: saturation happens
-//   period_2ms      the control period doubled to 2 ms
-//   position_only   the laws read an observer's estimate from an encoder angle (2^17 counts per
-//                   motor revolution through the 40:1 gear: 1.2e-6 rad, plus 1e-6 rad of noise)
-// The model is perturbed as tuning::perturbed_model does it, the denominator and b0 in opposite
-// directions: scaling all four alike would leave the ratios a_i / b0 that u_eq uses unchanged.
+// The study's judging cases: the truth changes, every controller keeps its design (the gains it
+// was tuned to on the identified model, and that model). None of them is a case the tuner saw:
+// the tuner ran on the identified model as a reduced plant, with its own disturbance realisation
+// and magnitudes (study.cpp); these run on the scenario's truth.
+//   nominal          the scenario's truth as it is
+//   inertia_x0.5/x2  every inertia the motors move (rotors, slow-side load, links, payload) halved
+//                    or doubled: another robot. A payload alone would not do: through the gear
+//                    the rotors dominate (the report says by how much)
+//   friction_x3      viscous and Coulomb friction three times the scenario's
+//   amplifier_+20/-20  the power amplifier's gain Ka +-20 %
+//   delay_1          one more sample between a command's computation and its application
+//   voltage_limit    the amplifier's output limited to voltage_limit_v
+//   actuator_limit   |u| <= 2 V, below what the fastest leg needs: saturation happens
+//   period_2ms       the control period doubled
+//   position_only    the laws read an observer's estimate from the scenario's encoder
+//   disturbance_x2   every disturbance component doubled (the switching gains' D stays)
+// and, labelled as what they are (the plant unchanged, the controllers' model wrong):
+//   model_+20/-20    the controllers' model off: a0, a1, a2 x (1 +- e), b0 x (1 -+ e)
+// Monte Carlo truths (monte_carlo_cases) draw every leg's parameters in stated ranges.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,13 +27,56 @@
 
 namespace fsmc::study {
 
+enum class CaseFamily {
+  nominal,      //!< the truth as the scenario gives it
+  plant,        //!< the truth perturbed
+  model,        //!< the truth as given, the controllers' model perturbed
+  monte_carlo,  //!< a truth drawn at random
+};
+[[nodiscard]] std::string_view to_string(CaseFamily family) noexcept;
+
 struct StudyCase {
   std::string name;
   std::string description;
+  CaseFamily family = CaseFamily::plant;
   Scenario scenario;
 };
 
-//! The cases above, nominal first; `model` is what the controllers believe (the identified plant).
-[[nodiscard]] std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model);
+struct RobustnessOptions {
+  double voltage_limit_v = 60.0;  //!< the voltage_limit case's amplifier limit, V
+  double actuator_limit_v = 2.0;  //!< the actuator_limit case's |u| limit, V
+};
+
+//! The cases above, nominal first; `model` is what the controllers use (the identified plant).
+[[nodiscard]] std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model,
+                                                      const RobustnessOptions& options = {});
+
+//! The ranges Monte Carlo truths are drawn from, each leg on its own, uniform: factors on the
+//! scenario's values.
+struct MonteCarloRanges {
+  double inertia_low = 0.7, inertia_high = 1.5;        //!< every moving inertia of the leg
+  double friction_low = 0.0, friction_high = 3.0;      //!< viscous and Coulomb friction
+  double amplifier_low = 0.85, amplifier_high = 1.15;  //!< Ka
+  double torque_constant_low = 0.9, torque_constant_high = 1.1;  //!< Ktp (and Ke with it)
+  double resistance_low = 0.85, resistance_high = 1.3;           //!< Rp (a warm winding)
+  //! The disturbance: its random part's seed drawn, its step's time uniform in
+  //! [step_time_low_s, step_time_high_s], its sinusoid's phase uniform in [0, 2 pi).
+  double step_time_low_s = 0.5, step_time_high_s = 5.0;
+};
+
+//! `count` truths drawn from `ranges` with `seed` (the same seed, the same truths on every
+//! machine: no std distribution is used), named "mc_001" ...
+[[nodiscard]] std::vector<StudyCase> monte_carlo_cases(const Scenario& nominal, const ThirdOrderPlant& model,
+                                                       std::size_t count, std::uint64_t seed,
+                                                       const MonteCarloRanges& ranges = {});
+
+//! The disturbance with its random part reseeded, its steps moved to `step_time_s` and its
+//! sinusoids shifted by `phase_rad`: another realisation of the same kind and size.
+[[nodiscard]] Disturbance another_realisation(const Disturbance& d, std::uint64_t seed, double step_time_s,
+                                              double phase_rad);
+
+//! Every inertia the truth's motors move scaled by `factor`: rotors and slow-side loads of every
+//! leg, and the mechanism's links and payload.
+void scale_inertia(Scenario& scenario, double factor);
 
 }  // namespace fsmc::study

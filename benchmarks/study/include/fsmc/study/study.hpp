@@ -1,15 +1,21 @@
-// The classic-vs-fuzzy sliding-mode study, end to end (`fuzzysmc benchmark`):
-//   1. the plant: the servo identified from the full-order motor's step and PRBS records,
-//      beside the analytic formula; the controllers use the identified (PRBS) model;
-//   2. the gains: every controller tuned with the same objective, robust set and budget, or read
-//      from a folder of gains files. "The same objective" means one yardstick too: every cost is
-//      scaled by the iae and chattering of the paper's own design (fuzzy SMC, hand-picked gains),
-//      not by each controller's start, which would weigh 1 V/s of chattering a thousand times less
-//      for classic SMC (1600 V/s at its start) than for fuzzy SMC (1.4 V/s);
-//   3. the runs: every controller on every case of the robustness set (robustness.hpp);
-//   4. the Pareto front of tracking error against chattering of every controller.
+// The classic-vs-fuzzy sliding-mode study, end to end (`fuzzysmc benchmark`), run as an
+// experiment on a robot that is not the controllers' model (DESIGN.md, "Truth and model"):
+//   1. the plant: step and PRBS experiments on one leg of the scenario's truth (the mechanism,
+//      by default), read through its encoder, fitted with the automatic start; the controllers
+//      use the PRBS fit, checked on a validation record (experiments.hpp);
+//   2. the gains: every controller tuned as an engineer does, in simulation on the identified
+//      model (a reduced truth of the fit) with its own robust set, disturbance realisation,
+//      magnitudes and seeds, with the same objective, yardstick and budget; or read from a folder
+//      of gains files. The fuzzy law is tuned twice: freely, and as the paper means it (its fuzzy
+//      term must reach the disturbance bound). The yardstick scales every cost by the iae and
+//      chattering of the paper's own design (fuzzy SMC, hand-picked gains);
+//   3. the judgement, on cases the tuner never saw: every controller on the truth and on its
+//      perturbations (robustness.hpp), and on Monte Carlo truths drawn in stated ranges;
+//   4. the Pareto front of every controller, tuned on the model and judged on the truth, for the
+//      comparison at matched chattering and the disturbance-sensitivity front.
 // write_study() then turns the result into report.md, results.json, trace CSVs and figures.
-// Everything is deterministic for a seed: the budgets are evaluation counts, never wall time.
+// Everything is deterministic for a seed: the budgets are evaluation counts, never wall time,
+// and the parallel judging runs each write their own slot.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/identification/motor_identification.hpp"
+#include "fsmc/study/experiments.hpp"
+#include "fsmc/study/summary.hpp"
 #include "fsmc/study/figures.hpp"
 #include "fsmc/study/robustness.hpp"
 #include "fsmc/tuning/pareto.hpp"
@@ -42,17 +49,36 @@ struct StudyOptions {
   int tuning_evaluations = 0;
   int pareto_evaluations = 0;
   int pareto_points = 0;
+  //! Monte Carlo truths; 0: the default of the mode (50, --quick 8).
+  int monte_carlo_truths = 0;
+  //! Threads for the judging runs; 0: the machine's cores.
+  int threads = 0;
   //! Lines of progress ("tuning fuzzy: 120/300 evaluations ...").
   std::function<void(const std::string&)> progress;
 };
 
+//! One Pareto point's gains judged on the truth: the tuning front carried to held-out cases.
+struct HeldOutPoint {
+  double iae = 0.0;                   //!< nominal truth, joint iae (rad s), the legs' mean
+  double chattering = 0.0;            //!< nominal truth, V/s
+  double max_error_doubled_d = 0.0;   //!< disturbance_x2 truth, max |e| (rad)
+  double chattering_doubled_d = 0.0;  //!< disturbance_x2 truth, V/s
+  bool diverged = false;
+};
+
 struct ControllerStudy {
   ControllerKind kind;
+  //! How the report names it: the kind ("fuzzy"), or "fuzzy_paper" for the fuzzy law tuned as
+  //! the paper means it (its fuzzy term must reach the disturbance bound).
+  std::string name;
   std::string gains_source;  //!< "tuned", "file <path>" or "hand-picked (scenario)"
   ControllerGains gains;
   std::optional<tuning::TuningResult> tuning;
-  std::vector<ControllerRun> runs;  //!< one per case, in the order of StudyResult::cases
-  std::optional<ParetoFront> pareto;
+  std::vector<ControllerRun> runs;  //!< one per judging case, in the order of StudyResult::cases
+  //! One per Monte Carlo truth, in order; empty for a run that diverged.
+  std::vector<std::optional<RunSummary>> monte_carlo;
+  std::optional<ParetoFront> pareto;       //!< on the tuning set
+  std::vector<HeldOutPoint> held_out_front;  //!< the same points on the truth
 };
 
 //! Evaluations per controller: its tuning, and each of its Pareto points.
@@ -76,18 +102,30 @@ struct StudyResult {
   Scenario scenario;
   StudyBudget budget;
   std::uint64_t seed = 0;
-  std::vector<std::string> tuning_cases;  //!< the robust set every controller is tuned on
+  //! The robust set every controller is tuned on: the identified model as a reduced truth, with
+  //! its own disturbance realisation, magnitudes and noise seeds (names and descriptions).
+  std::vector<std::pair<std::string, std::string>> tuning_cases;
   std::optional<Yardstick> yardstick;     //!< empty when the gains were read, not tuned
-  MotorIdentification identification;
+  PlantIdentification identification;
   ThirdOrderPlant model;  //!< what the controllers use
-  std::vector<StudyCase> cases;
+  //! The fuzzy term's reach the paper's law needs: D / b0 of the model plus a margin, V.
+  double paper_fuzzy_reach_v = 0.0;
+  std::vector<StudyCase> cases;              //!< the judging cases, nominal first (robustness.hpp)
+  std::vector<StudyCase> monte_carlo_cases;  //!< their scenarios, for the report's ranges
+  MonteCarloRanges monte_carlo_ranges;
   std::vector<ControllerStudy> controllers;
   std::string error_measure = "iae";
   double time_s = 0.0;
 };
 
-//! The controllers of the study, in report order.
-[[nodiscard]] std::vector<ControllerKind> study_controllers();
+//! The controllers of the study, in report order (fuzzy twice: as tuned, and as the paper means it).
+[[nodiscard]] std::vector<std::pair<ControllerKind, std::string>> study_controllers();
+
+//! The study's controller named `name`; std::logic_error when the study has none (a report
+//! that asks for a missing controller is a defect, not a "not supported").
+[[nodiscard]] const ControllerStudy& controller_named(const StudyResult& result, std::string_view name);
+//! The index of the judging case named `name`; std::logic_error when the study has none.
+[[nodiscard]] std::size_t case_named(const StudyResult& result, std::string_view name);
 
 [[nodiscard]] StudyResult run_study(const Scenario& scenario, const StudyOptions& options);
 

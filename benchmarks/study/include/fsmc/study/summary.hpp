@@ -22,6 +22,9 @@ struct RunSummary {
   double energy = 0.0;           //!< V^2 s
   double peak_u = 0.0;           //!< V
   double saturated_fraction = 0.0;
+  double leg_mismatch = 0.0;     //!< mm: how far apart the three legs' end points are, at worst
+  double internal_torque = 0.0;  //!< N m, rms: three actuators pushing against each other
+  double internal_joule = 0.0;   //!< J: the copper loss of that internal torque
 };
 
 [[nodiscard]] RunSummary summarise(const Metrics& metrics);

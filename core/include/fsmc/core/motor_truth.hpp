@@ -1,0 +1,36 @@
+// The `motor` truth: every leg its own full-order servo (FullOrderMotor: current loop, back-EMF,
+// the amplifier's voltage limit, viscous and Coulomb friction), the legs independent, each sample
+// integrated by the error-controlled integrator of ode_sample.hpp. The disturbance reaches the
+// amplifier's input as d / b0_ref volts (sample_input.hpp).
+#pragma once
+
+#include <array>
+
+#include "fsmc/core/servo_motor.hpp"
+#include "fsmc/core/truth.hpp"
+
+namespace fsmc {
+
+class MotorTruth final : public Truth {
+public:
+  //! b0_ref: the high-frequency gain (rad/s^3 per V) the disturbance is scaled by, > 0.
+  MotorTruth(const std::array<ServoMotorParameters, 3>& motors, const std::array<MotorExtras, 3>& extras,
+             double b0_ref, double sample_time_s);
+
+  [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::motor; }
+  //! Each motor at (y, w = i y', I) with the current that gives y'' against the friction at w.
+  void reset(const JointStates& start, const Vec2& start_point_m) override;
+  void advance(const std::array<SampleInput, 3>& inputs) override;
+  [[nodiscard]] JointStates joint_states() const override;
+  [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0 / b0_ref_; }
+  [[nodiscard]] double sample_time_s() const noexcept override { return h_; }
+
+private:
+  std::array<FullOrderMotor, 3> motors_;
+  std::array<Eigen::Vector3d, 3> state_{};  // (y, w, I) of each motor
+  double b0_ref_;
+  double h_;
+  double t_ = 0.0;
+};
+
+}  // namespace fsmc
