@@ -1,6 +1,7 @@
 #include "fit_engine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
@@ -26,6 +27,46 @@ FitProblem::FitProblem(const IoData& data, const ParameterMap& map, double delay
     problem.SetParameterLowerBound(p.data(), static_cast<int>(i), 0.0);
 }
 
+namespace {
+
+// Our tolerances are tight on purpose (a clean record is fitted to ~1e-9); on a cost that is flat
+// along a direction the record cannot see (a pole faster than the sampling shows, an estimated
+// initial state against a slow pole) Levenberg-Marquardt then crawls along the valley for
+// thousands of iterations without changing the fit (the run that did not converge in
+// 2000). When the last 10 iterations lowered the sum of squares by less than a tenth of the noise
+// variance sigma^2 = SSR/(N - m) (an estimated parameter is worth sigma^2 on average), the rest is
+// noise-fitting: stop, as converged (counted over successful steps only). A noise-free record has sigma -> 0, and this never fires.
+constexpr std::size_t stall_window = 10;
+constexpr double worth_of_a_parameter = 0.1;
+constexpr const char* stall_message =
+    "Converged: the last 10 iterations lowered the sum of squares by less than a tenth of the noise variance.";
+
+class StallCallback final : public ceres::IterationCallback {
+public:
+  explicit StallCallback(double degrees_of_freedom) : dof_(degrees_of_freedom) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    // Rejected steps leave the cost as it was while the trust region shrinks: not a stall.
+    if (summary.iteration > 0 && !summary.step_is_successful) return ceres::SOLVER_CONTINUE;
+    costs_[count_++ % (stall_window + 1)] = summary.cost;
+    if (count_ <= stall_window || !(dof_ > 0.0)) return ceres::SOLVER_CONTINUE;
+    const double before = costs_[count_ % (stall_window + 1)];  // stall_window iterations ago
+    const double after = summary.cost;
+    if (after > 0.0 && dof_ * (before - after) / after < worth_of_a_parameter) {
+      stalled = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool stalled = false;
+
+private:
+  double dof_;
+  std::array<double, stall_window + 1> costs_{};
+  std::size_t count_ = 0;
+};
+
+}  // namespace
+
 Fitter::Fitter(const IoData& data, const ParameterMap& map, double scale, const IdentificationOptions& options)
     : data_(data), map_(map), scale_(scale), spread_(0.0), options_(options) {
   const double mean = std::accumulate(data.y.begin(), data.y.end(), 0.0) / static_cast<double>(data.size());
@@ -48,8 +89,11 @@ Fit Fitter::solve(double delay_s, std::vector<double> start, const std::shared_p
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
   so.num_threads = 1;
+  StallCallback stall(static_cast<double>(data_.size()) - static_cast<double>(map_.size()));
+  so.callbacks.push_back(&stall);
   ceres::Solve(so, &fp.problem, &fit.summary);
   fit.cost = fit.summary.final_cost;
+  if (stall.stalled) fit.summary.message = stall_message;
   ++fits;
   iterations += fit.summary.num_successful_steps + fit.summary.num_unsuccessful_steps;
   return fit;

@@ -43,6 +43,16 @@ std::array<double, 3> impulse_l1(const ServoModel& model) {
   return l1;
 }
 
+//! The noise of a record from its second differences: 1.4826 MAD / sqrt(6) (white noise of
+//! variance s^2 gives second differences of variance 6 s^2).
+double measurement_noise(const std::vector<double>& y) {
+  std::vector<double> d;
+  for (std::size_t k = 1; k + 1 < y.size(); ++k) d.push_back(std::abs(y[k + 1] - 2.0 * y[k] + y[k - 1]));
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return 1.4826 * d[d.size() / 2] / std::sqrt(6.0);
+}
+
 }  // namespace
 
 std::vector<std::string> fit_warnings(const IoData& data, const IdentificationResult& r, bool delay_at_limit) {
@@ -68,9 +78,12 @@ std::vector<std::string> fit_warnings(const IoData& data, const IdentificationRe
 
   // The start: at rest before the record (x0 = 0), or an estimated state that rest must allow.
   if (!o.estimate_initial_state) {
+    // At rest the model starts at 0; the record's first sample is judged against the record's own
+    // noise (its second differences, which a smooth response hardly has), not the fit's.
     const double first = data.y.front();
-    const double noise = std::max(r.noise_std_rad, 1e-12);
-    if (std::abs(first) > 5.0 * noise && std::abs(first) > 0.01 * std::max(std::abs(r.fitted_output.back()), 1e-12))
+    double peak = 0.0;
+    for (const double y : data.y) peak = std::max(peak, std::abs(y));
+    if (std::abs(first) > 5.0 * measurement_noise(data.y) && std::abs(first) > 1e-3 * peak)
       w.push_back(speed ? printf_string("The record starts at a speed of %.4g rad/s, which no plant at rest before the "
                                         "record can have (the model starts at 0): estimate the initial state "
                                         "(--initial-state) or cut the record where the plant rests.",
