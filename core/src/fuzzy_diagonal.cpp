@@ -1,5 +1,6 @@
 #include "fsmc/core/fuzzy_diagonal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -63,6 +64,55 @@ MamdaniRuleBase diagonal_rule_base(double spread_alpha) {
   for (std::size_t i = 0; i < centres.size(); ++i)
     rules.push_back({.input_term = i, .output_term = centres.size() - 1 - i});
   return MamdaniRuleBase(std::move(s), std::move(u), std::move(rules));
+}
+
+}  // namespace fsmc::fuzzy
+
+namespace fsmc::fuzzy {
+
+// The closed form. For S in [p, q] = [c_k, c_k+1], k = 3..5, rules k and k + 1 fire with
+// strengths 1 - t and t, t = (S - p) / h, h = q - p; by the mirror symmetry of the terms U(S) is
+// minus the centroid G of output terms k (clipped at 1 - t) and k + 1 (clipped at t). With
+// h_L = p - c_k-1 and h_R = c_k+2 - q (0 for k = 5, where term 6 is cut at the universe), and the
+// moments taken about p, the aggregated set is three pieces:
+//   [c_k-1, p]  term k's rising edge clipped at 1 - t:  A = h_L (1 - t^2) / 2,
+//               M = -h_L^2 (1 - t^3) / 6;
+//   [p, q]      max of the two complementary clipped edges, whose area is h / 2 for every t and
+//               whose moment, though the envelope changes shape at t = 1/2, is one polynomial:
+//               M = h^2 (1 + 3 t^2 - 2 t^3) / 6 (both shapes give it: g(t) + g(1 - t) = 1/2);
+//   [q, c_k+2]  term k+1's falling edge clipped at t:  A = h_R t (2 - t) / 2,
+//               M = h A + h_R^2 t (3 - 3 t + t^2) / 6;
+// so G = p + M(t) / A(t), a cubic over a quadratic, with coefficients fixed per segment.
+DiagonalMap::DiagonalMap(double spread_alpha) : spread_alpha_(spread_alpha) {
+  const std::array<double, 7> c = diagonal_term_centres(spread_alpha);
+  c4_ = c[4];
+  c5_ = c[5];
+  for (std::size_t k = 3; k <= 5; ++k) {
+    const double h = c[k + 1] - c[k];
+    const double l = c[k] - c[k - 1];
+    const double r = k + 2 < c.size() ? c[k + 2] - c[k + 1] : 0.0;
+    segments_[k - 3] = {
+        .p = c[k],
+        .inv_width = 1.0 / h,
+        .area = {(l + h) / 2.0, r, -(l + r) / 2.0},
+        // At k = 3, l = h exactly (the centres are mirrored), so moment[0] = 0 and U(0) = 0.
+        .moment = {(h * h - l * l) / 6.0, h * r + r * r / 2.0, (h * h - h * r - r * r) / 2.0,
+                   (l * l - 2.0 * h * h + r * r) / 6.0},
+    };
+  }
+}
+
+double DiagonalMap::evaluate(double s) const noexcept {
+  if (std::isnan(s)) return 0.0;  // nothing fires: the rule base's default output
+  const double x = std::min(std::abs(s), half_width);
+  // Branch-free choice of the segment: S moves little from one sample to the next, but a sweep
+  // or a chattering S would mispredict a branch at every centre.
+  const Segment& g = segments_[static_cast<std::size_t>(x >= c4_) + static_cast<std::size_t>(x >= c5_)];
+  const double t = (x - g.p) * g.inv_width;
+  const double area = g.area[0] + t * (g.area[1] + t * g.area[2]);
+  const double moment = g.moment[0] + t * (g.moment[1] + t * (g.moment[2] + t * g.moment[3]));
+  // U = -G for S >= 0 and, the map being odd, +G for S < 0.
+  return std::copysign(g.p + moment / area, -s);
 }
 
 }  // namespace fsmc::fuzzy

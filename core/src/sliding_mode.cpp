@@ -1,6 +1,5 @@
 #include "fsmc/core/sliding_mode.hpp"
 
-#include "fsmc/core/fuzzy_diagonal.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
@@ -66,7 +65,7 @@ std::unique_ptr<Controller> BoundaryLayerSmc::clone() const {
 }
 
 FuzzySmc::FuzzySmc(ThirdOrderPlant model, FuzzySmcGains gains)
-    : model_(model), gains_(gains), flc_(fuzzy::diagonal_rule_base(gains.spread_alpha)) {
+    : model_(model), gains_(gains), flc_(gains.spread_alpha) {
   validate(model_, "model");
   validate(gains_);
 }

@@ -189,5 +189,82 @@ TEST(DiagonalRuleBase, RejectsANonPositiveOrUnusableSpread) {
               AllOf(HasSubstr("spread_alpha = 10000"), HasSubstr("coincide")));
 }
 
+// The closed form (DiagonalMap) against the generic exact centroid, an independent
+// implementation (it sorts the breakpoints and integrates the upper envelope piece by piece).
+
+//! The tuner's range of spread_alpha, [1/3, 3], log-spaced (both ends and 1 included), and
+//! values beyond it on both sides.
+std::vector<double> spreads() {
+  std::vector<double> alphas;
+  for (int i = 0; i <= 48; ++i) alphas.push_back(std::pow(3.0, -1.0 + i / 24.0));
+  alphas.front() = 1.0 / 3.0;
+  alphas.back() = 3.0;
+  alphas[24] = 1.0;
+  for (const double beyond : {0.1, 0.2, 5.0, 10.0}) alphas.push_back(beyond);
+  return alphas;
+}
+
+//! S from -3.5 to 3.5 in steps of 1e-4, every centre, and the doubles either side of each.
+std::vector<double> dense_sweep(const std::array<double, 7>& centres) {
+  std::vector<double> s;
+  for (int i = -35000; i <= 35000; ++i) s.push_back(1e-4 * i);
+  for (const double c : centres)
+    for (const double x : {std::nextafter(c, -inf), c, std::nextafter(c, inf)}) s.push_back(x);
+  return s;
+}
+
+TEST(DiagonalMap, EqualsTheGenericExactCentroidOverADenseSweepForEverySpread) {
+  for (const double alpha : spreads()) {
+    const MamdaniRuleBase generic = diagonal_rule_base(alpha);
+    const DiagonalMap closed(alpha);
+    double worst = 0.0;
+    for (const double s : dense_sweep(diagonal_term_centres(alpha)))
+      worst = std::max(worst, std::abs(closed.evaluate(s) - generic.evaluate(s)));
+    EXPECT_LE(worst, 1e-13) << "alpha " << alpha;
+  }
+}
+
+TEST(DiagonalMap, MatchesHandComputedCentroids) {
+  const DiagonalMap map;
+  // The rule base's hand values (see MatchesHandComputedCentroidsBetweenCentres).
+  EXPECT_NEAR(map.evaluate(0.5), -0.5, 1e-15);
+  EXPECT_NEAR(map.evaluate(1.5), -1.5, 1e-15);
+  EXPECT_NEAR(map.evaluate(2.5), -89.0 / 42.0, 1e-15);
+  // On a centre one rule fires: at S = 1 UMS alone, a triangle on [-2, 0] -> -1; at S = 3 UMB's
+  // half triangle on [-3, -2] -> -8/3.
+  EXPECT_NEAR(map.evaluate(1.0), -1.0, 1e-15);
+  EXPECT_NEAR(map.evaluate(3.0), -8.0 / 3.0, 1e-15);
+  EXPECT_EQ(map.evaluate(0.0), 0.0);
+}
+
+TEST(DiagonalMap, IsExactlyOddAndConstantBeyondTheUniverse) {
+  for (const double alpha : {1.0 / 3.0, 1.0, 3.0}) {
+    const DiagonalMap map(alpha);
+    for (const double s : fine_sweep()) ASSERT_EQ(map.evaluate(-s), -map.evaluate(s)) << "S = " << s;
+    for (const double s : {3.0 + 1e-12, 4.0, 1e3, inf}) EXPECT_EQ(map.evaluate(s), map.evaluate(3.0));
+    for (const double s : {-3.0 - 1e-12, -4.0, -1e3, -inf}) EXPECT_EQ(map.evaluate(s), map.evaluate(-3.0));
+  }
+}
+
+TEST(DiagonalMap, ANaNInputGivesTheRuleBasesDefaultOutput) {
+  EXPECT_EQ(DiagonalMap().evaluate(std::nan("")), diagonal_rule_base().evaluate(std::nan("")));
+  EXPECT_EQ(DiagonalMap().evaluate(std::nan("")), 0.0);
+}
+
+TEST(DiagonalMap, KeepsItsSpreadAndRejectsWhatTheTermsReject) {
+  EXPECT_EQ(DiagonalMap(1.7).spread_alpha(), 1.7);
+  for (const double alpha : {0.0, -1.0, std::nan(""), inf, 1e4})
+    EXPECT_THAT(input_error_of([&] { (void)DiagonalMap(alpha); }), HasSubstr("spread_alpha"));
+}
+
+TEST(DiagonalMap, EvaluateAllocatesNothing) {
+  const DiagonalMap map(1.3);
+  double sum = 0.0;
+  const test::AllocationCounter counter;
+  for (int i = -4000; i <= 4000; ++i) sum += map.evaluate(1e-3 * i);
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_NEAR(sum, 0.0, 1e-9);  // odd map over a symmetric sweep
+}
+
 }  // namespace
 }  // namespace fsmc::fuzzy

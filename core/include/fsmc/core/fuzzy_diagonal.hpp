@@ -30,4 +30,35 @@ namespace fsmc::fuzzy {
 //! Throws InputError as diagonal_term_centres() does.
 [[nodiscard]] MamdaniRuleBase diagonal_rule_base(double spread_alpha = 1.0);
 
+//! The same map as diagonal_rule_base(spread_alpha).evaluate(), in closed form: for S between
+//! two neighbouring centres exactly two rules fire, with strengths 1 - t and t, and the centroid
+//! of their two clipped consequents is a ratio of polynomials in t (fuzzy_diagonal.cpp). Agrees
+//! with the generic exact centroid to ~1e-15; exactly odd; a few nanoseconds, no branches the
+//! caller pays for beyond finding the segment. Immutable, so threads may share one.
+class DiagonalMap {
+public:
+  //! Throws InputError as diagonal_term_centres() does.
+  explicit DiagonalMap(double spread_alpha = 1.0);
+
+  //! U(S) on [-3, 3] for S clamped to [-3, 3]; 0 for a NaN S (the rule base's default output).
+  //! Allocation-free.
+  [[nodiscard]] double evaluate(double s) const noexcept;
+
+  [[nodiscard]] double spread_alpha() const noexcept { return spread_alpha_; }
+
+private:
+  //! One segment [p, q] = [c_k, c_k+1], k = 3, 4, 5 (S >= 0): the area A(t) and the moment
+  //! M(t) about p of the aggregated set as polynomials in t = (S - p) / (q - p).
+  struct Segment {
+    double p;
+    double inv_width;                      //!< 1 / (q - p)
+    std::array<double, 3> area;            //!< A(t) = area[0] + area[1] t + area[2] t^2
+    std::array<double, 4> moment;          //!< M(t) = moment[0] + ... + moment[3] t^3
+  };
+  double spread_alpha_;
+  double c4_;  //!< where segment 4 starts
+  double c5_;  //!< where segment 5 starts
+  std::array<Segment, 3> segments_;
+};
+
 }  // namespace fsmc::fuzzy

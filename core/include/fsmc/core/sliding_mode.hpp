@@ -11,7 +11,7 @@
 #pragma once
 
 #include "fsmc/core/controller.hpp"
-#include "fsmc/core/fuzzy_rule_base.hpp"
+#include "fsmc/core/fuzzy_diagonal.hpp"
 
 namespace fsmc {
 
@@ -81,7 +81,7 @@ public:
 private:
   ThirdOrderPlant model_;
   FuzzySmcGains gains_;
-  fuzzy::MamdaniRuleBase flc_;
+  fuzzy::DiagonalMap flc_;  // the diagonal rule base in closed form
 };
 
 //! sgn with sgn(0) = 0, as in the paper's switching term.
