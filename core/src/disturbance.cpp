@@ -1,6 +1,9 @@
 #include "fsmc/core/disturbance.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 #include <string>
@@ -18,6 +21,44 @@ constexpr int max_random_components = 4096;
 //! Uniform in [0, 1) from the top 53 bits: std::uniform_real_distribution is not specified
 //! bit for bit, mt19937_64 is, so this keeps a seed's signal the same on every platform.
 double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
+
+//! Lane count of sample_continuous (Disturbance::sample_lanes).
+constexpr std::size_t lanes = 8;
+
+//! Eight phasors of one term, for eight consecutive samples.
+struct Phasors {
+  std::array<double, lanes> re;
+  std::array<double, lanes> im;
+};
+
+//! sample_continuous's inner loop, for one term over count (a multiple of 8) samples: adds the
+//! phasors' imaginary parts to out and rotates each by (rc, rs), the stride of 8 samples. On
+//! return `z` holds the phasors of the samples after the last. Compiled twice, for AVX2 and
+//! for the baseline, and chosen when the program loads (2x on AVX2 machines); the two do the
+//! same IEEE operations in the same order (no FMA: AVX2 alone does not enable it), so every
+//! machine gets the same bits.
+using Quad = double __attribute__((vector_size(4 * sizeof(double))));  // one AVX2 register, two SSE2
+
+__attribute__((target_clones("avx2", "default"))) void rotate_and_add(double* out, std::size_t count, Phasors& z,
+                                                                      double rc, double rs) {
+  static_assert(lanes == 8);
+  std::array<Quad, 2> re, im;
+  std::memcpy(re.data(), z.re.data(), sizeof re);
+  std::memcpy(im.data(), z.im.data(), sizeof im);
+  for (std::size_t j = 0; j < count; j += lanes) {
+    for (std::size_t q = 0; q < 2; ++q) {
+      Quad o;
+      std::memcpy(&o, out + j + 4 * q, sizeof o);
+      o += im[q];
+      std::memcpy(out + j + 4 * q, &o, sizeof o);
+      const Quad next_re = re[q] * rc - im[q] * rs;
+      im[q] = re[q] * rs + im[q] * rc;
+      re[q] = next_re;
+    }
+  }
+  std::memcpy(z.re.data(), re.data(), sizeof re);
+  std::memcpy(z.im.data(), im.data(), sizeof im);
+}
 
 template <class... F>
 struct Overloaded : F... {
@@ -110,6 +151,65 @@ double Disturbance::continuous(double t) const noexcept {
   double d = offset_;
   for (const Sinusoid& s : sinusoids_) d += s.amplitude * std::sin(s.angular_frequency * t + s.phase);
   return d;
+}
+
+// sample_continuous: for each term a sin(theta_j), theta_j = omega j h + phase, the phasor
+// z_j = exp(i theta_j) is advanced by multiplication. Within a block of K samples starting at j0,
+// lane l (0 <= l < L) starts at z_j0 exp(i omega l h) and steps by exp(i omega L h), so sample
+// j = j0 + l + s L is reached after at most K / L complex multiplications, and the L lanes are
+// independent chains the processor overlaps. z_j0 is cos and sin of fl(fl(omega fl(j0 h)) + phase),
+// the very argument continuous() rounds, the amplitude multiplies them as it multiplies the sine
+// in continuous(), and the terms are added in continuous()'s order, so an
+// anchor's value is continuous()'s bit for bit. (So long as neither is contracted into an FMA:
+// GCC contracts C++ by default where the target has FMA, which the x86-64 baseline and the AVX2
+// clone below do not; a -march=native build may round the two differently at the anchors.)
+// Drift bound (first order in u = 2^-53, |complex product error| <= sqrt(5) u |z||w| without FMA,
+// sin and cos within u of the true value): continuous()'s argument is within
+// A_j = u (3.01 omega |t_j| + |phase|) of theta_j; the phasor after m <= K / L products is within
+// u (3.66 (m + 1) + 2.01 omega |t_j - t_j0|) + A_j0 of exp(i theta_j), the factors' angles being
+// rounded to 2.01 u omega L h and their moduli to sqrt(2) u. So each term differs from
+// continuous()'s by a (A_j0 + A_j + u (3.66 (K/L + 1) + 2.01 omega K h + 3.02)), and the two
+// same-order sums of n terms add 2.01 n u (|offset| + sum a) at most; with sum a <= D,
+// A_j0 <= A_j, this is the bound stated in the header, rounded up.
+void Disturbance::sample_continuous(double step_s, std::span<double> values) const {
+  // Tested before any field name is built: the std::string would be the call's one allocation.
+  if (!std::isfinite(step_s)) detail::fail("sample_continuous.step_s", "a finite number", step_s);
+  constexpr std::size_t K = sample_anchor_period;
+  constexpr std::size_t L = sample_lanes;
+  static_assert(K % L == 0 && L == lanes);
+  // Terms outer, so that every value sums them in continuous()'s order: the offset, then each term.
+  std::fill(values.begin(), values.end(), offset_);
+  double* const out = values.data();
+  const std::size_t n = values.size();
+  for (const Sinusoid& term : sinusoids_) {
+    const double w = term.angular_frequency;
+    const double a = term.amplitude;
+    // exp(i w l h) for the lanes' offsets and exp(i w L h) for their stride, once per term.
+    Phasors lane;
+    for (std::size_t l = 0; l < L; ++l) {
+      const double angle = w * (static_cast<double>(l) * step_s);
+      lane.re[l] = std::cos(angle);
+      lane.im[l] = std::sin(angle);
+    }
+    const double stride = w * (static_cast<double>(L) * step_s);
+    const double rc = std::cos(stride), rs = std::sin(stride);
+    for (std::size_t j0 = 0; j0 < n; j0 += K) {
+      // The phasors carry the amplitude: lane 0's a sin is continuous()'s product, to the bit.
+      const double anchor = w * (static_cast<double>(j0) * step_s) + term.phase;
+      const double c = a * std::cos(anchor), s = a * std::sin(anchor);
+      Phasors z;
+      z.re[0] = c;
+      z.im[0] = s;
+      for (std::size_t l = 1; l < L; ++l) {
+        z.re[l] = c * lane.re[l] - s * lane.im[l];
+        z.im[l] = c * lane.im[l] + s * lane.re[l];
+      }
+      const std::size_t count = std::min(K, n - j0);
+      const std::size_t whole = count - count % L;
+      rotate_and_add(out + j0, whole, z, rc, rs);
+      for (std::size_t l = 0; l < count - whole; ++l) out[j0 + whole + l] += z.im[l];
+    }
+  }
 }
 
 Disturbance Disturbance::paper_default() {

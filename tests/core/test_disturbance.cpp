@@ -11,6 +11,8 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <span>
+#include <vector>
 
 #include "fsmc/core/errors.hpp"
 #include "support/allocation_counter.hpp"
@@ -170,6 +172,83 @@ TEST(Disturbance, EvaluationAllocatesNothing) {
   for (int k = 0; k < 1000; ++k) sum += d(k * 1e-3);
   EXPECT_EQ(counter.allocations(), 0u);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// sample_continuous against continuous(), value by value: the header's drift bound, written
+// with what a caller knows of the signal (n sinusoids, frequencies <= w, phases <= p, D).
+struct SignalSize {
+  double w;  // largest angular frequency, rad/s
+  double p;  // largest |phase|, rad
+  double n;  // sinusoids
+};
+
+double drift_bound(const Disturbance& d, const SignalSize& size, double step, double t) {
+  constexpr double u = 0x1.0p-53;
+  constexpr double k = Disturbance::sample_anchor_period;
+  constexpr double l = Disturbance::sample_lanes;
+  return u * d.bound() *
+         (7.0 * size.w * std::abs(t) + 2.0 * size.p + 3.0 * size.w * k * std::abs(step) + 4.0 * k / l + 8.0 +
+          2.1 * size.n);
+}
+
+//! Largest |sampled - continuous| / bound over the run; also checks the anchors bit for bit.
+double worst_drift(const Disturbance& d, const SignalSize& size, double step, std::size_t count) {
+  std::vector<double> values(count);
+  d.sample_continuous(step, values);
+  double worst = 0.0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j) * step;
+    const double direct = d.continuous(t);
+    if (j % Disturbance::sample_anchor_period == 0) {
+      EXPECT_EQ(values[j], direct) << "anchor j = " << j;
+    }
+    worst = std::max(worst, std::abs(values[j] - direct) / drift_bound(d, size, step, t));
+  }
+  return worst;
+}
+
+TEST(Disturbance, SampledContinuousPartStaysWithinItsDriftBoundOverA600SecondRun) {
+  // The paper's signal at the loop's half sample (0.5 ms) for 600 s: 1.2 million values, the
+  // 1 Hz sinusoid and 32 random terms up to 10 Hz with phases in [0, 2 pi).
+  const Disturbance d = Disturbance::paper_default();
+  const double step = 0.5e-3;
+  const SignalSize size{.w = 2.0 * pi * 10.0, .p = 2.0 * pi, .n = 33};
+  EXPECT_LE(worst_drift(d, size, step, 1'200'001), 1.0);
+  // The bound says something: at 600 s it is ~3e-11 of D, the rounding of omega t itself.
+  EXPECT_LT(drift_bound(d, size, step, 600.0), 1e-10 * d.bound());
+}
+
+TEST(Disturbance, SampledContinuousPartHoldsForFastTermsLongStepsAndAnyLength) {
+  // 512 terms up to 400 Hz sampled at 1 ms (up to 2.5 rad per step), an offset and a step that
+  // the continuous part leaves out, a phase far from [0, 2 pi), a length that ends mid-lane.
+  const Disturbance d({ConstantDisturbance{.value = -40.0}, StepDisturbance{.amplitude = 300.0, .time_s = 0.2},
+                       SinusoidDisturbance{.amplitude = 70.0, .frequency_hz = 3.0, .phase_rad = -25.0},
+                       BandLimitedRandomDisturbance{
+                           .amplitude = 900.0, .max_frequency_hz = 400.0, .seed = 7, .components = 512}});
+  const SignalSize size{.w = 2.0 * pi * 400.0, .p = 25.0, .n = 513};
+  EXPECT_LE(worst_drift(d, size, 1e-3, 20'003), 1.0);
+  EXPECT_LE(worst_drift(d, size, -1e-3, 2'005), 1.0);  // backwards in time: t_j = -j ms
+  EXPECT_LE(worst_drift(d, size, 0.0, 17), 1.0);       // every value is continuous(0)
+}
+
+TEST(Disturbance, SampledContinuousPartOfNothingButAnOffsetIsTheOffset) {
+  const Disturbance d({ConstantDisturbance{.value = 2.5}});
+  std::vector<double> values(1000, 0.0);
+  d.sample_continuous(1e-3, values);
+  for (const double v : values) ASSERT_EQ(v, 2.5);
+  d.sample_continuous(1e-3, std::span<double>());  // nothing to fill
+}
+
+TEST(Disturbance, SampledContinuousPartAllocatesNothingAndRefusesANonFiniteStep) {
+  const Disturbance d = Disturbance::paper_default();
+  std::vector<double> values(5000);
+  {
+    test::AllocationCounter counter;
+    d.sample_continuous(1e-3, values);
+    EXPECT_EQ(counter.allocations(), 0u);
+  }
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    EXPECT_THAT(input_error_of([&] { d.sample_continuous(bad, values); }), HasSubstr("step_s"));
 }
 
 TEST(Disturbance, ValidationNamesTheComponentAndTheField) {

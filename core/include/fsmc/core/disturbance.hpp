@@ -7,7 +7,9 @@
 // evaluating d(t) in the simulation loop is a short allocation-free sum.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -68,6 +70,21 @@ public:
   [[nodiscard]] double operator()(double t) const noexcept;
   //! The continuous part of d(t): everything but the steps, smooth in t. Allocation-free.
   [[nodiscard]] double continuous(double t) const noexcept;
+  //! values[j] = continuous(j step_s), j = 0..values.size()-1, without a sine per term per value
+  //! (the paper's 33 terms: ~13 ns a value on AVX2, ~25 ns on the baseline, against ~340 ns for
+  //! continuous()): each term's phasor is rotated by exp(i omega step_s) from one
+  //! sample to the next (sample_lanes interleaved phasors, so that the rotations do not wait on
+  //! each other) and re-anchored on sin and cos of continuous()'s own argument every
+  //! sample_anchor_period samples, which bounds the rounding drift. At an anchor (j a multiple of
+  //! the period) the value is continuous()'s to the bit; elsewhere, with n sinusoids of angular
+  //! frequencies <= w and phases |phase| <= p, K the period, L the lanes, u = 2^-53, D = bound():
+  //!   |values[j] - continuous(t_j)| <= u D (7 w |t_j| + 2 p + 3 w K |step_s| + 4 K / L + 8 + 2.1 n),
+  //! dominated by the rounding continuous() itself makes in its argument omega t + phase (proof
+  //! in disturbance.cpp; checked over a 600 s run in the tests). Throws InputError unless step_s
+  //! is finite. Allocation-free.
+  void sample_continuous(double step_s, std::span<double> values) const;
+  static constexpr std::size_t sample_anchor_period = 1024;
+  static constexpr std::size_t sample_lanes = 8;
   //! The steps, in the order of the components; d(t) = continuous(t) + the steps with time_s <= t.
   [[nodiscard]] const std::vector<Step>& steps() const noexcept { return steps_; }
   //! \f$ D = \sum_k \bar d_k \f$, the sum of the components' bounds, so \f$ |d(t)| \le D \f$ for all t.
