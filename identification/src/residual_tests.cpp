@@ -1,5 +1,6 @@
 #include "fsmc/identification/residual_tests.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -72,19 +73,34 @@ ResidualTests test_residuals(std::span<const double> residuals, std::span<const 
 
   CorrelationTest& x = out.independence;
   x.first_lag = 0;
-  // P = sum_{k=-M..M} r_e(k) r_u(k): the variance of sqrt(N) r_eu for independent e and u.
-  double p = 1.0;
-  for (std::size_t k = 1; k <= m; ++k)
-    p += 2.0 * correlation(e, e, static_cast<long>(k), ee) * correlation(u, u, static_cast<long>(k), uu);
-  p = std::max(p, 1e-3);
+  // For e independent of u, sqrt(N) (r_eu(0), .., r_eu(M)) is ~N(0, R) with
+  // R_ij = sum_k r_e(k) r_u(k + i - j) (Ljung 16.6): its diagonal P gives each lag's band, and the
+  // portmanteau is N r^T R^-1 r (the lags of a coloured input are correlated; summing r^2 alone
+  // would reject independent residuals several times too often).
+  const long big_m = static_cast<long>(m);
+  std::vector<double> re(2 * m + 1), ru(4 * m + 1);
+  for (long k = -big_m; k <= big_m; ++k) re[static_cast<std::size_t>(k + big_m)] = correlation(e, e, k, ee);
+  for (long k = -2 * big_m; k <= 2 * big_m; ++k) ru[static_cast<std::size_t>(k + 2 * big_m)] = correlation(u, u, k, uu);
+  const auto size = static_cast<Eigen::Index>(m + 1);
+  Eigen::MatrixXd r_matrix(size, size);
+  for (Eigen::Index i = 0; i < size; ++i)
+    for (Eigen::Index j = 0; j < size; ++j) {
+      double sum = 0.0;
+      for (long k = -big_m; k <= big_m; ++k)
+        sum += re[static_cast<std::size_t>(k + big_m)] * ru[static_cast<std::size_t>(k + i - j + 2 * big_m)];
+      r_matrix(i, j) = sum;
+    }
+  const double p = std::max(r_matrix(0, 0), 1e-3);
   x.band = band_z * std::sqrt(p / dn);
   const double norm = std::sqrt(ee * uu);
+  Eigen::VectorXd r(size);
   for (std::size_t tau = 0; tau <= m; ++tau) {
-    const double r = correlation(e, u, static_cast<long>(tau), norm);
-    x.values.push_back(r);
-    x.statistic += r * r;
+    r(static_cast<Eigen::Index>(tau)) = correlation(e, u, static_cast<long>(tau), norm);
+    x.values.push_back(r(static_cast<Eigen::Index>(tau)));
   }
-  x.statistic *= dn / p;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(r_matrix);
+  x.statistic = ldlt.info() == Eigen::Success ? dn * r.dot(ldlt.solve(r)) : dn * r.squaredNorm() / p;
+  if (!std::isfinite(x.statistic)) x.statistic = dn * r.squaredNorm() / p;
   x.threshold = chi_square_99(static_cast<double>(m + 1));
   mark(x);
   return out;

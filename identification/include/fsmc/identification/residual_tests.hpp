@@ -4,9 +4,10 @@
 //                 sqrt(N) r_e(tau) is ~N(0, 1): the 99 % band is +-2.576/sqrt(N), and the Ljung-Box
 //                 statistic Q = N (N + 2) sum r_e(tau)^2 / (N - tau) is ~chi^2(M).
 //   independence: r_eu(tau) = sum_k e_k u_k-tau / sqrt(sum e^2 sum u^2), tau = 0..M (the input
-//                 leading the residual). When e is independent of past inputs, sqrt(N) r_eu(tau)
-//                 is ~N(0, P), P = sum_{k=-M..M} r_e(k) r_u(k) (both autocorrelations, so that a
-//                 coloured input and coloured noise get an honest band), and N sum r_eu^2 / P is
+//                 leading the residual). When e is independent of past inputs, the vector
+//                 sqrt(N) r_eu is ~N(0, R), R_ij = sum_{k=-M..M} r_e(k) r_u(k + i - j) (both
+//                 autocorrelations, so that a coloured input and coloured noise get an honest
+//                 band): each lag's band is +-2.576 sqrt(R_ii / N), and N r_eu^T R^-1 r_eu is
 //                 ~chi^2(M + 1).
 // Coloured residuals with independent ones mean coloured noise (the fit is still consistent and
 // the standard errors account for it, identify.hpp); residuals that correlate with past inputs

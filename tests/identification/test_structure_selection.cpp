@@ -1,0 +1,93 @@
+// --structure auto and --validate: a record of each structure picks that structure, validation
+// fits follow the truth on records the fit never saw (with their own initial state), and the
+// table lists every candidate.
+#include "fsmc/identification/structure_selection.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsmc/identification/experiment_design.hpp"
+#include "fsmc/identification/validation.hpp"
+#include "identification_fixture.hpp"
+
+namespace fsmc {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<double> times(std::size_t n, double h) {
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) * h;
+  return t;
+}
+
+IoData record_of(const ServoModel& model, std::size_t n, double h, std::uint64_t seed, double noise,
+                 const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero()) {
+  std::vector<double> u = make_input({.kind = InputKind::prbs, .clock_period_s = 10 * h, .seed = seed}, n, h);
+  for (std::size_t k = 0; k < n; ++k) u[k] *= 1.0 + 0.5 * static_cast<double>((k / 300) % 3);  // three levels
+  std::vector<double> y = simulate_servo(model, times(n, h), u, OutputKind::angle, x0);
+  std::vector<double> moved = y;  // the noise is a fraction of the motion, not of the starting angle
+  for (double& v : moved) v -= x0(0);
+  add_noise(y, noise * test::peak(moved), seed + 100);
+  return {.t = times(n, h), .u = std::move(u), .y = std::move(y)};
+}
+
+TEST(Validation, AFitPredictsAnotherRecordFromItsOwnInitialState) {
+  const ServoModel truth = servo_model_of(test::paper_plant());
+  const IoData estimation = record_of(truth, 2000, 1e-3, 1, 0.001);
+  // A record cut out of a longer run: moving at the first sample.
+  const IoData other = record_of(truth, 1500, 1e-3, 2, 0.001, Eigen::Vector3d(0.3, 0.01, -0.5));
+  const IdentificationResult fit = identify_third_order(estimation);
+  const ValidationResult v = validate_fit(fit, other, "other.csv");
+  EXPECT_GT(v.fit_percent, 99.0);
+  EXPECT_NEAR(v.initial_state(0), 0.3, 1e-3);
+  // (y'(0) moves y by only y'(0) a2/a1 ~ 4e-5 rad here, about the noise: not held to a tolerance.)
+  EXPECT_EQ(v.name, "other.csv");
+  EXPECT_EQ(v.fitted_output.size(), other.size());
+  EXPECT_TRUE(v.residual_tests.independence.passed());
+  // A wrong model predicts it worse.
+  IdentificationResult wrong = fit;
+  wrong.model.b0 *= 0.7;
+  EXPECT_LT(validate_fit(wrong, other).fit_percent, v.fit_percent - 5.0);
+}
+
+TEST(StructureSelection, EachStructuresRecordPicksThatStructure) {
+  struct Case {
+    ServoModel truth;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0}, "first"},
+      {servo_model_of(test::paper_plant()), "third"},
+      {{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0, .dead_zone_v = 0.3}, "first + dead zone"},
+  };
+  for (const Case& c : cases) {
+    const double h = c.truth.order == ModelOrder::first ? 2e-3 : 1e-3;
+    const IoData data = record_of(c.truth, 2000, h, 3, 0.002);
+    const StructureSelection s = select_structure(data, {});
+    EXPECT_EQ(s.candidates.size(), 12u);
+    EXPECT_EQ(s.best().name, c.expected) << s.table();
+    EXPECT_THAT(s.reason, HasSubstr("lowest BIC"));
+  }
+}
+
+TEST(StructureSelection, ValidationRecordsDecideAndTheTableListsEveryCandidate) {
+  const ServoModel truth{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0};
+  const IoData data = record_of(truth, 2000, 2e-3, 4, 0.002);
+  const std::vector<IoData> validation = {record_of(truth, 1500, 2e-3, 5, 0.002), record_of(truth, 1500, 2e-3, 6, 0.002)};
+  const std::vector<std::string> names = {"b.csv", "c.csv"};
+  const StructureSelection s = select_structure(data, {}, validation, names);
+  EXPECT_EQ(s.best().name, "first") << s.table();
+  ASSERT_EQ(s.best().validation.size(), 2u);
+  EXPECT_EQ(s.best().validation[1].name, "c.csv");
+  EXPECT_GT(s.best().mean_validation_fit_percent, 99.0);
+  EXPECT_THAT(s.reason, HasSubstr("validation fit"));
+  const std::string table = s.table();
+  for (const char* name : {"first", "second", "third + delay + dead zone", "valid. %", "chosen (*): first"})
+    EXPECT_THAT(table, HasSubstr(name));
+}
+
+}  // namespace
+}  // namespace fsmc
