@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "run_limits.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/study/study.hpp"
@@ -29,6 +30,7 @@ struct BenchmarkArguments {
 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
+  check_run_size(scenario, args.scenario, 1);  // per run; the nominal runs' traces are written
   // <dir>/<controller>.yaml must hold that controller (the study would label the scenario's
   // gains "file" otherwise); checked here, before the study, at once.
   if (!args.gains_dir.empty())
@@ -72,6 +74,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
       ->check(CLI::Range(0, 1'000'000'000));
   command->add_flag("--quiet", args->quiet, "No progress, no summary");
+  command->footer(limits_footer);
   command->callback([args] { run_benchmark(*args); });
 }
 

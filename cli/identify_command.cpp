@@ -20,6 +20,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "run_limits.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/identification/experiment_design.hpp"
@@ -86,6 +87,7 @@ ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_
                       .a0 = parse_a0_mode(a.a0, "--a0"),
                       .estimate_initial_state = a.initial_state};
   plan.duration_s = a.duration_s > 0.0 ? a.duration_s : plan.input.kind == InputKind::step ? 1.0 : 2.0;
+  check_experiment_size(plan.rest_s + plan.duration_s, plan.sample_time_s, "--duration-s, --sample-rate-hz");
   plan.noise_fraction_of_peak = 0.01 * (a.noise_percent >= 0.0 ? a.noise_percent : default_noise_percent);
   if (a.noise_rad >= 0.0) plan.noise_std_rad = a.noise_rad;
   validate(plan, "experiment");
@@ -398,6 +400,7 @@ void add_identify_command(CLI::App& app) {
       ->check(finite_in(0.0, 1e6));
   c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str()->check(seed_value());
   c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str()->check(seed_value());
+  c->footer(limits_footer);
   c->callback([a, c] {
     const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
     if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");

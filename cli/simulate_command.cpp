@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "run_limits.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "fsmc/io/output_folder.hpp"
@@ -48,10 +49,16 @@ void run_simulate(const SimulateArguments& args) {
   Scenario scenario = io::load_scenario(args.scenario);
   if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, *kind);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
+  check_run_size(scenario, args.scenario, args.trace_every);
   // Checked and locked before the run, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant};
   io::OutputFolder output(args.out, inputs);
 
+  // A run of more than about two seconds says what it is doing (the loop itself reports nothing).
+  const bool long_run = !args.quiet && samples_of(scenario) > 2e5;
+  if (long_run)
+    std::fprintf(stderr, "simulate: %.0f samples of three legs (%.4g s at %.4g s)...\n", samples_of(scenario),
+                 scenario.motion.total_time_s(), scenario.simulation.sample_time_s);
   const RunResult result = [&] {
     try {
       return run(scenario, *kind);
@@ -66,6 +73,7 @@ void run_simulate(const SimulateArguments& args) {
   metrics["sample_time_s"] = scenario.simulation.sample_time_s;
   metrics["duration_s"] = result.trace.time_s.back();
 
+  if (long_run) std::fprintf(stderr, "simulate: writing trace.csv...\n");
   output.write("trace.csv", io::trace_to_csv(result.trace, args.trace_every));
   output.write("metrics.json", metrics.dump(2) + "\n");
   output.publish();
@@ -91,6 +99,7 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000'000}));
   command->add_flag("--quiet", args->quiet, "Print nothing on success");
+  command->footer(limits_footer);
   command->callback([args] { run_simulate(*args); });
 }
 

@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "run_limits.hpp"
 #include "pareto_figure.hpp"
 #include "tuning_json.hpp"
 #include "fsmc/core/errors.hpp"
@@ -191,6 +192,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   s.scenario = io::load_scenario(a.scenario);
   if (!a.gains.empty()) io::load_gains(a.gains, s.scenario.gains, s.kind);
   if (!a.plant.empty()) s.scenario.plant = io::load_plant(a.plant);
+  check_run_size(s.scenario, a.scenario, 0);  // per evaluation (no trace is written)
   if (a.robust)
     s.cases = robust_cases(s.scenario);
   else
@@ -323,6 +325,7 @@ void add_tune_command(CLI::App& app) {
   c->add_option("--pareto-weights", a->pareto_weights, "Chatter weights swept, LOWEST:HIGHEST (log grid)")->capture_default_str();
   c->add_option("--out", a->out, "Output folder")->required();
   c->add_flag("--quiet", a->quiet, "No progress on stderr and no report on stdout");
+  c->footer(limits_footer);
   c->callback([a, c] { run_tune(*a, *c); });
 }
 

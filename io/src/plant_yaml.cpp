@@ -144,6 +144,6 @@ MotorModel parse_motor(const std::string& yaml_text, const std::string& source_n
   return model;
 }
 
-MotorModel load_motor(const std::string& file) { return parse_motor(read_text_file(file), file); }
+MotorModel load_motor(const std::string& file) { return parse_motor(read_text_file(file, max_yaml_file_bytes), file); }
 
 }  // namespace fsmc::io

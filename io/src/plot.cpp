@@ -91,10 +91,11 @@ int run_gnuplot(const fs::path& script, const fs::path& errors) {
   return status;
 }
 
-void write_series(const PlotSeries& series, const fs::path& file) {
-  if (series.x.size() != series.y.size())
-    throw std::invalid_argument("plot: series '" + series.title + "' has " + std::to_string(series.x.size()) +
-                                " x values but " + std::to_string(series.y.size()) + " y values");
+void write_series(const PlotSeries& all, const fs::path& file) {
+  if (all.x.size() != all.y.size())
+    throw std::invalid_argument("plot: series '" + all.title + "' has " + std::to_string(all.x.size()) +
+                                " x values but " + std::to_string(all.y.size()) + " y values");
+  const PlotSeries series = decimated(all);
   std::ofstream out(file);
   for (std::size_t i = 0; i < series.x.size(); ++i) {
     // A non-finite value is a gap in the curve, not an error.
@@ -159,6 +160,40 @@ void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel
 }
 
 }  // namespace
+
+PlotSeries decimated(const PlotSeries& series, std::size_t max_points) {
+  const std::size_t n = std::min(series.x.size(), series.y.size());
+  if (n <= max_points || max_points < 3) return series;
+  PlotSeries out = series;
+  out.x.clear();
+  out.y.clear();
+  const std::size_t buckets = max_points / 3;  // lowest, highest, and a gap where one is needed
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t first = b * n / buckets, last = (b + 1) * n / buckets;
+    std::size_t low = last, high = last;
+    bool gap = false;
+    for (std::size_t i = first; i < last; ++i) {
+      if (!std::isfinite(series.x[i]) || !std::isfinite(series.y[i])) {
+        gap = true;
+        continue;
+      }
+      if (low == last || series.y[i] < series.y[low]) low = i;
+      if (high == last || series.y[i] > series.y[high]) high = i;
+    }
+    if (low != last) {
+      for (const std::size_t i : {std::min(low, high), std::max(low, high)}) {
+        out.x.push_back(series.x[i]);
+        out.y.push_back(series.y[i]);
+        if (low == high) break;
+      }
+    }
+    if (gap) {
+      out.x.push_back(std::nan(""));
+      out.y.push_back(std::nan(""));
+    }
+  }
+  return out;
+}
 
 bool gnuplot_available() {
   const char* path = std::getenv("PATH");

@@ -290,7 +290,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   return scenario;
 }
 
-Scenario load_scenario(const std::string& file) { return parse_scenario(read_text_file(file), file); }
+Scenario load_scenario(const std::string& file) {
+  return parse_scenario(read_text_file(file, max_yaml_file_bytes), file);
+}
 
 void load_gains(const std::string& file, ControllerGains& gains, std::optional<ControllerKind> used_for) {
   with_source(file, [&] {

@@ -116,7 +116,9 @@ YamlSection YamlSection::parse(const std::string& text, const std::string& sourc
   return parse_root(text, source_name, [&](const YAML::Node& root) { return YamlSection(root, "", source); });
 }
 
-YamlSection YamlSection::load_file(const std::string& file) { return parse(read_text_file(file), file); }
+YamlSection YamlSection::load_file(const std::string& file) {
+  return parse(read_text_file(file, max_yaml_file_bytes), file);
+}
 
 std::string YamlSection::key_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;

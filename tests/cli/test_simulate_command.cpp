@@ -80,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"c0_not_positive", {{"surface: {c0: 10000, c1: 200}", "surface: {c0: 0, c1: 200}"}},
                  R"(controllers\.classic\.surface\.c0: expected a finite number > 0, got 0)"},
         BadInput{"diverges", {{"    k: 0.2\n    epsilon: 0.1", "    k: 5\n    epsilon: 0.1"}, {"u_max_v: 10 ", "u_max_v: .inf "}},
-                 R"(leg 1 diverged at t = [0-9.]+ s)"},
+                 R"(leg 1(:| diverged) .*at t = [0-9.]+ s)"},  // the mechanism truth loses the end point's reach
         BadInput{"malformed", {{"motion:\n", "motion: [\n"}}, R"(malformed YAML)"},
         // Issue 11, finding 6: repeated keys (first won), a second document (ignored), invalid
         // UTF-8 in name: (a raw json exception after the whole run).

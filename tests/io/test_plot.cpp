@@ -81,6 +81,41 @@ TEST(RenderPng, ABackquoteInATitleOrALabelRunsNothing) {
   EXPECT_FALSE(fs::exists(witness));
 }
 
+// Issue 11, finding 4: `identify --plot` on 10^6 rows spent 7 minutes in gnuplot.
+TEST(Decimated, AMillionPointsBecomeTheirEnvelopeWithinTheBudget) {
+  PlotSeries wave{.title = "wave"};
+  const std::size_t n = 1'000'000;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 1e-5 * static_cast<double>(i);
+    wave.x.push_back(t);
+    wave.y.push_back(std::sin(40.0 * t) + (i == 777'777 ? 5.0 : 0.0) + (i == 123'456 ? NAN : 0.0));
+  }
+  const PlotSeries few = decimated(wave, 20'000);
+  ASSERT_LE(few.x.size(), 20'000u);
+  ASSERT_EQ(few.x.size(), few.y.size());
+  double top = -1e9, bottom = 1e9;
+  std::size_t gaps = 0;
+  for (std::size_t i = 0; i < few.x.size(); ++i) {
+    if (std::isnan(few.y[i])) {
+      ++gaps;
+      continue;
+    }
+    top = std::max(top, few.y[i]);
+    bottom = std::min(bottom, few.y[i]);
+    if (i > 0 && !std::isnan(few.x[i - 1])) {
+      EXPECT_LT(few.x[i - 1], few.x[i]) << "in time order";
+    }
+  }
+  EXPECT_EQ(top, wave.y[777'777]) << "a one-sample spike survives";
+  double lowest = 1e9;
+  for (const double y : wave.y)
+    if (!std::isnan(y)) lowest = std::min(lowest, y);
+  EXPECT_EQ(bottom, lowest) << "the lowest sample survives";
+  EXPECT_EQ(gaps, 1u) << "the NaN is a gap";
+  const PlotSeries small = decimated(few, 20'000);
+  EXPECT_EQ(small.x.size(), few.x.size()) << "within the budget, as it is";
+}
+
 TEST(GnuplotAvailable, LooksForAnExecutableOnThePathItself) {
   const test::ScratchFolder dir("plot-path");
   fs::create_directories(dir / "bin");

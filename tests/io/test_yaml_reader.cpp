@@ -13,6 +13,7 @@ namespace {
 using test::input_error_of;
 
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 const char* const kText =
     "name: demo\n"          // line 1
@@ -116,8 +117,8 @@ TEST(YamlSection, MalformedYamlNamesTheLine) {
               HasSubstr("malformed YAML"));
   EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("- 1\n- 2\n", "list.yaml"); }),
             "list.yaml: expected a YAML mapping at the top level");
-  EXPECT_EQ(input_error_of([] { (void)YamlSection::load_file("/nonexistent/file.yaml"); }),
-            "/nonexistent/file.yaml: cannot open the file");
+  EXPECT_THAT(input_error_of([] { (void)YamlSection::load_file("/nonexistent/file.yaml"); }),
+              StartsWith("/nonexistent/file.yaml: cannot open the file"));
 }
 
 }  // namespace

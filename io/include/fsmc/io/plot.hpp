@@ -9,6 +9,7 @@
 // std::runtime_error with gnuplot's own message.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -49,6 +50,16 @@ struct Figure {
   int width_px = 1200;
   int height_px = 800;
 };
+
+//! A series drawn with more points than this is decimated(): gnuplot spent 7 minutes on a
+//! million-row record, which 1200 pixels cannot show anyway.
+inline constexpr std::size_t max_plotted_points = 20'000;
+
+//! At most `max_points` points that draw like `series` at a figure's resolution: the samples are
+//! split into consecutive buckets, each drawn by its lowest and its highest point in the order
+//! they come (the envelope a line of a million points fills); a bucket with a non-finite value
+//! ends with a gap. A series of at most `max_points` is returned as it is.
+[[nodiscard]] PlotSeries decimated(const PlotSeries& series, std::size_t max_points = max_plotted_points);
 
 //! Renders `figure` to `png`, replaced atomically (io::replace_files). Throws std::runtime_error on failure.
 void render_png(const Figure& figure, const std::filesystem::path& png);
