@@ -6,6 +6,7 @@
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace fsmc {
@@ -116,9 +117,15 @@ std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
 
 RunResult run(const Scenario& scenario, ControllerKind kind) {
   validate(scenario);
+  return run(scenario, kind,
+             sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s));
+}
+
+RunResult run(const Scenario& scenario, ControllerKind kind, const ReferenceTable& references) {
+  validate(scenario);
+  if (std::abs(references.sample_time_s - scenario.simulation.sample_time_s) > 1e-12 * references.sample_time_s)
+    throw InputError("run: the references are sampled at another period than simulation.sample_time_s");
   const ParallelRobot robot(scenario.geometry);
-  const ReferenceTable references =
-      sample_references(robot, scenario.motion, scenario.simulation.sample_time_s);
   const auto controller = make_controller(kind, scenario);
   SimulationOptions options = scenario.simulation;
   // The observer knows what the controllers know.

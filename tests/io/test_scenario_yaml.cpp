@@ -141,5 +141,43 @@ TEST(ParseScenario, AnOptionalControllerModelIsRead) {
   EXPECT_DOUBLE_EQ(s.plant.b0, Scenario::paper().plant.b0);
 }
 
+TEST(ParseScenario, TheTruthSectionNamesTheSimulatedRobot) {
+  // paper.yaml runs the study on the mechanism; a scenario built in code (Scenario::paper()) is
+  // the reduced plant unless it says otherwise.
+  const Scenario file = load_scenario(kPaper);
+  EXPECT_EQ(file.truth.kind, TruthKind::mechanism);
+  EXPECT_EQ(Scenario::paper().truth.kind, TruthKind::reduced);
+  EXPECT_DOUBLE_EQ(file.truth.extras[2].coulomb_friction, 0.1);
+  EXPECT_FALSE(file.truth.extras[0].voltage_limit_v.has_value());  // .inf: no limit
+  EXPECT_DOUBLE_EQ(file.truth.mechanism.end_effector_mass_kg, 1.0);
+  EXPECT_DOUBLE_EQ(file.truth.encoder_counts_per_rev, 131072.0);
+
+  std::string text = read_text_file(kPaper);
+  const std::string kind = "kind: mechanism";
+  std::string motor = text;
+  motor.replace(motor.find(kind), kind.size(), "kind: motor");
+  EXPECT_EQ(parse_scenario(motor, "m.yaml").truth.kind, TruthKind::motor);
+  std::string rigid = text;
+  rigid.replace(rigid.find(kind), kind.size(), "kind: rigid");
+  const std::string message = input_error_of([&] { (void)parse_scenario(rigid, "r.yaml"); });
+  EXPECT_THAT(message, HasSubstr("r.yaml:"));
+  EXPECT_THAT(message, HasSubstr("truth.kind"));
+  EXPECT_THAT(message, HasSubstr("expected reduced, motor or mechanism, got 'rigid'"));
+  std::string limited = text;
+  const std::string limit = "voltage_limit_v: .inf";
+  limited.replace(limited.find(limit), limit.size(), "voltage_limit_v: 48");
+  EXPECT_DOUBLE_EQ(*parse_scenario(limited, "l.yaml").truth.extras[1].voltage_limit_v, 48.0);
+  std::string negative = text;
+  negative.replace(negative.find("coulomb: 0.1"), 12, "coulomb: -1");
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(negative, "n.yaml"); }), HasSubstr("truth.friction.coulomb"));
+}
+
+TEST(ParseScenario, ADelayInSamplesIsRead) {
+  std::string text = read_text_file(kPaper);
+  const std::string limit = "divergence_limit_rad: 10";
+  text.replace(text.find(limit), limit.size(), limit + "\n  delay_samples: 2");
+  EXPECT_EQ(parse_scenario(text, "d.yaml").simulation.delay_samples, 2);
+}
+
 }  // namespace
 }  // namespace fsmc::io

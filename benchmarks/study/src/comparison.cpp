@@ -55,8 +55,10 @@ HeldOutFront held_out_front(const ControllerStudy& controller) {
 
 std::optional<double> iae_at(const HeldOutFront& front, double chattering) {
   const std::vector<double>& c = front.chattering;
-  if (c.empty() || chattering < c.front() || chattering > c.back()) return std::nullopt;
-  if (c.size() == 1) return front.iae.front();
+  constexpr double widening = 1.1;
+  if (c.empty() || chattering < c.front() / widening || chattering > c.back() * widening) return std::nullopt;
+  if (chattering <= c.front()) return front.iae.front();
+  if (chattering >= c.back()) return front.iae.back();
   const auto upper = static_cast<std::size_t>(std::upper_bound(c.begin(), c.end(), chattering) - c.begin());
   const std::size_t hi = std::min(upper, c.size() - 1);
   const std::size_t lo = hi - 1;
@@ -65,45 +67,62 @@ std::optional<double> iae_at(const HeldOutFront& front, double chattering) {
   return std::exp(std::log(front.iae[lo]) + s * (std::log(front.iae[hi]) - std::log(front.iae[lo])));
 }
 
-MatchedComparison matched_comparison(const StudyResult& result, std::size_t levels) {
+namespace {
+
+//! How many of `b`'s points some point of `a` dominates.
+std::size_t dominated(const HeldOutFront& a, const HeldOutFront& b) {
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < b.chattering.size(); ++j)
+    for (std::size_t i = 0; i < a.chattering.size(); ++i) {
+      const bool no_worse = a.chattering[i] <= b.chattering[j] && a.iae[i] <= b.iae[j];
+      const bool better = a.chattering[i] < b.chattering[j] || a.iae[i] < b.iae[j];
+      if (no_worse && better) {
+        ++count;
+        break;
+      }
+    }
+  return count;
+}
+
+}  // namespace
+
+MatchedComparison matched_comparison(const StudyResult& result) {
   std::vector<HeldOutFront> fronts;
-  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  std::vector<double> levels;
   for (const ControllerStudy& c : result.controllers) {
     fronts.push_back(held_out_front(c));
-    if (!fronts.back().chattering.empty()) {
-      lo = std::min(lo, fronts.back().chattering.front());
-      hi = std::max(hi, fronts.back().chattering.back());
-    }
+    levels.insert(levels.end(), fronts.back().chattering.begin(), fronts.back().chattering.end());
   }
+  std::sort(levels.begin(), levels.end());
+  // Points within 2 % of each other are one level.
+  std::vector<double> distinct;
+  for (double c : levels)
+    if (distinct.empty() || c > 1.02 * distinct.back()) distinct.push_back(c);
   MatchedComparison out;
-  if (!(hi > 0.0) || levels < 2) return out;
   const HeldOutFront* fuzzy = nullptr;
   const HeldOutFront* boundary = nullptr;
   for (const HeldOutFront& f : fronts) {
     if (f.controller == "fuzzy") fuzzy = &f;
     if (f.controller == "boundary") boundary = &f;
   }
-  for (std::size_t k = 0; k < levels; ++k) {
-    const double c = std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * static_cast<double>(k) /
-                                                 static_cast<double>(levels - 1));
+  for (double c : distinct) {
     MatchedLevel level{.chattering = c};
     for (const HeldOutFront& f : fronts)
       if (const auto iae = iae_at(f, c)) level.iae.emplace_back(f.controller, *iae);
+    if (fuzzy && boundary) {
+      const auto a = iae_at(*fuzzy, c), b = iae_at(*boundary, c);
+      if (a && b) {
+        ++out.shared_levels;
+        if (*a < *b) out.fuzzy_better_than_boundary.push_back(c);
+      }
+    }
     out.levels.push_back(std::move(level));
   }
-  // Dominance is read on the two fronts' shared range, sampled as finely as the levels.
-  if (fuzzy && boundary && !fuzzy->chattering.empty() && !boundary->chattering.empty()) {
-    const double from = std::max(fuzzy->chattering.front(), boundary->chattering.front());
-    const double to = std::min(fuzzy->chattering.back(), boundary->chattering.back());
-    if (from <= to)
-      for (std::size_t k = 0; k < levels; ++k) {
-        const double c = levels == 1 || from == to
-                             ? from
-                             : std::exp(std::log(from) + (std::log(to) - std::log(from)) * static_cast<double>(k) /
-                                                             static_cast<double>(levels - 1));
-        ++out.shared_levels;
-        if (*iae_at(*fuzzy, c) < *iae_at(*boundary, c)) out.fuzzy_better_than_boundary.push_back(c);
-      }
+  if (fuzzy && boundary) {
+    out.fuzzy_points = fuzzy->chattering.size();
+    out.boundary_points = boundary->chattering.size();
+    out.boundary_points_dominated_by_fuzzy = dominated(*fuzzy, *boundary);
+    out.fuzzy_points_dominated_by_boundary = dominated(*boundary, *fuzzy);
   }
   return out;
 }

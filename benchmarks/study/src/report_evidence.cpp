@@ -102,7 +102,7 @@ void matched_section(std::ostringstream& md, const StudyResult& r) {
   if (matched.levels.empty()) return;
   md << "## 6. At matched chattering\n\nEach law's Pareto points (tuned on the model at " << r.budget.pareto_points
      << " chatter weights) judged on the nominal truth: the iae (rad s) each front reaches at the same chattering, "
-        "interpolated in log-log between its points; '-' where a front does not reach that level.\n\n";
+        "interpolated in log-log between its points (each row is the chattering of some law's point); '-' where a front does not reach that level.\n\n";
   std::vector<std::string> columns = {"chattering (V/s)"};
   for (const ControllerStudy& c : r.controllers) columns.push_back(c.name);
   md << table_head(columns);
@@ -116,10 +116,11 @@ void matched_section(std::ostringstream& md, const StudyResult& r) {
     }
     md << "\n";
   }
-  md << "\nFuzzy SMC against the boundary layer on their shared range: fuzzy is better at "
-     << matched.fuzzy_better_than_boundary.size() << " of " << matched.shared_levels << " levels"
-     << (matched.fuzzy_better_than_boundary.empty() ? ", so it dominates the boundary layer nowhere on the front" : "")
-     << ".\n\nThe disturbance-sensitivity front: the same points with every disturbance component doubled, max |e| "
+  md << "\nFuzzy SMC against the boundary layer: at the " << matched.shared_levels
+     << " levels both fronts reach, fuzzy's iae is the lower at " << matched.fuzzy_better_than_boundary.size()
+     << "; by dominance, " << matched.boundary_points_dominated_by_fuzzy << " of the boundary layer's "
+     << matched.boundary_points << " points are dominated by a fuzzy point, and " << matched.fuzzy_points_dominated_by_boundary
+     << " of fuzzy's " << matched.fuzzy_points << " by a boundary-layer point.\n\nThe disturbance-sensitivity front: the same points with every disturbance component doubled, max |e| "
         "(rad) against chattering (V/s):\n\n"
      << table_head({"controller", "points (chattering, max |e|)"});
   for (const ControllerStudy& c : r.controllers) {

@@ -72,6 +72,10 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
   }
   j["matched_chattering"]["shared_levels_fuzzy_boundary"] = matched.shared_levels;
   j["matched_chattering"]["fuzzy_better_than_boundary_at_v_s"] = matched.fuzzy_better_than_boundary;
+  j["matched_chattering"]["boundary_points_dominated_by_fuzzy"] = matched.boundary_points_dominated_by_fuzzy;
+  j["matched_chattering"]["fuzzy_points_dominated_by_boundary"] = matched.fuzzy_points_dominated_by_boundary;
+  j["matched_chattering"]["boundary_points"] = matched.boundary_points;
+  j["matched_chattering"]["fuzzy_points"] = matched.fuzzy_points;
   for (const ControllerStudy& c : r.controllers) {
     nlohmann::json controller;
     controller["gains_source"] = c.gains_source;

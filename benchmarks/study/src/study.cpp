@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -13,7 +14,6 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/tuning/objective.hpp"
-#include "fsmc/tuning/parameters.hpp"
 
 namespace fsmc::study {
 
@@ -88,22 +88,15 @@ std::string tuning_case_description(const tuning::TuningCase& c) {
   return base;
 }
 
-//! The gains at a Pareto point: every parameter's value (table order) written into `base`.
-ControllerGains gains_at(ControllerKind kind, ControllerGains base, const std::vector<double>& values) {
-  const auto table = tuning::parameter_table(kind);
-  for (std::size_t i = 0; i < table.size() && i < values.size(); ++i) table[i].field(base) = values[i];
-  return base;
-}
-
 //! A run that diverges is a result of the study (the law fails that case), not an error of it.
 ControllerRun run_case(const StudyCase& c, const ControllerStudy& controller, const ControllerGains& gains,
-                       bool keep_trace) {
+                       const ReferenceTable& references, bool keep_trace) {
   const ControllerKind kind = controller.kind;
   Scenario s = c.scenario;
   s.gains = gains;
   ControllerRun out{.controller = controller.name};
   try {
-    RunResult r = run(s, kind);
+    RunResult r = run(s, kind, references);
     if (keep_trace) out.trace = std::move(r.trace);
     out.metrics = r.metrics;
   } catch (const SimulationDiverged& diverged) {
@@ -202,7 +195,8 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     result.controllers.push_back(std::move(study));
   }
 
-  std::vector<std::vector<tuning::FrontPoint>> fronts(result.controllers.size());
+  // Each controller's best gains at every chatter weight of its sweep: what is judged on the truth.
+  std::vector<std::vector<ControllerGains>> fronts(result.controllers.size());
   for (std::size_t i = 0; i < result.controllers.size(); ++i) {
     ControllerStudy& study = result.controllers[i];
     if (options.gains_dir) break;
@@ -237,12 +231,24 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
       points.chattering.push_back(p.chatter_ratio * front.chatter_reference);
     }
     study.pareto = std::move(points);
-    fronts[i] = front.front;
+    for (const tuning::ParetoPoint& p : front.points) fronts[i].push_back(p.gains);
   }
 
   // The judgement: every run on the truth is independent, so they run in parallel, each into
   // its own slot.
   const std::size_t doubled = case_named(result, "disturbance_x2");
+  // Every case runs the scenario's motion: its references are sampled once per sample time.
+  std::map<double, ReferenceTable> references;
+  auto references_of = [&](const StudyCase& c) -> const ReferenceTable& {
+    const double h = c.scenario.simulation.sample_time_s;
+    auto found = references.find(h);
+    if (found == references.end())
+      found = references.emplace(h, sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)).first;
+    return found->second;
+  };
+  std::vector<const ReferenceTable*> case_references, monte_carlo_references;
+  for (const StudyCase& c : result.cases) case_references.push_back(&references_of(c));
+  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(&references_of(c));
   std::vector<std::function<void()>> jobs;
   for (std::size_t i = 0; i < result.controllers.size(); ++i) {
     ControllerStudy* study = &result.controllers[i];
@@ -251,16 +257,18 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     study->monte_carlo.resize(result.monte_carlo_cases.size());
     study->held_out_front.resize(fronts[i].size());
     for (std::size_t c = 0; c < result.cases.size(); ++c)
-      jobs.push_back([study, r, c] { study->runs[c] = run_case(r->cases[c], *study, study->gains, c == 0); });
+      jobs.push_back([study, r, c, refs = case_references[c]] {
+        study->runs[c] = run_case(r->cases[c], *study, study->gains, *refs, c == 0);
+      });
     for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
-      jobs.push_back([study, r, m] {
-        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, false));
+      jobs.push_back([study, r, m, refs = monte_carlo_references[m]] {
+        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, *refs, false));
       });
     for (std::size_t p = 0; p < fronts[i].size(); ++p)
-      jobs.push_back([study, r, values = fronts[i][p].values, p, doubled] {
-        const ControllerGains gains = gains_at(study->kind, study->gains, values);
-        const auto nominal = summarise(run_case(r->cases[0], *study, gains, false));
-        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, false));
+      jobs.push_back([study, r, gains = fronts[i][p], p, doubled, nominal_refs = case_references[0],
+                      doubled_refs = case_references[doubled]] {
+        const auto nominal = summarise(run_case(r->cases[0], *study, gains, *nominal_refs, false));
+        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, *doubled_refs, false));
         HeldOutPoint& out = study->held_out_front[p];
         out.diverged = !nominal || !twice;
         if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;

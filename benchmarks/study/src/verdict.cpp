@@ -104,12 +104,16 @@ std::string spread_sentence(const std::vector<MonteCarloSpread>& spreads, Spread
 }
 
 std::string matched_sentence(const MatchedComparison& matched) {
-  if (matched.shared_levels == 0) return " The fuzzy and boundary-layer fronts judged on the truth share no range of chattering.";
   std::ostringstream f;
-  f << " At matched chattering on the truth (Pareto points tuned on the model), fuzzy SMC's iae is below the boundary "
-       "layer's at "
-    << matched.fuzzy_better_than_boundary.size() << " of " << matched.shared_levels << " shared levels"
-    << (matched.fuzzy_better_than_boundary.empty() ? ": it dominates nowhere on the front." : ".");
+  f << " On the truth, the Pareto points tuned on the model: ";
+  if (matched.shared_levels == 0)
+    f << "the fuzzy and boundary-layer fronts share no range of chattering; ";
+  else
+    f << "at matched chattering fuzzy SMC's iae is below the boundary layer's at " << matched.fuzzy_better_than_boundary.size()
+      << " of " << matched.shared_levels << " shared levels; ";
+  f << matched.boundary_points_dominated_by_fuzzy << " of the boundary layer's " << matched.boundary_points
+    << " points are dominated by a fuzzy point (both measures no worse), " << matched.fuzzy_points_dominated_by_boundary
+    << " of fuzzy's " << matched.fuzzy_points << " by a boundary-layer point.";
   return f.str();
 }
 

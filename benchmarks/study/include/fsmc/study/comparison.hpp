@@ -3,9 +3,10 @@
 //
 // Matched chattering: each law's Pareto points (tuned on the model) judged on the truth give a
 // front of iae against chattering. Between two of its points the front is interpolated linearly in
-// log-log (both measures span decades). At each level of chattering inside two laws' ranges the
-// one with the smaller iae is better there; a law dominates another at a level where it is
-// better, and the report says where.
+// log-log (both measures span decades); its range is widened by 10 % each way, because on the
+// truth the smooth laws' points crowd at the chattering the disturbance itself imposes. The levels
+// compared are the chattering of every law's points. And by Pareto dominance: a point dominates
+// another when it is no worse on both measures and better on one.
 #pragma once
 
 #include <optional>
@@ -53,12 +54,18 @@ struct MatchedLevel {
 };
 
 struct MatchedComparison {
-  std::vector<MatchedLevel> levels;  //!< log-spaced over every front's range
+  std::vector<MatchedLevel> levels;  //!< the chattering of every law's points, ascending
   //! Levels (V/s) inside both fronts where fuzzy's iae is below the boundary layer's.
   std::vector<double> fuzzy_better_than_boundary;
   std::size_t shared_levels = 0;  //!< levels inside both fuzzy's and boundary's fronts
+  //! Boundary-layer points that some fuzzy point dominates, and fuzzy points some boundary point
+  //! dominates, out of each front's points.
+  std::size_t boundary_points_dominated_by_fuzzy = 0;
+  std::size_t fuzzy_points_dominated_by_boundary = 0;
+  std::size_t boundary_points = 0;
+  std::size_t fuzzy_points = 0;
 };
 
-[[nodiscard]] MatchedComparison matched_comparison(const StudyResult& result, std::size_t levels = 7);
+[[nodiscard]] MatchedComparison matched_comparison(const StudyResult& result);
 
 }  // namespace fsmc::study
