@@ -23,6 +23,14 @@ IoDataIssue issue(IoColumn column, std::size_t index, std::string what) {
 
 }  // namespace
 
+std::string_view to_string(OutputKind kind) { return kind == OutputKind::angle ? "angle" : "speed"; }
+
+OutputKind parse_output_kind(std::string_view text, const std::string& field) {
+  if (text == "angle") return OutputKind::angle;
+  if (text == "speed") return OutputKind::speed;
+  throw InputError(field + ": expected angle or speed, got '" + std::string(text) + "'");
+}
+
 double IoData::sample_time_s() const noexcept {
   if (t.size() < 2) return 0.0;
   return (t.back() - t.front()) / static_cast<double>(t.size() - 1);

@@ -10,14 +10,6 @@
 
 namespace fsmc {
 
-std::string_view to_string(OutputKind kind) { return kind == OutputKind::angle ? "angle" : "speed"; }
-
-OutputKind parse_output_kind(std::string_view text, const std::string& field) {
-  if (text == "angle") return OutputKind::angle;
-  if (text == "speed") return OutputKind::speed;
-  throw InputError(field + ": expected angle or speed, got '" + std::string(text) + "'");
-}
-
 std::string_view to_string(ModelOrder order) {
   switch (order) {
     case ModelOrder::first: return "first";

@@ -22,23 +22,40 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
+//! The delimiter of a file, from its header: a comma, else a semicolon, else a tab, else blanks
+//! (' ': runs of spaces and tabs).
+char delimiter_of(std::string_view header) {
+  for (const char c : {',', ';', '\t'})
+    if (header.find(c) != std::string_view::npos) return c;
+  return ' ';
+}
+
 //! The fields of a line, each trimmed; a field in double quotes (as spreadsheets write headers,
-//! RFC 4180) is its inside, which may hold commas (a doubled quote inside stays two: neither our
-//! column names nor numbers hold one). Text after a closing quote keeps the field as written, so
-//! that the message shows it.
-std::vector<std::string_view> split(std::string_view line) {
+//! RFC 4180) is its inside, which may hold the delimiter (a doubled quote inside stays two:
+//! neither our column names nor numbers hold one). Text after a closing quote keeps the field as
+//! written, so that the message shows it. With blanks as the delimiter, a run of them is one.
+std::vector<std::string_view> split(std::string_view line, char delimiter) {
   constexpr auto npos = std::string_view::npos;
   std::vector<std::string_view> fields;
+  if (delimiter == ' ') {
+    std::size_t from = line.find_first_not_of(" \t\r");
+    while (from != npos) {
+      const std::size_t end = line.find_first_of(" \t\r", from);
+      fields.push_back(line.substr(from, end == npos ? npos : end - from));
+      from = end == npos ? npos : line.find_first_not_of(" \t\r", end);
+    }
+    return fields;
+  }
   std::size_t from = 0;
   while (true) {
-    std::size_t end = line.find(',', from);
+    std::size_t end = line.find(delimiter, from);
     std::string_view field = trim(line.substr(from, end - from));
     if (!field.empty() && field.front() == '"') {
       const std::size_t open = static_cast<std::size_t>(field.data() - line.data());
       std::size_t close = open + 1;
       while ((close = line.find('"', close)) != npos && close + 1 < line.size() && line[close + 1] == '"') close += 2;
       if (close != npos) {
-        end = line.find(',', close);
+        end = line.find(delimiter, close);
         const bool clean = trim(line.substr(close + 1, end - close - 1)).empty();
         field = clean ? line.substr(open + 1, close - open - 1) : trim(line.substr(from, end - from));
       }
@@ -49,28 +66,122 @@ std::vector<std::string_view> split(std::string_view line) {
   }
 }
 
+//! A number in C syntax; with a semicolon delimiter also with a decimal comma ("0,25").
+bool parse_number(std::string_view field, char delimiter, double& value) {
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (!field.empty() && error == std::errc() && end == field.data() + field.size()) return true;
+  if (delimiter != ';' || field.find(',') == std::string_view::npos || field.find('.') != std::string_view::npos)
+    return false;
+  std::string dotted(field);
+  dotted[dotted.find(',')] = '.';
+  const auto [end2, error2] = std::from_chars(dotted.data(), dotted.data() + dotted.size(), value);
+  return error2 == std::errc() && end2 == dotted.data() + dotted.size();
+}
+
 struct Column {
   IoColumn column;
   std::array<std::string_view, 2> names;  //!< accepted header names
   std::size_t field = 0;                  //!< 0-based, once found
+  std::string mapped;                     //!< the user's name for it (--columns), if any
+  double scale = 1.0;                     //!< SI per unit
 };
 
 std::string column_text(const Column& c) {
-  return "column '" + std::string(to_string(c.column)) + "' (field " + std::to_string(c.field + 1) + ")";
+  return "column '" + std::string(to_string(c.column)) + "' (field " + std::to_string(c.field + 1) +
+         (c.mapped.empty() ? "" : ", '" + c.mapped + "'") + ")";
+}
+
+//! "key=value" items of a comma-separated list, each trimmed.
+std::vector<std::pair<std::string_view, std::string_view>> key_values(std::string_view text, const std::string& field) {
+  std::vector<std::pair<std::string_view, std::string_view>> items;
+  for (const std::string_view item : split(text, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string_view::npos || trim(item.substr(0, eq)).empty() || trim(item.substr(eq + 1)).empty())
+      throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");
+    items.emplace_back(trim(item.substr(0, eq)), trim(item.substr(eq + 1)));
+  }
+  return items;
+}
+
+//! counts per revolution of "counts:N" or "counts:N/s"; 0 when `unit` is not of that form.
+double counts_per_revolution(std::string_view unit, bool speed) {
+  constexpr std::string_view prefix = "counts:";
+  if (unit.substr(0, prefix.size()) != prefix) return 0.0;
+  std::string_view number = unit.substr(prefix.size());
+  if (speed) {
+    if (number.size() < 2 || number.substr(number.size() - 2) != "/s") return 0.0;
+    number.remove_suffix(2);
+  }
+  double n = 0.0;
+  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), n);
+  return error == std::errc() && end == number.data() + number.size() && n > 0.0 && std::isfinite(n) ? n : 0.0;
 }
 
 }  // namespace
 
-IoData parse_io_data_csv(const std::string& text, const std::string& source) {
+void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
+  for (const auto& [key, name] : key_values(text, field)) {
+    if (key == "t") format.t_column = name;
+    else if (key == "u") format.u_column = name;
+    else if (key == "y") format.y_column = name;
+    else throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
+  }
+}
+
+void parse_record_units(std::string_view text, RecordFormat& format, const std::string& field) {
+  constexpr double pi = 3.14159265358979323846;
+  for (const auto& [key, unit] : key_values(text, field)) {
+    if (key == "t") {
+      if (unit == "s") format.seconds_per_t = 1.0;
+      else if (unit == "ms") format.seconds_per_t = 1e-3;
+      else if (unit == "us" || unit == "\xC2\xB5s") format.seconds_per_t = 1e-6;
+      else throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
+      format.t_unit = unit;
+    } else if (key == "u") {
+      if (unit == "V") format.volts_per_u = 1.0;
+      else if (unit == "mV") format.volts_per_u = 1e-3;
+      else throw InputError(field + ": u: expected V or mV, got '" + std::string(unit) + "'");
+      format.u_unit = unit;
+    } else if (key == "y") {
+      const std::array<std::pair<std::string_view, double>, 4> angles = {
+          std::pair{"rad", 1.0}, std::pair{"deg", pi / 180.0}, std::pair{"rev", 2.0 * pi}, std::pair{"", 0.0}};
+      const std::array<std::pair<std::string_view, double>, 4> speeds = {
+          std::pair{"rad/s", 1.0}, std::pair{"deg/s", pi / 180.0}, std::pair{"rpm", pi / 30.0}, std::pair{"rev/s", 2.0 * pi}};
+      double scale = 0.0;
+      OutputKind kind = OutputKind::angle;
+      for (const auto& [name, value] : angles)
+        if (!name.empty() && unit == name) scale = value;
+      for (const auto& [name, value] : speeds)
+        if (unit == name) scale = value, kind = OutputKind::speed;
+      if (const double n = counts_per_revolution(unit, false); n > 0.0) scale = 2.0 * pi / n;
+      if (const double n = counts_per_revolution(unit, true); n > 0.0) scale = 2.0 * pi / n, kind = OutputKind::speed;
+      if (scale == 0.0)
+        throw InputError(field + ": y: expected an angle (rad, deg, rev, counts:N) or a speed (rad/s, deg/s, rpm, "
+                                 "rev/s, counts:N/s), got '" + std::string(unit) + "'");
+      format.si_per_y = scale;
+      format.output = kind;
+      format.y_unit = unit;
+      format.y_unit_given = true;
+    } else {
+      throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
+    }
+  }
+}
+
+IoData parse_io_data_csv(const std::string& text, const std::string& source, const RecordFormat& format) {
   auto fail = [&source](std::size_t line, const std::string& what) -> void {
     throw InputError(source + ":" + std::to_string(line) + ": " + what);
   };
-  std::array<Column, 3> columns = {Column{IoColumn::t, {"t", "t_s"}}, Column{IoColumn::u, {"u", "u_v"}},
-                                   Column{IoColumn::y, {"y", "y_rad"}}};
+  std::array<Column, 3> columns = {Column{IoColumn::t, {"t", "t_s"}, 0, format.t_column, format.seconds_per_t},
+                                   Column{IoColumn::u, {"u", "u_v"}, 0, format.u_column, format.volts_per_u},
+                                   Column{IoColumn::y, {"y", "y_rad"}, 0, format.y_column, format.si_per_y}};
+  for (Column& c : columns)
+    if (!c.mapped.empty()) c.names = {c.mapped, c.mapped};
   IoData data;
   std::vector<std::size_t> line_of_row;  // the file line of each sample, for the messages
   std::size_t header_fields = 0, header_line = 0, line_number = 0;
   bool have_header = false;
+  char delimiter = ',';
 
   // A UTF-8 byte order mark, as some spreadsheets write, is not part of the first column's name.
   std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
@@ -80,8 +191,9 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source) {
     start = end == std::string::npos ? text.size() + 1 : end + 1;
     ++line_number;
     if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    if (trim(line).empty()) continue;
-    const std::vector<std::string_view> fields = split(line);
+    if (trim(line).empty() || trim(line).front() == '%' || trim(line).substr(0, 2) == "//") continue;
+    if (!have_header) delimiter = delimiter_of(line);
+    const std::vector<std::string_view> fields = split(line, delimiter);
 
     if (!have_header) {
       have_header = true;
@@ -99,8 +211,10 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source) {
         if (!found) {
           std::string present;
           for (const auto f : fields) present += (present.empty() ? "" : ", ") + std::string(f);
-          fail(line_number, "header: missing column '" + std::string(c.names[0]) + "' (or '" + std::string(c.names[1]) +
-                                "'); the header names: " + present);
+          fail(line_number, "header: missing column '" + std::string(c.names[0]) +
+                                (c.mapped.empty() ? "' (or '" + std::string(c.names[1]) + "')" : "'") +
+                                "; the header names: " + present +
+                                (c.mapped.empty() ? " (--columns t=NAME,u=NAME,y=NAME maps other names)" : ""));
         }
         c.field = *found;
       }
@@ -113,12 +227,11 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source) {
     for (const Column& c : columns) {
       const std::string_view field = fields[c.field];
       double value = 0.0;
-      const auto [end_of_number, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-      if (field.empty() || error != std::errc() || end_of_number != field.data() + field.size())
+      if (!parse_number(field, delimiter, value))
         fail(line_number, column_text(c) + ": expected a number, got '" + std::string(field) + "'");
-      if (!std::isfinite(value))
+      if (!std::isfinite(value) || !std::isfinite(value * c.scale))
         fail(line_number, column_text(c) + ": expected a finite number, got '" + std::string(field) + "'");
-      (c.column == IoColumn::t ? data.t : c.column == IoColumn::u ? data.u : data.y).push_back(value);
+      (c.column == IoColumn::t ? data.t : c.column == IoColumn::u ? data.u : data.y).push_back(value * c.scale);
     }
     line_of_row.push_back(line_number);
   }
@@ -133,7 +246,9 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source) {
   return data;
 }
 
-IoData load_io_data_csv(const std::string& file) { return parse_io_data_csv(read_text_file(file), file); }
+IoData load_io_data_csv(const std::string& file, const RecordFormat& format) {
+  return parse_io_data_csv(read_text_file(file), file, format);
+}
 
 std::string io_data_to_csv(const IoData& data, const std::string& comment) {
   std::string csv;

@@ -113,6 +113,72 @@ TEST(IoDataCsv, AByteOrderMarkAndQuotedFieldsAreRead) {
               HasSubstr("q.csv:4: column 'u' (field 2): expected a number, got '\"1\"x'"));
 }
 
+// Issue 10: records as people have them: other delimiters, comment styles, names and units.
+TEST(IoDataCsv, AnyCommonDelimiterAndCommentStyleReadsTheSameRecord) {
+  const IoData plain = parse_io_data_csv(csv(), "plain.csv");
+  auto with_delimiter = [](std::string text, const std::string& d) {
+    for (std::size_t at = 0; (at = text.find(',', at)) != std::string::npos; at += d.size()) text.replace(at, 1, d);
+    return text;
+  };
+  std::string european = with_delimiter(csv(), ";");  // the decimal point becomes a comma too
+  for (std::size_t at = 0; (at = european.find('.', at)) != std::string::npos;) european[at] = ',';
+  for (const std::string& text : {with_delimiter(csv(), ";"), with_delimiter(csv(), "\t"), with_delimiter(csv(), "   "),
+                                  with_delimiter(csv(), " \t "), european,
+                                  "% MATLAB comment\n// C comment\n# shell comment\n" + csv()}) {
+    const IoData d = parse_io_data_csv(text, "any.csv");
+    EXPECT_EQ(d.t, plain.t);
+    EXPECT_EQ(d.u, plain.u);
+    EXPECT_EQ(d.y, plain.y);
+  }
+}
+
+TEST(IoDataCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
+  // time in microseconds at irregular instants, voltage, position in encoder counts of 4096 per turn.
+  std::string text = "time,voltage,position,temperature\n";
+  for (int k = 0; k < 60; ++k)
+    text += std::to_string(1000 * k + (k % 3) * 137) + "," + (k < 3 ? "0" : "12") + "," + std::to_string(2 * k) + ",25\n";
+  RecordFormat format;
+  parse_record_columns("t=time, u=voltage, y=position", format);
+  parse_record_units("t=us,y=counts:4096", format);
+  EXPECT_EQ(format.output, OutputKind::angle);
+  const IoData d = parse_io_data_csv(text, "encoder.csv", format);
+  ASSERT_EQ(d.size(), 60u);
+  EXPECT_DOUBLE_EQ(d.t[4], 4137e-6);
+  EXPECT_EQ(d.u[4], 12.0);
+  EXPECT_DOUBLE_EQ(d.y[4], 8.0 * 2.0 * 3.14159265358979323846 / 4096.0);
+  EXPECT_FALSE(d.uniformly_sampled());  // accepted as it is: the fit discretises every interval
+  // A speed in rpm, and in degrees per second.
+  RecordFormat rpm;
+  parse_record_units("y=rpm", rpm);
+  EXPECT_EQ(rpm.output, OutputKind::speed);
+  EXPECT_TRUE(rpm.y_unit_given);
+  EXPECT_DOUBLE_EQ(parse_io_data_csv(csv(), "rpm.csv", rpm).y[30], 30e-4 * 3.14159265358979323846 / 30.0);
+  RecordFormat degrees;
+  parse_record_units("y=deg/s, t=ms, u=mV", degrees);
+  EXPECT_EQ(degrees.output, OutputKind::speed);
+  const IoData g = parse_io_data_csv(csv(), "deg.csv", degrees);
+  EXPECT_DOUBLE_EQ(g.t[10], 0.01 * 1e-3);
+  EXPECT_DOUBLE_EQ(g.u[10], 1e-3);
+  EXPECT_DOUBLE_EQ(g.y[10], 1e-3 * 3.14159265358979323846 / 180.0);
+}
+
+TEST(IoDataCsv, MappedColumnsAndUnitsSayWhatIsWrongInOneLine) {
+  RecordFormat format;
+  parse_record_columns("t=time,u=voltage,y=position", format);
+  std::string text = "time,voltage,angle\n";
+  EXPECT_THAT(input_error_of([&] { (void)parse_io_data_csv(text, "m.csv", format); }),
+              HasSubstr("m.csv:1: header: missing column 'position'; the header names: time, voltage, angle"));
+  std::string good = csv(60, "time,voltage,position");
+  EXPECT_THAT(input_error_of([&] { (void)parse_io_data_csv(with_line(good, 9, "0.007,1,x"), "m.csv", format); }),
+              HasSubstr("m.csv:9: column 'y' (field 3, 'position'): expected a number, got 'x'"));
+  RecordFormat f;
+  EXPECT_THAT(input_error_of([&] { parse_record_units("y=furlongs", f); }), HasSubstr("--units: y: expected an angle"));
+  EXPECT_THAT(input_error_of([&] { parse_record_units("t=min", f); }), HasSubstr("--units: t: expected s, ms or us"));
+  EXPECT_THAT(input_error_of([&] { parse_record_units("y=counts:0", f); }), HasSubstr("--units: y"));
+  EXPECT_THAT(input_error_of([&] { parse_record_columns("x=time", f); }), HasSubstr("--columns: unknown column 'x'"));
+  EXPECT_THAT(input_error_of([&] { parse_record_columns("t", f); }), HasSubstr("--columns: expected key=value"));
+}
+
 TEST(IoDataCsv, LoadsAFileAndNamesAMissingOne) {
   const auto path = std::filesystem::temp_directory_path() / ("fsmc-io-data-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << csv();

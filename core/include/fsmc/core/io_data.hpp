@@ -25,6 +25,15 @@
 
 namespace fsmc {
 
+//! What a record's y is.
+enum class OutputKind {
+  angle,  //!< the shaft angle, rad
+  speed,  //!< its derivative, rad/s (a tachometer, an encoder's count rate)
+};
+[[nodiscard]] std::string_view to_string(OutputKind kind);
+//! "angle" or "speed"; InputError naming `field` otherwise.
+[[nodiscard]] OutputKind parse_output_kind(std::string_view text, const std::string& field = "output");
+
 struct IoData {
   std::vector<double> t;  //!< s, strictly increasing (not necessarily uniformly spaced)
   std::vector<double> u;  //!< V, held from t_k to t_k+1

@@ -23,18 +23,10 @@
 
 #include <Eigen/Core>
 
+#include "fsmc/core/io_data.hpp"  // OutputKind
 #include "fsmc/core/plant.hpp"
 
 namespace fsmc {
-
-//! What the record's y is.
-enum class OutputKind {
-  angle,  //!< the shaft angle, rad
-  speed,  //!< its derivative, rad/s (a tachometer, an encoder's count rate)
-};
-[[nodiscard]] std::string_view to_string(OutputKind kind);
-//! "angle" or "speed"; InputError naming `field` otherwise.
-[[nodiscard]] OutputKind parse_output_kind(std::string_view text, const std::string& field = "output");
 
 enum class ModelOrder {
   first,   //!< integrator + first order K/(s(tau s + 1)) = b0/(s^2 + a1 s)
