@@ -1,5 +1,6 @@
 // What one identification costs: the budget is under 5 ms for a fit of 1000 samples
-// (scipy's least_squares, carefully scaled, takes 5-20 ms on this machine).
+// (scipy's least_squares, carefully scaled, takes 5-20 ms on this machine); and how it grows
+// with the record (10 000 samples).
 //   build/bench_identification                                  (all)
 //   build/bench_identification --benchmark_filter=Fit1000
 // Each fit benchmark reports its iterations and the relative error of a1 (the truth is known:
@@ -13,23 +14,24 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/initial_estimate.hpp"
 #include "fsmc/identification/output_sensitivity.hpp"
+#include "fuzzysmc_bench.hpp"
 
 namespace {
 
 using namespace fsmc;
 
-//! 1000 samples at 1 kHz of the paper's servo: a PRBS (5 ms clock) or a unit step, 0.1 % noise.
-IoData record(InputKind kind) {
+//! `samples` samples at 1 kHz of the paper's servo: a PRBS (5 ms clock) or a unit step, 0.1 % noise.
+IoData record(InputKind kind, int samples = 1000) {
   const ExperimentPlan plan{.input = {.kind = kind, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
-                            .duration_s = 0.999,
+                            .duration_s = 1e-3 * (samples - 1),
                             .sample_time_s = 1e-3,
                             .rest_s = 0.01,
                             .noise_fraction_of_peak = 0.001};
   return simulate_experiment(reduced_plant(ServoMotorParameters{}), plan, 1);
 }
 
-void fit(benchmark::State& state, InputKind kind, IdentificationOptions options) {
-  const IoData data = record(kind);
+void fit(benchmark::State& state, InputKind kind, IdentificationOptions options, int samples = 1000) {
+  const IoData data = record(kind, samples);
   const double a1 = reduced_plant(ServoMotorParameters{}).a1;
   IdentificationResult r;
   for (auto _ : state) {
@@ -44,6 +46,9 @@ void fit(benchmark::State& state, InputKind kind, IdentificationOptions options)
 
 void BM_Fit1000Prbs(benchmark::State& state) { fit(state, InputKind::prbs, {}); }
 BENCHMARK(BM_Fit1000Prbs)->Unit(benchmark::kMillisecond);
+
+void BM_Fit10000Prbs(benchmark::State& state) { fit(state, InputKind::prbs, {}, 10'000); }
+BENCHMARK(BM_Fit10000Prbs)->Unit(benchmark::kMillisecond);
 
 void BM_Fit1000Step(benchmark::State& state) { fit(state, InputKind::step, {}); }
 BENCHMARK(BM_Fit1000Step)->Unit(benchmark::kMillisecond);
@@ -79,6 +84,8 @@ void BM_SimulateWithJacobian1000(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulateWithJacobian1000)->Unit(benchmark::kMicrosecond);
 
-}  // namespace
+[[maybe_unused]] const int ratios = bench::report_ratios({
+    {.item = "BM_Fit10000Prbs", .reference = "BM_Fit1000Prbs", .what = "PRBS fit: 10 000 samples / 1000"},
+});
 
-BENCHMARK_MAIN();
+}  // namespace

@@ -2,16 +2,15 @@
 // run: a study runs ~300 runs of 11 500 samples, so a mechanism sample must stay under ~5 us.
 //   build/bench_truth
 // Each benchmark drives its truth through a moving, disturbed motion (the error control works as
-// in a study, not at rest); after the table the ratios to the reduced plant are printed.
+// in a study, not at rest); after the table the ratios to the reduced plant are printed
+// (fuzzysmc_bench_main.cpp, CPU time: the machine is shared).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdio>
-#include <map>
-#include <string>
 
 #include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/servo_motor.hpp"
+#include "fuzzysmc_bench.hpp"
 
 namespace {
 
@@ -79,37 +78,9 @@ void BM_MechanismSample(benchmark::State& state) {
 }
 BENCHMARK(BM_MechanismSample);
 
-//! The console table, then each truth's CPU time per sample over the reduced plant's (CPU time:
-//! the machine is shared, and wall time counts the other processes).
-class RatioReporter : public benchmark::ConsoleReporter {
-public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type == Run::RT_Iteration) ns_[run.benchmark_name()] = run.GetAdjustedCPUTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    const auto reference = ns_.find("BM_ReducedPlantStep");
-    if (reference == ns_.end() || reference->second <= 0.0) return;
-    for (const auto& [name, ns] : ns_) {
-      std::printf("%-24s %10.1f ns per sample, %8.1fx the reduced plant's step\n", name.c_str(), ns,
-                  ns / reference->second);
-    }
-  }
-
-private:
-  std::map<std::string, double> ns_;
-};
+[[maybe_unused]] const int ratios = bench::report_ratios({
+    {.item = "BM_MotorTruthSample", .reference = "BM_ReducedPlantStep", .what = "motor truth sample / reduced plant step"},
+    {.item = "BM_MechanismSample", .reference = "BM_ReducedPlantStep", .what = "mechanism sample (3 legs) / reduced plant step"},
+});
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
-}

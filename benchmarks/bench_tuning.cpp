@@ -1,7 +1,8 @@
 // What tuning costs and what it buys, on the paper scenario (11.5 s at 1 kHz, 11 501 samples a leg).
-//   build/bench_tuning --benchmark_filter=Evaluation   one evaluation: cases x threads
+//   build/bench_tuning --benchmark_filter=Evaluation   one evaluation: cases x threads x duration
 //   build/bench_tuning --benchmark_filter=Default      the speed figure (must be < 20 s on 2 cores)
 //   build/bench_tuning --benchmark_filter=Stages       global/local pairs at the default budget
+// (Default and Stages take minutes: they run only when a filter is given.)
 // Counters: ms per evaluation; start_cost and best_cost (the hand-picked gains of paper.yaml and the
 // tuned ones, same weights), evaluations, and wall_s / limit_s (< 1 meets the 20 s goal).
 #include <benchmark/benchmark.h>
@@ -9,29 +10,49 @@
 #include <array>
 
 #include "fsmc/tuning/tuner.hpp"
+#include "fuzzysmc_bench.hpp"
 
 namespace {
 
 using namespace fsmc;
 using namespace fsmc::tuning;
 
-std::vector<TuningCase> paper_cases(bool robust) {
-  const Scenario s = Scenario::paper();
+//! The paper scenario, or the robust set around it; every phase of the motion `factor` times longer.
+std::vector<TuningCase> paper_cases(bool robust, double factor = 1.0) {
+  Scenario s = Scenario::paper();
+  s.motion.duration_s *= factor;
+  s.motion.rest_before_s *= factor;
+  s.motion.rest_after_s *= factor;
   return robust ? robust_cases(s) : std::vector<TuningCase>{{.name = "nominal", .scenario = s}};
 }
 
-//! One evaluation of the fuzzy SMC: Args(cases: 1 nominal / 5 the robust set, threads).
+//! One evaluation of the fuzzy SMC: Args(cases: 1 nominal / 5 the robust set, threads, duration
+//! factor). Real time: the threads' work is what one evaluation waits for.
 void BM_Evaluation(benchmark::State& state) {
-  const auto cases = paper_cases(state.range(0) == 5);
+  const auto cases = paper_cases(state.range(0) == 5, static_cast<double>(state.range(2)));
   const int threads = static_cast<int>(state.range(1));
   Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.threads = threads});
   ControllerGains g = cases[0].scenario.gains;
   g.fuzzy.k = 0.05;
   for (auto _ : state) benchmark::DoNotOptimize(objective.evaluate(g).cost);
-  state.SetLabel(std::to_string(cases.size()) + " case(s), " + std::to_string(objective.threads()) + " thread(s)");
+  state.SetLabel(std::to_string(cases.size()) + " case(s), " + std::to_string(objective.threads()) + " thread(s), " +
+                 std::to_string(state.range(2)) + "x duration");
   state.counters["legs"] = static_cast<double>(3 * cases.size());
 }
-BENCHMARK(BM_Evaluation)->Args({1, 1})->Args({1, 2})->Args({5, 1})->Args({5, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Evaluation)
+    ->Args({1, 1, 1})->Args({1, 2, 1})->Args({5, 1, 1})->Args({5, 2, 1})->Args({1, 1, 10})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+[[maybe_unused]] const int ratios = bench::report_ratios({
+    {.item = "BM_Evaluation/5/1/1/real_time", .reference = "BM_Evaluation/5/2/1/real_time",
+     .what = "robust set (5 cases): 1 thread / 2 threads, the speed-up (target >= 1.85)"},
+    {.item = "BM_Evaluation/1/1/1/real_time", .reference = "BM_Evaluation/1/2/1/real_time",
+     .what = "one case: 1 thread / 2 threads, the speed-up"},
+    {.item = "BM_Evaluation/5/1/1/real_time", .reference = "BM_Evaluation/1/1/1/real_time",
+     .what = "one thread: 5 cases / 1 case"},
+    {.item = "BM_Evaluation/1/1/10/real_time", .reference = "BM_Evaluation/1/1/1/real_time",
+     .what = "one case, one thread: duration x10"},
+});
 
 void report(benchmark::State& state, const TuningResult& r) {
   state.counters["start_cost"] = r.start.cost;
@@ -76,6 +97,6 @@ void BM_Stages(benchmark::State& state) {
 }
 BENCHMARK(BM_Stages)->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {0, 1}})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
-}  // namespace
+[[maybe_unused]] const int long_runs = bench::run_only_when_named({"BM_DefaultFuzzyTuning", "BM_Stages"});
 
-BENCHMARK_MAIN();
+}  // namespace
