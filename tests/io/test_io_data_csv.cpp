@@ -28,6 +28,12 @@ std::string csv(std::size_t n = 60, const std::string& header = "t,u,y") {
   return text;
 }
 
+void expect_same_record(const IoData& read, const IoData& expected) {
+  EXPECT_EQ(read.t, expected.t);
+  EXPECT_EQ(read.u, expected.u);
+  EXPECT_EQ(read.y, expected.y);
+}
+
 //! csv() with line `line` (1-based, the header is line 1) replaced.
 std::string with_line(std::string text, std::size_t line, const std::string& replacement) {
   std::size_t start = 0;
@@ -101,10 +107,7 @@ TEST(IoDataCsv, AByteOrderMarkAndQuotedFieldsAreRead) {
   const IoData plain = parse_io_data_csv(csv(), "plain.csv");
   for (const std::string& text : {"\xEF\xBB\xBF" + csv(), csv(60, "\"t\",\"u\",\"y\""), csv(60, "\"t\", \"u\" , \"y\""),
                                   with_line(csv(), 2, "\"0\",\"0\",\"0\"")}) {
-    const IoData d = parse_io_data_csv(text, "quoted.csv");
-    EXPECT_EQ(d.t, plain.t);
-    EXPECT_EQ(d.u, plain.u);
-    EXPECT_EQ(d.y, plain.y);
+    expect_same_record(parse_io_data_csv(text, "quoted.csv"), plain);
   }
   std::string with_note = "\"note, with a comma\",t,u,y\n";
   for (int k = 0; k < 60; ++k) with_note += "\"a, b\"," + std::to_string(1e-3 * k) + ",1,0\n";
@@ -125,10 +128,7 @@ TEST(IoDataCsv, AnyCommonDelimiterAndCommentStyleReadsTheSameRecord) {
   for (const std::string& text : {with_delimiter(csv(), ";"), with_delimiter(csv(), "\t"), with_delimiter(csv(), "   "),
                                   with_delimiter(csv(), " \t "), european,
                                   "% MATLAB comment\n// C comment\n# shell comment\n" + csv()}) {
-    const IoData d = parse_io_data_csv(text, "any.csv");
-    EXPECT_EQ(d.t, plain.t);
-    EXPECT_EQ(d.u, plain.u);
-    EXPECT_EQ(d.y, plain.y);
+    expect_same_record(parse_io_data_csv(text, "any.csv"), plain);
   }
 }
 
