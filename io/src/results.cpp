@@ -54,7 +54,14 @@ nlohmann::json to_json(const Metrics& m) {
     leg["leg"] = i + 1;
     legs.push_back(std::move(leg));
   }
-  return {{"legs", std::move(legs)}, {"task_space_mm", to_json(m.task_mm)}};
+  return {{"legs", std::move(legs)},
+          {"task_space_mm", to_json(m.task_mm)},
+          // How well the three angles meet at one end point, and what three actuators on two
+          // degrees of freedom spend pushing against each other (0 for independent legs).
+          {"max_leg_mismatch_mm", m.max_leg_mismatch_mm},
+          {"unconverged_end_points", m.unconverged_end_points},
+          {"internal_torque_rms_n_m", m.internal_torque_rms_nm},
+          {"internal_joule_j", m.internal_joule_j}};
 }
 
 }  // namespace fsmc::io

@@ -58,6 +58,8 @@ TEST(MetricsJson, HoldsEveryMetricOfEveryLegAndTheTaskSpace) {
     EXPECT_TRUE(j["legs"][0].contains(key)) << key;
   EXPECT_EQ(j["task_space_mm"]["max_abs_error"], 13.0);
   EXPECT_FALSE(j["task_space_mm"].contains("chattering"));
+  for (const char* key : {"max_leg_mismatch_mm", "unconverged_end_points", "internal_torque_rms_n_m", "internal_joule_j"})
+    EXPECT_TRUE(j.contains(key)) << key;
 }
 
 }  // namespace

@@ -130,6 +130,13 @@ void robustness_section(std::ostringstream& md, const StudyResult& r) {
         md << "- " << c.name << " on `" << r.cases[k].name << "`: " << c.runs[k].failure->message << "\n";
       }
   if (any_failure) md << "\n";
+  // Forward kinematics that did not settle is reported, never averaged into the end point's error.
+  for (const ControllerStudy& c : r.controllers)
+    for (std::size_t k = 0; k < c.runs.size(); ++k)
+      if (!c.runs[k].failure && c.runs[k].metrics.unconverged_end_points > 0)
+        md << "- " << c.name << " on `" << r.cases[k].name << "`: the end point was not found at "
+           << c.runs[k].metrics.unconverged_end_points << " samples (the legs " << printed(c.runs[k].metrics.max_leg_mismatch_mm, "%.3g")
+           << " mm apart at worst); its task-space errors there are forward kinematics' best fit\n";
   for (std::size_t k = 1; k < r.cases.size(); ++k) {
     md << "### " << r.cases[k].name << ": every metric, and its change from nominal\n\n"
        << table_head(metric_columns("controller"));
