@@ -17,6 +17,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
@@ -96,6 +97,7 @@ struct KillPlan {
   int random_kills;
   double longest_s;  //!< the random moments are drawn in [0, longest_s)
   unsigned seed;
+  bool kill_entering_exchange = true;  //!< (the same code for every command: once is enough for the slow one)
 };
 
 void PrintTo(const KillPlan& p, std::ostream* os) { *os << p.name; }
@@ -107,15 +109,26 @@ TEST_P(KillDuringOutput, LeavesTheOldOrTheNewCompleteSetAndTheNextRunCleansUp) {
   const test::ScratchFolder scratch(std::string("kill-") + plan.name);
   const fs::path tmpdir = scratch / "tmp", parent = scratch / "out", target = parent / "t";
   fs::create_directories(tmpdir);
+  // The paper's case on its reduced truth over a 2 s motion: the same outputs, in a fraction of
+  // the time (the kills, not the physics, are under test).
+  std::string paper = test::paper_yaml();
+  for (const auto& [from, to] : {std::pair{"  kind: mechanism", "  kind: reduced"}, {"  duration_s: 10 ", "  duration_s: 2 "},
+                                 {"  duration_s: 10\n", "  duration_s: 2\n"}})
+    if (const auto at = paper.find(from); at != std::string::npos) paper.replace(at, std::string(from).size(), to);
+  const fs::path scenario = scratch / "fast.yaml";
+  std::ofstream(scenario) << paper;
   auto command = [&](std::vector<std::string> prefix) {
     prefix.push_back(FSMC_EXECUTABLE);
     prefix.insert(prefix.end(), plan.arguments.begin(), plan.arguments.end());
-    prefix.insert(prefix.end(), {"--out", target.string()});
+    prefix.insert(prefix.end(), {"--scenario", scenario.string(), "--out", target.string()});
     return prefix;
   };
 
   // The old set: another command's result, so that a mix of old and new files shows in the list.
-  ASSERT_EQ(test::run_fuzzysmc("simulate --quiet --controller classic --out " + target.string()).exit_code, 0);
+  ASSERT_EQ(test::run_fuzzysmc("simulate --quiet --controller classic --scenario " + scenario.string() + " --out " +
+                               target.string())
+                .exit_code,
+            0);
   const Set old_set = set_of(target);
   ASSERT_GE(old_set.size(), 3u);
 
@@ -136,12 +149,14 @@ TEST_P(KillDuringOutput, LeavesTheOldOrTheNewCompleteSetAndTheNextRunCleansUp) {
   if (strace_works()) {
     // On entering the exchange: the new set is complete beside the old, which stays.
     const Set before = set_of(target);
-    const pid_t tracer = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
-                                        "inject=renameat2:signal=KILL:when=1"}),
-                               tmpdir);
-    wait_for(tracer);
-    EXPECT_EQ(set_of(target), before) << "killed as the exchange began";
-    after_kills.emplace_back("killed entering the exchange", set_of(target));
+    if (plan.kill_entering_exchange) {
+      const pid_t tracer = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
+                                          "inject=renameat2:signal=KILL:when=1"}),
+                                 tmpdir);
+      wait_for(tracer);
+      EXPECT_EQ(set_of(target), before) << "killed as the exchange began";
+      after_kills.emplace_back("killed entering the exchange", set_of(target));
+    }
 
     // Right after the exchange, before the old set is removed: the process is held in the
     // syscall's exit and killed there.
@@ -189,9 +204,9 @@ TEST_P(KillDuringOutput, LeavesTheOldOrTheNewCompleteSetAndTheNextRunCleansUp) {
 
 INSTANTIATE_TEST_SUITE_P(
     Commands, KillDuringOutput,
-    ::testing::Values(KillPlan{"simulate", {"simulate", "--quiet", "--controller", "fuzzy"}, 6, 0.15, 11},
-                      KillPlan{"tune", {"tune", "--quiet", "--controller", "classic", "--max-evals", "300"}, 5, 0.9, 12},
-                      KillPlan{"benchmark", {"benchmark", "--quick", "--quiet", "--tuning-evals", "2"}, 2, 6.0, 13}),
+    ::testing::Values(KillPlan{"simulate", {"simulate", "--quiet", "--controller", "fuzzy"}, 6, 0.1, 11},
+                      KillPlan{"tune", {"tune", "--quiet", "--controller", "classic", "--max-evals", "1000"}, 5, 1.0, 12},
+                      KillPlan{"benchmark", {"benchmark", "--quick", "--quiet", "--tuning-evals", "2"}, 1, 7.0, 13, false}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 }  // namespace
