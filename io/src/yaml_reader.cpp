@@ -211,6 +211,8 @@ std::vector<double> YamlSection::numbers(const std::string& key, std::size_t siz
 
 YamlSection YamlSection::section(const std::string& key) {
   const YAML::Node value = require(key);
+  // A whole section under a near name ("motr:") is a typo: its reader's errors would hide it.
+  if (suspect_ && suspect_->missing == key) throw_missing(true);
   if (!value.IsMap()) fail_at(value, key, "expected a mapping, got " + scalar_text(value));
   return YamlSection(value, key_path(key), source_);
 }
@@ -223,6 +225,7 @@ std::optional<YamlSection> YamlSection::optional_section(const std::string& key)
 
 std::vector<YamlSection> YamlSection::sections(const std::string& key) {
   const YAML::Node value = require(key);
+  if (suspect_ && suspect_->missing == key) throw_missing(true);
   if (!value.IsSequence()) fail_at(value, key, "expected a list, got " + scalar_text(value));
   std::vector<YamlSection> result;
   for (std::size_t i = 0; i < value.size(); ++i) {

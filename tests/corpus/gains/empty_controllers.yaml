@@ -1,0 +1,2 @@
+# expect: [0-9]+: controllers: holds no gains for the fuzzy controller
+controllers: {}

@@ -1,0 +1,2 @@
+# expect: [0-9]+: controllers: missing key
+gains: {}

@@ -1,0 +1,4 @@
+# expect: [0-9]+: controllers\.lqr: unknown key
+controllers:
+  fuzzy: {surface: {c0: 900, c1: 60}, k: 0.1, input_scale: 2, output_scale: 0.5, spread_alpha: 1}
+  lqr: {q: 1}

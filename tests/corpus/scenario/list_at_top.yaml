@@ -1,0 +1,3 @@
+# expect:  expected a YAML mapping at the top level
+- 1
+- 2
