@@ -20,6 +20,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "identify_record.hpp"
 #include "run_limits.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
@@ -53,6 +54,7 @@ struct IdentifyArguments {
   double noise_rad = -1.0;      // absolute; < 0: not given
   std::uint64_t seed = 1, noise_seed = 1;
   std::string command_line;
+  RecordArguments record;  // --data: how to read the record, which model, --validate
 };
 
 // ---- arguments -> options ---------------------------------------------------------------------
@@ -61,7 +63,7 @@ IdentificationOptions fit_options(const IdentifyArguments& a) {
   IdentificationOptions o{.a0 = parse_a0_mode(a.a0, "--a0"),
                           .estimate_initial_state = a.initial_state,
                           .estimate_delay = a.delay,
-                          .loss = parse_robust_loss(a.robust, "--robust"),
+                          .loss = parse_robust_loss(a.robust.empty() ? "huber" : a.robust, "--robust"),
                           .max_iterations = a.max_iterations};
   if (a.max_delay < 0) throw InputError("--max-delay: expected a whole number >= 0");
   o.max_delay_samples = static_cast<std::size_t>(a.max_delay);
@@ -100,25 +102,43 @@ io::MotorModel motor_model(const IdentifyArguments& a) {
 
 // ---- outputs ------------------------------------------------------------------------------------
 
-//! The PNG bytes of measured vs fitted output and the residual, drawn in a private folder.
-std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title) {
+//! A validation record and what the fit predicted of it, for the figure.
+using Validation = std::pair<const IoData*, const ValidationResult*>;
+
+//! The PNG bytes of measured vs fitted output and the residual, then one panel per validation
+//! record (measured vs predicted from its own initial state), drawn in a private folder.
+std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title,
+                    const std::vector<Validation>& validation = {}) {
   if (!io::gnuplot_available()) throw std::runtime_error("--plot: gnuplot is not on the PATH (nothing was written)");
+  const std::string unit = r.options.output == OutputKind::angle ? "rad" : "rad/s";
   std::vector<double> residual(data.size());
   for (std::size_t k = 0; k < data.size(); ++k) residual[k] = r.fitted_output[k] - data.y[k];
   char fit[64];
   std::snprintf(fit, sizeof fit, "fitted (fit %.2f %%)", r.fit_percent);
-  io::Figure figure{.title = title, .columns = 1, .width_px = 1200, .height_px = 900};
+  io::Figure figure{.title = title, .columns = 1, .width_px = 1200,
+                    .height_px = 900 + 350 * static_cast<int>(validation.size())};
   figure.panels.push_back(io::PlotPanel{
-      .title = "measured and fitted output",
+      .title = "measured and fitted output (" + r.structure_name() + ")",
       .x_label = "t (s)",
-      .y_label = "y (rad)",
+      .y_label = "y (" + unit + ")",
       .series = {{.title = "measured", .x = data.t, .y = data.y, .style = io::SeriesStyle::points, .color = "#7f7f7f"},
                  {.title = fit, .x = data.t, .y = r.fitted_output, .line_width = 2.0, .color = "#d62728"}},
       .legend_position = "top left"});
   figure.panels.push_back(io::PlotPanel{.title = "residual (fitted - measured)",
                                         .x_label = "t (s)",
-                                        .y_label = "residual (rad)",
+                                        .y_label = "residual (" + unit + ")",
                                         .series = {{.title = "residual", .x = data.t, .y = residual}}});
+  for (const auto& [record, v] : validation) {
+    std::snprintf(fit, sizeof fit, "predicted (fit %.2f %%)", v->fit_percent);
+    figure.panels.push_back(io::PlotPanel{
+        .title = "validation: " + v->name + " (not fitted; its initial state estimated)",
+        .x_label = "t (s)",
+        .y_label = "y (" + unit + ")",
+        .series = {{.title = "measured", .x = record->t, .y = record->y, .style = io::SeriesStyle::points,
+                    .color = "#7f7f7f"},
+                   {.title = fit, .x = record->t, .y = v->fitted_output, .line_width = 2.0, .color = "#1f77b4"}},
+        .legend_position = "top left"});
+  }
   return io::render_png_bytes(figure);
 }
 
@@ -150,7 +170,13 @@ io::PlantRecord plant_record(const IdentificationResult& r, const std::string& s
     record.correlation.emplace_back();
     for (Eigen::Index j = 0; j < r.correlation.cols(); ++j) record.correlation.back().push_back(r.correlation(i, j));
   }
-  record.provenance = {{"tool", "fuzzysmc identify"}, {"source", source}, {"a0", std::string(to_string(r.options.a0))},
+  record.sections.push_back({.key = "model",
+                             .values = {{"delay_s", r.model.delay_s},
+                                        {"input_offset_v", r.model.input_offset_v},
+                                        {"dead_zone_v", r.model.dead_zone_v},
+                                        {"lift_pole_rad_s", r.lift_pole_rad_s}}});
+  record.provenance = {{"tool", "fuzzysmc identify"}, {"source", source}, {"structure", r.structure_name()},
+                       {"output", std::string(to_string(r.options.output))}, {"a0", std::string(to_string(r.options.a0))},
                        {"robust_loss", std::string(to_string(r.options.loss))}, {"start", r.start},
                        {"termination", std::string(to_string(r.termination))}, {"message", r.message}};
   return record;
@@ -243,31 +269,31 @@ void require_varying_output(const IoData& data, const std::string& source) {
 }
 
 void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const IdentificationResult& r,
-                       const std::string& source) {
+                       const std::string& source, const std::vector<Validation>& validation = {}) {
   std::vector<std::pair<fs::path, std::string>> files;
   if (!a.out.empty()) files.emplace_back(a.out, io::plant_to_yaml(plant_record(r, source, a.command_line)));
-  if (!a.plot.empty()) files.emplace_back(a.plot, fit_png(data, r, "fuzzysmc identify: " + source));
+  if (!a.plot.empty()) files.emplace_back(a.plot, fit_png(data, r, "fuzzysmc identify: " + source, validation));
   io::replace_files(files);
 }
 
 void run_fit(const IdentifyArguments& a) {
-  const IdentificationOptions options = fit_options(a);
-  const IoData data = io::load_io_data_csv(a.data);
-  require_varying_output(data, a.data);
-  const IdentificationResult r = [&] {
-    try {
-      return identify_third_order(data, options);
-    } catch (const InputError& error) {  // what the record cannot give, said of the record
-      throw InputError(a.data + ": " + error.what());
-    }
-  }();
+  IdentificationOptions options = fit_options(a);
+  const io::RecordFormat format = record_format(a.record);
+  apply_record_options(a.record, format, options);
+  require_varying_output(io::load_io_data_csv(a.data, format), a.data);
+  const RecordFit fit = fit_record(a.data, a.record, options);
+  const IdentificationResult& r = fit.result;
   require_converged(r, a.data);
-  write_fit_outputs(a, data, r, a.data);
+  std::vector<Validation> validation;
+  for (std::size_t i = 0; i < fit.validation.size(); ++i) validation.emplace_back(&fit.validation_data[i], &fit.validation[i]);
+  write_fit_outputs(a, fit.data, r, a.data, validation);
   if (a.json) {
-    std::cout << result_json(r).dump(2) << "\n";
+    json j = result_json(r);
+    j.update(record_json(fit));
+    std::cout << j.dump(2) << "\n";
     return;
   }
-  std::cout << a.data << ": " << r.brief_report();
+  std::cout << a.data << ": " << r.brief_report() << record_report(fit, format);
   if (!a.out.empty()) std::cout << "wrote " << a.out << "\n";
   if (!a.plot.empty()) std::cout << "wrote " << a.plot << "\n";
 }
@@ -347,7 +373,10 @@ void add_identify_command(CLI::App& app) {
       "identify",
       "Fit y''' + a2 y'' + a1 y' + a0 y = b0 u to a record (--data), to a motor's full-order model (--motor; "
       "default: the paper's motor), or plan an experiment (--design)");
-  c->add_option("--data", a->data, "Record to fit: CSV with a header naming t, u, y (t_s, u_v, y_rad)")
+  c->add_option("--data", a->data,
+                "Record to fit: CSV (comma, semicolon, tab or blanks) with a header naming t, u, y (t_s, u_v, y_rad; "
+                "--columns for other names); the plant is at rest with u = 0 before the first sample unless "
+                "--initial-state, and the times may be irregular")
       ->check(CLI::ExistingFile);
   c->add_option("--motor", a->motor, "Motor YAML (a `motor:` section as in scenarios/paper.yaml, optional `motor_extras:`)")
       ->check(CLI::ExistingFile);
@@ -355,13 +384,16 @@ void add_identify_command(CLI::App& app) {
   c->add_option("--make-sample", a->make_sample, "Write a record of the full-order motor (with noise) to this CSV");
   c->add_option("--a0", a->a0, "zero (an integrating plant, y the shaft angle) | free")->capture_default_str();
   c->add_flag("--initial-state", a->initial_state, "Estimate the state (y, y', y'') at the first sample");
-  c->add_flag("--delay", a->delay, "Estimate an input delay in whole samples (0 to --max-delay)");
+  c->add_flag("--delay", a->delay,
+              "Estimate an input delay (whole samples from 0 to --max-delay, then --data refines it to a fraction of "
+              "a sample)");
   c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")
       ->capture_default_str()
       ->check(whole_in(0, 100'000));
-  c->add_option("--robust", a->robust, "Loss against outliers: huber (also --robust alone) | cauchy | none")
-      ->expected(0, 1)
-      ->default_str("huber");
+  // No default_str: CLI11 would print "[huber]" as if it were the default (the loss saved with the
+  // plant said none); --robust alone leaves the string empty, which fit_options reads as huber.
+  c->add_option("--robust", a->robust, "Loss against outliers: none (the default) | huber (also --robust alone) | cauchy")
+      ->expected(0, 1);
   c->add_option("--guess", a->guess, "Start the fit from this plant YAML instead of the automatic estimate")
       ->check(CLI::ExistingFile);
   c->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations per fit")
@@ -400,6 +432,7 @@ void add_identify_command(CLI::App& app) {
       ->check(finite_in(0.0, 1e6));
   c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str()->check(seed_value());
   c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str()->check(seed_value());
+  add_record_options(*c, a->record);
   c->footer(limits_footer);
   c->callback([a, c] {
     const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);

@@ -168,6 +168,26 @@ std::vector<Start> other_starts(const IoData& data, const IdentificationOptions&
 
 }  // namespace
 
+std::string input_nonlinearity_issue(const IoData& data, bool offset, bool dead_zone) {
+  std::vector<double> levels, magnitudes;
+  for (const double u : data.u) {
+    levels.push_back(u);
+    if (u != 0.0) magnitudes.push_back(std::abs(u));
+  }
+  auto distinct = [](std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    return static_cast<std::size_t>(std::unique(v.begin(), v.end()) - v.begin());
+  };
+  if (dead_zone && distinct(magnitudes) < 2)
+    return "a dead zone cannot be told from the gain: the input takes one magnitude only (|u| = " +
+           detail::printf_string("%.6g", magnitudes.empty() ? 0.0 : magnitudes.front()) +
+           " V); a record with several input levels determines it";
+  if (offset && distinct(levels) < 2)
+    return "an input offset cannot be told from the gain: the input takes one value only; a record with several "
+           "input levels determines it";
+  return {};
+}
+
 IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options) {
   IdentificationOptions third = options;
   third.order = ModelOrder::third;
@@ -179,6 +199,9 @@ IdentificationResult identify(const IoData& data, const IdentificationOptions& o
   std::string error;
   if (!options.is_valid(&error)) throw InputError("identification options: " + error);
   validate(data);
+  if (const std::string issue = input_nonlinearity_issue(data, options.estimate_input_offset, options.estimate_dead_zone);
+      !issue.empty())
+    throw InputError(issue);
 
   IdentificationResult result;
   result.options = options;

@@ -17,9 +17,13 @@ StructureSelection select_structure(const IoData& data, const IdentificationOpti
   StructureSelection out;
   const std::vector<bool> delays = base.estimate_delay || !selection.try_delay ? std::vector<bool>{base.estimate_delay}
                                                                                : std::vector<bool>{false, true};
-  const std::vector<bool> zones = base.estimate_dead_zone || !selection.try_dead_zone
+  // A dead zone the input cannot determine is not a candidate (it would only wander).
+  const bool zone_possible = input_nonlinearity_issue(data, base.estimate_input_offset, true).empty();
+  const std::vector<bool> zones = base.estimate_dead_zone || !selection.try_dead_zone || !zone_possible
                                       ? std::vector<bool>{base.estimate_dead_zone}
                                       : std::vector<bool>{false, true};
+  if (!zone_possible && selection.try_dead_zone && !base.estimate_dead_zone)
+    out.skipped = "no dead zone candidates: " + input_nonlinearity_issue(data, false, true);
   for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third})
     for (const bool delay : delays)
       for (const bool zone : zones) {
@@ -79,6 +83,7 @@ std::string StructureSelection::table() const {
                                  validated ? detail::printf_string("%.3f", c.mean_validation_fit_percent).c_str() : "",
                                  std::string(to_string(c.result.termination)).c_str());
   }
+  if (!skipped.empty()) out << "  " << skipped << "\n";
   out << "  chosen (*): " << candidates.at(chosen).name << ", " << reason << "\n";
   return out.str();
 }

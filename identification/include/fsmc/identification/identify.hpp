@@ -243,7 +243,13 @@ struct IdentificationResult {
 //! fails: the result says so (termination, message).
 [[nodiscard]] IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options = {});
 
-//! The same for the model the options name (order, output, delay, offset, dead zone).
+//! Why the record's input cannot determine an input offset or a dead zone (empty: it can). A
+//! dead zone shrinks every level |u| by the same w, which a gain imitates when |u| takes one
+//! value (a step, a +-A PRBS); an offset shifts every level, which a gain imitates when u takes one.
+[[nodiscard]] std::string input_nonlinearity_issue(const IoData& data, bool offset, bool dead_zone);
+
+//! The same for the model the options name (order, output, delay, offset, dead zone); InputError
+//! when the input cannot determine the offset or the dead zone asked for.
 [[nodiscard]] IdentificationResult identify(const IoData& data, const IdentificationOptions& options = {});
 
 }  // namespace fsmc

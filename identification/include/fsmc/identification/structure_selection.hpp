@@ -1,7 +1,8 @@
 // Which model does the record support? `--structure auto`: every structure of servo_model.hpp —
 // integrator + first order, second order, third order — each without and with an estimated
-// input delay and without and with a dead zone (12 candidates, fewer when the options already
-// ask for a delay or a dead zone), fitted to the record and judged:
+// input delay and without and with a dead zone (12 candidates; fewer when the options already
+// ask for a delay or a dead zone, or when the input cannot determine a dead zone: a step or a
+// +-A PRBS, whose one magnitude a gain imitates), fitted to the record and judged:
 //   without validation records, by BIC = N ln(SSR/N) + k ln N (the consistent criterion: it picks
 //   the true order as N grows, where AIC over-fits with a fixed probability);
 //   with validation records, by the mean validation fit, and among the candidates within
@@ -31,6 +32,7 @@ struct StructureSelection {
   std::vector<StructureCandidate> candidates;
   std::size_t chosen = 0;
   std::string reason;  //!< why the chosen one, in one sentence
+  std::string skipped;  //!< candidates not tried, and why (empty: none)
   double time_s = 0.0;
 
   [[nodiscard]] const StructureCandidate& best() const { return candidates.at(chosen); }

@@ -1,0 +1,169 @@
+#include "identify_record.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "flag_checks.hpp"
+#include "fsmc/core/errors.hpp"
+
+namespace fsmc::cli {
+
+namespace {
+
+std::string printed(const char* format, auto... values) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer, format, values...);
+  return buffer;
+}
+
+nlohmann::json test_json(const CorrelationTest& t) {
+  return {{"values", t.values},         {"first_lag", t.first_lag}, {"band_99", t.band},
+          {"statistic", t.statistic},   {"threshold_99", t.threshold}, {"passed", t.passed()},
+          {"largest", t.largest},       {"largest_lag", t.largest_lag}};
+}
+
+nlohmann::json residual_json(const ResidualTests& r) {
+  return {{"whiteness", test_json(r.whiteness)}, {"independence", test_json(r.independence)}};
+}
+
+//! What the record's own name says when the identification refuses it.
+template <class F>
+auto of_record(const std::string& file, F&& fit) {
+  try {
+    return fit();
+  } catch (const InputError& error) {
+    throw InputError(file + ": " + error.what());
+  }
+}
+
+}  // namespace
+
+void add_record_options(CLI::App& c, RecordArguments& a) {
+  c.add_option("--columns", a.columns, "Header names of the record's columns, e.g. t=time,u=voltage,y=position");
+  c.add_option("--units", a.units,
+               "Units of the record's columns, e.g. t=ms,y=deg: t s|ms|us, u V|mV, y rad|deg|rev|counts:N (an angle) "
+               "or rad/s|deg/s|rpm|rev/s|counts:N/s (a speed)");
+  c.add_option("--output", a.output, "What y is: angle | speed (default: what --units y says, else angle)");
+  c.add_option("--structure", a.structure,
+               "Model: first (K/(s(tau s + 1))) | second (b0/(s^2 + a1 s + a0)) | third | auto (every structure, "
+               "with and without a delay and a dead zone, picked by BIC or by the --validate fit)")
+      ->capture_default_str();
+  c.add_option("--validate", a.validate, "Records to validate the fit on (same --columns and --units), each with its own "
+                                         "initial state")
+      ->check(CLI::ExistingFile)
+      ->expected(1, -1);
+  c.add_option("--delay-ms", a.delay_ms, "A known input delay, ms (fractions of a sample allowed)")
+      ->check(finite_in(0.0, 1e6));
+  c.add_flag("--dead-zone", a.dead_zone, "Estimate a symmetric dead zone of the input, V");
+  c.add_flag("--offset", a.offset, "Estimate an offset of the input, V");
+}
+
+io::RecordFormat record_format(const RecordArguments& a) {
+  io::RecordFormat format;
+  if (!a.columns.empty()) io::parse_record_columns(a.columns, format, "--columns");
+  if (!a.units.empty()) io::parse_record_units(a.units, format, "--units");
+  return format;
+}
+
+OutputKind output_of(const RecordArguments& a, const io::RecordFormat& format) {
+  if (a.output.empty()) return format.output;
+  const OutputKind kind = parse_output_kind(a.output, "--output");
+  if (format.y_unit_given && kind != format.output)
+    throw InputError("--output " + a.output + " contradicts --units y=" + format.y_unit + ", which is " +
+                     (format.output == OutputKind::angle ? "an angle" : "a speed"));
+  return kind;
+}
+
+void apply_record_options(const RecordArguments& a, const io::RecordFormat& format, IdentificationOptions& o) {
+  o.output = output_of(a, format);
+  if (a.structure != "auto") o.order = parse_model_order(a.structure, "--structure");
+  if (a.delay_ms >= 0.0) {
+    if (o.estimate_delay) throw InputError("--delay-ms and --delay exclude one another (a known delay, or estimate it)");
+    o.delay_s = 1e-3 * a.delay_ms;
+  }
+  o.fractional_delay = true;  // the command finds a delay to a fraction of a sample
+  o.estimate_dead_zone = a.dead_zone;
+  o.estimate_input_offset = a.offset;
+}
+
+RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& options) {
+  const io::RecordFormat format = record_format(a);
+  RecordFit fit;
+  fit.data = io::load_io_data_csv(file, format);
+  for (const std::string& v : a.validate) fit.validation_data.push_back(io::load_io_data_csv(v, format));
+  if (a.structure == "auto") {
+    fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate); });
+    fit.result = fit.selection->best().result;
+    fit.validation = fit.selection->best().validation;
+    return fit;
+  }
+  fit.result = of_record(file, [&] { return identify(fit.data, options); });
+  for (std::size_t i = 0; i < fit.validation_data.size(); ++i)
+    fit.validation.push_back(of_record(a.validate[i], [&] { return validate_fit(fit.result, fit.validation_data[i], a.validate[i]); }));
+  return fit;
+}
+
+std::string record_report(const RecordFit& fit, const io::RecordFormat& format) {
+  std::ostringstream out;
+  if (format.y_unit_given || format.t_unit != "s" || format.u_unit != "V")
+    out << "  units read: t in " << format.t_unit << ", u in " << format.u_unit << ", y in " << format.y_unit
+        << " (converted to s, V, " << (fit.result.options.output == OutputKind::angle ? "rad" : "rad/s") << ")\n";
+  for (const ValidationResult& v : fit.validation) {
+    out << printed("  validation on %s (%zu samples, its initial state estimated): fit %.2f %%, residual tests "
+                   "whiteness %s, independence %s\n",
+                   v.name.c_str(), v.samples, v.fit_percent, v.residual_tests.whiteness.passed() ? "passed" : "FAILED",
+                   v.residual_tests.independence.passed() ? "passed" : "FAILED");
+    if (v.fit_percent < fit.result.options.warn_fit_percent)
+      out << printed("warning: the model predicts %s at only %.1f %% (below %.0f %%): it does not carry over to this "
+                     "record\n",
+                     v.name.c_str(), v.fit_percent, fit.result.options.warn_fit_percent);
+  }
+  if (fit.selection) out << "structures tried (--structure auto):\n" << fit.selection->table();
+  return out.str();
+}
+
+nlohmann::json record_json(const RecordFit& fit) {
+  const IdentificationResult& r = fit.result;
+  nlohmann::json j = {
+      {"structure", r.structure_name()},
+      {"output", to_string(r.options.output)},
+      {"model",
+       {{"order", to_string(r.model.order)}, {"a0", r.model.a0}, {"a1", r.model.a1}, {"a2", r.model.a2},
+        {"b0", r.model.b0}, {"delay_s", r.model.delay_s}, {"input_offset_v", r.model.input_offset_v},
+        {"input_offset_standard_error_v", r.input_offset_standard_error}, {"dead_zone_v", r.model.dead_zone_v},
+        {"dead_zone_standard_error_v", r.dead_zone_standard_error}, {"lift_pole_rad_s", r.lift_pole_rad_s}}},
+      {"initial_state_estimated", r.options.estimate_initial_state},
+      {"identifiability", r.identifiability},
+      {"uniformly_sampled", r.uniformly_sampled},
+      {"distinct_intervals", r.distinct_intervals},
+      {"restarts", r.restarts},
+      {"noise_model", {{"ar_coefficients", r.noise_model.ar_coefficients},
+                       {"innovation_std", r.noise_model.innovation_std_rad}}},
+      {"residual_tests", residual_json(r.residual_tests)},
+      {"aic", r.aic},
+      {"bic", r.bic},
+      {"estimated_parameters", r.estimated_parameters}};
+  nlohmann::json validation = nlohmann::json::array();
+  for (const ValidationResult& v : fit.validation)
+    validation.push_back({{"file", v.name}, {"samples", v.samples}, {"fit_percent", v.fit_percent},
+                          {"initial_state", {v.initial_state(0), v.initial_state(1), v.initial_state(2)}},
+                          {"residual_tests", residual_json(v.residual_tests)}});
+  j["validation"] = validation;
+  if (fit.selection) {
+    nlohmann::json candidates = nlohmann::json::array();
+    for (std::size_t i = 0; i < fit.selection->candidates.size(); ++i) {
+      const StructureCandidate& c = fit.selection->candidates[i];
+      candidates.push_back({{"name", c.name}, {"parameters", c.result.estimated_parameters},
+                            {"fit_percent", c.result.fit_percent}, {"aic", c.result.aic}, {"bic", c.result.bic},
+                            {"validation_fit_percent", c.validation.empty() ? nlohmann::json(nullptr)
+                                                                            : nlohmann::json(c.mean_validation_fit_percent)},
+                            {"termination", to_string(c.result.termination)},
+                            {"chosen", i == fit.selection->chosen}});
+    }
+    j["structure_selection"] = {{"candidates", candidates}, {"reason", fit.selection->reason},
+                                {"time_s", fit.selection->time_s}};
+  }
+  return j;
+}
+
+}  // namespace fsmc::cli
