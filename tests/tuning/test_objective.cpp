@@ -190,28 +190,35 @@ TEST(Objective, AggregatesTheCasesAsTheirMeanOrTheirWorst) {
 }
 
 TEST(Objective, AnyThreadCountGivesTheSameEvaluationBitForBit) {
+  // In both spaces: in joint space every thread simulates into its own trace, whichever legs it
+  // takes; in task space each leg keeps its trace for the case's end-point error.
   const auto cases = robust_cases(test::short_scenario());
-  Objective serial(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 1});
-  Objective two(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 2});
-  Objective many(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = ErrorSpace::task, .threads = 7});
-  EXPECT_EQ(serial.threads(), 1);
-  EXPECT_EQ(many.threads(), 7);
-  std::vector<ControllerGains> trials(3, cases[0].scenario.gains);
-  trials[1].fuzzy.k = 0.3;
-  trials[1].fuzzy.input_scale = 3.0;
-  trials[2].fuzzy.k = 0.95;  // diverges on some cases
-  for (const ControllerGains& g : trials) {
-    const Evaluation a = serial.evaluate(g), b = two.evaluate(g), c = many.evaluate(g);
-    for (const Evaluation* x : {&b, &c}) {
-      EXPECT_EQ(x->cost, a.cost);
-      EXPECT_EQ(x->error_term, a.error_term);
-      EXPECT_EQ(x->chatter_term, a.chatter_term);
-      EXPECT_EQ(x->max_abs_error, a.max_abs_error);
-      EXPECT_EQ(x->diverged, a.diverged);
-      for (std::size_t i = 0; i < a.cases.size(); ++i) {
-        EXPECT_EQ(x->cases[i].error, a.cases[i].error);
-        EXPECT_EQ(x->cases[i].chattering, a.cases[i].chattering);
-        EXPECT_EQ(x->cases[i].divergence, a.cases[i].divergence);
+  for (const ErrorSpace space : {ErrorSpace::task, ErrorSpace::joint}) {
+    Objective serial(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = space, .threads = 1});
+    Objective two(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = space, .threads = 2});
+    Objective many(ControllerKind::fuzzy, cases, cases[0].scenario.gains, {.space = space, .threads = 7});
+    EXPECT_EQ(serial.threads(), 1);
+    EXPECT_EQ(many.threads(), 7);
+    std::vector<ControllerGains> trials(3, cases[0].scenario.gains);
+    trials[1].fuzzy.k = 0.3;
+    trials[1].fuzzy.input_scale = 3.0;
+    trials[2].fuzzy.k = 0.95;  // diverges on some cases
+    for (const ControllerGains& g : trials) {
+      const Evaluation a = serial.evaluate(g), b = two.evaluate(g), c = many.evaluate(g);
+      for (const Evaluation* x : {&b, &c}) {
+        EXPECT_EQ(x->cost, a.cost);
+        EXPECT_EQ(x->error_term, a.error_term);
+        EXPECT_EQ(x->chatter_term, a.chatter_term);
+        EXPECT_EQ(x->max_abs_error, a.max_abs_error);
+        EXPECT_EQ(x->peak_u, a.peak_u);
+        EXPECT_EQ(x->diverged, a.diverged);
+        for (std::size_t i = 0; i < a.cases.size(); ++i) {
+          EXPECT_EQ(x->cases[i].error, a.cases[i].error);
+          EXPECT_EQ(x->cases[i].chattering, a.cases[i].chattering);
+          EXPECT_EQ(x->cases[i].saturated_fraction, a.cases[i].saturated_fraction);
+          EXPECT_EQ(x->cases[i].diverged_at_s, a.cases[i].diverged_at_s);
+          EXPECT_EQ(x->cases[i].divergence, a.cases[i].divergence);
+        }
       }
     }
   }

@@ -16,24 +16,24 @@ namespace {
 constexpr std::array<ErrorMeasure, 5> all_measures{ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae,
                                                    ErrorMeasure::rms, ErrorMeasure::max_abs_error};
 
-//! Runs task(0) ... task(count - 1) on up to `threads` threads, the calling one included. Tasks
-//! must not throw. Which thread runs which task varies; the tasks write disjoint slots, so the
-//! outcome does not.
+//! Runs task(0, w) ... task(count - 1, w) on up to `threads` threads, the calling one included;
+//! w (0 .. threads - 1) names the thread, for its scratch. Tasks must not throw. Which thread runs
+//! which task varies; the tasks write disjoint slots, so the outcome does not.
 template <class Task>
 void parallel_for(std::size_t count, int threads, Task&& task) {
   const std::size_t workers = std::min(count, static_cast<std::size_t>(std::max(threads, 1)));
   if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i);
+    for (std::size_t i = 0; i < count; ++i) task(i, 0);
     return;
   }
   std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
+  auto work = [&](std::size_t worker) {
+    for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i, worker);
   };
   std::vector<std::jthread> pool;
   pool.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
-  work();
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
 }  // the jthreads join here
 
 double pick(const ErrorMetrics& m, ErrorMeasure measure) {
@@ -146,6 +146,7 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads_ = std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size()));
+  worker_traces_.resize(static_cast<std::size_t>(threads_));
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.
   const Evaluation reference = evaluate(reference_gains);
@@ -175,7 +176,7 @@ void Objective::set_weights(double error_weight, double chatter_weight) {
 }
 
 void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& controllers) {
-  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i) {
+  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i, std::size_t worker) {
     const std::size_t c = i / 3;
     const int leg = static_cast<int>(i % 3);
     LegOutcome& out = outcomes_[c][static_cast<std::size_t>(leg)];
@@ -184,7 +185,13 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
     if (!controllers[c]) return;
     try {
       const auto own = controllers[c]->clone();
-      LegTrace& trace = traces_[c][static_cast<std::size_t>(leg)];
+      // In joint space only the metrics are kept: each thread simulates into its own trace, which
+      // stays in its core's cache from one leg to the next (a leg's six series are 0.55 MB), where
+      // a trace per leg (8 MB for the robust set) goes to memory and back at every leg, with the
+      // two threads waiting on it: the robust set's evaluation 8.55 -> 8.16 ms on one thread,
+      // 4.69 -> 4.50 ms on two (quiet machine).
+      LegTrace& trace = options_.space == ErrorSpace::task ? traces_[c][static_cast<std::size_t>(leg)]
+                                                           : worker_traces_[worker];
       cases_[c].simulate_leg(leg, *own, trace);
       const SimulationOptions& sim = cases_[c].scenario().simulation;
       out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
@@ -201,7 +208,7 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
 }
 
 void Objective::run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers) {
-  parallel_for(cases_.size(), threads_, [&](std::size_t c) {
+  parallel_for(cases_.size(), threads_, [&](std::size_t c, std::size_t) {
     const auto& legs = outcomes_[c];
     if (!controllers[c] || std::any_of(legs.begin(), legs.end(), [](const LegOutcome& l) { return l.diverged; }))
       return;
