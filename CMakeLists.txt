@@ -31,6 +31,7 @@ find_package(benchmark 1.7 REQUIRED)
 
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
+include(cmake/fuzzing.cmake)
 
 # The executables land in build/ itself, so that `build/fuzzysmc` is the command the README names.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -53,6 +54,9 @@ if(NOT FSMC_CORE_ONLY)
   add_subdirectory(tuning)
   add_subdirectory(cli)
   add_subdirectory(benchmarks)
+  if(FSMC_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 set(CMAKE_UNITY_BUILD OFF)

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <string_view>
 #include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/text_file.hpp"
@@ -18,19 +21,44 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1);
 }
 
+//! Counts the documents of a text, up to two, and where the second starts. (Not YAML::LoadAll:
+//! yaml-cpp 0.7 makes endless empty documents of a text starting with ',' and dies of bad_alloc
+//! at 4 GB; the fuzzer found it in 60 s.)
+class DocumentCounter : public YAML::EventHandler {
+public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+
+  int documents = 0;
+  YAML::Mark second;
+};
+
 YamlSection parse_root(const std::string& text, const std::string& source, auto make) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  DocumentCounter counter;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
+    }
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& error) {
     throw InputError(location(source, error.mark) + ": malformed YAML: " + error.msg);
   }
   // A second document would be ignored by every reader: an error, as an unknown key is.
-  if (documents.size() > 1)
-    throw InputError(location(source, documents[1].Mark()) + ": a second YAML document ('---'); a file holds one");
-  if (documents.empty() || !documents.front().IsMap())
-    throw InputError(source + ": expected a YAML mapping at the top level");
-  return make(documents.front());
+  if (counter.documents > 1)
+    throw InputError(location(source, counter.second) + ": a second YAML document ('---'); a file holds one");
+  if (!root.IsMap()) throw InputError(source + ": expected a YAML mapping at the top level");
+  return make(root);
 }
 
 //! The byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and code

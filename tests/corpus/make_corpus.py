@@ -76,6 +76,9 @@ for name, edits, expect in S:
     write('scenario', name + '.yaml', variant(edits), expect)
 write('scenario', 'invalid_utf8_name.yaml', variant([('name: paper', 'name: "pa\udcffper"')]).encode('utf-8', 'surrogateescape'),
       r'[0-9]+: name: expected UTF-8 text, got an invalid byte sequence at byte 3', binary=True)
+# Found by scripts/fuzz.sh (yaml, 60 s): a text starting with ',' made yaml-cpp's LoadAll build
+# documents without end (bad_alloc at 4 GB, 90 s).
+write('scenario', 'fuzz_leading_comma.yaml', ', #`simulation.initial_error`\n' + paper, r'[0-9]+: a second YAML document')
 write('scenario', 'overlong_utf8_name.yaml', variant([('name: paper', 'name: "\udcc0\udcafetc"')]).encode('utf-8', 'surrogateescape'),
       r'[0-9]+: name: expected UTF-8 text', binary=True)
 
@@ -147,4 +150,4 @@ C = [
 for name, text, expect in C: write('csv', name + '.csv', text, expect)
 constant = '\n'.join([rows[0]] + [','.join(r.split(',')[:2] + ['0.5']) for r in rows[1:] if r])
 write('csv', 'constant_output.csv', constant + '\n', r' column .y.: the output does not vary')
-print(sum(len(files) for _, _, files in os.walk(root)), 'files')
+print(sum(len(files) for folder, _, files in os.walk(root) if folder != root), 'files')

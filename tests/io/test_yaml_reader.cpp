@@ -96,7 +96,9 @@ TEST(YamlSection, ARepeatedKeyIsAnErrorAtItsSecondLine) {
 
 TEST(YamlSection, ASecondDocumentIsAnError) {
   EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("a: 1\n---\nb: 2\n", "two.yaml"); }),
-            "two.yaml:3: a second YAML document ('---'); a file holds one");
+            "two.yaml:2: a second YAML document ('---'); a file holds one");
+  // yaml-cpp's LoadAll made endless documents of this (bad_alloc at 4 GB); found by the fuzzer.
+  EXPECT_THAT(input_error_of([] { (void)YamlSection::parse(", #x\nname: a\n", "comma.yaml"); }), HasSubstr("comma.yaml:"));
   EXPECT_NO_THROW((void)YamlSection::parse("---\na: 1\n", "one.yaml"));
 }
 
