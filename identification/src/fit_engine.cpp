@@ -104,9 +104,11 @@ Fit Fitter::solve_with_delay(std::vector<double> start) {
   if (!options_.estimate_delay)
     return solve(options_.delay_s.value_or(h * static_cast<double>(options_.delay_samples)), std::move(start));
   Fit best;
+  std::vector<std::pair<double, double>> tried;  // (delay in samples, cost)
   std::size_t best_whole = 0, worse_in_a_row = 0;
   for (std::size_t delay = 0; delay <= options_.max_delay_samples; ++delay) {
     Fit fit = solve(h * static_cast<double>(delay), best.p.empty() ? start : best.p);
+    tried.emplace_back(static_cast<double>(delay), fit.cost);
     if (best.p.empty() || fit.cost < best.cost) {
       best = std::move(fit);
       best_whole = delay;
@@ -116,35 +118,26 @@ Fit Fitter::solve_with_delay(std::vector<double> start) {
     }
   }
   delay_at_limit = options_.max_delay_samples > 0 && best_whole == options_.max_delay_samples;
-  if (!options_.fractional_delay) return best;
-  // Golden section on [best - 1, best + 1] samples (within the search range), each fit started
-  // from the best so far; to 0.02 samples, ~9 fits.
-  constexpr double g = 0.6180339887498949;
-  double a = best_whole > 0 ? static_cast<double>(best_whole) - 1.0 : 0.0;
-  double b = std::min(static_cast<double>(best_whole) + 1.0, static_cast<double>(options_.max_delay_samples));
-  if (b - a <= 0.02) return best;
-  auto cost_at = [&](double samples) {
-    Fit fit = solve(h * samples, best.p);
-    const double cost = fit.cost;
+  if (!options_.fractional_delay || tried.size() < 3) return best;
+  // Successive parabolic interpolation through the three best delays so far (the grid's costs
+  // first), each new fit started from the best; stopped when the step falls below 0.01 sample
+  // or after 5 fits. The cost is smooth in the delay between input switches, so the parabola
+  // converges in 2-3 fits where golden sections need ~9.
+  const double lowest = 0.0, highest = static_cast<double>(options_.max_delay_samples);
+  for (int step = 0; step < 5; ++step) {
+    std::sort(tried.begin(), tried.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto [x0, f0] = tried[0];
+    const auto [x1, f1] = tried[1];
+    const auto [x2, f2] = tried[2];
+    // The vertex of the parabola through the three points.
+    const double num = (x0 - x1) * (x0 - x1) * (f0 - f2) - (x0 - x2) * (x0 - x2) * (f0 - f1);
+    const double den = (x0 - x1) * (f0 - f2) - (x0 - x2) * (f0 - f1);
+    if (!(std::abs(den) > 0.0)) break;
+    const double vertex = std::clamp(x0 - 0.5 * num / den, std::max(lowest, x0 - 1.0), std::min(highest, x0 + 1.0));
+    if (std::abs(vertex - x0) < 0.01) break;
+    Fit fit = solve(h * vertex, best.p);
+    tried.emplace_back(vertex, fit.cost);
     if (fit.cost < best.cost) best = std::move(fit);
-    return cost;
-  };
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = cost_at(c), fd = cost_at(d);
-  while (b - a > 0.02) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - g * (b - a);
-      fc = cost_at(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + g * (b - a);
-      fd = cost_at(d);
-    }
   }
   return best;
 }

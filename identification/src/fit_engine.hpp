@@ -48,7 +48,7 @@ public:
                           const std::shared_ptr<const ceres::LossFunction>& loss = nullptr);
   //! The options' delay: fixed, or searched (whole samples from 0 up, each fit started from the
   //! best so far, until two in a row fit worse or max_delay_samples; then, with
-  //! fractional_delay, a golden-section search within a sample of the best).
+  //! fractional_delay, successive parabolic interpolation within a sample of the best).
   [[nodiscard]] Fit solve_with_delay(std::vector<double> start);
   //! The fit percentage of a least-squares fit, from its cost.
   [[nodiscard]] double fit_percent(const Fit& fit) const;

@@ -71,6 +71,13 @@ bool IdentificationOptions::is_valid(std::string* error) const {
   if (!std::isfinite(restart_below_fit_percent)) return fail("restart_below_fit_percent must be finite");
   if (!std::isfinite(warn_fit_percent)) return fail("warn_fit_percent must be finite");
   if (residual_lags < 1) return fail("residual_lags must be >= 1");
+  if (initial_model) {
+    const ServoModel& m = *initial_model;
+    if (m.order != order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||
+        m.b0 == 0.0 || !std::isfinite(m.a0) || !std::isfinite(m.a1) || !std::isfinite(m.a2))
+      return fail("initial_model needs the options' order, a1 (and a2) finite and > 0, b0 finite and non-zero, got " +
+                  m.to_string());
+  }
   if (initial_plant) {
     const ThirdOrderPlant& p = *initial_plant;
     if (!std::isfinite(p.a0) || !std::isfinite(p.b0) || p.b0 == 0.0 || !(p.a1 > 0.0) || !(p.a2 > 0.0) ||
@@ -117,8 +124,11 @@ ServoModel start_model_of(const ThirdOrderPlant& plant, const ModelStructure& st
 
 Start primary_start(const IoData& data, const IdentificationOptions& options, const ModelStructure& structure,
                     std::size_t whole_delay) {
-  if (options.initial_plant) {
-    Start s{.model = start_model_of(*options.initial_plant, structure), .name = "given plant"};
+  if (options.initial_model || options.initial_plant) {
+    Start s{.model = options.initial_model ? *options.initial_model : start_model_of(*options.initial_plant, structure),
+            .name = options.initial_model ? "given model" : "given plant"};
+    s.model.delay_s = s.model.input_offset_v = s.model.dead_zone_v = 0.0;
+    if (!structure.estimates_a0()) s.model.a0 = 0.0;
     if (structure.estimate_initial_state && structure.output == OutputKind::angle) s.x0(0) = data.y.front();
     if (structure.estimate_initial_state && structure.output == OutputKind::speed) s.x0(1) = data.y.front();
     return s;
@@ -150,6 +160,7 @@ std::vector<Start> other_starts(const IoData& data, const IdentificationOptions&
     low.estimate_delay = false;
     low.delay_s = delay_s;
     low.initial_plant.reset();
+    low.initial_model.reset();
     low.loss = RobustLoss::none;
     low.estimate_dead_zone = low.estimate_input_offset = false;
     const IdentificationResult first = identify(data, low);
@@ -336,6 +347,7 @@ IdentificationResult identify(const IoData& data, const IdentificationOptions& o
     as_speed.output = OutputKind::speed;
     as_speed.restart = false;
     as_speed.initial_plant.reset();
+    as_speed.initial_model.reset();
     try {
       const IdentificationResult speed = identify(data, as_speed);
       if (speed.converged() && speed.fit_percent > result.fit_percent + 20.0)

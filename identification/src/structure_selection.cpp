@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <limits>
 #include <sstream>
 
@@ -24,26 +25,54 @@ StructureSelection select_structure(const IoData& data, const IdentificationOpti
                                       : std::vector<bool>{false, true};
   if (!zone_possible && selection.try_dead_zone && !base.estimate_dead_zone)
     out.skipped = "no dead zone candidates: " + input_nonlinearity_issue(data, false, true);
-  for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third})
+  // Each order's variants start from its plain fit, and the dead zone's with a delay from the
+  // delay found without it (a warm start and no second delay search: ~1 fit each).
+  auto fit_candidate = [&](ModelOrder order, bool delay, bool zone, const StructureCandidate* from,
+                           const StructureCandidate* delay_from) {
+    StructureCandidate c;
+    c.options = base;
+    c.options.order = order;
+    c.options.estimate_delay = delay;
+    c.options.estimate_dead_zone = zone;
+    c.name = std::string(to_string(order)) + (delay ? " + delay" : "") + (zone ? " + dead zone" : "");
+    if (from != nullptr && from->result.converged()) c.options.initial_model = from->result.model;
+    if (delay_from != nullptr && delay_from->result.converged()) {
+      c.options.estimate_delay = false;
+      c.options.delay_s = delay_from->result.delay_s;
+    }
+    c.result = identify(data, c.options);
+    if (delay_from != nullptr && delay_from->result.converged()) {
+      // The delay was estimated, by the sibling: it counts, and the report says so.
+      c.result.options.estimate_delay = true;
+      ++c.result.estimated_parameters;
+      c.result.aic += 2.0;
+      c.result.bic += std::log(static_cast<double>(data.size()));
+    }
+    double sum = 0.0;
+    for (std::size_t i = 0; i < validation.size(); ++i) {
+      const std::string name = i < validation_names.size() ? validation_names[i] : "validation " + std::to_string(i + 1);
+      c.validation.push_back(validate_fit(c.result, validation[i], name));
+      sum += c.validation.back().fit_percent;
+    }
+    c.mean_validation_fit_percent =
+        validation.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(validation.size());
+    return c;
+  };
+  for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third}) {
+    const std::size_t plain = out.candidates.size();
     for (const bool delay : delays)
       for (const bool zone : zones) {
-        StructureCandidate c;
-        c.options = base;
-        c.options.order = order;
-        c.options.estimate_delay = delay;
-        c.options.estimate_dead_zone = zone;
-        c.name = std::string(to_string(order)) + (delay ? " + delay" : "") + (zone ? " + dead zone" : "");
-        c.result = identify(data, c.options);
-        double sum = 0.0;
-        for (std::size_t i = 0; i < validation.size(); ++i) {
-          const std::string name = i < validation_names.size() ? validation_names[i] : "validation " + std::to_string(i + 1);
-          c.validation.push_back(validate_fit(c.result, validation[i], name));
-          sum += c.validation.back().fit_percent;
+        const StructureCandidate* from = out.candidates.size() > plain ? &out.candidates[plain] : nullptr;
+        // With both, start from the delayed fit and keep its delay.
+        const StructureCandidate* delay_from = nullptr;
+        if (delay && zone && !base.estimate_delay && out.candidates.size() > plain + 1) {
+          delay_from = &out.candidates.back();
+          from = delay_from;
         }
-        c.mean_validation_fit_percent =
-            validation.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(validation.size());
+        StructureCandidate c = fit_candidate(order, delay, zone, from, delay_from);
         out.candidates.push_back(std::move(c));
       }
+  }
 
   // The choice, among the converged fits.
   double best_validation = -std::numeric_limits<double>::infinity();

@@ -121,7 +121,7 @@ struct IdentificationOptions {
   OutputKind output = OutputKind::angle;
   //! A known input delay in seconds, not only whole samples (overrides delay_samples).
   std::optional<double> delay_s;
-  //! With estimate_delay: refine the best whole-sample delay to ~1 % of a sample (golden section).
+  //! With estimate_delay: refine the best whole-sample delay to ~1 % of a sample (parabolic steps).
   bool fractional_delay = false;
   //! Estimate an input offset u0 (v = u - u0) and a dead zone w (v = sign(x) max(|x| - w, 0)).
   bool estimate_input_offset = false;
@@ -134,6 +134,10 @@ struct IdentificationOptions {
   double warn_fit_percent = 80.0;
   //! Lags of the residual tests (residual_tests.hpp).
   std::size_t residual_lags = 25;
+  //! Where the solver starts, in the options' order (overrides initial_plant): what a sibling
+  //! structure fitted (structure selection's warm starts). Its delay, offset and dead zone are
+  //! ignored; the fit starts with no offset and no dead zone.
+  std::optional<ServoModel> initial_model;
 
   //! The structure these options fit.
   [[nodiscard]] ModelStructure structure() const;
