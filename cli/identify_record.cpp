@@ -19,6 +19,7 @@ std::string printed(const char* format, auto... values) {
 nlohmann::json test_json(const CorrelationTest& t) {
   return {{"values", t.values},         {"first_lag", t.first_lag}, {"band_99", t.band},
           {"statistic", t.statistic},   {"threshold_99", t.threshold}, {"passed", t.passed()},
+          {"applicable", t.applicable},
           {"largest", t.largest},       {"largest_lag", t.largest_lag}};
 }
 

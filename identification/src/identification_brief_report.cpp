@@ -65,13 +65,15 @@ std::string IdentificationResult::brief_report() const {
   if (!noise_model.ar_coefficients.empty())
     out << printf_string(" (standard errors for AR(%zu) residuals)", noise_model.ar_coefficients.size());
   out << printf_string("; AIC %.6g, BIC %.6g (%zu parameters)\n", aic, bic, estimated_parameters);
-  if (residual_tests.samples > 0)
-    out << printf_string("  residual tests (99 %%): whiteness Q = %.4g / %.4g %s, independence from past inputs "
-                         "Q = %.4g / %.4g %s\n",
+  if (residual_tests.samples > 0) {
+    const CorrelationTest& x = residual_tests.independence;
+    out << printf_string("  residual tests (99 %%): whiteness Q = %.4g / %.4g %s, independence from past inputs ",
                          residual_tests.whiteness.statistic, residual_tests.whiteness.threshold,
-                         residual_tests.whiteness.passed() ? "passed" : "FAILED", residual_tests.independence.statistic,
-                         residual_tests.independence.threshold,
-                         residual_tests.independence.passed() ? "passed" : "FAILED");
+                         residual_tests.whiteness.passed() ? "passed" : "FAILED")
+        << (x.applicable ? printf_string("Q = %.4g / %.4g %s", x.statistic, x.threshold, x.passed() ? "passed" : "FAILED")
+                         : std::string("not applicable (the input is constant)"))
+        << "\n";
+  }
   out << "  solver: " << to_string(termination) << " after " << iterations << " iterations in " << fits
       << (fits == 1 ? " fit" : " fits") << printf_string(", %.3g ms", 1e3 * time_s) << ": " << message << "\n"
       << "  start: " << start << "\n";

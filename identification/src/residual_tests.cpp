@@ -73,6 +73,10 @@ ResidualTests test_residuals(std::span<const double> residuals, std::span<const 
 
   CorrelationTest& x = out.independence;
   x.first_lag = 0;
+  if (!(uu > 0.0)) {  // a constant input (a step from the first sample): no variation to correlate with
+    x.applicable = false;
+    return out;
+  }
   // For e independent of u, sqrt(N) (r_eu(0), .., r_eu(M)) is ~N(0, R) with
   // R_ij = sum_k r_e(k) r_u(k + i - j) (Ljung 16.6): its diagonal P gives each lag's band, and the
   // portmanteau is N r^T R^-1 r (the lags of a coloured input are correlated; summing r^2 alone

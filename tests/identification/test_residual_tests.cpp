@@ -54,6 +54,15 @@ TEST(ResidualTests, ColouredNoiseFailsWhitenessButNotIndependence) {
   EXPECT_TRUE(t.independence.passed());  // the band accounts for both colours
 }
 
+TEST(ResidualTests, IndependenceFromAConstantInputIsNotApplicable) {
+  std::vector<double> e(500, 0.0);
+  add_noise(e, 1.0, 8);
+  const ResidualTests t = test_residuals(e, std::vector<double>(500, 12.0), 25);
+  EXPECT_FALSE(t.independence.applicable);
+  EXPECT_TRUE(t.independence.passed());
+  EXPECT_TRUE(t.whiteness.applicable);
+}
+
 TEST(ResidualTests, AResidualThatFollowsThePastInputFailsIndependence) {
   const std::size_t n = 2000;
   const std::vector<double> u = make_input({.kind = InputKind::prbs, .clock_period_s = 5e-3, .seed = 6}, n, 1e-3);

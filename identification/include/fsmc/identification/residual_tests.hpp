@@ -29,7 +29,9 @@ struct CorrelationTest {
   std::size_t outside = 0;     //!< lags outside the band
   std::size_t largest_lag = 0;  //!< the lag of the largest |value|
   double largest = 0.0;         //!< that value
-  [[nodiscard]] bool passed() const noexcept { return statistic <= threshold; }
+  //! False when the test cannot be made (independence from a constant input: nothing varies).
+  bool applicable = true;
+  [[nodiscard]] bool passed() const noexcept { return !applicable || statistic <= threshold; }
 };
 
 struct ResidualTests {
