@@ -25,6 +25,7 @@ packages=(
   libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  clang strace
 )
 
 missing=()
