@@ -21,7 +21,6 @@
 #include <iostream>
 #include <map>
 #include <random>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,15 +33,33 @@ namespace {
 namespace fs = std::filesystem;
 using Set = std::map<std::string, std::string>;
 
+bool is_number_char(char c) { return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == '-' || c == '+'; }
+
+//! Replaces every number written right after `prefix` (and, when `suffix` is not empty, followed
+//! by it) with T. No std::regex: GCC 12 warns inside <regex> under the sanitizers' -O2 build.
+void mask_numbers(std::string& text, const std::string& prefix, const std::string& suffix) {
+  for (auto at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
+    const auto first = at + prefix.size();
+    auto last = first;
+    while (last < text.size() && is_number_char(text[last])) ++last;
+    if (last == first || text.compare(last, suffix.size(), suffix) != 0) continue;
+    text.replace(first, last - first, "T");
+  }
+}
+
 //! The folder's files and contents, with the wall times each run prints set aside (two runs of
 //! the same command write the same bytes otherwise).
 Set set_of(const fs::path& folder) {
-  static const std::regex times(R"(("time_s": )[-+0-9.e]+|(took )[0-9.]+( s)|(, )[0-9.]+( s;))");
   Set set;
   if (!fs::exists(folder)) return set;
   for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.is_regular_file())
-      set[fs::relative(entry.path(), folder).string()] = std::regex_replace(test::slurp(entry.path()), times, "$1$2$4T$3$5");
+    if (entry.is_regular_file()) {
+      std::string content = test::slurp(entry.path());
+      mask_numbers(content, "\"time_s\": ", "");
+      mask_numbers(content, "took ", " s");
+      mask_numbers(content, ", ", " s;");
+      set[fs::relative(entry.path(), folder).string()] = content;
+    }
   return set;
 }
 
