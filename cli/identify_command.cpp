@@ -31,6 +31,7 @@
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plant_yaml.hpp"
 #include "fsmc/io/plot.hpp"
+#include "fsmc/io/results.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 
 namespace fsmc::cli {
@@ -213,7 +214,7 @@ json correlation_json(const std::vector<std::string>& names, const Eigen::Matrix
 json result_json(const IdentificationResult& r) {
   json poles = json::array();
   for (const auto& p : r.plant.poles()) poles.push_back({{"re", p.real()}, {"im", p.imag()}});
-  json j = {{"plant", {{"a0", r.plant.a0}, {"a1", r.plant.a1}, {"a2", r.plant.a2}, {"b0", r.plant.b0}}},
+  json j = {{"plant", io::to_json(r.plant)},
             {"coefficients", coefficients_json(r.coefficients)},
             {"combinations", combinations_json(r.combinations)},
             {"correlation", correlation_json(r.parameter_names, r.correlation)},
@@ -322,7 +323,7 @@ void run_motor(const IdentifyArguments& a) {
       fits.push_back(j);
     }
     const ThirdOrderPlant& p = m.formula;
-    std::cout << json{{"formula", {{"a0", p.a0}, {"a1", p.a1}, {"a2", p.a2}, {"b0", p.b0}}}, {"fits", fits}}.dump(2)
+    std::cout << json{{"formula", io::to_json(p)}, {"fits", fits}}.dump(2)
               << "\n";
     return;
   }
@@ -342,7 +343,7 @@ void run_design(const IdentifyArguments& a) {
                      {{"input", to_string(d.plan.input.kind)}, {"duration_s", d.plan.duration_s},
                       {"sample_time_s", d.plan.sample_time_s}, {"samples", d.samples}, {"rest_s", d.plan.rest_s},
                       {"noise_std_rad", d.noise_std_rad}, {"output_peak_rad", d.output_peak_rad}}},
-                    {"nominal", {{"a0", nominal.a0}, {"a1", nominal.a1}, {"a2", nominal.a2}, {"b0", nominal.b0}}},
+                    {"nominal", io::to_json(nominal)},
                     {"coefficients", coefficients_json(d.coefficients)},
                     {"combinations", combinations_json(d.combinations)},
                     {"correlation", correlation_json(d.parameter_names, d.correlation)},

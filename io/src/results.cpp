@@ -34,6 +34,8 @@ std::string trace_to_csv(const Trace& trace, std::size_t every) {
   return csv;
 }
 
+nlohmann::json to_json(const ThirdOrderPlant& p) { return {{"a0", p.a0}, {"a1", p.a1}, {"a2", p.a2}, {"b0", p.b0}}; }
+
 nlohmann::json to_json(const ErrorMetrics& m) {
   return {{"iae", m.iae}, {"ise", m.ise}, {"itae", m.itae}, {"rms", m.rms}, {"max_abs_error", m.max_abs_error}};
 }

@@ -62,5 +62,16 @@ TEST(MetricsJson, HoldsEveryMetricOfEveryLegAndTheTaskSpace) {
     EXPECT_TRUE(j.contains(key)) << key;
 }
 
+// Round trip: the text of a plant reads back to the same four doubles (awkward ones included).
+TEST(PlantJson, ReadsBackToTheSameCoefficients) {
+  const ThirdOrderPlant p{.a0 = 0.0, .a1 = 1.0 / 3.0, .a2 = 474.51234567890123, .b0 = 1e-300};
+  const nlohmann::json j = nlohmann::json::parse(to_json(p).dump());
+  ASSERT_EQ(j.size(), 4u);
+  EXPECT_EQ(j["a0"].get<double>(), p.a0);
+  EXPECT_EQ(j["a1"].get<double>(), p.a1);
+  EXPECT_EQ(j["a2"].get<double>(), p.a2);
+  EXPECT_EQ(j["b0"].get<double>(), p.b0);
+}
+
 }  // namespace
 }  // namespace fsmc::io

@@ -7,10 +7,6 @@ namespace fsmc::study::detail {
 
 namespace {
 
-nlohmann::json plant_json(const ThirdOrderPlant& p) {
-  return {{"a0", p.a0}, {"a1", p.a1}, {"a2", p.a2}, {"b0", p.b0}};
-}
-
 nlohmann::json summary_json(const RunSummary& s) {
   nlohmann::json j = nlohmann::json::object();
   for (const SummaryField& field : summary_fields()) j[std::string(field.key)] = s.*field.value;
@@ -34,9 +30,9 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
                       {"error_reference", r.yardstick->error},
                       {"chatter_reference_v_s", r.yardstick->chattering}};
   const PlantIdentification& id = r.identification;
-  j["plant"] = {{"formula", plant_json(id.formula)},
+  j["plant"] = {{"formula", io::to_json(id.formula)},
                 {"formula_validation_fit_percent", id.formula_validation_fit_percent},
-                {"controllers_model", plant_json(r.model)},
+                {"controllers_model", io::to_json(r.model)},
                 {"controllers_model_source", id.model_source},
                 {"legs_held", id.legs_held},
                 {"encoder_quantum_rad", id.encoder_quantum_rad},
@@ -46,7 +42,7 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
   for (const PlantFit& fit : id.fits) {
     nlohmann::json f = {{"converged", fit.result.converged()}, {"message", fit.result.message}};
     if (fit.result.converged()) {
-      f["plant"] = plant_json(fit.result.plant);
+      f["plant"] = io::to_json(fit.result.plant);
       for (const CoefficientEstimate& c : fit.result.coefficients) f["standard_errors"][c.name] = c.standard_error;
       f["fit_percent"] = fit.result.fit_percent;
       f["validation_fit_percent"] = fit.validation_fit_percent;

@@ -5,7 +5,7 @@
 //       k: 0
 //       ...
 // with exactly the keys of scenarios/paper.yaml's `controllers:` section, every number in the
-// shortest text that reads back to the same double (io::format_number), so the round trip is exact.
+// shortest text that reads back to the same double (fsmc::format_number, core/format_number.hpp), so the round trip is exact.
 // Units as in the scenario: c0 1/s^2, c1 1/s, k V/(rad/s^2), epsilon V, disturbance_bound rad/s^3,
 // phi rad/s^2, input_scale 1/(rad/s^2), output_scale V, kp V/rad, ki V/(rad s), kd V s/rad.
 #pragma once

@@ -5,7 +5,7 @@
 // the reader may want to know and load_plant ignores: flat sections of numbers (standard errors,
 // identifiable combinations, fit figures), the correlation matrix, and the provenance (which data,
 // which options, which tool). Numbers are written in the shortest text that reads back to the same
-// double (io::format_number), so the round trip is exact:
+// double (fsmc::format_number, core/format_number.hpp), so the round trip is exact:
 //   # fuzzysmc identify --data step.csv
 //   plant: {a0: 0, a1: 121076.01, a2: 476.67449, b0: 3007.477}
 //   standard_errors: {a0: 0, a1: 412.5, a2: 1.79, b0: 10.3}

@@ -11,6 +11,7 @@
 
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/core/metrics.hpp"
+#include "fsmc/core/plant.hpp"
 #include "fsmc/core/simulation.hpp"
 
 namespace fsmc::io {
@@ -18,6 +19,9 @@ namespace fsmc::io {
 //! Every `every`-th sample (1: all of them; the last sample is always written).
 [[nodiscard]] std::string trace_to_csv(const Trace& trace, std::size_t every = 1);
 
+//! {"a0": ..., "a1": ..., "a2": ..., "b0": ...}: the one JSON shape of a plant (identify --json,
+//! the study's results.json).
+[[nodiscard]] nlohmann::json to_json(const ThirdOrderPlant& plant);
 //! {"iae": ..., "ise": ..., "itae": ..., "rms": ..., "max_abs_error": ...}
 [[nodiscard]] nlohmann::json to_json(const ErrorMetrics& metrics);
 //! The error metrics plus chattering, energy, peak_u, saturated_fraction.
