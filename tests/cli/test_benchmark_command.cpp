@@ -70,6 +70,9 @@ TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   }
   // The report links every figure it lists, and every figure it links exists.
   const std::string report = test::slurp(out / "report.md");
+  // Issue 9, item 6: the scenario's sections the study does not use are named, not ignored silently.
+  EXPECT_NE(report.find("`controller_model:` is replaced by the identified fit"), std::string::npos);
+  EXPECT_NE(report.find("`plant:` is used by no run: the `mechanism` truth"), std::string::npos);
   for (const auto& entry : fs::directory_iterator(out / "figures"))
     EXPECT_NE(report.find("](figures/" + entry.path().filename().string() + ")"), std::string::npos) << entry.path();
 }

@@ -151,6 +151,11 @@ void assumptions_section(std::ostringstream& md, const StudyResult& r) {
      << printed(reduced_plant(s.motor).b0, "%.6g") << " of the scenario's servo: exactly eq. (2) for a servo alone.\n"
      << "- The paper gives neither Kv nor Ke: Kv = " << printed(s.motor.k_v, "%g") << " V/(rad/s), Ke = "
      << printed(s.motor.k_e, "%g") << " V/(rad/s) (= Ktp in SI).\n"
+     << "- The scenario's `controller_model:` is replaced by the identified fit in every run (the controllers know only "
+        "what the experiments gave), and its `plant:` is used "
+     << (s.truth.kind == TruthKind::reduced ? std::string("as the truth, since the truth is `reduced`")
+                                            : "by no run: the `" + std::string(to_string(s.truth.kind)) + "` truth is built from `motor:` and `truth:`")
+     << ".\n"
      << "- The identification experiments run without disturbance, on leg 1 only, the other legs free; the tuner "
         "never sees the truth: it tunes on the identified model, with its own disturbance realisation and magnitudes.\n"
      << "- Integration: the reduced plant exactly (matrix exponential); the motors and the mechanism by Boost.Odeint's "
