@@ -11,5 +11,6 @@ void add_simulate_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
 void add_benchmark_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 
 }  // namespace fsmc::cli

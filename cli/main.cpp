@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   fsmc::cli::add_tune_command(app);
   fsmc::cli::add_identify_command(app);
   fsmc::cli::add_benchmark_command(app);
+  fsmc::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -46,7 +46,6 @@ public:
 
   [[nodiscard]] double spread_alpha() const noexcept { return spread_alpha_; }
 
-private:
   //! One segment [p, q] = [c_k, c_k+1], k = 3, 4, 5 (S >= 0): the area A(t) and the moment
   //! M(t) about p of the aggregated set as polynomials in t = (S - p) / (q - p).
   struct Segment {
@@ -55,6 +54,14 @@ private:
     std::array<double, 3> area;            //!< A(t) = area[0] + area[1] t + area[2] t^2
     std::array<double, 4> moment;          //!< M(t) = moment[0] + ... + moment[3] t^3
   };
+  //! The closed form's coefficients, for code that evaluates it elsewhere (the C export):
+  //! U(S) = -sign(S) (p + M(t) / A(t)) on the segment of x = min(|S|, 3), segment 0 below c4(),
+  //! 1 below c5(), 2 from there.
+  [[nodiscard]] const std::array<Segment, 3>& segments() const noexcept { return segments_; }
+  [[nodiscard]] double c4() const noexcept { return c4_; }
+  [[nodiscard]] double c5() const noexcept { return c5_; }
+
+private:
   double spread_alpha_;
   double c4_;  //!< where segment 4 starts
   double c5_;  //!< where segment 5 starts
