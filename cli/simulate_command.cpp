@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "flc_option.hpp"
 #include "run_limits.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/scenario.hpp"
@@ -23,6 +24,7 @@ struct SimulateArguments {
   std::string controller = "fuzzy";
   std::string gains;
   std::string plant;
+  std::string flc;
   std::string out;
   std::size_t trace_every = 1;
   bool quiet = false;
@@ -49,9 +51,10 @@ void run_simulate(const SimulateArguments& args) {
   Scenario scenario = io::load_scenario(args.scenario);
   if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, *kind);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
+  if (!args.flc.empty()) scenario.fuzzy_rule_base = load_flc(args.flc, *kind);
   check_run_size(scenario, args.scenario, args.trace_every);
   // Checked and locked before the run, so that a refused folder costs nothing.
-  const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant};
+  const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant, args.flc};
   io::OutputFolder output(args.out, inputs);
 
   // A run of more than about two seconds says what it is doing (the loop itself reports nothing).
@@ -70,6 +73,7 @@ void run_simulate(const SimulateArguments& args) {
   nlohmann::json metrics = io::to_json(result.metrics);
   metrics["scenario"] = scenario.name;
   metrics["controller"] = std::string(to_string(*kind));
+  if (!args.flc.empty()) metrics["flc"] = args.flc;
   metrics["sample_time_s"] = scenario.simulation.sample_time_s;
   metrics["duration_s"] = result.trace.time_s.back();
 
@@ -94,6 +98,7 @@ void add_simulate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   command->add_option("--plant", args->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
       ->check(CLI::ExistingFile);
+  command->add_option("--flc", args->flc, flc_help)->check(CLI::ExistingFile);
   command->add_option("--out", args->out, "Output folder for trace.csv and metrics.json")->required();
   command->add_option("--trace-every", args->trace_every, "Write every N-th sample to trace.csv (long runs)")
       ->capture_default_str()

@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "flc_option.hpp"
 #include "run_limits.hpp"
 #include "pareto_figure.hpp"
 #include "tuning_json.hpp"
@@ -49,6 +50,7 @@ struct TuneArguments {
   std::string controller = "fuzzy";
   std::string gains;
   std::string plant;
+  std::string flc;
   std::string weights = "error=1,chatter=0.1";
   std::string measure = "iae";
   bool task_space = false;
@@ -192,6 +194,16 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   s.scenario = io::load_scenario(a.scenario);
   if (!a.gains.empty()) io::load_gains(a.gains, s.scenario.gains, s.kind);
   if (!a.plant.empty()) s.scenario.plant = io::load_plant(a.plant);
+  if (!a.flc.empty()) {
+    s.scenario.fuzzy_rule_base = load_flc(a.flc, s.kind);
+    // The file's universes are in rad/s^2 and V: the diagonal rule base's scalings and spread
+    // play no part, and a search over them would only be wasted (fixed first, so --fix still wins).
+    const FuzzySmcGains& g = s.scenario.gains.fuzzy;
+    auto& p = s.options.parameters;
+    p.insert(p.begin(), {ParameterSetting{.name = "input_scale", .fixed = g.input_scale},
+                         ParameterSetting{.name = "output_scale", .fixed = g.output_scale},
+                         ParameterSetting{.name = "spread_alpha", .fixed = g.spread_alpha}});
+  }
   check_run_size(s.scenario, a.scenario, 0);  // per evaluation (no trace is written)
   if (a.robust)
     s.cases = robust_cases(s.scenario);
@@ -202,7 +214,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
 
 std::string gains_comment(const TuneArguments& a, const std::string& what) {
   return "fuzzysmc tune --controller " + a.controller + " --scenario " + a.scenario + (a.robust ? " --robust" : "") +
-         "\n" + what;
+         (a.flc.empty() ? "" : " --flc " + a.flc) + "\n" + what;
 }
 
 void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
@@ -257,7 +269,7 @@ void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
 void run_tune(const TuneArguments& a, const CLI::App& command) {
   Setup s = set_up(a, command);
   // Checked and locked before the search, so that a refused folder costs nothing.
-  const std::filesystem::path inputs[] = {a.scenario, a.gains, a.plant};
+  const std::filesystem::path inputs[] = {a.scenario, a.gains, a.plant, a.flc};
   io::OutputFolder output(a.out, inputs);
   const StopOnSignal stop_on_signal;
   s.options.search.stop = &stop_requested;
@@ -299,6 +311,7 @@ void add_tune_command(CLI::App& app) {
   c->add_option("--gains", a->gains, "Gains YAML to start from instead of the scenario's")->check(CLI::ExistingFile);
   c->add_option("--plant", a->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
       ->check(CLI::ExistingFile);
+  c->add_option("--flc", a->flc, flc_help)->check(CLI::ExistingFile);
   c->add_option("--weights", a->weights, "Cost weights error=W,chatter=W[,saturation=W], each >= 0")->capture_default_str();
   c->add_option("--measure", a->measure, "Tracking measure: iae | ise | itae | rms | max_abs_error")->capture_default_str();
   c->add_flag("--task-space", a->task_space, "Measure the end point's error |C - C_d| (mm) instead of the joints' (rad)");

@@ -4,6 +4,7 @@
 #include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/motor_truth.hpp"
 #include "fsmc/core/reduced_truth.hpp"
+#include "fsmc/core/rule_base_smc.hpp"
 #include "fsmc/core/validation.hpp"
 
 #include <cmath>
@@ -81,7 +82,10 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario&
     case ControllerKind::classic: return std::make_unique<ClassicSmc>(model, scenario.gains.classic);
     case ControllerKind::boundary:
       return std::make_unique<BoundaryLayerSmc>(model, scenario.gains.boundary);
-    case ControllerKind::fuzzy: return std::make_unique<FuzzySmc>(model, scenario.gains.fuzzy);
+    case ControllerKind::fuzzy:
+      if (scenario.fuzzy_rule_base)
+        return std::make_unique<RuleBaseSmc>(model, scenario.gains.fuzzy, scenario.fuzzy_rule_base);
+      return std::make_unique<FuzzySmc>(model, scenario.gains.fuzzy);
     case ControllerKind::super_twisting:
       return std::make_unique<SuperTwistingSmc>(model, scenario.gains.super_twisting,
                                                 scenario.simulation.sample_time_s, scenario.simulation.u_max_v);

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "fsmc/core/disturbance.hpp"
+#include "fsmc/core/fuzzy_rule_base.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/metrics.hpp"
@@ -80,6 +81,9 @@ struct Scenario {
   Disturbance disturbance = Disturbance::paper_default();
   SimulationOptions simulation;
   ControllerGains gains;
+  //! A rule base that replaces the fuzzy controller's diagonal one (`--flc FILE`): the fuzzy
+  //! controller is then RuleBaseSmc (rule_base_smc.hpp). Immutable, so copies share it.
+  std::shared_ptr<const fuzzy::MamdaniRuleBase> fuzzy_rule_base;
 
   [[nodiscard]] static Scenario paper();
   [[nodiscard]] ThirdOrderPlant model() const { return controller_model.value_or(plant); }
@@ -96,7 +100,8 @@ struct Scenario {
 //! Every part of the scenario; InputError names the field.
 void validate(const Scenario& scenario);
 
-//! The controller of `kind` with the scenario's gains and model.
+//! The controller of `kind` with the scenario's gains and model (and its fuzzy_rule_base, if any,
+//! for the fuzzy kind).
 [[nodiscard]] std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario& scenario);
 
 struct RunResult {
