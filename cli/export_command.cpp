@@ -127,6 +127,8 @@ void run_export(const ExportArguments& a) {
     throw InputError("--format: expected fll, fis or c, got '" + a.format + "'");
   if (a.precision != "double" && a.precision != "float")
     throw InputError("--precision: expected double or float, got '" + a.precision + "'");
+  if (a.precision != "double" && a.format != "c")
+    throw InputError("--precision: only --format c has an arithmetic to choose (FLL and FIS numbers are written exactly)");
   const ControllerKind kind = chosen_kind(a);
   Scenario scenario = io::load_scenario(a.scenario);
   io::load_gains(a.gains, scenario.gains, kind);

@@ -150,6 +150,29 @@ TEST_P(ExportC, CompilesCleanlyAndMatchesTheCppLaw) {
   EXPECT_THAT(report, ::testing::HasSubstr(std::to_string(vectors.size()) + " vectors"));
 }
 
+// The README's 1 kHz interrupt example, against a generated header: it must compile as it is
+// printed (the three functions it calls are the user's; declared here).
+TEST(ExportCReadme, TheInterruptExampleCompiles) {
+  const test::ScratchFolder scratch("export-c-readme");
+  const auto folder = scratch / "out";
+  const auto r = run_fuzzysmc("export --gains " + gains_file + " --controller fuzzy --format c --out " + folder.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string readme = slurp(FSMC_SOURCE_DIR "/README.md");
+  const auto start = readme.find("```c\n#include \"fsmc_fuzzy.h\"");
+  ASSERT_NE(start, std::string::npos) << "README.md has no C example";
+  const auto end = readme.find("```", start + 4);
+  ASSERT_NE(end, std::string::npos);
+  std::ofstream(folder / "isr.c") << "#include \"fsmc_fuzzy.h\"\n"
+                                     "void read_state(fsmc_fuzzy_real x[3]);\n"
+                                     "void next_reference(fsmc_fuzzy_real r[4]);\n"
+                                     "void write_command_volts(fsmc_fuzzy_real u);\n"
+                                     "void timer_1khz_isr(void);\n"
+                                  << readme.substr(start + 5, end - start - 5);
+  const std::string compile = "cd '" + folder.string() +
+                              "' && cc -std=c99 -Wall -Wextra -Werror -pedantic -c isr.c -o isr.o 2>compile.txt";
+  EXPECT_EQ(std::system(compile.c_str()), 0) << slurp(folder / "compile.txt");
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryKind, ExportC,
                          ::testing::Values(CCase{ControllerKind::classic, false}, CCase{ControllerKind::classic, true},
                                            CCase{ControllerKind::boundary, false}, CCase{ControllerKind::boundary, true},

@@ -114,6 +114,32 @@ TEST_F(FuzzyliteFixture, OurFisGivesFuzzyliteOurMap) {
               resolution, a.vs_sampled, a.vs_exact, range);
 }
 
+// A user's rule base, not ours: uneven terms of every supported kind (a Ramp, a trapezoid with an
+// infinite foot, a triangle with a vertical edge), read by our reader and by fuzzylite's; over a
+// sweep that leaves the range on both sides (both clamp: lock-range), fuzzylite's sampled
+// centroid must be our sampled one.
+TEST_F(FuzzyliteFixture, AUsersFllMeansToUsWhatItMeansToFuzzylite) {
+  const std::string fll =
+      "Engine: user\nInputVariable: s\n  enabled: true\n  range: -2.000 3.000\n  lock-range: true\n"
+      "  term: neg Ramp 0.250 -1.500\n  term: zero Triangle -1.000 -1.000 1.200\n"
+      "  term: pos Trapezoid 0.500 1.000 2.500 inf\nOutputVariable: u\n  enabled: true\n  range: -4.000 5.000\n"
+      "  lock-range: false\n  aggregation: Maximum\n  defuzzifier: Centroid 500\n  default: 0\n"
+      "  lock-previous: false\n  term: up Triangle 0.000 2.000 5.000\n  term: none Trapezoid -1.000 -0.500 0.000 1.500\n"
+      "  term: down Ramp -1.000 -4.000\nRuleBlock: \n  enabled: true\n  implication: Minimum\n"
+      "  activation: General\n  rule: if s is neg then u is up\n  rule: if s is zero then u is none\n"
+      "  rule: if s is pos then u is down\n";
+  const fuzzy::MamdaniRuleBase rb = parse_fll(fll, "user.fll");
+  const std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(fll));
+  ASSERT_TRUE(engine->isReady());
+  double worst = 0.0;
+  for (int i = 0; i <= 3000; ++i) {
+    const double s = -3.0 + 7.0 * i / 3000;
+    worst = std::max(worst, std::abs(fuzzylite_output(*engine, s) - rb.evaluate_sampled(s, 500)));
+  }
+  EXPECT_LE(worst, 1e-13 * 9.0);
+  std::printf("a user's FLL: max |fuzzylite - our sampled centroid| = %.3g over S in [-3, 4]\n", worst);
+}
+
 #else
 
 TEST(FuzzyliteAgreement, OurFllGivesFuzzyliteOurMap) {
