@@ -23,13 +23,14 @@ namespace {
 constexpr std::size_t run_length = 16;  // steps from init in one run of the vectors
 
 void check_c_identifier(const std::string& name) {
+  // A leading '_' would make NAME_real and the rest identifiers C reserves for itself.
   const bool ok = !name.empty() && name.size() <= 40 &&
-                  std::isdigit(static_cast<unsigned char>(name[0])) == 0 &&
+                  std::isdigit(static_cast<unsigned char>(name[0])) == 0 && name[0] != '_' &&
                   std::all_of(name.begin(), name.end(), [](char c) {
                     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
                   });
   if (!ok)
-    throw InputError("--name: expected a C identifier (letters, digits and '_', not starting with a digit, "
+    throw InputError("--name: expected a C identifier (letters, digits and '_', starting with a letter, "
                      "at most 40 characters), got '" + name + "'");
 }
 

@@ -101,7 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
     Commands, EveryCommand,
     ::testing::Values(Command{"simulate", "simulate --quiet --controller classic"},
                       Command{"tune", "tune --quiet --controller classic --max-evals 4 --global none"},
-                      Command{"benchmark", "benchmark --quick --quiet"}),
+                      Command{"benchmark", "benchmark --quick --quiet"},
+                      Command{"export", "export --format c --controller classic --gains tests/cli/golden/gains.yaml"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(OutputPolicy, ARunReplacesAFolderFuzzysmcWroteWholeAndLeavesNothingBeside) {

@@ -47,8 +47,8 @@ struct CExport {
 //! The tolerance NAME_check.c applies, relative to each vector's scale.
 [[nodiscard]] double c_check_tolerance(CPrecision precision) noexcept;
 
-//! The four texts. Validates the spec: the name a C identifier (letters, digits, '_', not
-//! starting with a digit, at most 40 characters), the gains of `kind`, the model, the sample time
+//! The four texts. Validates the spec: the name a C identifier (letters, digits, '_', starting
+//! with a letter, at most 40 characters), the gains of `kind`, the model, the sample time
 //! (finite, > 0) and the limit (> 0, or +inf); InputError naming the field otherwise.
 //! `vectors` random inputs (>= 1) in runs of 16 steps from init, from `seed`.
 [[nodiscard]] CExport export_c(const CControllerSpec& spec, std::size_t vectors = 10000, std::uint64_t seed = 1);
