@@ -26,6 +26,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   clang strace
+  libfuzzylite-dev pkg-config   # tests/io/test_fuzzylite_agreement.cpp loads our FLL and FIS in fuzzylite
 )
 
 missing=()
