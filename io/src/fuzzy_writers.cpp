@@ -56,13 +56,21 @@ std::string fll_variable_terms(const LinguisticVariable& v) {
   return text;
 }
 
-// FIS: MATLAB has no shoulder, so an infinite end becomes a vertical edge at the range (or at the
-// flat part, when that starts beyond the range): the same set on the range, where inputs are
-// clamped and outputs integrated.
+// FIS: MATLAB has no shoulder, so an infinite end becomes a trapezoid whose flat part reaches the
+// range's end and whose outer foot lies beyond it: the same set on the range, where inputs are
+// clamped and outputs integrated. The foot is a real slope (a < b, c < d), not a vertical edge:
+// Octave's readfis refuses a trapmf without one (MATLAB's takes either).
 std::string fis_term(const std::string& name, Trapezoid t, const fuzzy::Universe& u) {
-  if (std::isinf(t.a)) t.a = t.b = std::min(t.c, u.min);
-  if (std::isinf(t.d)) t.c = t.d = std::max(t.b, u.max);
-  if (t.b == t.c) return "'" + name + "':'trimf',[" + numbers({t.a, t.b, t.d}) + "]";
+  const double width = u.max - u.min;
+  if (std::isinf(t.a)) {
+    t.b = std::min(t.c, u.min);
+    t.a = t.b - width;
+  }
+  if (std::isinf(t.d)) {
+    t.c = std::max(t.b, u.max);
+    t.d = t.c + width;
+  }
+  if (t.b == t.c && t.a < t.b && t.c < t.d) return "'" + name + "':'trimf',[" + numbers({t.a, t.b, t.d}) + "]";
   return "'" + name + "':'trapmf',[" + numbers({t.a, t.b, t.c, t.d}) + "]";
 }
 

@@ -9,8 +9,8 @@
 // Writing: every number in the shortest text that reads back to the same double, so that reading
 // a written file gives back the same rule base. The input variable's values are clamped to its
 // range, as MATLAB does and fuzzylite does with `lock-range: true`; the FLL says so, and a FIS
-// file writes a shoulder as a trapezoid cut at the range (MATLAB has no shoulder term), which is
-// the same set for every clamped input.
+// file writes a shoulder as a trapezoid flat to the range's end with its outer foot beyond it
+// (MATLAB has no shoulder term), which is the same set for every clamped input.
 #pragma once
 
 #include <string>
