@@ -173,6 +173,25 @@ TEST(ExportCReadme, TheInterruptExampleCompiles) {
   EXPECT_EQ(std::system(compile.c_str()), 0) << slurp(folder / "compile.txt");
 }
 
+// Without an actuator limit (u_max_v: .inf) the integrators of super-twisting and PID run free:
+// no limit constant and no clamp in the code, and still the C++ law's u.
+TEST(ExportCUnlimited, IntegratorsWithoutALimitMatchTheCppLaw) {
+  const test::ScratchFolder scratch("export-c-unlimited");
+  const std::string scenario = test::variant_of_paper(scratch, "unlimited.yaml", {{"u_max_v: 10", "u_max_v: .inf"}});
+  for (const char* kind : {"super_twisting", "pid"}) {
+    const auto folder = scratch / kind;
+    const auto r = run_fuzzysmc(std::string("export --gains ") + gains_file + " --scenario " + scenario +
+                                " --controller " + kind + " --format c --out " + folder.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string name = std::string("fsmc_") + kind;
+    EXPECT_EQ(slurp(folder / (name + ".c")).find("U_MAX"), std::string::npos) << kind;
+    EXPECT_THAT(slurp(folder / (name + ".h")), ::testing::HasSubstr("Actuator limit: none."));
+    const std::string build = "cd '" + folder.string() + "' && cc -std=c99 -Wall -Wextra -Werror -pedantic " + name +
+                              ".c " + name + "_check.c -lm -o check 2>compile.txt && ./check >check.txt 2>&1";
+    EXPECT_EQ(std::system(build.c_str()), 0) << slurp(folder / "compile.txt") << slurp(folder / "check.txt");
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryKind, ExportC,
                          ::testing::Values(CCase{ControllerKind::classic, false}, CCase{ControllerKind::classic, true},
                                            CCase{ControllerKind::boundary, false}, CCase{ControllerKind::boundary, true},
