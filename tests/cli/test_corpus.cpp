@@ -4,7 +4,7 @@
 // and nothing written. One folder per reader, each fed to the command that reads it:
 //   scenario/  simulate --scenario      gains/  simulate --controller fuzzy --gains
 //   plant/     simulate --plant         motor/  identify --motor
-//   csv/       identify --data
+//   csv/       identify --data          flc/    simulate --controller fuzzy --flc
 // Crashes the fuzzers find (tests/fuzz) join it as files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -66,9 +66,10 @@ TEST_P(BadInputCorpus, IsRefusedWithOneLineNamingTheFileAndNothingIsWritten) {
   const std::map<std::string, std::string> commands = {
       {"scenario", "simulate --quiet --scenario "}, {"gains", "simulate --quiet --controller fuzzy --gains "},
       {"plant", "simulate --quiet --plant "},       {"motor", "identify --out " + (out / "plant.yaml").string() + " --motor "},
-      {"csv", "identify --out " + (out / "plant.yaml").string() + " --data "}};
+      {"csv", "identify --out " + (out / "plant.yaml").string() + " --data "},
+      {"flc", "simulate --quiet --controller fuzzy --flc "}};
   ASSERT_TRUE(commands.contains(c.reader)) << "no command reads the folder " << c.reader;
-  const bool folder_output = c.reader == "scenario" || c.reader == "gains" || c.reader == "plant";
+  const bool folder_output = c.reader == "scenario" || c.reader == "gains" || c.reader == "plant" || c.reader == "flc";
   const auto r = test::run_fuzzysmc(commands.at(c.reader) + c.file.string() + (folder_output ? " --out " + out.string() : ""));
 
   EXPECT_EQ(r.exit_code, exit_code) << r.err;

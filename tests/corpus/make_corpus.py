@@ -150,4 +150,30 @@ C = [
 for name, text, expect in C: write('csv', name + '.csv', text, expect)
 constant = '\n'.join([rows[0]] + [','.join(r.split(',')[:2] + ['0.5']) for r in rows[1:] if r])
 write('csv', 'constant_output.csv', constant + '\n', r' column .y.: the output does not vary')
+# flc: rule bases (`simulate --flc`) fuzzysmc cannot run, from the golden export (tests/cli/golden).
+# The expectation line comes first, so a line number in the file is one more than in the golden.
+fll = open(os.path.join(root, '..', 'cli', 'golden', 'fuzzy.fll')).read()
+fis = open(os.path.join(root, '..', 'cli', 'golden', 'fuzzy.fis')).read()
+def edited(text, a, b):
+    assert a in text, a
+    return text.replace(a, b, 1)
+def line_in(text, a): return text[:text.index(a)].count('\n') + 2
+F = [  # (file, base, from, to, regex after "file:")
+ ('sugeno.fll', fll, 'Centroid 1000', 'WeightedAverage TakagiSugeno', 'defuzzifier: WeightedAverage \\(a Takagi-Sugeno system\\) is unsupported'),
+ ('two_inputs.fll', fll, 'OutputVariable: U', 'InputVariable: T\nOutputVariable: U', 'a second InputVariable is unsupported'),
+ ('gaussian.fll', fll, 'term: SZ Triangle -1.9438461981753088 0 1.9438461981753088', 'term: SZ Gaussian 0 1', "term .SZ. of type gaussian is unsupported"),
+ ('product.fll', fll, 'implication: Minimum', 'implication: AlgebraicProduct', 'implication: AlgebraicProduct is unsupported'),
+ ('sum.fll', fll, 'aggregation: Maximum', 'aggregation: AlgebraicSum', 'aggregation: AlgebraicSum is unsupported'),
+ ('connective.fll', fll, 'rule: if S is SZ then', 'rule: if S is SZ or S is SPS then', "a rule connective \\(.or.\\) is unsupported"),
+ ('hedge.fll', fll, 'rule: if S is SZ then', 'rule: if S is very SZ then', "the hedge .very. is unsupported"),
+ ('unknown_term.fll', fll, 'then U is UZ', 'then U is UZERO', "rule: variable U has no term .UZERO."),
+ ('not_a_number.fll', fll, 'range: -1.56 1.56', 'range: -1.56 big', "range: expected a number, got .big."),
+ ('sugeno.fis', fis, "Type='mamdani'", "Type='sugeno'", "Type='sugeno' \\(Takagi-Sugeno\\) is unsupported"),
+ ('two_inputs.fis', fis, 'NumInputs=1', 'NumInputs=2', 'NumInputs=2 is unsupported'),
+ ('gaussmf.fis', fis, "'SZ':'trimf',[-1.9438461981753088 0 1.9438461981753088]", "'SZ':'gaussmf',[1 0]", "term .SZ. of type gaussmf is unsupported"),
+ ('weight.fis', fis, '4, 4 (1) : 1', '4, 4 (0.5) : 1', 'a rule weight other than 1 is unsupported'),
+]
+for name, base, a, b, expect in F:
+    stem, extension = name.split('.')
+    write('flc', f'{extension}_{stem}.{extension}', edited(base, a, b), f'{line_in(base, a)}: {expect}')  # test names are stems
 print(sum(len(files) for folder, _, files in os.walk(root) if folder != root), 'files')
