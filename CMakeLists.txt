@@ -10,28 +10,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(FSMC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FSMC_BUILD_TESTS "Build the GoogleTest suites (needs GTest/GMock)" ON)
+option(FSMC_BUILD_BENCHMARKS "Build the micro-benchmarks bench_* and fuzzysmc_bench (needs Google Benchmark)" ON)
 option(FSMC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # While one unit of core is being developed, a build may take just that unit:
 #   -DFSMC_CORE_ONLY=ON -DFSMC_CORE_SOURCES="fuzzy*.cpp" -DFSMC_CORE_TESTS="test_fuzzy*.cpp"
+# It needs Eigen and the Boost headers only (and GTest for its tests).
 option(FSMC_CORE_ONLY "Build only fsmc::core and its tests" OFF)
 set(FSMC_CORE_SOURCES "*.cpp" CACHE STRING "Glob patterns (in core/src) of the core sources to build")
 set(FSMC_CORE_TESTS "*.cpp" CACHE STRING "Glob patterns (in tests/core) of the core tests to build")
 
-# Every dependency is a Debian package found through its own CMake config.
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# Boost.Odeint (header-only, libboost-dev): the error-controlled integrator of the nonlinear truths.
-find_package(Boost 1.74 REQUIRED)
-find_package(yaml-cpp 0.7 REQUIRED)
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(CLI11 2.1 REQUIRED)
-find_package(Ceres 2.1 REQUIRED)
-find_package(NLopt 2.7 REQUIRED)   # the C library; nlopt.hpp (libnlopt-cxx-dev) wraps it header-only
-find_package(benchmark 1.7 REQUIRED)
-
+# Every dependency is a Debian package found through its own CMake config, by the folder that
+# uses it (fsmc_find_package in a library's CMakeLists.txt, which also hands it on to the
+# installed package config; find_package in cli/, benchmarks/ and tests/).
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 include(cmake/fuzzing.cmake)
+include(cmake/install.cmake)
 
 # The executables land in build/ itself, so that `build/fuzzysmc` is the command the README names.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -58,10 +53,11 @@ if(NOT FSMC_CORE_ONLY)
     add_subdirectory(tests/fuzz)
   endif()
 endif()
+# `cmake --install build --prefix P`: the libraries above, their headers and fuzzysmcConfig.cmake.
+fsmc_install_package_config()
 
 set(CMAKE_UNITY_BUILD OFF)
 if(FSMC_BUILD_TESTS)
-  find_package(GTest 1.12 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -5,10 +5,15 @@ add_library(fsmc::study ALIAS fsmc_study)
 target_include_directories(fsmc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study/include)
 target_link_libraries(fsmc_study PUBLIC fsmc::core fsmc::io fsmc::identification fsmc::tuning PRIVATE fsmc_warnings)
 
-# Micro-benchmarks (Google Benchmark). Every bench_<name>.cpp registers benchmarks and is the
-# executable build/bench_<name>; fuzzysmc_bench runs them all in one binary. Both print, after
-# the table, the ratios to references measured in the same run and the fuzzy-inference table
-# (fuzzysmc_bench_main.cpp). Each file is compiled once, into an object library both link.
+# Micro-benchmarks (Google Benchmark), unless FSMC_BUILD_BENCHMARKS=OFF. Every bench_<name>.cpp
+# registers benchmarks and is the executable build/bench_<name>; fuzzysmc_bench runs them all in
+# one binary. Both print, after the table, the ratios to references measured in the same run and
+# the fuzzy-inference table (fuzzysmc_bench_main.cpp). Each file is compiled once, into an object
+# library both link.
+if(NOT FSMC_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark 1.7 REQUIRED)
 add_library(fsmc_bench_main OBJECT fuzzysmc_bench_main.cpp)
 target_link_libraries(fsmc_bench_main PUBLIC fsmc::core fsmc::io benchmark::benchmark PRIVATE fsmc_warnings)
 add_executable(fuzzysmc_bench)

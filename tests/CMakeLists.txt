@@ -1,3 +1,4 @@
+find_package(GTest 1.12 REQUIRED)
 include(GoogleTest)
 
 # One test executable per library; every *.cpp in the library's folder is one test file.
@@ -37,3 +38,10 @@ target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io)
 target_compile_definitions(fsmc_cli_tests PRIVATE
   FSMC_EXECUTABLE="$<TARGET_FILE:fuzzysmc>" FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fsmc_cli_tests fuzzysmc)
+
+# The installed package as another project sees it (tests/install). Not in a sanitizer or fuzzing
+# build: their libraries need the sanitizer runtime at the consumer's link, which the package
+# rightly does not hand on.
+if(NOT FSMC_SANITIZE AND NOT FSMC_FUZZ)
+  add_subdirectory(install)
+endif()

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# install.OutsideProject (tests/install/CMakeLists.txt): the package as another project sees it.
+#   1. `cmake --install` of the build into SCRATCH/prefix: every public header is there.
+#   2. The installed CMake files hand on nothing of our build: no warning or sanitizer flag, not
+#      fsmc_warnings, no path into the source or build tree; each library asks for C++20.
+#   3. examples/ configured with nothing but CMAKE_PREFIX_PATH=SCRATCH/prefix, and built.
+#   4. Each library brings its own dependencies and no other: the core program does not link
+#      libceres, libnlopt or libyaml-cpp (its ELF NEEDED entries), the identification one links
+#      Ceres and yaml-cpp but not NLopt, the tuning one NLopt but not Ceres or yaml-cpp.
+#   5. The programs' figures against values that do not come from the programs (below).
+#
+#   outside_project.sh BUILD CONFIG SOURCE SCRATCH CMAKE GENERATOR MAKE_PROGRAM CXX [LAUNCHER]
+set -euo pipefail
+build=$1 config=$2 source=$3 scratch=$4 cmake=$5 generator=$6 make_program=$7 cxx=$8 launcher=${9:-}
+prefix=$scratch/prefix
+fail() { echo "install.OutsideProject: $*" >&2; exit 1; }
+
+rm -rf "$scratch"
+mkdir -p "$scratch"
+"$cmake" --install "$build" --prefix "$prefix" --config "$config" >"$scratch/install.log" ||
+  { cat "$scratch/install.log"; fail "cmake --install failed"; }
+
+# 1. The installed headers are exactly the libraries' public headers.
+for library in core io identification tuning; do
+  diff <(cd "$source/$library/include" && find . -name '*.hpp' | sort) \
+       <(cd "$prefix/include" && find "./fsmc/$library" -name '*.hpp' | sort) ||
+    fail "the installed headers of $library differ from $library/include (above)"
+done
+
+# 2. What the package hands on.
+config_dir=$(dirname "$(find "$prefix" -name fuzzysmcConfig.cmake)")
+[[ -f $config_dir/fuzzysmcConfigVersion.cmake ]] || fail "no fuzzysmcConfigVersion.cmake"
+for library in core io identification tuning; do
+  targets=$config_dir/fuzzysmc-$library-targets.cmake
+  [[ -f $targets ]] || fail "no $targets"
+  grep -q 'INTERFACE_COMPILE_FEATURES "cxx_std_20"' "$targets" || fail "fsmc::$library does not ask for cxx_std_20"
+done
+if leaks=$(grep -nE -- '-W[a-z]|-Werror|-fsanitize|fsmc_warnings|'"$source|$build" "$config_dir"/*.cmake); then
+  fail "the installed package hands on flags or paths of our build:"$'\n'"$leaks"
+fi
+
+# 3. examples/ as an outside project.
+options=(-G "$generator" -DCMAKE_BUILD_TYPE="$config" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx"
+         -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+[[ -n $make_program ]] && options+=(-DCMAKE_MAKE_PROGRAM="$make_program")
+[[ -n $launcher ]] && options+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
+"$cmake" -S "$source/examples" -B "$scratch/examples" "${options[@]}" >"$scratch/configure.log" 2>&1 ||
+  { cat "$scratch/configure.log"; fail "examples/ does not configure against the installed package"; }
+grep -q "^fuzzysmc_DIR:PATH=$prefix/" "$scratch/examples/CMakeCache.txt" ||
+  fail "examples/ found another fuzzysmc: $(grep '^fuzzysmc_DIR' "$scratch/examples/CMakeCache.txt")"
+"$cmake" --build "$scratch/examples" --config "$config" -j 2 >"$scratch/build.log" 2>&1 ||
+  { cat "$scratch/build.log"; fail "examples/ does not build against the installed package"; }
+program() { find "$scratch/examples" -type f -name "$1" -perm -u+x | head -n 1; }
+
+# 4. Link lines, read back from the programs.
+needs() { readelf -d "$(program "$1")" | grep -q "NEEDED.*\[$2"; }
+for library in libceres libnlopt libyaml-cpp; do ! needs simulate_leg $library || fail "simulate_leg links $library"; done
+needs identify_plant libceres && needs identify_plant libyaml-cpp || fail "identify_plant does not link Ceres and yaml-cpp"
+! needs identify_plant libnlopt || fail "identify_plant links libnlopt"
+needs tune_gains libnlopt || fail "tune_gains does not link NLopt"
+for library in libceres libyaml-cpp; do ! needs tune_gains $library || fail "tune_gains links $library"; done
+
+# 5. The figures. value PROGRAM_OUTPUT "key" prints the number after "key = ".
+value() { awk -v key="$2 = " 'index($0, key) == 1 { print substr($0, length(key) + 1) + 0; found = 1; exit }
+                               END { if (!found) exit 1 }' <<<"$1" || fail "no '$2 = ' in:"$'\n'"$1"; }
+check() { awk "BEGIN { exit !($2) }" || fail "$1"; }
+
+# simulate_leg: the paper's servo, fuzzy SMC with the paper's gains (c0 = 1e4, input scale 0.6,
+# output scale 0.4: the fuzzy term reaches its largest, 0.4 * 8/3 V, for |S| >= 3 / 0.6 = 5), and
+# |d| <= D = 1500 rad/s^3, sampled at h = 1 ms. Outside |S| <= 5 that term is at its largest and
+# beats D (b0 * 1.0667 V = 3208 > 1500), so S goes back; within one sample it moves by at most
+# h (b0 1.0667 + D) = 4.71 (the law's model part is exact at every sample; its drift within one
+# is of order h^2, a fraction of that on this slow reference): |S| <= 9.71 rad/s^2. And |e| is S
+# through 1 / (s^2 + 200 s + 1e4), a positive impulse response of integral 1/c0: |e| <= max |S| / c0
+# (1 % for the samples of S standing for its supremum).
+out=$("$(program simulate_leg)") || fail "simulate_leg failed"
+echo "$out"
+e=$(value "$out" "max |e|")
+s=$(value "$out" "max |S|")
+s_c0=$(value "$out" "max |S| / c0")
+check "simulate_leg: max |S| = $s rad/s^2 is outside the reaching band 9.71" "$s <= 9.71 && $s > 0"
+check "simulate_leg: max |e| = $e rad exceeds max |S| / c0 = $s_c0" "$e <= 1.01 * $s_c0 && $e > 0"
+
+# identify_plant on scenarios/servo-step.csv, a step of the full-order model of the paper's motor
+# with 0.1 % noise: its reduced plant (README, "The model") has b0 = 3007.477, a1 = 121076.01, so
+# b0/a1 = 0.0248396 rad/s per V, which a step pins (0.2 %); b0 alone needs the few ms of
+# transient, so it is held to its own three standard errors and 5 %.
+out=$("$(program identify_plant)" "$source/scenarios/servo-step.csv") || fail "identify_plant failed"
+echo "$out"
+gain=$(value "$out" "velocity gain b0/a1")
+b0_line=$(grep '^b0 = ' <<<"$out") || fail "no b0 in the identification"
+b0=$(awk '{ print $3 }' <<<"$b0_line")
+b0_se=$(awk '{ print $5 }' <<<"$b0_line")
+check "identify_plant: b0/a1 = $gain, not 0.0248396 within 0.2 %" "$gain > 0.0248396 * 0.998 && $gain < 0.0248396 * 1.002"
+check "identify_plant: b0 = $b0 +- $b0_se, not 3007.477" "($b0 - 3007.477)^2 <= (3 * $b0_se)^2 && ($b0 - 3007.477)^2 <= (0.05 * 3007.477)^2"
+
+# tune_gains: the starting gains cost w_error + w_chatter = 1.1 by the cost's definition
+# (tuning/objective.hpp), the tuned ones less, and a plain simulation of the tuned gains by
+# fsmc::run reproduces the tuner's cost.
+out=$("$(program tune_gains)") || fail "tune_gains failed"
+echo "$out"
+start=$(value "$out" "start cost")
+tuned=$(value "$out" "tuned cost")
+again=$(value "$out" "tuned cost by simulation")
+check "tune_gains: the start costs $start, not 1.1" "$start > 1.1 - 1e-9 && $start < 1.1 + 1e-9"
+check "tune_gains: the tuned cost $tuned is not below the start's $start" "$tuned < $start"
+check "tune_gains: the simulation gives $again for the tuned cost $tuned" "($again - $tuned)^2 <= (1e-9 * $tuned)^2"
+echo "install.OutsideProject: passed"
