@@ -2,7 +2,9 @@
 // CSV, fsmc::identification fits it by output error):
 //   identify_plant RECORD.csv
 // The record has the columns t_s, u_v, y_rad (see fsmc/io/io_data_csv.hpp for other names and
-// units), e.g. the repository's scenarios/servo-step.csv, a step of the paper's motor.
+// units), e.g. the repository's scenarios/servo-step.csv, a step of the paper's motor, or a PRBS
+// record of it from `fuzzysmc identify --make-sample prbs.csv --input prbs`. A step determines
+// b0/a1 and a2/a1; b0, a1 and a2 apart need an input that shows the transient (a PRBS).
 #include <cstdio>
 #include <exception>
 

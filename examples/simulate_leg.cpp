@@ -28,8 +28,9 @@ int main() {
   const fsmc::SimulationOptions options;                                                  // 1 kHz, |u| <= 10 V
   const double h = options.sample_time_s;
 
-  // y_d = 0.5 sin(pi t) rad for 4 s, with its derivatives up to the third (the law needs y_d''').
-  const double a = 0.5, w = std::numbers::pi;
+  // y_d = 0.05 sin(pi t / 2) rad for 4 s, with its derivatives up to the third (the law needs
+  // y_d'''). Slow on purpose: this servo turns at 0.025 rad/s per V, so 0.08 rad/s takes 3 V.
+  const double a = 0.05, w = std::numbers::pi / 2.0;
   std::vector<fsmc::JointReference> reference(4001);
   for (std::size_t k = 0; k < reference.size(); ++k) {
     const double t = static_cast<double>(k) * h, s = std::sin(w * t), c = std::cos(w * t);

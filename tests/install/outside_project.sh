@@ -5,8 +5,8 @@
 #      fsmc_warnings, no path into the source or build tree; each library asks for C++20.
 #   3. examples/ configured with nothing but CMAKE_PREFIX_PATH=SCRATCH/prefix, and built.
 #   4. Each library brings its own dependencies and no other: the core program does not link
-#      libceres, libnlopt or libyaml-cpp (its ELF NEEDED entries), the identification one links
-#      Ceres and yaml-cpp but not NLopt, the tuning one NLopt but not Ceres or yaml-cpp.
+#      Ceres, NLopt or yaml-cpp (its ELF NEEDED entries), the identification one links Ceres and
+#      yaml-cpp but not NLopt, the tuning one NLopt but not Ceres or yaml-cpp.
 #   5. The programs' figures against values that do not come from the programs (below).
 #
 #   outside_project.sh BUILD CONFIG SOURCE SCRATCH CMAKE GENERATOR MAKE_PROGRAM CXX [LAUNCHER]
@@ -52,13 +52,15 @@ grep -q "^fuzzysmc_DIR:PATH=$prefix/" "$scratch/examples/CMakeCache.txt" ||
   { cat "$scratch/build.log"; fail "examples/ does not build against the installed package"; }
 program() { find "$scratch/examples" -type f -name "$1" -perm -u+x | head -n 1; }
 
-# 4. Link lines, read back from the programs.
-needs() { readelf -d "$(program "$1")" | grep -q "NEEDED.*\[$2"; }
-for library in libceres libnlopt libyaml-cpp; do ! needs simulate_leg $library || fail "simulate_leg links $library"; done
-needs identify_plant libceres && needs identify_plant libyaml-cpp || fail "identify_plant does not link Ceres and yaml-cpp"
-! needs identify_plant libnlopt || fail "identify_plant links libnlopt"
-needs tune_gains libnlopt || fail "tune_gains does not link NLopt"
-for library in libceres libyaml-cpp; do ! needs tune_gains $library || fail "tune_gains links $library"; done
+# 4. Link lines, read back from the programs' NEEDED entries. Debian's Ceres is a static library:
+#    its shared dependencies (glog, CHOLMOD) stand for it.
+ceres='libceres|libglog|libcholmod' nlopt='libnlopt' yaml='libyaml-cpp'
+needs() { readelf -d "$(program "$1")" | grep -qE "NEEDED.*\[($2)"; }
+for library in "$ceres" "$nlopt" "$yaml"; do ! needs simulate_leg "$library" || fail "simulate_leg links ($library)"; done
+needs identify_plant "$ceres" && needs identify_plant "$yaml" || fail "identify_plant does not link Ceres and yaml-cpp"
+! needs identify_plant "$nlopt" || fail "identify_plant links NLopt"
+needs tune_gains "$nlopt" || fail "tune_gains does not link NLopt"
+for library in "$ceres" "$yaml"; do ! needs tune_gains "$library" || fail "tune_gains links ($library)"; done
 
 # 5. The figures. value PROGRAM_OUTPUT "key" prints the number after "key = ".
 value() { awk -v key="$2 = " 'index($0, key) == 1 { print substr($0, length(key) + 1) + 0; found = 1; exit }
@@ -81,18 +83,26 @@ s_c0=$(value "$out" "max |S| / c0")
 check "simulate_leg: max |S| = $s rad/s^2 is outside the reaching band 9.71" "$s <= 9.71 && $s > 0"
 check "simulate_leg: max |e| = $e rad exceeds max |S| / c0 = $s_c0" "$e <= 1.01 * $s_c0 && $e > 0"
 
-# identify_plant on scenarios/servo-step.csv, a step of the full-order model of the paper's motor
-# with 0.1 % noise: its reduced plant (README, "The model") has b0 = 3007.477, a1 = 121076.01, so
-# b0/a1 = 0.0248396 rad/s per V, which a step pins (0.2 %); b0 alone needs the few ms of
-# transient, so it is held to its own three standard errors and 5 %.
-out=$("$(program identify_plant)" "$source/scenarios/servo-step.csv") || fail "identify_plant failed"
+# identify_plant on two records of the full-order model of the paper's motor (RK4, no friction,
+# 0.1 % noise), whose transfer function is its reduced plant (README, "The model"): b0 = 3007.477,
+# a1 = 121076.01, a2 = 476.674. The shipped step, scenarios/servo-step.csv, pins b0/a1 =
+# 0.0248396 rad/s per V (to 0.2 %) and not b0 alone; a PRBS record, written by the installed
+# `fuzzysmc identify --make-sample`, pins b0, a1 and a2 each: within three standard errors and 2 %.
+out=$("$(program identify_plant)" "$source/scenarios/servo-step.csv") || fail "identify_plant failed on the step"
 echo "$out"
 gain=$(value "$out" "velocity gain b0/a1")
-b0_line=$(grep '^b0 = ' <<<"$out") || fail "no b0 in the identification"
-b0=$(awk '{ print $3 }' <<<"$b0_line")
-b0_se=$(awk '{ print $5 }' <<<"$b0_line")
 check "identify_plant: b0/a1 = $gain, not 0.0248396 within 0.2 %" "$gain > 0.0248396 * 0.998 && $gain < 0.0248396 * 1.002"
-check "identify_plant: b0 = $b0 +- $b0_se, not 3007.477" "($b0 - 3007.477)^2 <= (3 * $b0_se)^2 && ($b0 - 3007.477)^2 <= (0.05 * 3007.477)^2"
+"$prefix/bin/fuzzysmc" identify --make-sample "$scratch/prbs.csv" --input prbs >/dev/null || fail "fuzzysmc --make-sample failed"
+out=$("$(program identify_plant)" "$scratch/prbs.csv") || fail "identify_plant failed on the PRBS record"
+echo "$out"
+for known in "b0 3007.477" "a1 121076.01" "a2 476.674"; do
+  read -r name truth <<<"$known"
+  line=$(grep "^$name = " <<<"$out") || fail "no $name in the identification"
+  estimate=$(awk '{ print $3 }' <<<"$line")
+  se=$(awk '{ print $5 }' <<<"$line")
+  check "identify_plant: $name = $estimate +- $se, not $truth" \
+        "($estimate - $truth)^2 <= (3 * $se)^2 && ($estimate - $truth)^2 <= (0.02 * $truth)^2"
+done
 
 # tune_gains: the starting gains cost w_error + w_chatter = 1.1 by the cost's definition
 # (tuning/objective.hpp), the tuned ones less, and a plain simulation of the tuned gains by
