@@ -40,9 +40,9 @@ int main() {
 
   const LegMeans start = simulate(scenario, result.start_gains), best = simulate(scenario, result.best_gains);
   const double cost = best.iae / start.iae + 0.1 * best.chattering / start.chattering + 10.0 * best.saturated;
-  std::printf("start cost = %.9g\n", result.start.cost);
-  std::printf("tuned cost = %.9g\n", result.best.cost);
-  std::printf("tuned cost by simulation = %.9g\n", cost);
+  std::printf("start cost = %.12g\n", result.start.cost);
+  std::printf("tuned cost = %.12g\n", result.best.cost);
+  std::printf("tuned cost by simulation = %.12g\n", cost);
   std::printf("tuned iae = %.6g rad s (start %.6g), chattering = %.6g V/s (start %.6g)\n", best.iae, start.iae,
               best.chattering, start.chattering);
 }

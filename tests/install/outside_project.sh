@@ -9,9 +9,12 @@
 #      yaml-cpp but not NLopt, the tuning one NLopt but not Ceres or yaml-cpp.
 #   5. The programs' figures against values that do not come from the programs (below).
 #
-#   outside_project.sh BUILD CONFIG SOURCE SCRATCH CMAKE GENERATOR MAKE_PROGRAM CXX [LAUNCHER]
+# Settings (tests/install/CMakeLists.txt sets them from the build): FSMC_BUILD (the build folder),
+# FSMC_CONFIG, FSMC_SOURCE, FSMC_SCRATCH (emptied first), FSMC_CMAKE, FSMC_GENERATOR,
+# FSMC_MAKE_PROGRAM, FSMC_CXX and FSMC_LAUNCHER (may be empty).
 set -euo pipefail
-build=$1 config=$2 source=$3 scratch=$4 cmake=$5 generator=$6 make_program=$7 cxx=$8 launcher=${9:-}
+build=$FSMC_BUILD config=$FSMC_CONFIG source=$FSMC_SOURCE scratch=$FSMC_SCRATCH cmake=$FSMC_CMAKE
+generator=$FSMC_GENERATOR make_program=${FSMC_MAKE_PROGRAM:-} cxx=$FSMC_CXX launcher=${FSMC_LAUNCHER:-}
 prefix=$scratch/prefix
 fail() { echo "install.OutsideProject: $*" >&2; exit 1; }
 
@@ -35,9 +38,9 @@ for library in core io identification tuning; do
   [[ -f $targets ]] || fail "no $targets"
   grep -q 'INTERFACE_COMPILE_FEATURES "cxx_std_20"' "$targets" || fail "fsmc::$library does not ask for cxx_std_20"
 done
-if leaks=$(grep -nE -- '-W[a-z]|-Werror|-fsanitize|fsmc_warnings|'"$source|$build" "$config_dir"/*.cmake); then
-  fail "the installed package hands on flags or paths of our build:"$'\n'"$leaks"
-fi
+leaks=$(grep -nE -- '-W[a-z]|-fsanitize|fsmc_warnings' "$config_dir"/*.cmake || true
+        grep -nF -e "$source" -e "$build" "$config_dir"/*.cmake || true)
+[[ -z $leaks ]] || fail "the installed package hands on flags or paths of our build:"$'\n'"$leaks"
 
 # 3. examples/ as an outside project.
 options=(-G "$generator" -DCMAKE_BUILD_TYPE="$config" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx"
