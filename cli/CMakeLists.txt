@@ -4,6 +4,6 @@ find_package(glog 0.6 REQUIRED CONFIG)
 
 file(GLOB FSMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fuzzysmc ${FSMC_CLI_SOURCES})
+install(TARGETS fuzzysmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_link_libraries(fuzzysmc PRIVATE fsmc::core fsmc::io fsmc::identification fsmc::tuning fsmc::study CLI11::CLI11
                       glog::glog fsmc_warnings)
-install(TARGETS fuzzysmc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
