@@ -34,8 +34,10 @@ int main() {
 
   fsmc::tuning::TuningOptions options;  // iae and chattering, weights 1 and 0.1; CRS2 then BOBYQA
   options.search.max_evaluations = 80;
-  const fsmc::tuning::TuningResult result =
-      fsmc::tuning::tune_gains(fsmc::ControllerKind::fuzzy, {{.name = "short", .scenario = scenario}}, options);
+  fsmc::tuning::TuningCase nominal;  // exact measurements (no noise)
+  nominal.name = "short";
+  nominal.scenario = scenario;
+  const fsmc::tuning::TuningResult result = fsmc::tuning::tune_gains(fsmc::ControllerKind::fuzzy, {nominal}, options);
   std::printf("%s\n", result.BriefReport().c_str());
 
   const LegMeans start = simulate(scenario, result.start_gains), best = simulate(scenario, result.best_gains);
