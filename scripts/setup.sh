@@ -24,6 +24,7 @@ packages=(
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfuzzylite-dev pkg-config
   gnuplot-nox
   clang strace
 )
