@@ -16,8 +16,10 @@ DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sam
   const std::size_t intervals = samples == 0 ? 0 : samples - 1;
   DisturbanceSamples result{.sample_time_s = h};
   result.continuous.resize(samples == 0 ? 0 : 2 * intervals + 1);
-  for (std::size_t j = 0; j < result.continuous.size(); ++j)
-    result.continuous[j] = disturbance.continuous(0.5 * h * static_cast<double>(j));
+  // continuous(j h / 2) for every j by rotating phasors, once per run: ~11 ns a value instead of
+  // a sine per term (340 ns for the paper's 33 terms), the same bits at every 1024th value and
+  // within Disturbance::sample_continuous's drift bound (~1e-13 D over a 600 s run) between.
+  disturbance.sample_continuous(0.5 * h, result.continuous);
   result.level.assign(intervals, 0.0);
   result.inner_offset.assign(intervals, std::numeric_limits<double>::infinity());
   result.inner_size.assign(intervals, 0.0);
