@@ -1,17 +1,30 @@
 // Internal to core: what happens at one leg in every sample of the loop, shared by the robot's
 // loop and the leg-alone loop so that both are the same experiment: sense (the exact state, or
-// an observer's estimate from the encoder), compute the law, clip to the actuator limit, check
-// for divergence, record, and hand the command to the truth through the delay line.
+// an observer's estimate from the encoder, plus a tuning case's measurement noise), compute the
+// law, clip to the actuator limit, check for divergence, record, and hand the command to the
+// truth through the delay line.
+//
+// The loop is a template over the law and over what it records. with_law() finds the concrete
+// (final) law once per run, so that compute() is a direct call the compiler can inline into the
+// loop instead of a virtual call per sample; a law it does not list (a user's own class) runs
+// through the virtual interface, with the same numbers. The record is either the trace
+// (TraceRecord) or the leg's metrics accumulated sample by sample (MetricsRecord), which gives
+// leg_metrics()'s numbers to the bit without writing or re-reading six series of n samples.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/metrics.hpp"
+#include "fsmc/core/pid.hpp"
 #include "fsmc/core/simulation.hpp"
+#include "fsmc/core/sliding_mode.hpp"
+#include "fsmc/core/super_twisting.hpp"
 
 namespace fsmc::detail {
 
@@ -27,16 +40,101 @@ namespace fsmc::detail {
   throw SimulationDiverged(message.str(), t, leg_number);
 }
 
-class LegLoop {
+//! Calls f(law) with `controller` as its concrete final class when it is one of core's laws, as
+//! Controller& otherwise. Once per run: a dynamic_cast per kind.
+template <class F>
+decltype(auto) with_law(Controller& controller, F&& f) {
+  if (auto* law = dynamic_cast<FuzzySmc*>(&controller)) return f(*law);
+  if (auto* law = dynamic_cast<BoundaryLayerSmc*>(&controller)) return f(*law);
+  if (auto* law = dynamic_cast<ClassicSmc*>(&controller)) return f(*law);
+  if (auto* law = dynamic_cast<SuperTwistingSmc*>(&controller)) return f(*law);
+  if (auto* law = dynamic_cast<Pid*>(&controller)) return f(*law);
+  return f(controller);
+}
+
+//! Records every sample into a LegTrace sized once for n samples.
+class TraceRecord {
 public:
-  //! Sizes the trace for n samples and the delay line; `observer_model` is the plant an observer
-  //! believes when the sensing does not name one.
-  LegLoop(Controller& controller, const SimulationOptions& options, const ThirdOrderPlant& observer_model,
-          double sample_time_s, int leg_number, std::size_t n, LegTrace& trace)
-      : controller_(&controller), options_(&options), leg_number_(leg_number), trace_(&trace),
-        delayed_(static_cast<std::size_t>(std::max(0, options.delay_samples)), 0.0) {
+  TraceRecord(LegTrace& trace, std::size_t n) : trace_(&trace) {
     for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u})
       series->resize(n);
+  }
+  void operator()(std::size_t k, double reference, const Eigen::Vector3d& x, double e, double surface,
+                  double applied) noexcept {
+    LegTrace& trace = *trace_;
+    trace.reference[k] = reference;
+    trace.position[k] = x[0];
+    trace.velocity[k] = x[1];
+    trace.error[k] = e;
+    trace.surface[k] = surface;
+    trace.u[k] = applied;
+  }
+
+private:
+  LegTrace* trace_;
+};
+
+//! leg_metrics() of the trace the run would have written, accumulated as it runs: the same
+//! operations in the same order (trapezoids k-1..k of the error as sample k arrives, the command
+//! sums over the n - 1 applied samples), so the same bits, with nothing stored per sample.
+class MetricsRecord {
+public:
+  MetricsRecord(std::size_t n, double sample_time_s, double u_max_v)
+      : n_(n), h_(sample_time_s), u_max_v_(u_max_v), limited_(std::isfinite(u_max_v)) {}
+
+  void operator()(std::size_t k, double /*reference*/, const Eigen::Vector3d& /*x*/, double e, double /*surface*/,
+                  double u) noexcept {
+    ErrorMetrics& m = metrics_.error;
+    m.max_abs_error = std::max(m.max_abs_error, std::abs(e));
+    if (k > 0) {
+      const double t0 = static_cast<double>(k - 1) * h_;
+      const double t1 = t0 + h_;
+      m.iae += 0.5 * h_ * (std::abs(previous_e_) + std::abs(e));
+      m.ise += 0.5 * h_ * (previous_e_ * previous_e_ + e * e);
+      m.itae += 0.5 * h_ * (t0 * std::abs(previous_e_) + t1 * std::abs(e));
+    }
+    previous_e_ = e;
+    if (k + 1 < n_) {  // the commands held over an interval, k = 0..n-2
+      if (k > 0) metrics_.chattering += std::abs(u - previous_u_);
+      metrics_.energy += u * u * h_;
+      metrics_.peak_u = std::max(metrics_.peak_u, std::abs(u));
+      if (limited_ && std::abs(u) >= u_max_v_) ++saturated_;
+      previous_u_ = u;
+    }
+  }
+
+  //! The metrics once every sample is recorded.
+  [[nodiscard]] LegMetrics finish() const noexcept {
+    LegMetrics m = metrics_;
+    if (n_ < 2) return {.error = {.max_abs_error = m.error.max_abs_error}};
+    const double duration = static_cast<double>(n_ - 1) * h_;
+    m.error.rms = std::sqrt(m.error.ise / duration);
+    m.chattering /= duration;
+    m.saturated_fraction = static_cast<double>(saturated_) / static_cast<double>(n_ - 1);
+    return m;
+  }
+
+private:
+  std::size_t n_;
+  double h_;
+  double u_max_v_;
+  bool limited_;
+  LegMetrics metrics_;
+  double previous_e_ = 0.0;
+  double previous_u_ = 0.0;
+  std::size_t saturated_ = 0;
+};
+
+template <class Law, class Record>
+class LegLoop {
+public:
+  //! The delay line and the sensing; `observer_model` is the plant an observer believes when the
+  //! sensing does not name one. `noise`, when not empty, is added to the state the law reads at
+  //! sample k (noise[min(k, size - 1)]): a tuning case's noisy sensors.
+  LegLoop(Law& controller, const SimulationOptions& options, const ThirdOrderPlant& observer_model,
+          double sample_time_s, int leg_number, Record record, std::span<const Eigen::Vector3d> noise = {})
+      : controller_(&controller), options_(&options), leg_number_(leg_number), record_(record), noise_(noise),
+        delayed_(static_cast<std::size_t>(std::max(0, options.delay_samples)), 0.0) {
     if (options.sensing) {
       const PositionSensing& sensing = *options.sensing;
       encoder_.emplace(sensing, sensing.seed + static_cast<std::uint64_t>(leg_number));
@@ -54,7 +152,8 @@ public:
 
   //! Sample k at time t with the truth's state x: the command the truth holds over [t_k, t_k+1).
   double sample(std::size_t k, double t, const Eigen::Vector3d& x, const JointReference& r) {
-    const Eigen::Vector3d measured = observer_ ? observer_->correct(encoder_->measure(x[0])) : x;
+    Eigen::Vector3d measured = observer_ ? observer_->correct(encoder_->measure(x[0])) : x;
+    if (!noise_.empty()) measured += noise_[std::min(k, noise_.size() - 1)];
     const ControlOutput out = controller_->compute({.time_s = t, .state = measured, .reference = r});
     const double u = std::clamp(out.u, -options_->u_max_v, options_->u_max_v);
     const double e = x[0] - r.position;
@@ -69,21 +168,18 @@ public:
       delayed_[next_] = u;
       next_ = (next_ + 1) % delayed_.size();
     }
-    LegTrace& trace = *trace_;
-    trace.reference[k] = r.position;
-    trace.position[k] = x[0];
-    trace.velocity[k] = x[1];
-    trace.error[k] = e;
-    trace.surface[k] = out.surface;
-    trace.u[k] = applied;
+    record_(k, r.position, x, e, out.surface, applied);
     return applied;
   }
 
+  [[nodiscard]] const Record& record() const noexcept { return record_; }
+
 private:
-  Controller* controller_;
+  Law* controller_;
   const SimulationOptions* options_;
   int leg_number_;
-  LegTrace* trace_;
+  Record record_;
+  std::span<const Eigen::Vector3d> noise_;
   std::optional<Encoder> encoder_;
   std::optional<StateObserver> observer_;
   std::vector<double> delayed_;  // ring buffer of the commands not yet applied

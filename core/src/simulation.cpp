@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/leg_metrics_run.hpp"
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
 #include "leg_loop.hpp"
@@ -63,6 +64,33 @@ void recover_end_points(const ParallelRobot& robot, Trace& trace) {
 
 }  // namespace
 
+namespace {
+
+//! The leg-alone loop over the whole reference, for a concrete law and record.
+template <class Law, class Record>
+void run_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+             std::span<const JointReference> reference, const SimulationOptions& options,
+             detail::LegLoop<Law, Record>& leg) {
+  const double h = plant.sample_time_s;
+  const Eigen::Vector3d start(reference[0].position, reference[0].velocity, reference[0].acceleration);
+  leg.start(start);
+  Eigen::Vector3d x = start + options.initial_error;
+  const std::size_t n = reference.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u = leg.sample(k, static_cast<double>(k) * h, x, reference[k]);
+    if (k + 1 < n) x = reduced_step(plant, x, disturbance.input(k, u));
+  }
+}
+
+void check_leg_inputs(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+                      std::span<const JointReference> reference, const SimulationOptions& options) {
+  validate(options);
+  if (reference.empty()) throw InputError("simulation: the reference has no samples");
+  require_covered(disturbance, plant.sample_time_s, reference.size());
+}
+
+}  // namespace
+
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace) {
@@ -73,49 +101,53 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
 void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace) {
-  validate(options);
-  if (reference.empty()) throw InputError("simulation: the reference has no samples");
-  const double h = plant.sample_time_s;
-  require_covered(disturbance, h, reference.size());
-  detail::LegLoop leg(controller, options, plant.continuous, h, leg_number, reference.size(), trace);
-  const Eigen::Vector3d start(reference[0].position, reference[0].velocity, reference[0].acceleration);
-  leg.start(start);
-  Eigen::Vector3d x = start + options.initial_error;
-  for (std::size_t k = 0; k < reference.size(); ++k) {
-    const double u = leg.sample(k, static_cast<double>(k) * h, x, reference[k]);
-    if (k + 1 < reference.size()) x = reduced_step(plant, x, disturbance.input(k, u));
-  }
+  simulate_leg(plant, disturbance, controller, reference, options, leg_number, trace, {});
 }
 
-Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
-                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
-  validate(options);
-  const double h = options.sample_time_s;
-  if (std::abs(references.sample_time_s - h) > 1e-12 * h || std::abs(truth.sample_time_s() - h) > 1e-12 * h)
-    throw InputError("simulation: the references or the truth are sampled at a different period than sample_time_s");
-  const std::size_t n = references.time_s.size();
-  if (n == 0) throw InputError("simulation: the reference has no samples");
-  if (options.sensing && !options.sensing->model)
-    throw InputError("simulation.sensing.model: the observer needs the controllers' model of the plant");
-  const DisturbanceSamples d = sample_disturbance(disturbance, h, n);
-  const double scale = truth.disturbance_scale();
+void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
+                  std::span<const JointReference> reference, const SimulationOptions& options,
+                  int leg_number, LegTrace& trace, std::span<const Eigen::Vector3d> noise) {
+  check_leg_inputs(plant, disturbance, reference, options);
+  detail::with_law(controller, [&]<class Law>(Law& law) {
+    detail::LegLoop<Law, detail::TraceRecord> leg(law, options, plant.continuous, plant.sample_time_s, leg_number,
+                                                  detail::TraceRecord(trace, reference.size()), noise);
+    run_leg(plant, disturbance, reference, options, leg);
+  });
+}
 
-  Trace trace;
-  trace.sample_time_s = h;
-  trace.time_s = references.time_s;
-  trace.truth = truth.kind();
+LegMetrics simulate_leg_metrics(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+                                Controller& controller, std::span<const JointReference> reference,
+                                const SimulationOptions& options, int leg_number,
+                                std::span<const Eigen::Vector3d> noise) {
+  check_leg_inputs(plant, disturbance, reference, options);
+  return detail::with_law(controller, [&]<class Law>(Law& law) {
+    detail::LegLoop<Law, detail::MetricsRecord> leg(
+        law, options, plant.continuous, plant.sample_time_s, leg_number,
+        detail::MetricsRecord(reference.size(), plant.sample_time_s, options.u_max_v), noise);
+    run_leg(plant, disturbance, reference, options, leg);
+    return leg.record().finish();
+  });
+}
+
+namespace {
+
+//! The robot's loop for a concrete law: every leg's own copy is a `Law` (clones of one law).
+template <class Law>
+void run_robot(const ReferenceTable& references, Truth& truth, const DisturbanceSamples& d,
+               const std::array<std::unique_ptr<Controller>, 3>& own, const SimulationOptions& options,
+               Trace& trace) {
+  const double h = options.sample_time_s;
+  const std::size_t n = references.time_s.size();
+  const double scale = truth.disturbance_scale();
   const bool coupled = truth.kind() == TruthKind::mechanism;
-  if (coupled) {
-    trace.internal_torque_nm.resize(n);
-    trace.internal_joule_power_w.resize(n);
-  }
-  std::array<std::unique_ptr<Controller>, 3> own;
-  std::vector<detail::LegLoop> legs;
+  using Loop = detail::LegLoop<Law, detail::TraceRecord>;
+  std::vector<Loop> legs;
   legs.reserve(3);
   JointStates start;
   for (std::size_t leg = 0; leg < 3; ++leg) {
-    own[leg] = controller.clone();
-    legs.emplace_back(*own[leg], options, options.sensing ? *options.sensing->model : ThirdOrderPlant{}, h, static_cast<int>(leg) + 1, n, trace.legs[leg]);
+    legs.emplace_back(dynamic_cast<Law&>(*own[leg]), options,
+                      options.sensing ? *options.sensing->model : ThirdOrderPlant{}, h, static_cast<int>(leg) + 1,
+                      detail::TraceRecord(trace.legs[leg], n));
     const JointReference& r = references.legs[leg][0];
     start[leg] = Eigen::Vector3d(r.position, r.velocity, r.acceleration);
     legs[leg].start(start[leg]);
@@ -137,6 +169,34 @@ Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& reference
     }
     if (k + 1 < n) truth.advance(inputs);
   }
+}
+
+}  // namespace
+
+Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
+                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
+  validate(options);
+  const double h = options.sample_time_s;
+  if (std::abs(references.sample_time_s - h) > 1e-12 * h || std::abs(truth.sample_time_s() - h) > 1e-12 * h)
+    throw InputError("simulation: the references or the truth are sampled at a different period than sample_time_s");
+  const std::size_t n = references.time_s.size();
+  if (n == 0) throw InputError("simulation: the reference has no samples");
+  if (options.sensing && !options.sensing->model)
+    throw InputError("simulation.sensing.model: the observer needs the controllers' model of the plant");
+  const DisturbanceSamples d = sample_disturbance(disturbance, h, n);
+
+  Trace trace;
+  trace.sample_time_s = h;
+  trace.time_s = references.time_s;
+  trace.truth = truth.kind();
+  if (truth.kind() == TruthKind::mechanism) {
+    trace.internal_torque_nm.resize(n);
+    trace.internal_joule_power_w.resize(n);
+  }
+  std::array<std::unique_ptr<Controller>, 3> own;
+  for (auto& copy : own) copy = controller.clone();
+  // The law's kind is found once; the three copies are clones of one law, so of one class.
+  detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, trace); });
 
   trace.task_desired_m = references.task_position_m;
   trace.task_desired_velocity_m_s = references.task_velocity_m_s;

@@ -139,14 +139,14 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   validate(options_);
   if (cases.empty()) throw InputError("tuning: the set of cases is empty");
   cases_.reserve(cases.size());
-  for (TuningCase& c : cases) cases_.emplace_back(std::move(c));
+  // The cases of a set usually share the motion: the first case's references serve them all.
+  for (TuningCase& c : cases) cases_.emplace_back(std::move(c), cases_.empty() ? nullptr : &cases_.front());
   traces_.resize(cases_.size());
   outcomes_.resize(cases_.size());
   task_error_mm_.resize(cases_.size());
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads_ = std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size()));
-  worker_traces_.resize(static_cast<std::size_t>(threads_));
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.
   const Evaluation reference = evaluate(reference_gains);
@@ -176,7 +176,7 @@ void Objective::set_weights(double error_weight, double chatter_weight) {
 }
 
 void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& controllers) {
-  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i, std::size_t worker) {
+  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i, std::size_t) {
     const std::size_t c = i / 3;
     const int leg = static_cast<int>(i % 3);
     LegOutcome& out = outcomes_[c][static_cast<std::size_t>(leg)];
@@ -185,16 +185,18 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
     if (!controllers[c]) return;
     try {
       const auto own = controllers[c]->clone();
-      // In joint space only the metrics are kept: each thread simulates into its own trace, which
-      // stays in its core's cache from one leg to the next (a leg's six series are 0.55 MB), where
-      // a trace per leg (8 MB for the robust set) goes to memory and back at every leg, with the
-      // two threads waiting on it: the robust set's evaluation 8.55 -> 8.16 ms on one thread,
-      // 4.69 -> 4.50 ms on two (quiet machine).
-      LegTrace& trace = options_.space == ErrorSpace::task ? traces_[c][static_cast<std::size_t>(leg)]
-                                                           : worker_traces_[worker];
-      cases_[c].simulate_leg(leg, *own, trace);
       const SimulationOptions& sim = cases_[c].scenario().simulation;
-      out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
+      if (options_.space == ErrorSpace::task) {
+        // The end point needs the three legs' angles at every sample: each leg keeps its trace.
+        LegTrace& trace = traces_[c][static_cast<std::size_t>(leg)];
+        cases_[c].simulate_leg(leg, *own, trace);
+        out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
+      } else {
+        // In joint space only the metrics are kept, accumulated as the leg runs: no trace is
+        // written or read back (a leg's six series are 0.55 MB; they were one per thread, kept
+        // in its core's cache), and the law is called directly, not through its vtable.
+        out.metrics = cases_[c].leg_metrics(leg, *own);
+      }
     } catch (const SimulationDiverged& e) {
       out.diverged = true;
       out.diverged_at_s = e.time_s();

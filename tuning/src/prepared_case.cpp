@@ -47,43 +47,33 @@ std::vector<Eigen::Vector3d> noise_samples(const MeasurementNoise& noise, int le
   return samples;
 }
 
-//! The controller as it sees the world through noisy sensors: the state it is given plus the
-//! leg's noise sample at that time. Everything else is the wrapped controller's.
-class NoisyMeasurement final : public Controller {
-public:
-  NoisyMeasurement(Controller& inner, const std::vector<Eigen::Vector3d>& noise, double sample_time_s)
-      : inner_(&inner), noise_(&noise), sample_time_s_(sample_time_s) {}
+bool same_point(const Vec2& a, const Vec2& b) { return a.x() == b.x() && a.y() == b.y(); }
 
-  [[nodiscard]] ControlOutput compute(const ControlInput& input) noexcept override {
-    // Indexed by time, not by call count, so that the noise of a sample is the same however the
-    // loop calls the controller.
-    const auto k = static_cast<std::size_t>(std::max(0LL, std::llround(input.time_s / sample_time_s_)));
-    ControlInput measured = input;
-    measured.state += (*noise_)[std::min(k, noise_->size() - 1)];
-    return inner_->compute(measured);
+//! Whether two scenarios' references are the same table: same legs, motion and sample time.
+bool same_references(const Scenario& a, const Scenario& b) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LegGeometry &p = a.geometry.legs[i], &q = b.geometry.legs[i];
+    if (!same_point(p.base_m, q.base_m) || p.proximal_m != q.proximal_m || p.distal_m != q.distal_m ||
+        p.elbow != q.elbow)
+      return false;
   }
-  void reset() noexcept override { inner_->reset(); }
-  [[nodiscard]] std::unique_ptr<Controller> clone() const override {
-    auto inner = inner_->clone();
-    auto copy = std::make_unique<NoisyMeasurement>(*inner, *noise_, sample_time_s_);
-    copy->owned_ = std::move(inner);
-    return copy;
-  }
-  [[nodiscard]] std::string_view name() const noexcept override { return inner_->name(); }
+  const PointToPointMotion &m = a.motion, &n = b.motion;
+  return same_point(m.start_m, n.start_m) && same_point(m.end_m, n.end_m) && m.duration_s == n.duration_s &&
+         m.rest_before_s == n.rest_before_s && m.rest_after_s == n.rest_after_s &&
+         m.time_scaling == n.time_scaling && a.simulation.sample_time_s == b.simulation.sample_time_s;
+}
 
-private:
-  std::unique_ptr<Controller> owned_;  // only in clones
-  Controller* inner_;
-  const std::vector<Eigen::Vector3d>* noise_;
-  double sample_time_s_;
-};
+ReferenceTable references_of(const TuningCase& c, const ParallelRobot& robot, const PreparedCase* sibling) {
+  if (sibling && same_references(sibling->scenario(), c.scenario)) return sibling->references();
+  return sample_references(robot, c.scenario.motion, c.scenario.simulation.sample_time_s);
+}
 
 }  // namespace
 
-PreparedCase::PreparedCase(TuningCase tuning_case)
+PreparedCase::PreparedCase(TuningCase tuning_case, const PreparedCase* sibling)
     : case_(std::move(tuning_case)),
       robot_(validated(case_).geometry),
-      references_(sample_references(robot_, case_.scenario.motion, case_.scenario.simulation.sample_time_s)),
+      references_(references_of(case_, robot_, sibling)),
       plant_(DiscretePlant::discretise(case_.scenario.plant, case_.scenario.simulation.sample_time_s)),
       disturbance_(sample_disturbance(case_.scenario.disturbance, case_.scenario.simulation.sample_time_s, samples())) {
   if (case_.noise.active())
@@ -102,14 +92,15 @@ std::unique_ptr<Controller> PreparedCase::make_controller(ControllerKind kind, c
 }
 
 void PreparedCase::simulate_leg(int leg, Controller& controller, LegTrace& trace) const {
-  const std::vector<Eigen::Vector3d>& leg_noise = noise(leg);
-  const auto& reference = references_.legs[static_cast<std::size_t>(leg)];
-  if (leg_noise.empty()) {
-    fsmc::simulate_leg(plant_, disturbance_, controller, reference, case_.scenario.simulation, leg + 1, trace);
-    return;
-  }
-  NoisyMeasurement noisy(controller, leg_noise, plant_.sample_time_s);
-  fsmc::simulate_leg(plant_, disturbance_, noisy, reference, case_.scenario.simulation, leg + 1, trace);
+  const std::vector<Eigen::Vector3d>& leg_noise = noise(leg);  // checks the leg first
+  fsmc::simulate_leg(plant_, disturbance_, controller, references_.legs[static_cast<std::size_t>(leg)],
+                     case_.scenario.simulation, leg + 1, trace, leg_noise);
+}
+
+LegMetrics PreparedCase::leg_metrics(int leg, Controller& controller) const {
+  const std::vector<Eigen::Vector3d>& leg_noise = noise(leg);  // checks the leg first
+  return fsmc::simulate_leg_metrics(plant_, disturbance_, controller, references_.legs[static_cast<std::size_t>(leg)],
+                                    case_.scenario.simulation, leg + 1, leg_noise);
 }
 
 void PreparedCase::task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const {

@@ -86,6 +86,13 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace);
 
+//! The same with measurement noise: the law reads the state plus noise[min(k, size - 1)] at
+//! sample k (a tuning case's noisy sensors); the truth, the trace and the divergence test see the
+//! true state. Empty noise: the run above.
+void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
+                  std::span<const JointReference> reference, const SimulationOptions& options,
+                  int leg_number, LegTrace& trace, std::span<const Eigen::Vector3d> noise);
+
 //! The same, sampling the disturbance first (one allocation before the loop).
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,

@@ -169,10 +169,9 @@ private:
   int threads_ = 1;
   double error_reference_ = 1.0;
   double chatter_reference_ = 1.0;
-  // Scratch, sized once: every case's three leg traces (task space), one trace per thread (joint
-  // space), the legs' outcomes, the task-space errors.
+  // Scratch, sized once: every case's three leg traces (task space only; joint space keeps no
+  // trace), the legs' outcomes, the task-space errors.
   std::vector<std::array<LegTrace, 3>> traces_;
-  std::vector<LegTrace> worker_traces_;
   std::vector<std::array<LegOutcome, 3>> outcomes_;
   std::vector<std::vector<double>> task_error_mm_;
   std::vector<ErrorMetrics> task_metrics_;

@@ -5,9 +5,9 @@
 // DisturbanceSamples: on the paper's 34-term disturbance that is ~7x cheaper than re-evaluating
 // d(t) at every step).
 //
-// With measurement noise the controller reads the state through a thin decorator that adds the
-// leg's noise sample of that time to (y, y', y''); the plant, the metrics and the divergence test
-// see the true state. Without noise the trace is exactly that of fsmc::simulate_leg, so tuned
+// With measurement noise the controller reads the state plus the leg's noise sample of that time
+// on (y, y', y'') (core's simulate_leg with noise); the plant, the metrics and the divergence
+// test see the true state. Without noise the trace is exactly that of fsmc::simulate_leg, so tuned
 // costs are what `fuzzysmc simulate` reports. The loop allocates nothing once the trace has its size.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "fsmc/core/leg_metrics_run.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "fsmc/tuning/cases.hpp"
 
@@ -25,7 +26,9 @@ namespace fsmc::tuning {
 class PreparedCase {
 public:
   //! Validates the scenario (as fsmc::validate) and the noise; InputError names the case.
-  explicit PreparedCase(TuningCase tuning_case);
+  //! `sibling`, when it runs the same geometry, motion and sample time (a robust set's cases
+  //! all do), lends its references instead of sampling them again (~7 ms a case).
+  explicit PreparedCase(TuningCase tuning_case, const PreparedCase* sibling = nullptr);
 
   [[nodiscard]] const TuningCase& tuning_case() const noexcept { return case_; }
   [[nodiscard]] const std::string& name() const noexcept { return case_.name; }
@@ -42,6 +45,9 @@ public:
   //! Runs leg `leg` (0-based) under `controller` (reset first). Throws SimulationDiverged naming
   //! the leg (1-based) and the time, as simulate_leg does.
   void simulate_leg(int leg, Controller& controller, LegTrace& trace) const;
+  //! leg_metrics() of that run, to the bit, accumulated as it runs (no trace): the joint-space
+  //! evaluation. Throws as simulate_leg does.
+  [[nodiscard]] LegMetrics leg_metrics(int leg, Controller& controller) const;
 
   //! |C - C_d| in mm at every sample, C by forward kinematics from the three legs' positions
   //! (guess: the desired point), as simulate_robot and compute_metrics do. `out` is resized once.
