@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -105,30 +107,60 @@ ControllerRun run_case(const StudyCase& c, const ControllerStudy& controller, co
   return out;
 }
 
-//! Runs every job on `threads` threads; each job writes only its own result. The first exception
-//! a job throws is rethrown after all have stopped.
-void run_all(std::vector<std::function<void()>>& jobs, int threads) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      try {
-        jobs[i]();
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  {
-    std::vector<std::jthread> pool;
-    for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-    worker();
+//! Jobs on a fixed set of threads, where a running job may add jobs (a controller's tuning adds
+//! its runs on the truth when its gains are known): no thread waits for the slowest tuning
+//! while there is a run to do. Each job writes only its own result, so the order in which
+//! they run changes nothing. The first exception a job throws is rethrown after all have stopped.
+class JobQueue {
+public:
+  void add(std::function<void()> job) {
+    const std::lock_guard lock(mutex_);
+    jobs_.push_back(std::move(job));
+    ready_.notify_one();
   }
-  if (failure) std::rethrow_exception(failure);
-}
+
+  //! Runs every job, those added meanwhile included, on `threads` threads (0: the cores).
+  void run(int threads) {
+    const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    {
+      std::vector<std::jthread> pool;
+      for (int t = 1; t < n; ++t) pool.emplace_back([this] { work(); });
+      work();
+    }
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+private:
+  void work() {
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock lock(mutex_);
+        // Done when nothing is queued and no running job can add more.
+        ready_.wait(lock, [this] { return !jobs_.empty() || running_ == 0; });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+        ++running_;
+      }
+      try {
+        job();
+      } catch (...) {
+        const std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
+      const std::lock_guard lock(mutex_);
+      --running_;
+      ready_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::function<void()>> jobs_;
+  std::size_t running_ = 0;
+  std::exception_ptr failure_;
+};
 
 //! The largest push the diagonal fuzzy term can give (output_scale = 1) for these gains.
 double fuzzy_reach_per_volt(const ThirdOrderPlant& model, FuzzySmcGains gains) {
@@ -195,12 +227,64 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     result.controllers.push_back(std::move(study));
   }
 
-  // Each controller's best gains at every chatter weight of its sweep: what is judged on the truth.
+  // Every case runs the scenario's motion: its references are sampled once per sample time,
+  // before anything runs, and shared by every run.
+  std::map<double, ReferenceTable> references;
+  auto references_of = [&](const StudyCase& c) -> const ReferenceTable& {
+    const double h = c.scenario.simulation.sample_time_s;
+    auto found = references.find(h);
+    if (found == references.end())
+      found = references.emplace(h, sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)).first;
+    return found->second;
+  };
+  std::vector<const ReferenceTable*> case_references, monte_carlo_references;
+  for (const StudyCase& c : result.cases) case_references.push_back(&references_of(c));
+  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(&references_of(c));
+  const std::size_t doubled = case_named(result, "disturbance_x2");
+
+  // One queue for the whole study: each controller's tuning is a job (its objective on one
+  // thread: the controllers, not the legs, share the cores, which keeps both cores busy through
+  // the NLopt bookkeeping and the Pareto sweep's setup), and when it has the gains it queues
+  // its runs on the truth, so that judging one law overlaps tuning the next. Every job writes
+  // only its own slot and an objective's numbers do not depend on its thread count, so the
+  // results are those of a serial study.
+  std::mutex say_mutex;
+  const auto say_locked = [&](const std::string& line) {
+    const std::lock_guard lock(say_mutex);
+    say(options, line);
+  };
   std::vector<std::vector<ControllerGains>> fronts(result.controllers.size());
-  for (std::size_t i = 0; i < result.controllers.size(); ++i) {
+  JobQueue queue;
+  const auto queue_runs = [&](std::size_t i) {
+    ControllerStudy* study = &result.controllers[i];
+    const StudyResult* r = &result;
+    study->runs.resize(result.cases.size());
+    study->monte_carlo.resize(result.monte_carlo_cases.size());
+    study->held_out_front.resize(fronts[i].size());
+    for (std::size_t c = 0; c < result.cases.size(); ++c)
+      queue.add([study, r, c, refs = case_references[c]] {
+        study->runs[c] = run_case(r->cases[c], *study, study->gains, *refs, c == 0);
+      });
+    for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
+      queue.add([study, r, m, refs = monte_carlo_references[m]] {
+        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, *refs, false));
+      });
+    for (std::size_t p = 0; p < fronts[i].size(); ++p)
+      queue.add([study, r, gains = fronts[i][p], p, doubled, nominal_refs = case_references[0],
+                 doubled_refs = case_references[doubled]] {
+        const auto nominal = summarise(run_case(r->cases[0], *study, gains, *nominal_refs, false));
+        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, *doubled_refs, false));
+        HeldOutPoint& out = study->held_out_front[p];
+        out.diverged = !nominal || !twice;
+        if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;
+        if (twice) out.max_error_doubled_d = twice->joint_max, out.chattering_doubled_d = twice->chattering;
+      });
+  };
+  // Each controller's best gains at every chatter weight of its sweep: what is judged on the truth.
+  const auto tune = [&](std::size_t i) {
     ControllerStudy& study = result.controllers[i];
-    if (options.gains_dir) break;
     tuning::TuningOptions t = tuning_options(options, *result.yardstick, budget.tuning);
+    t.objective.threads = 1;
     std::string goal;
     if (study.name == "fuzzy_paper") {
       // The paper's law: the fuzzy term must reach D / b0 + epsilon, as the switching term of
@@ -211,13 +295,13 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
       t.parameters.push_back({.name = "output_scale", .lower = lowest, .upper = std::max(100.0, 10.0 * lowest)});
       goal = ", output_scale >= " + std::to_string(lowest);
     }
-    say(options, "tuning " + study.name + " on the identified model (" + std::to_string(budget.tuning) +
-                     " evaluations on " + std::to_string(tuning_set.size()) + " cases" + goal + ")");
+    say_locked("tuning " + study.name + " on the identified model (" + std::to_string(budget.tuning) +
+               " evaluations on " + std::to_string(tuning_set.size()) + " cases" + goal + ")");
     study.tuning = tuning::tune_gains(study.kind, tuning_set, t);
     study.gains = study.tuning->best_gains;
     study.gains_source = "tuned";
 
-    say(options, "Pareto front of " + study.name + " (" + std::to_string(budget.pareto_points) + " weights)");
+    say_locked("Pareto front of " + study.name + " (" + std::to_string(budget.pareto_points) + " weights)");
     tuning::TuningOptions pareto_options = t;
     pareto_options.search.max_evaluations = budget.pareto;
     std::vector<tuning::TuningCase> start_set = tuning_set;
@@ -232,53 +316,20 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     }
     study.pareto = std::move(points);
     for (const tuning::ParetoPoint& p : front.points) fronts[i].push_back(p.gains);
-  }
-
-  // The judgement: every run on the truth is independent, so they run in parallel, each into
-  // its own slot.
-  const std::size_t doubled = case_named(result, "disturbance_x2");
-  // Every case runs the scenario's motion: its references are sampled once per sample time.
-  std::map<double, ReferenceTable> references;
-  auto references_of = [&](const StudyCase& c) -> const ReferenceTable& {
-    const double h = c.scenario.simulation.sample_time_s;
-    auto found = references.find(h);
-    if (found == references.end())
-      found = references.emplace(h, sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)).first;
-    return found->second;
+    say_locked("judging " + study.name + " on the " + std::string(to_string(scenario.truth.kind)) + " truth");
+    queue_runs(i);  // this controller's slots only: no other job touches them
   };
-  std::vector<const ReferenceTable*> case_references, monte_carlo_references;
-  for (const StudyCase& c : result.cases) case_references.push_back(&references_of(c));
-  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(&references_of(c));
-  std::vector<std::function<void()>> jobs;
   for (std::size_t i = 0; i < result.controllers.size(); ++i) {
-    ControllerStudy* study = &result.controllers[i];
-    const StudyResult* r = &result;
-    study->runs.resize(result.cases.size());
-    study->monte_carlo.resize(result.monte_carlo_cases.size());
-    study->held_out_front.resize(fronts[i].size());
-    for (std::size_t c = 0; c < result.cases.size(); ++c)
-      jobs.push_back([study, r, c, refs = case_references[c]] {
-        study->runs[c] = run_case(r->cases[c], *study, study->gains, *refs, c == 0);
-      });
-    for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
-      jobs.push_back([study, r, m, refs = monte_carlo_references[m]] {
-        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, *refs, false));
-      });
-    for (std::size_t p = 0; p < fronts[i].size(); ++p)
-      jobs.push_back([study, r, gains = fronts[i][p], p, doubled, nominal_refs = case_references[0],
-                      doubled_refs = case_references[doubled]] {
-        const auto nominal = summarise(run_case(r->cases[0], *study, gains, *nominal_refs, false));
-        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, *doubled_refs, false));
-        HeldOutPoint& out = study->held_out_front[p];
-        out.diverged = !nominal || !twice;
-        if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;
-        if (twice) out.max_error_doubled_d = twice->joint_max, out.chattering_doubled_d = twice->chattering;
-      });
+    if (options.gains_dir)
+      queue_runs(i);
+    else
+      queue.add([&tune, i] { tune(i); });
   }
   say(options, "judging on the " + std::string(to_string(scenario.truth.kind)) + " truth: " +
                    std::to_string(result.cases.size()) + " cases, " + std::to_string(result.monte_carlo_cases.size()) +
-                   " Monte Carlo truths and the Pareto points, " + std::to_string(jobs.size()) + " runs");
-  run_all(jobs, options.threads);
+                   " Monte Carlo truths and the Pareto points of " + std::to_string(result.controllers.size()) +
+                   " controllers, each as soon as it is tuned");
+  queue.run(options.threads);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
