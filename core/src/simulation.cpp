@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <typeinfo>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/leg_metrics_run.hpp"
@@ -127,6 +128,50 @@ LegMetrics simulate_leg_metrics(const DiscretePlant& plant, const DisturbanceSam
     run_leg(plant, disturbance, reference, options, leg);
     return leg.record().finish();
   });
+}
+
+std::array<LegMetrics, 3> simulate_three_legs_metrics(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+                                                     const std::array<LegOfThree, 3>& legs,
+                                                     const SimulationOptions& options) {
+  const std::size_t n = legs[0].reference.size();
+  for (const LegOfThree& leg : legs) {
+    if (!leg.controller) throw InputError("simulation: a leg has no controller");
+    if (leg.reference.size() != n) throw InputError("simulation: three legs run together need references of one length");
+    check_leg_inputs(plant, disturbance, leg.reference, options);
+  }
+  const double h = plant.sample_time_s;
+  const auto run = [&]<class Law>(Law&) {
+    using Loop = detail::LegLoop<Law, detail::MetricsRecord>;
+    std::array<Loop, 3> loop{
+        Loop(dynamic_cast<Law&>(*legs[0].controller), options, plant.continuous, h, legs[0].leg_number,
+             detail::MetricsRecord(n, h, options.u_max_v), legs[0].noise),
+        Loop(dynamic_cast<Law&>(*legs[1].controller), options, plant.continuous, h, legs[1].leg_number,
+             detail::MetricsRecord(n, h, options.u_max_v), legs[1].noise),
+        Loop(dynamic_cast<Law&>(*legs[2].controller), options, plant.continuous, h, legs[2].leg_number,
+             detail::MetricsRecord(n, h, options.u_max_v), legs[2].noise)};
+    std::array<Eigen::Vector3d, 3> x;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const JointReference& r = legs[i].reference[0];
+      const Eigen::Vector3d start(r.position, r.velocity, r.acceleration);
+      loop[i].start(start);
+      x[i] = start + options.initial_error;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * h;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double u = loop[i].sample(k, t, x[i], legs[i].reference[k]);
+        if (k + 1 < n) x[i] = reduced_step(plant, x[i], disturbance.input(k, u));
+      }
+    }
+    return std::array<LegMetrics, 3>{loop[0].record().finish(), loop[1].record().finish(),
+                                     loop[2].record().finish()};
+  };
+  // Clones of one law are of one class; anything else runs through the vtable.
+  Controller& first = *legs[0].controller;
+  const bool one_class =
+      typeid(first) == typeid(*legs[1].controller) && typeid(first) == typeid(*legs[2].controller);
+  if (!one_class) return run(first);
+  return detail::with_law(first, run);
 }
 
 namespace {

@@ -7,7 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,6 +108,61 @@ TEST(SimulateLegMetrics, ADivergenceIsReportedAsSimulateLegReportsIt) {
   EXPECT_THAT(from_trace, ::testing::HasSubstr("leg 1 diverged"));
   EXPECT_EQ(accumulated, from_trace);
   EXPECT_EQ(t_accumulated, t_trace);
+}
+
+TEST(SimulateThreeLegsMetrics, EachLegAsItRunsAlone) {
+  // The three legs run together, each with its own reference and noise, against each alone.
+  const PaperLeg& p = paper();
+  SimulationOptions options = p.scenario.simulation;
+  options.delay_samples = 1;
+  const std::size_t n = p.references.time_s.size();
+  std::array<std::vector<Eigen::Vector3d>, 3> noise;
+  noise[1].resize(n);
+  for (std::size_t k = 0; k < n; ++k) noise[1][k] = Eigen::Vector3d(2e-6 * std::cos(0.23 * static_cast<double>(k)), 0.0, 0.0);
+  for (ControllerKind kind : all_controller_kinds) {
+    SCOPED_TRACE(std::string(to_string(kind)));
+    const auto law = make_controller(kind, p.scenario);
+    const std::array<std::unique_ptr<Controller>, 3> own{law->clone(), law->clone(), law->clone()};
+    std::array<LegOfThree, 3> legs;
+    for (std::size_t i = 0; i < 3; ++i)
+      legs[i] = {.controller = own[i].get(), .reference = p.references.legs[i], .noise = noise[i],
+                 .leg_number = static_cast<int>(i) + 1};
+    const std::array<LegMetrics, 3> together = simulate_three_legs_metrics(p.plant, p.disturbance, legs, options);
+    for (std::size_t i = 0; i < 3; ++i)
+      expect_same(together[i], simulate_leg_metrics(p.plant, p.disturbance, *law, p.references.legs[i], options,
+                                                    static_cast<int>(i) + 1, noise[i]));
+  }
+}
+
+TEST(SimulateThreeLegsMetrics, ThrowsTheEarliestDivergence) {
+  // The legs' references differ, so under a tight limit each leg alone diverges at its own
+  // time; together, the earliest of those (the first leg in order on a tie) is thrown.
+  const PaperLeg& p = paper();
+  SimulationOptions options = p.scenario.simulation;
+  options.divergence_limit_rad = 2e-6;
+  const auto law = make_controller(ControllerKind::classic, p.scenario);
+  double earliest = 1e9;
+  std::string expected;
+  for (int i = 0; i < 3; ++i) {
+    try {
+      (void)simulate_leg_metrics(p.plant, p.disturbance, *law, p.references.legs[static_cast<std::size_t>(i)],
+                                 options, i + 1);
+    } catch (const SimulationDiverged& e) {
+      if (e.time_s() < earliest) earliest = e.time_s(), expected = e.what();
+    }
+  }
+  ASSERT_FALSE(expected.empty()) << "no leg diverged: lower the limit";
+  const std::array<std::unique_ptr<Controller>, 3> own{law->clone(), law->clone(), law->clone()};
+  std::array<LegOfThree, 3> legs;
+  for (std::size_t i = 0; i < 3; ++i)
+    legs[i] = {.controller = own[i].get(), .reference = p.references.legs[i], .leg_number = static_cast<int>(i) + 1};
+  try {
+    (void)simulate_three_legs_metrics(p.plant, p.disturbance, legs, options);
+    ADD_FAILURE() << "no divergence";
+  } catch (const SimulationDiverged& e) {
+    EXPECT_EQ(e.time_s(), earliest);
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
 }
 
 TEST(SimulateLegMetrics, AllocatesNothingPerSample) {

@@ -176,6 +176,10 @@ void Objective::set_weights(double error_weight, double chatter_weight) {
 }
 
 void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& controllers) {
+  if (options_.space == ErrorSpace::joint) {
+    run_cases(controllers);
+    return;
+  }
   parallel_for(3 * cases_.size(), threads_, [&](std::size_t i, std::size_t) {
     const std::size_t c = i / 3;
     const int leg = static_cast<int>(i % 3);
@@ -186,17 +190,10 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
     try {
       const auto own = controllers[c]->clone();
       const SimulationOptions& sim = cases_[c].scenario().simulation;
-      if (options_.space == ErrorSpace::task) {
-        // The end point needs the three legs' angles at every sample: each leg keeps its trace.
-        LegTrace& trace = traces_[c][static_cast<std::size_t>(leg)];
-        cases_[c].simulate_leg(leg, *own, trace);
-        out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
-      } else {
-        // In joint space only the metrics are kept, accumulated as the leg runs: no trace is
-        // written or read back (a leg's six series are 0.55 MB; they were one per thread, kept
-        // in its core's cache), and the law is called directly, not through its vtable.
-        out.metrics = cases_[c].leg_metrics(leg, *own);
-      }
+      // The end point needs the three legs' angles at every sample: each leg keeps its trace.
+      LegTrace& trace = traces_[c][static_cast<std::size_t>(leg)];
+      cases_[c].simulate_leg(leg, *own, trace);
+      out.metrics = leg_metrics(trace, sim.sample_time_s, sim.u_max_v);
     } catch (const SimulationDiverged& e) {
       out.diverged = true;
       out.diverged_at_s = e.time_s();
@@ -205,6 +202,37 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
       out.diverged = true;
       out.diverged_at_s = 0.0;
       out.divergence = e.what();
+    }
+  });
+}
+
+void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& controllers) {
+  // In joint space only the metrics are kept, accumulated as the legs run (no trace written or
+  // read back), the law called directly, and a case's three legs run together, sample by
+  // sample, so that the processor overlaps their chains: the case is the unit of work. A
+  // divergence stops the case at the earliest leg's, which is all score_case reads of it.
+  parallel_for(cases_.size(), threads_, [&](std::size_t c, std::size_t) {
+    auto& legs = outcomes_[c];
+    for (LegOutcome& out : legs) {
+      out.diverged = false;
+      out.divergence.clear();
+    }
+    if (!controllers[c]) return;
+    try {
+      const std::array<std::unique_ptr<Controller>, 3> own{controllers[c]->clone(), controllers[c]->clone(),
+                                                           controllers[c]->clone()};
+      const std::array<LegMetrics, 3> metrics = cases_[c].leg_metrics({own[0].get(), own[1].get(), own[2].get()});
+      for (std::size_t i = 0; i < 3; ++i) legs[i].metrics = metrics[i];
+    } catch (const SimulationDiverged& e) {
+      LegOutcome& out = legs[static_cast<std::size_t>(std::clamp(e.leg(), 1, 3) - 1)];
+      out.diverged = true;
+      out.diverged_at_s = e.time_s();
+      out.divergence = e.what();
+    } catch (const std::exception& e) {
+      // As every leg would have met it at once: the first leg reports it.
+      legs[0].diverged = true;
+      legs[0].diverged_at_s = 0.0;
+      legs[0].divergence = e.what();
     }
   });
 }

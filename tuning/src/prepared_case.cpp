@@ -103,6 +103,16 @@ LegMetrics PreparedCase::leg_metrics(int leg, Controller& controller) const {
                                     case_.scenario.simulation, leg + 1, leg_noise);
 }
 
+std::array<LegMetrics, 3> PreparedCase::leg_metrics(const std::array<Controller*, 3>& controllers) const {
+  std::array<LegOfThree, 3> legs;
+  for (std::size_t i = 0; i < 3; ++i)
+    legs[i] = {.controller = controllers[i],
+               .reference = references_.legs[i],
+               .noise = noise_[i],
+               .leg_number = static_cast<int>(i) + 1};
+  return simulate_three_legs_metrics(plant_, disturbance_, legs, case_.scenario.simulation);
+}
+
 void PreparedCase::task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const {
   const std::size_t n = samples();
   for (const LegTrace& leg : legs)

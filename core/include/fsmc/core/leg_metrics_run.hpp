@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 
 #include "fsmc/core/metrics.hpp"
@@ -19,5 +20,24 @@ namespace fsmc {
                                               Controller& controller, std::span<const JointReference> reference,
                                               const SimulationOptions& options, int leg_number,
                                               std::span<const Eigen::Vector3d> noise = {});
+
+//! What one of three legs run together needs of its own: its law, reference and noise.
+struct LegOfThree {
+  Controller* controller = nullptr;
+  std::span<const JointReference> reference;  //!< the same number of samples for the three
+  std::span<const Eigen::Vector3d> noise;     //!< empty: exact sensing
+  int leg_number = 0;
+};
+
+//! Three legs of one plant, disturbance and options (a tuning case's legs) run together, sample
+//! by sample: three independent chains the processor overlaps, where one leg alone waits on its
+//! own law -> command -> plant chain. Each leg's metrics are simulate_leg_metrics' to the bit.
+//! A divergence throws the first one in time (legs in order within a sample), which is the
+//! earliest of the three runs alone; the other legs' metrics are then not computed. The laws
+//! must be of one class (clones of one law) to be called directly; otherwise through the vtable.
+[[nodiscard]] std::array<LegMetrics, 3> simulate_three_legs_metrics(const DiscretePlant& plant,
+                                                                   const DisturbanceSamples& disturbance,
+                                                                   const std::array<LegOfThree, 3>& legs,
+                                                                   const SimulationOptions& options);
 
 }  // namespace fsmc

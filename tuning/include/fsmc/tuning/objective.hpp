@@ -16,9 +16,10 @@
 // Hard goals (max |e| <= max_error, peak |u| <= max_u) are returned as constraint values
 // g = measured / goal - 1 (<= 0 when met), for NLopt's constrained algorithms.
 //
-// The cases' legs run in parallel (std::jthread, one evaluation at a time); every leg writes only
-// its own slot and the reduction runs in a fixed order, so any thread count gives bit-identical
-// results.
+// The cases run in parallel (std::jthread, one evaluation at a time): in joint space a case's
+// three legs run together on one thread (their chains overlap in the processor), in task space
+// every leg on its own; each writes only its own slot and the reduction runs in a fixed order,
+// so any thread count gives bit-identical results.
 #pragma once
 
 #include <array>
@@ -160,6 +161,7 @@ private:
   };
 
   void run_legs(const std::vector<std::unique_ptr<Controller>>& controllers);
+  void run_cases(const std::vector<std::unique_ptr<Controller>>& controllers);
   void run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers);
   [[nodiscard]] CaseCost score_case(std::size_t c, const std::string& controller_failure) const;
 
