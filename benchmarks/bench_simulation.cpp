@@ -197,6 +197,29 @@ void BM_RunPaperScenario(benchmark::State& state) {
 }
 BENCHMARK(BM_RunPaperScenario)->ArgsProduct({{0, 1, 2}, {1, 10}})->Unit(benchmark::kMillisecond);
 
+//! The same run with the references sampled once beforehand, as the study's and every repeated
+//! run of one motion do (run(scenario, kind, references)): Arg, the truth (0 reduced, 2 mechanism).
+void BM_RunPaperScenarioSharedReferences(benchmark::State& state) {
+  Scenario scenario = Scenario::paper();
+  scenario.truth.kind = state.range(0) == 0 ? TruthKind::reduced : TruthKind::mechanism;
+  const ReferenceTable references =
+      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s);
+  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.task_mm.iae);
+  state.SetLabel(std::string(to_string(scenario.truth.kind)) + ", references shared");
+}
+BENCHMARK(BM_RunPaperScenarioSharedReferences)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
+//! What a run without shared references pays first: the paper's references (11 501 samples,
+//! three legs' inverse kinematics with three derivatives each).
+void BM_SampleReferences(benchmark::State& state) {
+  const Scenario scenario = Scenario::paper();
+  const ParallelRobot robot(scenario.geometry);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(sample_references(robot, scenario.motion, scenario.simulation.sample_time_s).time_s.data());
+  per_sample(state, static_cast<double>(std::llround(scenario.motion.total_time_s() / scenario.simulation.sample_time_s) + 1));
+}
+BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
+
 [[maybe_unused]] const int ratios = bench::report_ratios({
     {.item = "BM_DisturbanceOfARun/0", .reference = "BM_DisturbanceOfARun/1",
      .what = "a run's disturbance: term by term / rotating phasors"},
@@ -209,6 +232,10 @@ BENCHMARK(BM_RunPaperScenario)->ArgsProduct({{0, 1, 2}, {1, 10}})->Unit(benchmar
     {.item = "BM_RunPaperScenario/1/10", .reference = "BM_RunPaperScenario/1/1", .what = "motor truth: duration x10"},
     {.item = "BM_RunPaperScenario/2/10", .reference = "BM_RunPaperScenario/2/1", .what = "mechanism truth: duration x10"},
     {.item = "BM_RunPaperScenario/2/1", .reference = "BM_RunPaperScenario/0/1", .what = "paper scenario: mechanism / reduced truth"},
+    {.item = "BM_RunPaperScenario/0/1", .reference = "BM_RunPaperScenarioSharedReferences/0",
+     .what = "reduced truth: own references / shared references"},
+    {.item = "BM_RunPaperScenarioSharedReferences/0", .reference = "BM_StraightFuzzyLoopThreeLegs",
+     .what = "reduced truth, shared references: whole run / straight three-leg loop (target 2 ms)"},
 });
 
 }  // namespace
