@@ -234,8 +234,8 @@ BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
     {.item = "BM_RunPaperScenario/2/1", .reference = "BM_RunPaperScenario/0/1", .what = "paper scenario: mechanism / reduced truth"},
     {.item = "BM_RunPaperScenario/0/1", .reference = "BM_RunPaperScenarioSharedReferences/0",
      .what = "reduced truth: own references / shared references"},
-    {.item = "BM_RunPaperScenarioSharedReferences/0", .reference = "BM_StraightFuzzyLoopThreeLegs",
-     .what = "reduced truth, shared references: whole run / straight three-leg loop (target 2 ms)"},
+    {.item = "BM_RunPaperScenarioSharedReferences/0", .reference = "BM_SampleReferences",
+     .what = "reduced truth, shared references (target 2 ms) / sampling the references"},
 });
 
 }  // namespace
