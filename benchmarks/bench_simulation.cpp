@@ -216,7 +216,9 @@ void BM_SampleReferences(benchmark::State& state) {
   const ParallelRobot robot(scenario.geometry);
   for (auto _ : state)
     benchmark::DoNotOptimize(sample_references(robot, scenario.motion, scenario.simulation.sample_time_s).time_s.data());
-  per_sample(state, static_cast<double>(std::llround(scenario.motion.total_time_s() / scenario.simulation.sample_time_s) + 1));
+  // Per run, not per sample (no per_sample counter): the ratio below compares two runs.
+  state.SetItemsProcessed(state.iterations() *
+                          (std::llround(scenario.motion.total_time_s() / scenario.simulation.sample_time_s) + 1));
 }
 BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
 
@@ -235,7 +237,7 @@ BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
     {.item = "BM_RunPaperScenario/0/1", .reference = "BM_RunPaperScenarioSharedReferences/0",
      .what = "reduced truth: own references / shared references"},
     {.item = "BM_RunPaperScenarioSharedReferences/0", .reference = "BM_SampleReferences",
-     .what = "reduced truth, shared references (target 2 ms) / sampling the references"},
+     .what = "reduced truth, shared references: the whole run (target 2 ms) / sampling its references"},
 });
 
 }  // namespace
