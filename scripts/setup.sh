@@ -24,10 +24,11 @@ packages=(
   libeigen3-dev libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libfuzzylite-dev pkg-config
   gnuplot-nox
   clang strace
-  libfuzzylite-dev pkg-config   # tests/io/test_fuzzylite_agreement.cpp loads our FLL and FIS in fuzzylite
+  # fuzzylite (optional for the build, found through pkg-config): fuzzysmc_bench times it beside our
+  # closed-form centroid, and tests/io/test_fuzzylite_agreement.cpp loads our FLL and FIS in it.
+  libfuzzylite-dev pkg-config
 )
 
 missing=()
