@@ -116,9 +116,13 @@ void matched_section(std::ostringstream& md, const StudyResult& r) {
     }
     md << "\n";
   }
-  md << "\nFuzzy SMC against the boundary layer: at the " << matched.shared_levels
-     << " levels both fronts reach, fuzzy's iae is the lower at " << matched.fuzzy_better_than_boundary.size()
-     << "; by dominance, " << matched.boundary_points_dominated_by_fuzzy << " of the boundary layer's "
+  md << "\nFuzzy SMC against the boundary layer: ";
+  if (matched.shared_levels == 0)
+    md << "the two fronts share no range of chattering, so no level compares them";
+  else
+    md << "at the " << matched.shared_levels << " levels both fronts reach, fuzzy's iae is the lower at "
+       << matched.fuzzy_better_than_boundary.size();
+  md << "; by dominance, " << matched.boundary_points_dominated_by_fuzzy << " of the boundary layer's "
      << matched.boundary_points << " points are dominated by a fuzzy point, and " << matched.fuzzy_points_dominated_by_boundary
      << " of fuzzy's " << matched.fuzzy_points << " by a boundary-layer point.\n\nThe disturbance-sensitivity front: the same points with every disturbance component doubled, max |e| "
         "(rad) against chattering (V/s):\n\n"
