@@ -1,8 +1,8 @@
 // The scenarios one tuning run is judged on. A TuningCase is a named Scenario plus, optionally,
 // measurement noise: white Gaussian noise added to the state (y, y', y'') that the controller
-// reads, never to the plant's true state (the core loop has no noise of its own yet).
+// reads, never to the plant's true state (core's leg loop takes it as an argument).
 //
-// robust_cases() builds the robust set from a nominal scenario:
+// robust_cases() builds a robust set from a nominal scenario:
 //   nominal          the scenario as given
 //   model_high       the controller's model off by +20 %: a0, a1, a2 x 1.2 and b0 x 0.8
 //   model_low        the model off by -20 %: a0, a1, a2 x 0.8 and b0 x 1.2
@@ -46,7 +46,7 @@ struct TuningCase {
 };
 
 struct RobustSetOptions {
-  //! Relative error of the controller's model, 0 <= model_error < 1; 0.2 is the issue's ±20 %.
+  //! Relative error of the controller's model, 0 <= model_error < 1; 0.2 is ±20 %.
   double model_error = 0.2;
   //! Factor on every disturbance component of the larger-disturbance case, >= 1.
   double disturbance_factor = 2.0;

@@ -52,7 +52,7 @@ struct ObjectiveOptions {
   ErrorMeasure measure = ErrorMeasure::iae;
 
   //! joint: the legs' errors e = y - y_d in rad (cheap). task: the end point's |C - C_d| in mm,
-  //! by forward kinematics at every sample (~3 ms more per case of 11 501 samples).
+  //! by forward kinematics at every sample (dearer than the joint errors).
   ErrorSpace space = ErrorSpace::joint;
 
   //! w_error, w_chatter >= 0, not both 0 unless a hard goal is set. 1 and 0.1: tracking first,
