@@ -5,16 +5,11 @@
 
 #include "flag_checks.hpp"
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc::cli {
 
 namespace {
-
-std::string printed(const char* format, auto... values) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, format, values...);
-  return buffer;
-}
 
 nlohmann::json test_json(const CorrelationTest& t) {
   return {{"values", t.values},         {"first_lag", t.first_lag}, {"band_99", t.band},
@@ -110,12 +105,12 @@ std::string record_report(const RecordFit& fit, const io::RecordFormat& format) 
     out << "  units read: t in " << format.t_unit << ", u in " << format.u_unit << ", y in " << format.y_unit
         << " (converted to s, V, " << (fit.result.options.output == OutputKind::angle ? "rad" : "rad/s") << ")\n";
   for (const ValidationResult& v : fit.validation) {
-    out << printed("  validation on %s (%zu samples, its initial state estimated): fit %.2f %%, residual tests "
+    out << printf_string("  validation on %s (%zu samples, its initial state estimated): fit %.2f %%, residual tests "
                    "whiteness %s, independence %s\n",
                    v.name.c_str(), v.samples, v.fit_percent, v.residual_tests.whiteness.passed() ? "passed" : "FAILED",
                    v.residual_tests.independence.passed() ? "passed" : "FAILED");
     if (v.fit_percent < fit.result.options.warn_fit_percent)
-      out << printed("warning: the model predicts %s at only %.1f %% (below %.0f %%): it does not carry over to this "
+      out << printf_string("warning: the model predicts %s at only %.1f %% (below %.0f %%): it does not carry over to this "
                      "record\n",
                      v.name.c_str(), v.fit_percent, fit.result.options.warn_fit_percent);
   }

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc {
 namespace {
@@ -19,18 +20,12 @@ constexpr double forward_step_tolerance_m = 1e-12;
 // Enough for a linearly converging fit of inconsistent angles; a good guess needs 3 or 4.
 constexpr int forward_max_iterations = 30;
 
-std::string format(const char* pattern, double a) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, a);
-  return buffer;
-}
-
 std::string leg_prefix(int leg) { return "leg " + std::to_string(leg + 1) + ": "; }
 
 void require_positive_finite(double value, int leg, const char* field) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw InputError(leg_prefix(leg) + field + " must be positive and finite (got " +
-                     format("%g", value) + ")");
+                     printf_string("%g", value) + ")");
   }
 }
 
@@ -52,7 +47,7 @@ void validate(const RobotGeometry& geometry) {
     const LegGeometry& leg = geometry.legs[static_cast<std::size_t>(i)];
     if (!leg.base_m.allFinite()) {
       throw InputError(leg_prefix(i) + "base_m must be finite (got (" +
-                       format("%g", leg.base_m.x()) + ", " + format("%g", leg.base_m.y()) + "))");
+                       printf_string("%g", leg.base_m.x()) + ", " + printf_string("%g", leg.base_m.y()) + "))");
     }
     require_positive_finite(leg.proximal_m, i, "proximal_m");
     require_positive_finite(leg.distal_m, i, "distal_m");
@@ -68,7 +63,7 @@ ParallelRobot::ParallelRobot(RobotGeometry geometry, double singularity_toleranc
   validate(geometry_);
   if (!(singularity_tolerance_ > 0.0 && singularity_tolerance_ < 1.0)) {
     throw InputError("singularity_tolerance must be in (0, 1) (got " +
-                     format("%g", singularity_tolerance_) + ")");
+                     printf_string("%g", singularity_tolerance_) + ")");
   }
 }
 
@@ -106,22 +101,22 @@ LegReach ParallelRobot::leg_reach(int leg, const Vec2& c) const {
 
 std::string ParallelRobot::describe(int leg, const Vec2& c, const LegReach& reach) const {
   const std::string point =
-      "point (" + format("%.1f", c.x() * 1e3) + ", " + format("%.1f", c.y() * 1e3) + ") mm";
+      "point (" + printf_string("%.1f", c.x() * 1e3) + ", " + printf_string("%.1f", c.y() * 1e3) + ") mm";
   const std::string from =
-      " is " + format("%.1f", reach.distance_m * 1e3) + " mm from A" + std::to_string(leg + 1);
+      " is " + printf_string("%.1f", reach.distance_m * 1e3) + " mm from A" + std::to_string(leg + 1);
   switch (reach.status) {
     case LegStatus::reachable:
       return {};
     case LegStatus::not_finite:
       return point + " is not finite";
     case LegStatus::beyond_reach:
-      return point + from + ", beyond its reach " + format("%.1f", reach.max_reach_m * 1e3) + " mm";
+      return point + from + ", beyond its reach " + printf_string("%.1f", reach.max_reach_m * 1e3) + " mm";
     case LegStatus::too_close:
       return point + from + ", inside its minimum reach " +
-             format("%.1f", reach.min_reach_m * 1e3) + " mm";
+             printf_string("%.1f", reach.min_reach_m * 1e3) + " mm";
     case LegStatus::near_singular:
       return point + from + ", too near a singularity: |sin| of the elbow angle is " +
-             format("%.2g", reach.sin_elbow) + ", below " + format("%g", singularity_tolerance_) +
+             printf_string("%.2g", reach.sin_elbow) + ", below " + printf_string("%g", singularity_tolerance_) +
              " (links nearly aligned)";
   }
   return {};

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc {
 namespace {
@@ -13,28 +14,22 @@ namespace {
 // more than a day of motion), so refuse it before allocating gigabytes.
 constexpr double max_samples = 1e8;
 
-std::string format(const char* pattern, double a) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, a);
-  return buffer;
-}
-
 void require_finite(const Vec2& v, const char* field) {
   if (!v.allFinite()) {
     throw InputError(std::string("motion.") + field + " must be finite (got (" +
-                     format("%g", v.x()) + ", " + format("%g", v.y()) + "))");
+                     printf_string("%g", v.x()) + ", " + printf_string("%g", v.y()) + "))");
   }
 }
 
 void require(bool ok, const char* field, const char* expected, double value) {
   if (!ok) {
     throw InputError(std::string("motion.") + field + " must be " + expected + " (got " +
-                     format("%g", value) + ")");
+                     printf_string("%g", value) + ")");
   }
 }
 
 void require_finite_time(double t) {
-  if (!std::isfinite(t)) throw InputError("t must be finite (got " + format("%g", t) + ")");
+  if (!std::isfinite(t)) throw InputError("t must be finite (got " + printf_string("%g", t) + ")");
 }
 
 //! tau in [0, 1] with s(tau) = sigma, by bisection (s is increasing on [0, 1]).
@@ -56,7 +51,7 @@ struct Candidate {
 
 [[noreturn]] void throw_unreachable(const ParallelRobot& robot, int leg, double t, const Vec2& c,
                                     const LegReach& reach) {
-  throw InputError("leg " + std::to_string(leg + 1) + " at t = " + format("%.3f", t) +
+  throw InputError("leg " + std::to_string(leg + 1) + " at t = " + printf_string("%.3f", t) +
                    " s: " + robot.describe(leg, c, reach));
 }
 
@@ -144,16 +139,16 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   const double h = sample_time_s;
   const double total = motion.total_time_s();
   if (!(std::isfinite(h) && h > 0.0)) {
-    throw InputError("sample_time_s must be > 0 and finite (got " + format("%g", h) + ")");
+    throw InputError("sample_time_s must be > 0 and finite (got " + printf_string("%g", h) + ")");
   }
   if (h > total) {
     throw InputError("sample_time_s must not exceed the motion's total time " +
-                     format("%g", total) + " s (got " + format("%g", h) + ")");
+                     printf_string("%g", total) + " s (got " + printf_string("%g", h) + ")");
   }
   if (total / h > max_samples) {
-    throw InputError("sample_time_s " + format("%g", h) + " s gives " + format("%.3g", total / h) +
-                     " samples over " + format("%g", total) + " s, more than the " +
-                     format("%.0e", max_samples) + " allowed");
+    throw InputError("sample_time_s " + printf_string("%g", h) + " s gives " + printf_string("%.3g", total / h) +
+                     " samples over " + printf_string("%g", total) + " s, more than the " +
+                     printf_string("%.0e", max_samples) + " allowed");
   }
   validate_path(robot, motion);
 

@@ -13,20 +13,13 @@
 #include <vector>
 
 #include "fsmc/core/io_data.hpp"
+#include "fsmc/core/printf_string.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
 
 namespace fsmc::detail {
 
-//! printf into a string of whatever length the text needs.
-inline std::string printf_string(const char* format, auto... values) {
-  const int size = std::snprintf(nullptr, 0, format, values...);
-  if (size <= 0) return {};
-  std::string text(static_cast<std::size_t>(size) + 1, '\0');
-  std::snprintf(text.data(), text.size(), format, values...);
-  text.pop_back();
-  return text;
-}
+using fsmc::printf_string;
 
 inline std::string percent(double fraction) {
   if (!std::isfinite(fraction)) return "inf %";

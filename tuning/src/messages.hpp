@@ -1,10 +1,10 @@
 // Internal to fsmc::tuning: the two helpers every option check of the tuner words its errors with.
 #pragma once
 
-#include <sstream>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc::tuning::detail {
 
@@ -14,10 +14,6 @@ inline void require(bool ok, const std::string& what) {
 }
 
 //! A value as a message shows it: six significant digits ("0.333333", "1e+06").
-inline std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+inline std::string number(double v) { return printf_string("%g", v); }
 
 }  // namespace fsmc::tuning::detail

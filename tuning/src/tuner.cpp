@@ -5,19 +5,14 @@
 #include <utility>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc::tuning {
 
 namespace {
 
-std::string format(const char* pattern, auto... values) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, pattern, values...);
-  return buffer;
-}
-
 std::string parts(const Evaluation& e) {
-  return format("%.6g (error %.4g + chatter %.4g + penalty %.4g)%s", e.cost, e.error_term, e.chatter_term, e.penalty,
+  return printf_string("%.6g (error %.4g + chatter %.4g + penalty %.4g)%s", e.cost, e.error_term, e.chatter_term, e.penalty,
                 e.diverged ? ", diverges" : (e.feasible ? "" : ", misses a hard goal"));
 }
 
@@ -112,7 +107,7 @@ TuningResult tune_gains(ControllerKind kind, std::vector<TuningCase> cases, cons
 std::string TuningResult::BriefReport() const {
   std::string names;
   for (const std::string& n : case_names) names += (names.empty() ? "" : ", ") + n;
-  std::string report = format("%s controller on %zu case%s (%s): %s of %s (%s space) and chattering, weights %g and %g\n",
+  std::string report = printf_string("%s controller on %zu case%s (%s): %s of %s (%s space) and chattering, weights %g and %g\n",
                               std::string(to_string(kind)).c_str(), case_names.size(), case_names.size() == 1 ? "" : "s",
                               names.c_str(), std::string(to_string(objective.aggregation)).c_str(),
                               std::string(to_string(objective.measure)).c_str(),
@@ -120,12 +115,12 @@ std::string TuningResult::BriefReport() const {
                               objective.chatter_weight);
   report += "start: " + parts(start) + "\n";
   report += "best:  " + parts(best) + "\n";
-  report += format("%d evaluations in %.2f s (%.2f ms each, %d thread%s); %s: %s\n", evaluations, time_s,
+  report += printf_string("%d evaluations in %.2f s (%.2f ms each, %d thread%s); %s: %s\n", evaluations, time_s,
                    evaluations > 0 ? 1e3 * time_s / evaluations : 0.0, threads, threads == 1 ? "" : "s",
                    std::string(to_string(termination)).c_str(), message.c_str());
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const Parameter& p = parameters[i];
-    report += format("  %-13s %12.6g -> %-12.6g %s%s\n", p.name.c_str(), start_values[i], best_values[i], p.unit.c_str(),
+    report += printf_string("  %-13s %12.6g -> %-12.6g %s%s\n", p.name.c_str(), start_values[i], best_values[i], p.unit.c_str(),
                      p.fixed ? " (fixed)" : "");
   }
   return report;

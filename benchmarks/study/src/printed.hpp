@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "fsmc/core/printf_string.hpp"
 #include "fsmc/core/scenario.hpp"
 
 namespace fsmc::study::detail {
@@ -13,10 +14,7 @@ namespace fsmc::study::detail {
 //! `x` through a printf format ("%.4g" by default); "n/a" for NaN, the mark of a ratio that
 //! cannot be formed.
 inline std::string printed(double x, const char* format = "%.4g") {
-  if (std::isnan(x)) return "n/a";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, x);
-  return buffer;
+  return std::isnan(x) ? "n/a" : printf_string(format, x);
 }
 
 inline std::string name_of(ControllerKind kind) { return std::string(to_string(kind)); }
