@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the CSV and YAML readers with libFuzzer under ASan + UBSan for a bounded time each
+# Fuzzes the CSV, YAML and FLL/FIS readers with libFuzzer under ASan + UBSan for a bounded time each
 # (tests/fuzz; Debian's clang). Seeds: the shipped files and the bad-input corpus (tests/corpus);
 # a crash is saved in build-fuzz/findings/ and fails the script: make it a corpus file.
 #
@@ -13,15 +13,18 @@ command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (apt-get insta
 
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
       -DFSMC_FUZZ=ON -DFSMC_UNITY_BUILD=OFF -DFSMC_BUILD_TESTS=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fsmc_fuzz_csv fsmc_fuzz_yaml
+cmake --build build-fuzz -j "$(nproc)" --target fsmc_fuzz_csv fsmc_fuzz_yaml fsmc_fuzz_flc
 
 mkdir -p build-fuzz/findings
 status=0
-for reader in csv yaml; do
+for reader in csv yaml flc; do
   corpus=build-fuzz/corpus-$reader   # grows from run to run; the seeds are copied in each time
   mkdir -p "$corpus"
-  if [[ $reader == csv ]]; then seeds=(scenarios/*.csv tests/corpus/csv/*); else
-    seeds=(scenarios/*.yaml tests/corpus/{scenario,gains,plant,motor}/*); fi
+  case $reader in
+    csv) seeds=(scenarios/*.csv tests/corpus/csv/*) ;;
+    yaml) seeds=(scenarios/*.yaml tests/corpus/{scenario,gains,plant,motor}/*) ;;
+    flc) seeds=(tests/cli/golden/*.fll tests/cli/golden/*.fis tests/corpus/flc/*) ;;
+  esac
   for seed in "${seeds[@]}"; do cp "$seed" "$corpus/seed-$(basename "$(dirname "$seed")")-$(basename "$seed")"; done
   echo "fuzz: $reader for $seconds s"
   # -rss_limit_mb: a reader must not need more for any input of -max_len bytes.

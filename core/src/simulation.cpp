@@ -168,8 +168,9 @@ std::array<LegMetrics, 3> simulate_three_legs_metrics(const DiscretePlant& plant
   };
   // Clones of one law are of one class; anything else runs through the vtable.
   Controller& first = *legs[0].controller;
-  const bool one_class =
-      typeid(first) == typeid(*legs[1].controller) && typeid(first) == typeid(*legs[2].controller);
+  const Controller& second = *legs[1].controller;
+  const Controller& third = *legs[2].controller;
+  const bool one_class = typeid(first) == typeid(second) && typeid(first) == typeid(third);
   if (!one_class) return run(first);
   return detail::with_law(first, run);
 }
