@@ -25,6 +25,7 @@
 #include "fsmc/core/simulation.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/super_twisting.hpp"
+#include "metrics_accumulator.hpp"
 
 namespace fsmc::detail {
 
@@ -74,55 +75,22 @@ private:
   LegTrace* trace_;
 };
 
-//! leg_metrics() of the trace the run would have written, accumulated as it runs: the same
-//! operations in the same order (trapezoids k-1..k of the error as sample k arrives, the command
-//! sums over the n - 1 applied samples), so the same bits, with nothing stored per sample.
+//! leg_metrics() of the trace the run would have written, accumulated as it runs (the same
+//! accumulator leg_metrics() feeds the stored trace through), with nothing stored per sample.
 class MetricsRecord {
 public:
-  MetricsRecord(std::size_t n, double sample_time_s, double u_max_v)
-      : n_(n), h_(sample_time_s), u_max_v_(u_max_v), limited_(std::isfinite(u_max_v)) {}
+  MetricsRecord(std::size_t n, double sample_time_s, double u_max_v) : metrics_(n, sample_time_s, u_max_v) {}
 
   void operator()(std::size_t k, double /*reference*/, const Eigen::Vector3d& /*x*/, double e, double /*surface*/,
                   double u) noexcept {
-    ErrorMetrics& m = metrics_.error;
-    m.max_abs_error = std::max(m.max_abs_error, std::abs(e));
-    if (k > 0) {
-      const double t0 = static_cast<double>(k - 1) * h_;
-      const double t1 = t0 + h_;
-      m.iae += 0.5 * h_ * (std::abs(previous_e_) + std::abs(e));
-      m.ise += 0.5 * h_ * (previous_e_ * previous_e_ + e * e);
-      m.itae += 0.5 * h_ * (t0 * std::abs(previous_e_) + t1 * std::abs(e));
-    }
-    previous_e_ = e;
-    if (k + 1 < n_) {  // the commands held over an interval, k = 0..n-2
-      if (k > 0) metrics_.chattering += std::abs(u - previous_u_);
-      metrics_.energy += u * u * h_;
-      metrics_.peak_u = std::max(metrics_.peak_u, std::abs(u));
-      if (limited_ && std::abs(u) >= u_max_v_) ++saturated_;
-      previous_u_ = u;
-    }
+    metrics_.add(k, e, u);
   }
 
   //! The metrics once every sample is recorded.
-  [[nodiscard]] LegMetrics finish() const noexcept {
-    LegMetrics m = metrics_;
-    if (n_ < 2) return {.error = {.max_abs_error = m.error.max_abs_error}};
-    const double duration = static_cast<double>(n_ - 1) * h_;
-    m.error.rms = std::sqrt(m.error.ise / duration);
-    m.chattering /= duration;
-    m.saturated_fraction = static_cast<double>(saturated_) / static_cast<double>(n_ - 1);
-    return m;
-  }
+  [[nodiscard]] LegMetrics finish() const noexcept { return metrics_.finish(); }
 
 private:
-  std::size_t n_;
-  double h_;
-  double u_max_v_;
-  bool limited_;
-  LegMetrics metrics_;
-  double previous_e_ = 0.0;
-  double previous_u_ = 0.0;
-  std::size_t saturated_ = 0;
+  LegMetricsAccumulator metrics_;
 };
 
 template <class Law, class Record>

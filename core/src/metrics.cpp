@@ -4,48 +4,20 @@
 #include <cmath>
 #include <vector>
 
+#include "metrics_accumulator.hpp"
+
 namespace fsmc {
 
 ErrorMetrics error_metrics(std::span<const double> error, double sample_time_s) {
-  ErrorMetrics m;
-  const std::size_t n = error.size();
-  if (n == 0) return m;
-  const double h = sample_time_s;
-  for (std::size_t k = 0; k < n; ++k) m.max_abs_error = std::max(m.max_abs_error, std::abs(error[k]));
-  if (n < 2) return m;
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double t0 = static_cast<double>(k) * h;
-    const double t1 = t0 + h;
-    const double e0 = error[k];
-    const double e1 = error[k + 1];
-    m.iae += 0.5 * h * (std::abs(e0) + std::abs(e1));
-    m.ise += 0.5 * h * (e0 * e0 + e1 * e1);
-    m.itae += 0.5 * h * (t0 * std::abs(e0) + t1 * std::abs(e1));
-  }
-  const double duration = static_cast<double>(n - 1) * h;
-  m.rms = std::sqrt(m.ise / duration);
-  return m;
+  detail::ErrorAccumulator m(sample_time_s);
+  for (std::size_t k = 0; k < error.size(); ++k) m.add(k, error[k]);
+  return m.finish(error.size());
 }
 
 LegMetrics leg_metrics(const LegTrace& trace, double sample_time_s, double u_max_v) {
-  LegMetrics m;
-  m.error = error_metrics(trace.error, sample_time_s);
-  const std::size_t n = trace.u.size();
-  if (n < 2) return m;
-  // Samples 0..n-2 are the commands actually held over an interval.
-  const std::size_t applied = n - 1;
-  const double duration = static_cast<double>(applied) * sample_time_s;
-  std::size_t saturated = 0;
-  for (std::size_t k = 0; k < applied; ++k) {
-    const double u = trace.u[k];
-    if (k > 0) m.chattering += std::abs(u - trace.u[k - 1]);
-    m.energy += u * u * sample_time_s;
-    m.peak_u = std::max(m.peak_u, std::abs(u));
-    if (std::isfinite(u_max_v) && std::abs(u) >= u_max_v) ++saturated;
-  }
-  m.chattering /= duration;
-  m.saturated_fraction = static_cast<double>(saturated) / static_cast<double>(applied);
-  return m;
+  detail::LegMetricsAccumulator m(trace.u.size(), sample_time_s, u_max_v);
+  for (std::size_t k = 0; k < trace.u.size(); ++k) m.add(k, trace.error[k], trace.u[k]);
+  return m.finish();
 }
 
 Metrics compute_metrics(const Trace& trace, double u_max_v) {
