@@ -57,9 +57,9 @@ BENCHMARK(BM_Evaluation)
 void report(benchmark::State& state, const TuningResult& r) {
   state.counters["start_cost"] = r.start.cost;
   state.counters["best_cost"] = r.best.cost;
-  state.counters["evaluations"] = r.evaluations;
-  state.counters["ms_per_eval"] = 1e3 * r.time_s / r.evaluations;
-  state.counters["wall_s"] = r.time_s;
+  state.counters["evaluations"] = r.search_result.evaluations;
+  state.counters["ms_per_eval"] = 1e3 * r.search_result.time_s / r.search_result.evaluations;
+  state.counters["wall_s"] = r.search_result.time_s;
 }
 
 //! `fuzzysmc tune --controller fuzzy [--robust]` with every default: Arg(1) is the robust set.
@@ -68,7 +68,7 @@ void BM_DefaultFuzzyTuning(benchmark::State& state) {
   TuningResult r;
   for (auto _ : state) r = tune_gains(ControllerKind::fuzzy, paper_cases(robust), TuningOptions{});
   report(state, r);
-  state.counters["wall_over_20s"] = r.time_s / 20.0;
+  state.counters["wall_over_20s"] = r.search_result.time_s / 20.0;
   state.SetLabel(robust ? "robust set (5 cases)" : "nominal");
 }
 BENCHMARK(BM_DefaultFuzzyTuning)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

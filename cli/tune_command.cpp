@@ -284,7 +284,7 @@ void run_tune(const TuneArguments& a, const CLI::App& command) {
     const TuningResult r = tune_gains(s.kind, std::move(s.cases), s.options);
     char line[200];
     std::snprintf(line, sizeof line, "cost %.6g -> %.6g in %d evaluations, %.2f s; %s", r.start.cost, r.best.cost,
-                  r.evaluations, r.time_s, r.message.c_str());
+                  r.search_result.evaluations, r.search_result.time_s, r.search_result.message.c_str());
     output.write("gains.yaml", io::gains_to_yaml(r.best_gains, std::array{s.kind}, gains_comment(a, line)));
     json result = tuning_result_json(r, names);
     result["scenario"] = s.scenario.name;

@@ -37,7 +37,7 @@ json tuning_result_json(const TuningResult& r, const std::vector<std::string>& c
                           {"start", p.start}, {"best", r.best_values[i]}});
   }
   json stages = json::array();
-  for (const SearchStage& s : r.stages)
+  for (const SearchStage& s : r.search_result.stages)
     stages.push_back({{"name", s.name}, {"algorithm", std::string(to_string(s.algorithm))},
                       {"augmented_lagrangian", s.augmented_lagrangian}, {"evaluations", s.evaluations},
                       {"nlopt_result", s.nlopt_result}, {"nlopt_result_name", s.nlopt_result_name},
@@ -62,12 +62,12 @@ json tuning_result_json(const TuningResult& r, const std::vector<std::string>& c
             {"x_tolerance", s.x_tolerance}, {"f_tolerance", s.f_tolerance}, {"threads", r.threads}}},
           {"start", evaluation_json(r.start)},
           {"best", evaluation_json(r.best)},
-          {"evaluations", r.evaluations},
-          {"time_s", r.time_s},
-          {"termination", std::string(to_string(r.termination))},
-          {"message", r.message},
-          {"nlopt_result", r.nlopt_result},
-          {"nlopt_result_name", r.nlopt_result_name},
+          {"evaluations", r.search_result.evaluations},
+          {"time_s", r.search_result.time_s},
+          {"termination", std::string(to_string(r.search_result.termination))},
+          {"message", r.search_result.message},
+          {"nlopt_result", r.search_result.nlopt_result},
+          {"nlopt_result_name", r.search_result.nlopt_result_name},
           {"stages", std::move(stages)}};
 }
 

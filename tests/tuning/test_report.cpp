@@ -45,7 +45,7 @@ TEST(HistoryCsv, HasOneRowPerEvaluationWithTheParametersLast) {
   ASSERT_EQ(start.size(), 17u);
   EXPECT_EQ(start[0], "0");
   EXPECT_EQ(start[1], "start");
-  EXPECT_EQ(number(start[2]), r.history[0].cost);
+  EXPECT_EQ(number(start[2]), r.history[0].evaluation.cost);
   EXPECT_EQ(start[10], "0");
   EXPECT_EQ(start[11], "1");
   for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(number(start[13 + k]), r.history[0].values[k]);

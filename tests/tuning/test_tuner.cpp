@@ -57,13 +57,13 @@ TEST_P(EveryController, TheTunedCostIsNeverAboveTheStartingGains) {
   EXPECT_TRUE(r.improved()) << "40 evaluations from hand-picked gains always find better ones here";
   // The history is the search as it went: one entry per evaluation, the best never worsening,
   // and the best entry is the reported best.
-  ASSERT_EQ(static_cast<int>(r.history.size()), r.evaluations);
+  ASSERT_EQ(static_cast<int>(r.history.size()), r.search_result.evaluations);
   EXPECT_EQ(r.history.front().stage, "start");
   for (std::size_t i = 1; i < r.history.size(); ++i) EXPECT_LE(r.history[i].best_cost, r.history[i - 1].best_cost);
   EXPECT_EQ(r.history.back().best_cost, r.best.cost);
   int in_stages = 0;
-  for (const SearchStage& s : r.stages) in_stages += s.evaluations;
-  EXPECT_EQ(in_stages, r.evaluations);
+  for (const SearchStage& s : r.search_result.stages) in_stages += s.evaluations;
+  EXPECT_EQ(in_stages, r.search_result.evaluations);
   // The gains reported are the ones that cost that much.
   Objective check(GetParam(), cases, cases[0].scenario.gains);
   EXPECT_EQ(check.evaluate(r.best_gains).cost, r.best.cost);
@@ -80,7 +80,7 @@ TEST(TuneGains, TheSameSeedGivesTheSameResult) {
   const TuningResult b = tune_gains(ControllerKind::boundary, cases, options);
   EXPECT_EQ(a.best_values, b.best_values);
   EXPECT_EQ(a.best.cost, b.best.cost);
-  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.search_result.evaluations, b.search_result.evaluations);
   ASSERT_EQ(a.history.size(), b.history.size());
   for (std::size_t i = 0; i < a.history.size(); ++i) EXPECT_EQ(a.history[i].values, b.history[i].values);
   TuningOptions other = options;
@@ -113,12 +113,12 @@ TEST(TuneGains, ADivergentRegionOfTheBoxDoesNotBreakTheSearch) {
   cases[0].scenario.simulation.u_max_v = std::numeric_limits<double>::infinity();
   TuningOptions options{.search = {.max_evaluations = 120}, .parameters = {{.name = "k", .lower = 0.0, .upper = 3.0}}};
   const TuningResult r = tune_gains(ControllerKind::classic, cases, options);
-  const auto diverged = std::count_if(r.history.begin(), r.history.end(), [](const auto& h) { return h.diverged; });
+  const auto diverged = std::count_if(r.history.begin(), r.history.end(), [](const auto& h) { return h.evaluation.diverged; });
   EXPECT_GT(diverged, 10) << "the box was meant to be mostly divergent";
   EXPECT_FALSE(r.best.diverged);
   EXPECT_LT(r.best.cost, r.start.cost);
-  for (const HistoryEntry& h : r.history) EXPECT_TRUE(std::isfinite(h.cost));
-  EXPECT_NE(r.termination, TerminationType::failure);
+  for (const HistoryEntry& h : r.history) EXPECT_TRUE(std::isfinite(h.evaluation.cost));
+  EXPECT_NE(r.search_result.termination, TerminationType::failure);
 }
 
 TEST(TuneGains, TheRobustSetIsTunedAsAWhole) {
@@ -142,7 +142,7 @@ TEST(TuneGains, ReportsGivenVersusUsedAndABriefReport) {
   EXPECT_EQ(r.best_gains.classic.epsilon, 0.05);
   EXPECT_GE(r.best_gains.classic.surface.c0, 2e4);
   EXPECT_LE(r.best_gains.classic.surface.c0, 1e5);
-  EXPECT_EQ(r.termination, TerminationType::evaluation_budget);
+  EXPECT_EQ(r.search_result.termination, TerminationType::evaluation_budget);
   const std::string report = r.BriefReport();
   EXPECT_THAT(report, HasSubstr("classic controller on 1 case (nominal)"));
   EXPECT_THAT(report, HasSubstr("25 evaluations"));

@@ -91,23 +91,24 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
                  .feasible = t.best.feasible,
                  .gains = t.best_gains,
                  .values = t.best_values,
-                 .evaluations = t.evaluations,
-                 .time_s = t.time_s,
-                 .termination = t.termination};
+                 .evaluations = t.search_result.evaluations,
+                 .time_s = t.search_result.time_s,
+                 .termination = t.search_result.termination};
     done[i] = true;
-    r.evaluations += t.evaluations;
-    r.time_s += t.time_s;
+    r.evaluations += t.search_result.evaluations;
+    r.time_s += t.search_result.time_s;
     for (HistoryEntry& h : t.history) {
-      if (h.diverged || !h.feasible) continue;
-      usable.push_back({h.error_ratio, h.chatter_ratio});
-      candidates.push_back({.error_ratio = h.error_ratio,
-                            .chatter_ratio = h.chatter_ratio,
+      const Evaluation& e = h.evaluation;
+      if (e.diverged || !e.feasible) continue;
+      usable.push_back({e.error_ratio, e.chatter_ratio});
+      candidates.push_back({.error_ratio = e.error_ratio,
+                            .chatter_ratio = e.chatter_ratio,
                             .sweep_point = i,
-                            .evaluation = h.evaluation,
+                            .evaluation = h.index,
                             .values = std::move(h.values)});
     }
     start = t.best_gains;
-    if (t.termination == TerminationType::user_stop) {
+    if (t.search_result.termination == TerminationType::user_stop) {
       r.stopped = true;
       break;
     }

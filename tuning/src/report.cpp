@@ -38,14 +38,15 @@ std::string history_csv(const TuningResult& r) {
       "diverged,feasible,best_cost",
       names);
   for (const HistoryEntry& h : r.history) {
-    csv += std::to_string(h.evaluation);
+    const Evaluation& e = h.evaluation;
+    csv += std::to_string(h.index);
     csv += ',';
     csv += h.stage;
-    for (double x : {h.cost, h.error_ratio, h.chatter_ratio, h.error_term, h.chatter_term, h.penalty, h.max_abs_error,
-                     h.peak_u})
+    for (double x : {e.cost, e.error_ratio, e.chatter_ratio, e.error_term, e.chatter_term, e.penalty, e.max_abs_error,
+                     e.peak_u})
       field(csv, x);
-    field(csv, h.diverged);
-    field(csv, h.feasible);
+    field(csv, e.diverged);
+    field(csv, e.feasible);
     field(csv, h.best_cost);
     values(csv, h.values);
   }

@@ -38,9 +38,9 @@ TuningResult tune_gains(Objective& objective, const ParameterSpace& space, const
     evaluations.push_back(std::move(e));
     return v;
   };
-  const SearchResult found = search(f, start, options.search);
-
   TuningResult r;
+  r.search_result = search(f, start, options.search);
+  const SearchResult& found = r.search_result;
   r.kind = space.kind();
   for (const PreparedCase& c : objective.cases()) r.case_names.push_back(c.name());
   r.parameters = space.parameters();
@@ -59,36 +59,20 @@ TuningResult tune_gains(Objective& objective, const ParameterSpace& space, const
   r.start = evaluations.front();
   r.best = evaluations[static_cast<std::size_t>(found.best_evaluation)];
 
-  r.evaluations = found.evaluations;
-  r.time_s = found.time_s;
-  r.termination = found.termination;
-  r.message = found.message;
-  r.nlopt_result = found.nlopt_result;
-  r.nlopt_result_name = found.nlopt_result_name;
-  r.stages = found.stages;
-
   if (options.keep_history) {
     r.history.reserve(evaluations.size());
+    const std::vector<SearchStage>& stages = found.stages;
     std::size_t stage = 0;
-    int stage_end = r.stages.empty() ? 0 : r.stages.front().evaluations;
+    int stage_end = stages.empty() ? 0 : stages.front().evaluations;
     SearchValue best_value;
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
-      while (static_cast<int>(i) >= stage_end && stage + 1 < r.stages.size()) stage_end += r.stages[++stage].evaluations;
-      const Evaluation& e = evaluations[i];
+      while (static_cast<int>(i) >= stage_end && stage + 1 < stages.size()) stage_end += stages[++stage].evaluations;
+      Evaluation& e = evaluations[i];
       SearchValue current{.cost = e.cost, .constraints = e.constraints, .feasible = e.feasible};
       if (i == 0 || better(current, best_value)) best_value = std::move(current);
-      r.history.push_back({.evaluation = static_cast<int>(i),
-                           .stage = r.stages.empty() ? "" : r.stages[stage].name,
-                           .cost = e.cost,
-                           .error_ratio = e.error_ratio,
-                           .chatter_ratio = e.chatter_ratio,
-                           .error_term = e.error_term,
-                           .chatter_term = e.chatter_term,
-                           .penalty = e.penalty,
-                           .max_abs_error = e.max_abs_error,
-                           .peak_u = e.peak_u,
-                           .diverged = e.diverged,
-                           .feasible = e.feasible,
+      r.history.push_back({.index = static_cast<int>(i),
+                           .stage = stages.empty() ? "" : stages[stage].name,
+                           .evaluation = std::move(e),
                            .best_cost = best_value.cost,
                            .values = std::move(values[i])});
     }
@@ -115,9 +99,10 @@ std::string TuningResult::BriefReport() const {
                               objective.chatter_weight);
   report += "start: " + parts(start) + "\n";
   report += "best:  " + parts(best) + "\n";
-  report += printf_string("%d evaluations in %.2f s (%.2f ms each, %d thread%s); %s: %s\n", evaluations, time_s,
-                   evaluations > 0 ? 1e3 * time_s / evaluations : 0.0, threads, threads == 1 ? "" : "s",
-                   std::string(to_string(termination)).c_str(), message.c_str());
+  const SearchResult& s = search_result;
+  report += printf_string("%d evaluations in %.2f s (%.2f ms each, %d thread%s); %s: %s\n", s.evaluations, s.time_s,
+                   s.evaluations > 0 ? 1e3 * s.time_s / s.evaluations : 0.0, threads, threads == 1 ? "" : "s",
+                   std::string(to_string(s.termination)).c_str(), s.message.c_str());
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const Parameter& p = parameters[i];
     report += printf_string("  %-13s %12.6g -> %-12.6g %s%s\n", p.name.c_str(), start_values[i], best_values[i], p.unit.c_str(),

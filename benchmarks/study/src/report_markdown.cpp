@@ -68,7 +68,7 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
   for (const ControllerStudy& c : r.controllers) {
     md << "| " << c.name << " | " << c.gains_source << " | ";
     if (c.tuning) {
-      md << c.tuning->evaluations << " | " << printed(c.tuning->start.cost) << " | " << printed(c.tuning->best.cost) << " | ";
+      md << c.tuning->search_result.evaluations << " | " << printed(c.tuning->start.cost) << " | " << printed(c.tuning->best.cost) << " | ";
       for (std::size_t i = 0; i < c.tuning->parameters.size(); ++i)
         md << (i ? ", " : "") << c.tuning->parameters[i].name << " = " << printed(c.tuning->best_values[i]);
     } else {

@@ -76,7 +76,7 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
     nlohmann::json controller;
     controller["gains_source"] = c.gains_source;
     if (c.tuning) {
-      controller["tuning"] = {{"evaluations", c.tuning->evaluations},
+      controller["tuning"] = {{"evaluations", c.tuning->search_result.evaluations},
                               {"start_cost", c.tuning->start.cost},
                               {"best_cost", c.tuning->best.cost},
                               {"parameters", nlohmann::json::object()}};

@@ -26,24 +26,15 @@ struct TuningOptions {
   SearchOptions search;
   //! Changes to the controller's parameter table: bounds, scale, fixed values (parameters.hpp).
   std::vector<ParameterSetting> parameters;
-  //! Keep every evaluation in TuningResult::history (a few hundred bytes each).
+  //! Keep every evaluation in TuningResult::history (each with its cases' costs).
   bool keep_history = true;
 };
 
 //! One evaluation of the search, in order.
 struct HistoryEntry {
-  int evaluation = 0;  //!< 0-based; 0 is the start
-  std::string stage;   //!< "start", "global", "local", "local 2", ...
-  double cost = 0.0;
-  double error_ratio = 0.0;
-  double chatter_ratio = 0.0;
-  double error_term = 0.0;
-  double chatter_term = 0.0;
-  double penalty = 0.0;
-  double max_abs_error = 0.0;
-  double peak_u = 0.0;
-  bool diverged = false;
-  bool feasible = true;
+  int index = 0;              //!< 0-based; 0 is the start
+  std::string stage;          //!< "start", "global", "local", "local 2", ...
+  Evaluation evaluation;      //!< what the objective returned
   double best_cost = 0.0;     //!< the best cost after this evaluation
   std::vector<double> values; //!< every parameter (fixed ones too), in table order
 };
@@ -69,13 +60,9 @@ struct TuningResult {
   Evaluation best;
 
   // ---- how it went ----
-  int evaluations = 0;
-  double time_s = 0.0;
-  TerminationType termination = TerminationType::converged;
-  std::string message;
-  int nlopt_result = 0;  //!< of the last stage
-  std::string nlopt_result_name;
-  std::vector<SearchStage> stages;
+  //! The search's own result: evaluations, time, termination and its message, NLopt's result of
+  //! the last stage, every stage; the best point in the unit box.
+  SearchResult search_result;
   std::vector<HistoryEntry> history;
 
   //! The best is at least as good as the start (better() or equal).
