@@ -293,7 +293,7 @@ void run_tune(const TuneArguments& a, const CLI::App& command) {
     output.write("history.csv", history_csv(r));
     output.publish();
     if (!a.quiet) {
-      std::printf("%s", r.BriefReport().c_str());
+      std::printf("%s", r.brief_report().c_str());
       std::printf("wrote %s/gains.yaml, %s/result.json and %s/history.csv\n", a.out.c_str(), a.out.c_str(),
                   a.out.c_str());
     }

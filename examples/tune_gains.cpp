@@ -38,7 +38,7 @@ int main() {
   nominal.name = "short";
   nominal.scenario = scenario;
   const fsmc::tuning::TuningResult result = fsmc::tuning::tune_gains(fsmc::ControllerKind::fuzzy, {nominal}, options);
-  std::printf("%s\n", result.BriefReport().c_str());
+  std::printf("%s\n", result.brief_report().c_str());
 
   const LegMeans start = simulate(scenario, result.start_gains), best = simulate(scenario, result.best_gains);
   const double cost = best.iae / start.iae + 0.1 * best.chattering / start.chattering + 10.0 * best.saturated;

@@ -143,7 +143,7 @@ TEST(TuneGains, ReportsGivenVersusUsedAndABriefReport) {
   EXPECT_GE(r.best_gains.classic.surface.c0, 2e4);
   EXPECT_LE(r.best_gains.classic.surface.c0, 1e5);
   EXPECT_EQ(r.search_result.termination, TerminationType::evaluation_budget);
-  const std::string report = r.BriefReport();
+  const std::string report = r.brief_report();
   EXPECT_THAT(report, HasSubstr("classic controller on 1 case (nominal)"));
   EXPECT_THAT(report, HasSubstr("25 evaluations"));
   EXPECT_THAT(report, HasSubstr("epsilon"));

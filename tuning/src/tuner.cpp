@@ -88,7 +88,7 @@ TuningResult tune_gains(ControllerKind kind, std::vector<TuningCase> cases, cons
   return tune_gains(objective, space, options);
 }
 
-std::string TuningResult::BriefReport() const {
+std::string TuningResult::brief_report() const {
   std::string names;
   for (const std::string& n : case_names) names += (names.empty() ? "" : ", ") + n;
   std::string report = printf_string("%s controller on %zu case%s (%s): %s of %s (%s space) and chattering, weights %g and %g\n",

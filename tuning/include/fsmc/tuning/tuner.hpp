@@ -1,7 +1,7 @@
 // tune_gains: the controller's parameters (parameters.hpp) found by the search (search.hpp)
 // against the cost of a set of cases (objective.hpp), in Ceres' Options / Summary style: the
 // options say what to do, each with its default; the result says what was given and what was
-// used, what came out, how it ended and why, and BriefReport() says it in a few lines.
+// used, what came out, how it ended and why, and brief_report() says it in a few lines.
 //
 // The starting gains are the first case's scenario gains (clamped into the box, or fixed where
 // the user fixed them); they are evaluated first and set the references of the cost, so the
@@ -69,7 +69,7 @@ struct TuningResult {
   [[nodiscard]] bool improved() const noexcept { return best.cost < start.cost; }
   //! A few lines: what was tuned on what, start and best cost with their parts, evaluations and
   //! time, termination, and each parameter's start -> best value.
-  [[nodiscard]] std::string BriefReport() const;
+  [[nodiscard]] std::string brief_report() const;
 };
 
 //! Tunes the `kind` controller on `cases` (the first case's gains are the start). Throws
