@@ -120,12 +120,6 @@ private:
 
 // ---- arguments -> options ---------------------------------------------------------------------
 
-Algorithm algorithm(const std::string& name, const char* option) {
-  const auto a = parse_algorithm(name);
-  if (!a) throw InputError(std::string(option) + ": unknown algorithm '" + name + "'");
-  return *a;
-}
-
 struct Setup {
   ControllerKind kind = ControllerKind::fuzzy;
   Scenario scenario;
@@ -149,13 +143,9 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   } else {
     parse_weights(a.weights, o, "--weights");
   }
-  const auto measure = parse_error_measure(a.measure);
-  if (!measure) throw InputError("--measure: expected iae, ise, itae, rms or max_abs_error, got '" + a.measure + "'");
-  o.measure = *measure;
+  o.measure = parse_error_measure(a.measure, "--measure");
   o.space = a.task_space ? ErrorSpace::task : ErrorSpace::joint;
-  const auto aggregation = parse_aggregation(a.aggregate);
-  if (!aggregation) throw InputError("--aggregate: expected mean or worst, got '" + a.aggregate + "'");
-  o.aggregation = *aggregation;
+  o.aggregation = parse_aggregation(a.aggregate, "--aggregate");
   if (command.count("--max-error")) o.max_error = a.max_error;
   if (command.count("--max-u")) o.max_u_v = a.max_u;
   o.threads = a.threads;
@@ -167,8 +157,8 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
 
   SearchOptions& search = s.options.search;
   // The constrained defaults take the goals natively (AUGLAG would wrap CRS2 and BOBYQA).
-  search.global_algorithm = algorithm(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
-  search.local_algorithm = algorithm(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
+  search.global_algorithm = parse_algorithm(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
+  search.local_algorithm = parse_algorithm(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
   search.max_evaluations = a.max_evals;
   if (command.count("--max-time")) search.max_time_s = a.max_time;
   search.seed = a.seed;

@@ -186,7 +186,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bad_goal", "--max-error -1", R"(--max-error: expected a number > 0)"},
         BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
         BadInput{"bad_controller", "--controller smc", R"(--controller: expected one of classic, boundary, fuzzy, super_twisting, pid)"},
-        BadInput{"bad_algorithm", "--global lbfgs", R"(--global: unknown algorithm 'lbfgs')"},
+        BadInput{"bad_algorithm", "--global lbfgs", R"(--global: expected none, crs2_lm, .* or cobyla \(or NLopt's name, e.g. GN_CRS2_LM\), got 'lbfgs')"},
         BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},
         BadInput{"bad_pareto", "--pareto --pareto-weights 1:0.1", R"(largest chatter weight)"},

@@ -238,6 +238,17 @@ TEST(Objective, NewWeightsRescaleTheTermsOnly) {
   EXPECT_THAT(test::input_error_of([&] { objective.set_weights(-1.0, 1.0); }), HasSubstr("the error weight"));
 }
 
+TEST(ParseMeasureAndAggregation, NamesRoundTripAndABadOneNamesTheFieldAndTheWords) {
+  for (ErrorMeasure m :
+       {ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae, ErrorMeasure::rms, ErrorMeasure::max_abs_error})
+    EXPECT_EQ(parse_error_measure(to_string(m)), m);
+  for (Aggregation a : {Aggregation::mean, Aggregation::worst}) EXPECT_EQ(parse_aggregation(to_string(a)), a);
+  EXPECT_EQ(test::input_error_of([] { (void)parse_error_measure("mse", "--measure"); }),
+            "--measure: expected iae, ise, itae, rms or max_abs_error, got 'mse'");
+  EXPECT_EQ(test::input_error_of([] { (void)parse_aggregation("median", "--aggregate"); }),
+            "--aggregate: expected mean or worst, got 'median'");
+}
+
 TEST(ParseWeights, SetsTheNamedWeightsAndRejectsTheRestInOneLine) {
   ObjectiveOptions o;
   parse_weights("chatter=0.25,error=2", o, "--weights");

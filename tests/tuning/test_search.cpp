@@ -223,7 +223,8 @@ TEST(Algorithm, NamesRoundTripInOursAndNloptsSpelling) {
     EXPECT_EQ(parse_algorithm(to_string(a)), a);
   EXPECT_EQ(parse_algorithm("GN_CRS2_LM"), Algorithm::crs2_lm);
   EXPECT_EQ(parse_algorithm("LN_BOBYQA"), Algorithm::bobyqa);
-  EXPECT_FALSE(parse_algorithm("lbfgs"));
+  EXPECT_THAT(test::input_error_of([] { (void)parse_algorithm("lbfgs", "--global"); }),
+              HasSubstr("--global: expected none, crs2_lm, direct_l, isres, esch, bobyqa, sbplx, neldermead or cobyla"));
   EXPECT_TRUE(is_global(Algorithm::direct_l));
   EXPECT_FALSE(is_global(Algorithm::sbplx));
   EXPECT_TRUE(takes_constraints(Algorithm::cobyla));

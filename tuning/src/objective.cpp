@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "messages.hpp"
 
 namespace fsmc::tuning {
 
@@ -73,16 +74,23 @@ std::string_view to_string(Aggregation aggregation) noexcept {
   return aggregation == Aggregation::worst ? "worst" : "mean";
 }
 
-std::optional<ErrorMeasure> parse_error_measure(std::string_view name) noexcept {
-  for (ErrorMeasure m : all_measures)
-    if (to_string(m) == name) return m;
-  return std::nullopt;
+ErrorMeasure parse_error_measure(std::string_view text, const std::string& field) {
+  std::vector<std::string_view> names;
+  for (ErrorMeasure m : all_measures) {
+    if (to_string(m) == text) return m;
+    names.push_back(to_string(m));
+  }
+  detail::unknown_word(field, detail::one_of(names), text);
 }
 
-std::optional<Aggregation> parse_aggregation(std::string_view name) noexcept {
-  for (Aggregation a : {Aggregation::mean, Aggregation::worst})
-    if (to_string(a) == name) return a;
-  return std::nullopt;
+Aggregation parse_aggregation(std::string_view text, const std::string& field) {
+  constexpr std::array aggregations{Aggregation::mean, Aggregation::worst};
+  std::vector<std::string_view> names;
+  for (Aggregation a : aggregations) {
+    if (to_string(a) == text) return a;
+    names.push_back(to_string(a));
+  }
+  detail::unknown_word(field, detail::one_of(names), text);
 }
 
 void validate(const ObjectiveOptions& o) {

@@ -42,9 +42,10 @@ enum class Aggregation { mean, worst };
 [[nodiscard]] std::string_view to_string(ErrorMeasure measure) noexcept;
 [[nodiscard]] std::string_view to_string(ErrorSpace space) noexcept;
 [[nodiscard]] std::string_view to_string(Aggregation aggregation) noexcept;
-//! Each name as to_string spells it; empty for anything else.
-[[nodiscard]] std::optional<ErrorMeasure> parse_error_measure(std::string_view name) noexcept;
-[[nodiscard]] std::optional<Aggregation> parse_aggregation(std::string_view name) noexcept;
+//! The value named `text` as to_string spells it; InputError naming `field` and listing the names
+//! otherwise.
+[[nodiscard]] ErrorMeasure parse_error_measure(std::string_view text, const std::string& field = "measure");
+[[nodiscard]] Aggregation parse_aggregation(std::string_view text, const std::string& field = "aggregation");
 
 struct ObjectiveOptions {
   //! The tracking measure E. iae (rad s) weighs the whole run evenly; ise punishes large errors;

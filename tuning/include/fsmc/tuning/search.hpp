@@ -20,7 +20,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -41,8 +40,9 @@ enum class Algorithm {
 };
 
 [[nodiscard]] std::string_view to_string(Algorithm algorithm) noexcept;
-//! As to_string spells it ("crs2_lm"), or NLopt's own name ("GN_CRS2_LM"); empty otherwise.
-[[nodiscard]] std::optional<Algorithm> parse_algorithm(std::string_view name) noexcept;
+//! The algorithm named `text` as to_string spells it ("crs2_lm") or as NLopt does ("GN_CRS2_LM");
+//! InputError naming `field` and listing the names otherwise.
+[[nodiscard]] Algorithm parse_algorithm(std::string_view text, const std::string& field = "algorithm");
 [[nodiscard]] bool is_global(Algorithm algorithm) noexcept;
 [[nodiscard]] bool takes_constraints(Algorithm algorithm) noexcept;
 
