@@ -72,8 +72,7 @@ IdentificationOptions fit_options(const IdentifyArguments& a) {
   else if (a.covariance != "jacobian")
     throw InputError("--covariance: expected jacobian or ceres, got '" + a.covariance + "'");
   if (!a.guess.empty()) o.initial_plant = io::load_plant(a.guess);
-  std::string error;
-  if (!o.is_valid(&error)) throw InputError((a.guess.empty() ? "options: " : a.guess + ": ") + error);
+  validate(o, a.guess.empty() ? "options" : a.guess + ": options");
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include "coloured_noise.hpp"
 #include "fit_engine.hpp"
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/validation.hpp"
 #include "fsmc/identification/initial_estimate.hpp"
 #include "identification_report.hpp"
 
@@ -52,39 +53,34 @@ ModelStructure IdentificationOptions::structure() const {
           .estimate_dead_zone = estimate_dead_zone};
 }
 
-bool IdentificationOptions::is_valid(std::string* error) const {
-  auto fail = [error](const std::string& what) {
-    if (error != nullptr) *error = what;
-    return false;
-  };
-  if (max_iterations < 1) return fail("max_iterations must be >= 1");
-  for (const auto& [name, value] : {std::pair{"function_tolerance", function_tolerance},
-                                    std::pair{"gradient_tolerance", gradient_tolerance},
-                                    std::pair{"parameter_tolerance", parameter_tolerance}})
-    if (!std::isfinite(value) || value < 0.0) return fail(std::string(name) + " must be finite and >= 0");
-  if (!std::isfinite(warn_relative_standard_error) || warn_relative_standard_error <= 0.0)
-    return fail("warn_relative_standard_error must be finite and > 0");
-  if (loss_scale_rad && (!std::isfinite(*loss_scale_rad) || *loss_scale_rad <= 0.0))
-    return fail("loss_scale_rad must be finite and > 0");
-  if (estimate_delay && max_delay_samples > 1000) return fail("max_delay_samples must be <= 1000");
-  if (delay_s && (!std::isfinite(*delay_s) || *delay_s < 0.0)) return fail("delay_s must be finite and >= 0");
-  if (!std::isfinite(restart_below_fit_percent)) return fail("restart_below_fit_percent must be finite");
-  if (!std::isfinite(warn_fit_percent)) return fail("warn_fit_percent must be finite");
-  if (residual_lags < 1) return fail("residual_lags must be >= 1");
-  if (initial_model) {
-    const ServoModel& m = *initial_model;
-    if (m.order != order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||
+void validate(const IdentificationOptions& o, const std::string& field) {
+  const std::string at = field + ".";
+  if (o.max_iterations < 1) detail::fail(at + "max_iterations", ">= 1", o.max_iterations);
+  for (const auto& [name, value] : {std::pair{"function_tolerance", o.function_tolerance},
+                                    std::pair{"gradient_tolerance", o.gradient_tolerance},
+                                    std::pair{"parameter_tolerance", o.parameter_tolerance}})
+    detail::require_non_negative(value, at + name);
+  detail::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
+  if (o.loss_scale_rad) detail::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
+  if (o.estimate_delay && o.max_delay_samples > 1000)
+    detail::fail(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
+  if (o.delay_s) detail::require_non_negative(*o.delay_s, at + "delay_s");
+  detail::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
+  detail::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
+  if (o.residual_lags < 1) detail::fail(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
+  if (o.initial_model) {
+    const ServoModel& m = *o.initial_model;
+    if (m.order != o.order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||
         m.b0 == 0.0 || !std::isfinite(m.a0) || !std::isfinite(m.a1) || !std::isfinite(m.a2))
-      return fail("initial_model needs the options' order, a1 (and a2) finite and > 0, b0 finite and non-zero, got " +
-                  m.to_string());
+      throw InputError(at + "initial_model needs the options' order, a1 (and a2) finite and > 0, b0 finite and non-zero, got " +
+                       m.to_string());
   }
-  if (initial_plant) {
-    const ThirdOrderPlant& p = *initial_plant;
+  if (o.initial_plant) {
+    const ThirdOrderPlant& p = *o.initial_plant;
     if (!std::isfinite(p.a0) || !std::isfinite(p.b0) || p.b0 == 0.0 || !(p.a1 > 0.0) || !(p.a2 > 0.0) ||
         !std::isfinite(p.a1) || !std::isfinite(p.a2))
-      return fail("initial_plant needs a1, a2 finite and > 0, b0 finite and non-zero, got " + p.to_string());
+      throw InputError(at + "initial_plant needs a1, a2 finite and > 0, b0 finite and non-zero, got " + p.to_string());
   }
-  return true;
 }
 
 double CoefficientEstimate::relative_standard_error() const {
@@ -207,8 +203,7 @@ IdentificationResult identify_third_order(const IoData& data, const Identificati
 
 IdentificationResult identify(const IoData& data, const IdentificationOptions& options) {
   const auto started = Clock::now();
-  std::string error;
-  if (!options.is_valid(&error)) throw InputError("identification options: " + error);
+  validate(options);
   validate(data);
   if (const std::string issue = input_nonlinearity_issue(data, options.estimate_input_offset, options.estimate_dead_zone);
       !issue.empty())

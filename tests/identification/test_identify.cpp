@@ -228,10 +228,11 @@ TEST(Identify, RefusesBadOptionsAndBadData) {
   IoData bad = data;
   bad.y[12] = std::nan("");
   EXPECT_THAT(input_error_of([&] { (void)identify_third_order(bad); }), HasSubstr("data.y[12]"));
-  std::string why;
-  EXPECT_TRUE(IdentificationOptions{}.is_valid(&why));
-  EXPECT_FALSE((IdentificationOptions{.function_tolerance = -1}).is_valid(&why));
-  EXPECT_THAT(why, HasSubstr("function_tolerance"));
+  validate(IdentificationOptions{});
+  EXPECT_EQ(input_error_of([] { validate(IdentificationOptions{.function_tolerance = -1}, "fit"); }),
+            "fit.function_tolerance must be finite and >= 0, got -1");
+  EXPECT_THAT(input_error_of([] { validate(IdentificationOptions{.max_iterations = 0}); }),
+              HasSubstr("options.max_iterations must be >= 1, got 0"));
 }
 
 TEST(Identify, LossNamesRoundTrip) {

@@ -141,9 +141,13 @@ struct IdentificationOptions {
 
   //! The structure these options fit.
   [[nodiscard]] ModelStructure structure() const;
-  //! False, with the reason in *error, when an option is out of range.
-  [[nodiscard]] bool is_valid(std::string* error) const;
 };
+
+//! Throws InputError naming `field`.<member> unless max_iterations >= 1, the tolerances are finite
+//! and >= 0, warn_relative_standard_error and loss_scale_rad finite and > 0, max_delay_samples
+//! <= 1000 (with estimate_delay), delay_s finite and >= 0, the fit percentages finite,
+//! residual_lags >= 1, and initial_model and initial_plant (when given) servos (a1, a2 > 0, b0 != 0).
+void validate(const IdentificationOptions& options, const std::string& field = "options");
 
 enum class TerminationType {
   convergence,     //!< a tolerance was met: the fit is a local minimum of the cost
