@@ -35,15 +35,6 @@ RobustLoss parse_robust_loss(std::string_view text, const std::string& field) {
   throw InputError(field + ": expected none, huber or cauchy, got '" + std::string(text) + "'");
 }
 
-std::string_view to_string(TerminationType type) {
-  switch (type) {
-    case TerminationType::convergence: return "convergence";
-    case TerminationType::no_convergence: return "no_convergence";
-    case TerminationType::failure: return "failure";
-  }
-  return "failure";
-}
-
 ModelStructure IdentificationOptions::structure() const {
   return {.a0 = a0,
           .estimate_initial_state = estimate_initial_state,

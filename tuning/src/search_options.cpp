@@ -35,17 +35,6 @@ Algorithm parse_algorithm(std::string_view text, const std::string& field) {
 bool is_global(Algorithm algorithm) noexcept { return info(algorithm).global; }
 bool takes_constraints(Algorithm algorithm) noexcept { return info(algorithm).constraints; }
 
-std::string_view to_string(TerminationType type) noexcept {
-  switch (type) {
-    case TerminationType::converged: return "converged";
-    case TerminationType::evaluation_budget: return "evaluation_budget";
-    case TerminationType::time_budget: return "time_budget";
-    case TerminationType::user_stop: return "user_stop";
-    case TerminationType::failure: return "failure";
-  }
-  return "unknown";
-}
-
 bool better(const SearchValue& a, const SearchValue& b) noexcept {
   auto violation = [](const SearchValue& v) {
     double worst = 0.0;

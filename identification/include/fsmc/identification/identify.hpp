@@ -51,6 +51,7 @@
 
 #include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/termination.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/residual_tests.hpp"
 #include "fsmc/identification/servo_model.hpp"
@@ -149,13 +150,6 @@ struct IdentificationOptions {
 //! residual_lags >= 1, and initial_model and initial_plant (when given) servos (a1, a2 > 0, b0 != 0).
 void validate(const IdentificationOptions& options, const std::string& field = "options");
 
-enum class TerminationType {
-  convergence,     //!< a tolerance was met: the fit is a local minimum of the cost
-  no_convergence,  //!< max_iterations reached first
-  failure,         //!< the solver could not proceed (e.g. every trial step gave a non-finite output)
-};
-[[nodiscard]] std::string_view to_string(TerminationType type);
-
 //! One coefficient of the plant: its estimate and standard error (0 when it was not estimated).
 struct CoefficientEstimate {
   std::string name;  //!< "a0", "a1", "a2", "b0"
@@ -213,6 +207,7 @@ struct IdentificationResult {
   std::vector<std::string> warnings;  //!< plain words; empty when the data support every coefficient
 
   // How it went.
+  //! convergence, no_convergence or failure (core/termination.hpp).
   TerminationType termination = TerminationType::failure;
   std::string message;  //!< the solver's own words (of the final fit)
   int iterations = 0;   //!< Levenberg-Marquardt iterations, all fits (delays, robust stage) together

@@ -25,6 +25,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fsmc/core/termination.hpp"
+
 namespace fsmc::tuning {
 
 enum class Algorithm {
@@ -122,16 +124,6 @@ struct SearchOptions {
 //! and local algorithms are of their kind.
 void validate(const SearchOptions& options);
 
-enum class TerminationType {
-  converged,          //!< the last stage met its tolerance
-  evaluation_budget,  //!< max_evaluations used
-  time_budget,        //!< max_time_s passed
-  user_stop,          //!< the stop flag was raised
-  failure,            //!< NLopt failed (its message says why); the best so far is still valid
-};
-
-[[nodiscard]] std::string_view to_string(TerminationType type) noexcept;
-
 struct SearchStage {
   std::string name;  //!< "start", "global", "local 1", ...
   Algorithm algorithm = Algorithm::none;
@@ -150,6 +142,7 @@ struct SearchResult {
   int best_evaluation = 0;  //!< 0-based index of the best point among all evaluations
   int evaluations = 0;
   double time_s = 0.0;
+  //! converged, evaluation_budget, time_budget, user_stop or failure (core/termination.hpp).
   TerminationType termination = TerminationType::converged;
   std::string message;
   //! Of the last stage that ran.
