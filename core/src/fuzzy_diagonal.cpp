@@ -102,17 +102,4 @@ DiagonalMap::DiagonalMap(double spread_alpha) : spread_alpha_(spread_alpha) {
   }
 }
 
-double DiagonalMap::evaluate(double s) const noexcept {
-  if (std::isnan(s)) return 0.0;  // nothing fires: the rule base's default output
-  const double x = std::min(std::abs(s), half_width);
-  // Branch-free choice of the segment: S moves little from one sample to the next, but a sweep
-  // or a chattering S would mispredict a branch at every centre.
-  const Segment& g = segments_[static_cast<std::size_t>(x >= c4_) + static_cast<std::size_t>(x >= c5_)];
-  const double t = (x - g.p) * g.inv_width;
-  const double area = g.area[0] + t * (g.area[1] + t * g.area[2]);
-  const double moment = g.moment[0] + t * (g.moment[1] + t * (g.moment[2] + t * g.moment[3]));
-  // U = -G for S >= 0 and, the map being odd, +G for S < 0.
-  return std::copysign(g.p + moment / area, -s);
-}
-
 }  // namespace fsmc::fuzzy

@@ -119,7 +119,8 @@ public:
   }
 
   //! Sample k at time t with the truth's state x: the command the truth holds over [t_k, t_k+1).
-  double sample(std::size_t k, double t, const Eigen::Vector3d& x, const JointReference& r) {
+  //! Always inlined into the loop, as the plant's step: the state would otherwise cross a call.
+  [[gnu::always_inline]] double sample(std::size_t k, double t, const Eigen::Vector3d& x, const JointReference& r) {
     Eigen::Vector3d measured = observer_ ? observer_->correct(encoder_->measure(x[0])) : x;
     if (!noise_.empty()) measured += noise_[std::min(k, noise_.size() - 1)];
     const ControlOutput out = controller_->compute({.time_s = t, .state = measured, .reference = r});

@@ -7,16 +7,12 @@ ReducedTruth::ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s)
 
 void ReducedTruth::reset(const JointStates& start, const Vec2& /*start_point_m*/) { x_ = start; }
 
-Eigen::Vector3d reduced_step(const DiscretePlant& plant, const Eigen::Vector3d& x, const SampleInput& input) {
-  Eigen::Vector3d next = plant.step(x, input.u, input.d_start, input.d_mid, input.d_end);
-  if (input.has_inner_step()) {
-    // Rare (one sample per step of the disturbance): one more small matrix exponential. The
-    // tail's length lies in (0, h), for which the plant's discretisation exists when h's does.
-    const double rest = plant.sample_time_s - input.step_offset_s;
-    const DiscretePlant tail = DiscretePlant::discretise(plant.continuous, rest);
-    next += (input.step_size / plant.continuous.b0) * tail.gamma_u;
-  }
-  return next;
+Eigen::Vector3d inner_step_response(const DiscretePlant& plant, const SampleInput& input) {
+  // Rare (one sample per step of the disturbance): one more small matrix exponential. The
+  // tail's length lies in (0, h), for which the plant's discretisation exists when h's does.
+  const double rest = plant.sample_time_s - input.step_offset_s;
+  const DiscretePlant tail = DiscretePlant::discretise(plant.continuous, rest);
+  return (input.step_size / plant.continuous.b0) * tail.gamma_u;
 }
 
 void ReducedTruth::advance(const std::array<SampleInput, 3>& inputs) {

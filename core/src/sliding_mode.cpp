@@ -70,17 +70,6 @@ FuzzySmc::FuzzySmc(ThirdOrderPlant model, FuzzySmcGains gains)
   validate(gains_);
 }
 
-double FuzzySmc::fuzzy_term(double surface) const noexcept {
-  return gains_.output_scale * flc_.evaluate(gains_.input_scale * surface);
-}
-
-ControlOutput FuzzySmc::compute(const ControlInput& input) noexcept {
-  const double s = gains_.surface(tracking_error(input));
-  // eq. (6), with the optional linear term of eq. (4) kept available
-  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s + fuzzy_term(s),
-          .surface = s};
-}
-
 std::unique_ptr<Controller> FuzzySmc::clone() const { return std::make_unique<FuzzySmc>(*this); }
 
 }  // namespace fsmc

@@ -35,14 +35,28 @@ public:
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;
 };
 
+// The two helpers below are inline because every law calls them once per sample, on the loop's
+// critical path (state -> S -> u -> next state), where a call costs more than they do.
+
 //! e, e', e'' of a control input.
-[[nodiscard]] TrackingError tracking_error(const ControlInput& input) noexcept;
+[[nodiscard]] inline TrackingError tracking_error(const ControlInput& input) noexcept {
+  return {.position = input.state[0] - input.reference.position,
+          .velocity = input.state[1] - input.reference.velocity,
+          .acceleration = input.state[2] - input.reference.acceleration};
+}
 
 //! The equivalent control of eq. (4), the part that cancels the model's own dynamics:
 //! \f$ u_{eq} = \frac{1}{b_0}\left[\dddot y_d + a_2 \ddot y + a_1 \dot y + a_0 y - c_1 \ddot e - c_0 \dot e\right] \f$
 //! (the paper writes \f$ a_2 \ddot y_d + a_2 \ddot e \f$ for \f$ a_2 \ddot y \f$). With it,
 //! \f$ \dot S = b_0 (u - u_{eq}) + d \f$ for the model plant.
-[[nodiscard]] double equivalent_control(const ThirdOrderPlant& model, const SlidingSurface& surface,
-                                        const ControlInput& input) noexcept;
+[[nodiscard]] inline double equivalent_control(const ThirdOrderPlant& model, const SlidingSurface& surface,
+                                               const ControlInput& input) noexcept {
+  const TrackingError e = tracking_error(input);
+  const Eigen::Vector3d& x = input.state;
+  // eq. (4), first bracket: cancel the model dynamics, impose e''' = -c1 e'' - c0 e'.
+  return (input.reference.jerk + model.a2 * x[2] + model.a1 * x[1] + model.a0 * x[0] - surface.c1 * e.acceleration -
+          surface.c0 * e.velocity) /
+         model.b0;
+}
 
 }  // namespace fsmc

@@ -29,7 +29,7 @@ struct DisturbanceSamples {
 
   //! What drives a servo over sample k under the held command u, the disturbance multiplied by
   //! `scale` (1 for rad/s^3; 1 / b0_ref for the volts a motor's amplifier sees). Allocation-free.
-  [[nodiscard]] SampleInput input(std::size_t k, double u, double scale = 1.0) const noexcept {
+  [[nodiscard, gnu::always_inline]] SampleInput input(std::size_t k, double u, double scale = 1.0) const noexcept {
     const double l = level[k];
     return {.u = u,
             .d_start = scale * (continuous[2 * k] + l),

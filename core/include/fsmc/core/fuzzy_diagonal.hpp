@@ -8,7 +8,10 @@
 // (|U| <= 2 + c_2/3 < 3, i.e. 8/3 for evenly spaced terms): conditions c and d under eq. 5.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
 
 #include "fsmc/core/fuzzy_rule_base.hpp"
 
@@ -41,8 +44,19 @@ public:
   explicit DiagonalMap(double spread_alpha = 1.0);
 
   //! U(S) on [-3, 3] for S clamped to [-3, 3]; 0 for a NaN S (the rule base's default output).
-  //! Allocation-free.
-  [[nodiscard]] double evaluate(double s) const noexcept;
+  //! Allocation-free. Inline: the fuzzy SMC's loop calls it every sample on its critical path.
+  [[nodiscard]] double evaluate(double s) const noexcept {
+    if (std::isnan(s)) return 0.0;  // nothing fires: the rule base's default output
+    const double x = std::min(std::abs(s), 3.0);  // the paper's normalised universe [-3, 3]
+    // Branch-free choice of the segment: S moves little from one sample to the next, but a sweep
+    // or a chattering S would mispredict a branch at every centre.
+    const Segment& g = segments_[static_cast<std::size_t>(x >= c4_) + static_cast<std::size_t>(x >= c5_)];
+    const double t = (x - g.p) * g.inv_width;
+    const double area = g.area[0] + t * (g.area[1] + t * g.area[2]);
+    const double moment = g.moment[0] + t * (g.moment[1] + t * (g.moment[2] + t * g.moment[3]));
+    // U = -G for S >= 0 and, the map being odd, +G for S < 0.
+    return std::copysign(g.p + moment / area, -s);
+  }
 
   [[nodiscard]] double spread_alpha() const noexcept { return spread_alpha_; }
 

@@ -58,9 +58,11 @@ struct DiscretePlant {
   [[nodiscard]] static DiscretePlant discretise(const ThirdOrderPlant& plant, double sample_time_s);
 
   //! x(t+h) = phi x + gamma_u u + gamma_d[0] d(t) + gamma_d[1] d(t+h/2) + gamma_d[2] d(t+h).
-  //! Allocation-free.
-  [[nodiscard]] Eigen::Vector3d step(const Eigen::Vector3d& x, double u, double d_start, double d_mid,
-                                     double d_end) const noexcept {
+  //! Allocation-free. Always inlined (as the two calls that feed it, reduced_step() and
+  //! DisturbanceSamples::input()): the leg loop's state goes through the three every sample,
+  //! and a call passes it through memory on the loop's critical path.
+  [[nodiscard, gnu::always_inline]] Eigen::Vector3d step(const Eigen::Vector3d& x, double u, double d_start,
+                                                         double d_mid, double d_end) const noexcept {
     return phi * x + gamma_u * u + gamma_d[0] * d_start + gamma_d[1] * d_mid + gamma_d[2] * d_end;
   }
 };

@@ -10,9 +10,19 @@
 
 namespace fsmc {
 
-//! One leg of the reduced plant over one sample from x under `input`. Allocation-free.
-[[nodiscard]] Eigen::Vector3d reduced_step(const DiscretePlant& plant, const Eigen::Vector3d& x,
-                                           const SampleInput& input);
+//! What a step of the disturbance strictly inside the sample adds to the next state (the rare
+//! part of reduced_step(), out of line).
+[[nodiscard]] Eigen::Vector3d inner_step_response(const DiscretePlant& plant, const SampleInput& input);
+
+//! One leg of the reduced plant over one sample from x under `input`. Allocation-free. Inline:
+//! it is the leg loop's every sample.
+[[nodiscard, gnu::always_inline]] inline Eigen::Vector3d reduced_step(const DiscretePlant& plant,
+                                                                       const Eigen::Vector3d& x,
+                                                                       const SampleInput& input) {
+  Eigen::Vector3d next = plant.step(x, input.u, input.d_start, input.d_mid, input.d_end);
+  if (input.has_inner_step()) next += inner_step_response(plant, input);
+  return next;
+}
 
 class ReducedTruth final : public Truth {
 public:

@@ -71,12 +71,19 @@ private:
 class FuzzySmc final : public Controller {
 public:
   FuzzySmc(ThirdOrderPlant model, FuzzySmcGains gains);  // builds the diagonal rule base
-  [[nodiscard]] ControlOutput compute(const ControlInput& input) noexcept override;
+  //! Inline, so that the leg loop, which knows the law's class, compiles it into its sample.
+  [[nodiscard]] ControlOutput compute(const ControlInput& input) noexcept override {
+    const double s = gains_.surface(tracking_error(input));
+    // eq. (6), with the optional linear term of eq. (4) kept available
+    return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s + fuzzy_term(s), .surface = s};
+  }
   [[nodiscard]] std::unique_ptr<Controller> clone() const override;
   [[nodiscard]] std::string_view name() const noexcept override { return "fuzzy"; }
   [[nodiscard]] const FuzzySmcGains& gains() const noexcept { return gains_; }
   //! The fuzzy reaching term alone, output_scale * flc(input_scale * S) (V), for plots and tests.
-  [[nodiscard]] double fuzzy_term(double surface) const noexcept;
+  [[nodiscard]] double fuzzy_term(double surface) const noexcept {
+    return gains_.output_scale * flc_.evaluate(gains_.input_scale * surface);
+  }
 
 private:
   ThirdOrderPlant model_;
