@@ -41,6 +41,19 @@ namespace fsmc::detail {
   throw SimulationDiverged(message.str(), t, leg_number);
 }
 
+inline void require_covered(const DisturbanceSamples& disturbance, double h, std::size_t samples) {
+  if (disturbance.sample_time_s != h || disturbance.intervals() + 1 < samples)
+    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
+}
+
+//! What every leg-alone run checks before its first sample (InputError).
+inline void check_leg_inputs(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+                             std::span<const JointReference> reference, const SimulationOptions& options) {
+  validate(options);
+  if (reference.empty()) throw InputError("simulation: the reference has no samples");
+  require_covered(disturbance, plant.sample_time_s, reference.size());
+}
+
 //! Calls f(law) with `controller` as its concrete final class when it is one of core's laws, as
 //! Controller& otherwise. Once per run: a dynamic_cast per kind.
 template <class F>

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
-#include <typeinfo>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/leg_metrics_run.hpp"
@@ -26,11 +25,6 @@ void validate(const SimulationOptions& options, const std::string& field) {
 }
 
 namespace {
-
-void require_covered(const DisturbanceSamples& disturbance, double h, std::size_t samples) {
-  if (disturbance.sample_time_s != h || disturbance.intervals() + 1 < samples)
-    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
-}
 
 //! C and C' from the three joint angles and speeds, and how well the legs meet.
 void recover_end_points(const ParallelRobot& robot, Trace& trace) {
@@ -83,13 +77,6 @@ void run_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
   }
 }
 
-void check_leg_inputs(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
-                      std::span<const JointReference> reference, const SimulationOptions& options) {
-  validate(options);
-  if (reference.empty()) throw InputError("simulation: the reference has no samples");
-  require_covered(disturbance, plant.sample_time_s, reference.size());
-}
-
 }  // namespace
 
 void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Controller& controller,
@@ -108,7 +95,7 @@ void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturba
 void simulate_leg(const DiscretePlant& plant, const DisturbanceSamples& disturbance, Controller& controller,
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace, std::span<const Eigen::Vector3d> noise) {
-  check_leg_inputs(plant, disturbance, reference, options);
+  detail::check_leg_inputs(plant, disturbance, reference, options);
   detail::with_law(controller, [&]<class Law>(Law& law) {
     detail::LegLoop<Law, detail::TraceRecord> leg(law, options, plant.continuous, plant.sample_time_s, leg_number,
                                                   detail::TraceRecord(trace, reference.size()), noise);
@@ -120,7 +107,7 @@ LegMetrics simulate_leg_metrics(const DiscretePlant& plant, const DisturbanceSam
                                 Controller& controller, std::span<const JointReference> reference,
                                 const SimulationOptions& options, int leg_number,
                                 std::span<const Eigen::Vector3d> noise) {
-  check_leg_inputs(plant, disturbance, reference, options);
+  detail::check_leg_inputs(plant, disturbance, reference, options);
   return detail::with_law(controller, [&]<class Law>(Law& law) {
     detail::LegLoop<Law, detail::MetricsRecord> leg(
         law, options, plant.continuous, plant.sample_time_s, leg_number,
@@ -128,51 +115,6 @@ LegMetrics simulate_leg_metrics(const DiscretePlant& plant, const DisturbanceSam
     run_leg(plant, disturbance, reference, options, leg);
     return leg.record().finish();
   });
-}
-
-std::array<LegMetrics, 3> simulate_three_legs_metrics(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
-                                                     const std::array<LegOfThree, 3>& legs,
-                                                     const SimulationOptions& options) {
-  const std::size_t n = legs[0].reference.size();
-  for (const LegOfThree& leg : legs) {
-    if (!leg.controller) throw InputError("simulation: a leg has no controller");
-    if (leg.reference.size() != n) throw InputError("simulation: three legs run together need references of one length");
-    check_leg_inputs(plant, disturbance, leg.reference, options);
-  }
-  const double h = plant.sample_time_s;
-  const auto run = [&]<class Law>(Law&) {
-    using Loop = detail::LegLoop<Law, detail::MetricsRecord>;
-    std::array<Loop, 3> loop{
-        Loop(dynamic_cast<Law&>(*legs[0].controller), options, plant.continuous, h, legs[0].leg_number,
-             detail::MetricsRecord(n, h, options.u_max_v), legs[0].noise),
-        Loop(dynamic_cast<Law&>(*legs[1].controller), options, plant.continuous, h, legs[1].leg_number,
-             detail::MetricsRecord(n, h, options.u_max_v), legs[1].noise),
-        Loop(dynamic_cast<Law&>(*legs[2].controller), options, plant.continuous, h, legs[2].leg_number,
-             detail::MetricsRecord(n, h, options.u_max_v), legs[2].noise)};
-    std::array<Eigen::Vector3d, 3> x;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const JointReference& r = legs[i].reference[0];
-      const Eigen::Vector3d start(r.position, r.velocity, r.acceleration);
-      loop[i].start(start);
-      x[i] = start + options.initial_error;
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const double t = static_cast<double>(k) * h;
-      for (std::size_t i = 0; i < 3; ++i) {
-        const double u = loop[i].sample(k, t, x[i], legs[i].reference[k]);
-        if (k + 1 < n) x[i] = reduced_step(plant, x[i], disturbance.input(k, u));
-      }
-    }
-    return std::array<LegMetrics, 3>{loop[0].record().finish(), loop[1].record().finish(),
-                                     loop[2].record().finish()};
-  };
-  // Clones of one law are of one class; anything else runs through the vtable.
-  Controller& first = *legs[0].controller;
-  const Controller& second = *legs[1].controller;
-  const Controller& third = *legs[2].controller;
-  const bool one_class = typeid(first) == typeid(second) && typeid(first) == typeid(third);
-  if (!one_class) return run(first);
-  return detail::with_law(first, run);
 }
 
 namespace {

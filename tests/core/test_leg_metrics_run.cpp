@@ -3,7 +3,8 @@
 // paths through our own code, not a check of the metrics' formulas (test_metrics.cpp checks
 // those against closed forms): for every law, with measurement noise, a delay, an encoder and
 // observer, and a divergence, it must give leg_metrics() of the trace simulate_leg writes, to the
-// bit, and throw the same divergence.
+// bit, and throw the same divergence; simulate_legs_metrics, legs of several cases interleaved,
+// must give each leg's outcome alone.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -110,59 +111,121 @@ TEST(SimulateLegMetrics, ADivergenceIsReportedAsSimulateLegReportsIt) {
   EXPECT_EQ(t_accumulated, t_trace);
 }
 
-TEST(SimulateThreeLegsMetrics, EachLegAsItRunsAlone) {
-  // The three legs run together, each with its own reference and noise, against each alone.
+//! The alone run's outcome of leg `run`, as simulate_legs_metrics reports it.
+LegRunOutcome alone(const LegRun& run) {
+  LegRunOutcome out;
+  try {
+    out.metrics = simulate_leg_metrics(*run.plant, *run.disturbance, *run.controller, run.reference, *run.options,
+                                       run.leg_number, run.noise);
+  } catch (const SimulationDiverged& e) {
+    out.failed = out.diverged = true;
+    out.failed_at_s = e.time_s();
+    out.message = e.what();
+  } catch (const std::exception& e) {
+    out.failed = true;
+    out.message = e.what();
+  }
+  return out;
+}
+
+void expect_same(const LegRunOutcome& batched, const LegRunOutcome& by_itself) {
+  EXPECT_EQ(batched.failed, by_itself.failed);
+  EXPECT_EQ(batched.diverged, by_itself.diverged);
+  EXPECT_EQ(batched.failed_at_s, by_itself.failed_at_s);
+  EXPECT_EQ(batched.message, by_itself.message);
+  if (!by_itself.failed) expect_same(batched.metrics, by_itself.metrics);
+}
+
+TEST(SimulateLegsMetrics, EachLegAsItRunsAlone) {
+  // Seven legs (batches of four and three) of two "cases": the paper's, and one with another plant,
+  // a delay and noise on one leg. Every law; each leg against itself run alone.
   const PaperLeg& p = paper();
-  SimulationOptions options = p.scenario.simulation;
-  options.delay_samples = 1;
+  SimulationOptions delayed = p.scenario.simulation;
+  delayed.delay_samples = 1;
+  ThirdOrderPlant heavier = p.scenario.plant;
+  heavier.a1 *= 1.3;
+  heavier.b0 *= 0.8;
+  const DiscretePlant other = DiscretePlant::discretise(heavier, p.plant.sample_time_s);
   const std::size_t n = p.references.time_s.size();
-  std::array<std::vector<Eigen::Vector3d>, 3> noise;
-  noise[1].resize(n);
-  for (std::size_t k = 0; k < n; ++k) noise[1][k] = Eigen::Vector3d(2e-6 * std::cos(0.23 * static_cast<double>(k)), 0.0, 0.0);
+  std::vector<Eigen::Vector3d> noise(n);
+  for (std::size_t k = 0; k < n; ++k) noise[k] = Eigen::Vector3d(2e-6 * std::cos(0.23 * static_cast<double>(k)), 0.0, 0.0);
   for (ControllerKind kind : all_controller_kinds) {
     SCOPED_TRACE(std::string(to_string(kind)));
     const auto law = make_controller(kind, p.scenario);
-    const std::array<std::unique_ptr<Controller>, 3> own{law->clone(), law->clone(), law->clone()};
-    std::array<LegOfThree, 3> legs;
-    for (std::size_t i = 0; i < 3; ++i)
-      legs[i] = {.controller = own[i].get(), .reference = p.references.legs[i], .noise = noise[i],
-                 .leg_number = static_cast<int>(i) + 1};
-    const std::array<LegMetrics, 3> together = simulate_three_legs_metrics(p.plant, p.disturbance, legs, options);
-    for (std::size_t i = 0; i < 3; ++i)
-      expect_same(together[i], simulate_leg_metrics(p.plant, p.disturbance, *law, p.references.legs[i], options,
-                                                    static_cast<int>(i) + 1, noise[i]));
+    std::vector<std::unique_ptr<Controller>> own;
+    std::vector<LegRun> legs;
+    for (std::size_t i = 0; i < 7; ++i) {
+      own.push_back(law->clone());
+      const bool second = i >= 3;
+      legs.push_back({.plant = second ? &other : &p.plant,
+                      .disturbance = &p.disturbance,
+                      .options = second ? &delayed : &p.scenario.simulation,
+                      .controller = own.back().get(),
+                      .reference = p.references.legs[i % 3],
+                      .noise = i == 4 ? std::span<const Eigen::Vector3d>(noise) : std::span<const Eigen::Vector3d>(),
+                      .leg_number = static_cast<int>(i % 3) + 1});
+    }
+    std::vector<LegRunOutcome> batched(legs.size());
+    simulate_legs_metrics(legs, batched);
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      SCOPED_TRACE("leg run " + std::to_string(i));
+      EXPECT_FALSE(batched[i].failed) << batched[i].message;
+      expect_same(batched[i], alone(legs[i]));
+    }
   }
 }
 
-TEST(SimulateThreeLegsMetrics, ThrowsTheEarliestDivergence) {
-  // The legs' references differ, so under a tight limit each leg alone diverges at its own
-  // time; together, the earliest of those (the first leg in order on a tie) is thrown.
+TEST(SimulateLegsMetrics, AFailingLegStopsAlone) {
+  // Under a tight limit some legs diverge, each at its own time, and one leg's inputs are refused
+  // (no reference); the others, in the same batches, must end exactly as they do alone. Laws of two
+  // classes alternate, so that batches also break on the class.
   const PaperLeg& p = paper();
-  SimulationOptions options = p.scenario.simulation;
-  options.divergence_limit_rad = 2e-6;
-  const auto law = make_controller(ControllerKind::classic, p.scenario);
-  double earliest = 1e9;
-  std::string expected;
-  for (int i = 0; i < 3; ++i) {
-    try {
-      (void)simulate_leg_metrics(p.plant, p.disturbance, *law, p.references.legs[static_cast<std::size_t>(i)],
-                                 options, i + 1);
-    } catch (const SimulationDiverged& e) {
-      if (e.time_s() < earliest) earliest = e.time_s(), expected = e.what();
-    }
+  SimulationOptions tight = p.scenario.simulation;
+  tight.divergence_limit_rad = 2e-6;
+  const auto classic = make_controller(ControllerKind::classic, p.scenario);
+  const auto fuzzy = make_controller(ControllerKind::fuzzy, p.scenario);
+  std::vector<std::unique_ptr<Controller>> own;
+  std::vector<LegRun> legs;
+  for (std::size_t i = 0; i < 9; ++i) {
+    own.push_back(i == 6 ? fuzzy->clone() : classic->clone());
+    legs.push_back({.plant = &p.plant,
+                    .disturbance = &p.disturbance,
+                    .options = i % 2 == 0 ? &tight : &p.scenario.simulation,
+                    .controller = own.back().get(),
+                    .reference = i == 5 ? std::span<const JointReference>() : p.references.legs[i % 3],
+                    .leg_number = static_cast<int>(i % 3) + 1});
   }
-  ASSERT_FALSE(expected.empty()) << "no leg diverged: lower the limit";
-  const std::array<std::unique_ptr<Controller>, 3> own{law->clone(), law->clone(), law->clone()};
-  std::array<LegOfThree, 3> legs;
-  for (std::size_t i = 0; i < 3; ++i)
-    legs[i] = {.controller = own[i].get(), .reference = p.references.legs[i], .leg_number = static_cast<int>(i) + 1};
-  try {
-    (void)simulate_three_legs_metrics(p.plant, p.disturbance, legs, options);
-    ADD_FAILURE() << "no divergence";
-  } catch (const SimulationDiverged& e) {
-    EXPECT_EQ(e.time_s(), earliest);
-    EXPECT_EQ(std::string(e.what()), expected);
+  std::vector<LegRunOutcome> batched(legs.size());
+  simulate_legs_metrics(legs, batched);
+  std::size_t diverged = 0, refused = 0, finished = 0;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    SCOPED_TRACE("leg run " + std::to_string(i));
+    expect_same(batched[i], alone(legs[i]));
+    diverged += batched[i].diverged;
+    refused += batched[i].failed && !batched[i].diverged;
+    finished += !batched[i].failed;
   }
+  // The test means something only when each kind of ending is there.
+  EXPECT_GE(diverged, 2u);
+  EXPECT_EQ(refused, 1u);
+  EXPECT_GE(finished, 3u);
+  EXPECT_THAT(batched[5].message, ::testing::HasSubstr("no samples"));
+}
+
+TEST(SimulateLegsMetrics, NeedsOneOutcomePerLeg) {
+  const PaperLeg& p = paper();
+  const auto law = make_controller(ControllerKind::fuzzy, p.scenario);
+  const std::array<LegRun, 2> legs{LegRun{.plant = &p.plant, .disturbance = &p.disturbance,
+                                          .options = &p.scenario.simulation, .controller = law.get(),
+                                          .reference = p.references.legs[0], .leg_number = 1},
+                                   LegRun{}};
+  std::array<LegRunOutcome, 1> too_few;
+  EXPECT_THROW(simulate_legs_metrics(legs, too_few), InputError);
+  std::array<LegRunOutcome, 2> outcomes;
+  simulate_legs_metrics(legs, outcomes);
+  EXPECT_FALSE(outcomes[0].failed);
+  EXPECT_TRUE(outcomes[1].failed);  // a leg with nothing to run on is refused, not run
+  EXPECT_FALSE(outcomes[1].diverged);
 }
 
 TEST(SimulateLegMetrics, AllocatesNothingPerSample) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -208,33 +209,44 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
 
 void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& controllers) {
   // In joint space only the metrics are kept, accumulated as the legs run (no trace written or
-  // read back), the law called directly, and a case's three legs run together, sample by
-  // sample, so that the processor overlaps their chains: the case is the unit of work. A
-  // divergence stops the case at the earliest leg's, which is all score_case reads of it.
-  parallel_for(cases_.size(), threads_, [&](std::size_t c, std::size_t) {
-    auto& legs = outcomes_[c];
-    for (LegOutcome& out : legs) {
+  // read back). The unit of work is the leg, not the case: the set's legs, every case's three in
+  // case order, are cut into one contiguous share per thread, and each share runs in batches of
+  // up to four legs interleaved (simulate_legs_metrics), so that five cases' fifteen legs split
+  // 8 + 7 over two threads where five cases split 3 + 2. Each leg's outcome is its run alone's.
+  std::vector<std::unique_ptr<Controller>> own;
+  std::vector<LegRun> legs;
+  std::vector<std::size_t> case_of;
+  own.reserve(3 * cases_.size());
+  legs.reserve(3 * cases_.size());
+  case_of.reserve(3 * cases_.size());
+  for (std::size_t c = 0; c < cases_.size(); ++c) {
+    for (LegOutcome& out : outcomes_[c]) {
       out.diverged = false;
       out.divergence.clear();
     }
-    if (!controllers[c]) return;
-    try {
-      const std::array<std::unique_ptr<Controller>, 3> own{controllers[c]->clone(), controllers[c]->clone(),
-                                                           controllers[c]->clone()};
-      const std::array<LegMetrics, 3> metrics = cases_[c].leg_metrics({own[0].get(), own[1].get(), own[2].get()});
-      for (std::size_t i = 0; i < 3; ++i) legs[i].metrics = metrics[i];
-    } catch (const SimulationDiverged& e) {
-      LegOutcome& out = legs[static_cast<std::size_t>(std::clamp(e.leg(), 1, 3) - 1)];
-      out.diverged = true;
-      out.diverged_at_s = e.time_s();
-      out.divergence = e.what();
-    } catch (const std::exception& e) {
-      // As every leg would have met it at once: the first leg reports it.
-      legs[0].diverged = true;
-      legs[0].diverged_at_s = 0.0;
-      legs[0].divergence = e.what();
+    if (!controllers[c]) continue;
+    for (int leg = 0; leg < 3; ++leg) {
+      own.push_back(controllers[c]->clone());
+      legs.push_back(cases_[c].leg_run(leg, *own.back()));
+      case_of.push_back(c);
     }
+  }
+  std::vector<LegRunOutcome> ran(legs.size());
+  const std::size_t shares = std::min(legs.size(), static_cast<std::size_t>(threads_));
+  parallel_for(shares, threads_, [&](std::size_t share, std::size_t) {
+    const std::size_t first = share * legs.size() / shares, last = (share + 1) * legs.size() / shares;
+    simulate_legs_metrics(std::span<const LegRun>(legs).subspan(first, last - first),
+                          std::span<LegRunOutcome>(ran).subspan(first, last - first));
   });
+  // score_case reads the earliest failure of a case's legs (the first leg on a tie): the one the
+  // case run leg by leg in time would have met first.
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    LegOutcome& out = outcomes_[case_of[i]][static_cast<std::size_t>(legs[i].leg_number - 1)];
+    out.metrics = ran[i].metrics;
+    out.diverged = ran[i].failed;
+    out.diverged_at_s = ran[i].failed_at_s;
+    out.divergence = std::move(ran[i].message);
+  }
 }
 
 void Objective::run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers) {

@@ -103,14 +103,15 @@ LegMetrics PreparedCase::leg_metrics(int leg, Controller& controller) const {
                                     case_.scenario.simulation, leg + 1, leg_noise);
 }
 
-std::array<LegMetrics, 3> PreparedCase::leg_metrics(const std::array<Controller*, 3>& controllers) const {
-  std::array<LegOfThree, 3> legs;
-  for (std::size_t i = 0; i < 3; ++i)
-    legs[i] = {.controller = controllers[i],
-               .reference = references_.legs[i],
-               .noise = noise_[i],
-               .leg_number = static_cast<int>(i) + 1};
-  return simulate_three_legs_metrics(plant_, disturbance_, legs, case_.scenario.simulation);
+LegRun PreparedCase::leg_run(int leg, Controller& controller) const {
+  const std::vector<Eigen::Vector3d>& leg_noise = noise(leg);  // checks the leg first
+  return {.plant = &plant_,
+          .disturbance = &disturbance_,
+          .options = &case_.scenario.simulation,
+          .controller = &controller,
+          .reference = references_.legs[static_cast<std::size_t>(leg)],
+          .noise = leg_noise,
+          .leg_number = leg + 1};
 }
 
 void PreparedCase::task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const {

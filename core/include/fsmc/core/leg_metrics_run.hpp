@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <span>
+#include <string>
 
 #include "fsmc/core/metrics.hpp"
 #include "fsmc/core/simulation.hpp"
@@ -21,23 +22,33 @@ namespace fsmc {
                                               const SimulationOptions& options, int leg_number,
                                               std::span<const Eigen::Vector3d> noise = {});
 
-//! What one of three legs run together needs of its own: its law, reference and noise.
-struct LegOfThree {
+//! One leg of a batch for simulate_legs_metrics: everything it runs on is its own, so that legs
+//! of different cases (a robust set's) share a batch.
+struct LegRun {
+  const DiscretePlant* plant = nullptr;
+  const DisturbanceSamples* disturbance = nullptr;
+  const SimulationOptions* options = nullptr;
   Controller* controller = nullptr;
-  std::span<const JointReference> reference;  //!< the same number of samples for the three
-  std::span<const Eigen::Vector3d> noise;     //!< empty: exact sensing
+  std::span<const JointReference> reference;
+  std::span<const Eigen::Vector3d> noise;  //!< empty: exact sensing
   int leg_number = 0;
 };
 
-//! Three legs of one plant, disturbance and options (a tuning case's legs) run together, sample
-//! by sample: three independent chains the processor overlaps, where one leg alone waits on its
-//! own law -> command -> plant chain. Each leg's metrics are simulate_leg_metrics' to the bit.
-//! A divergence throws the first one in time (legs in order within a sample), which is the
-//! earliest of the three runs alone; the other legs' metrics are then not computed. The laws
-//! must be of one class (clones of one law) to be called directly; otherwise through the vtable.
-[[nodiscard]] std::array<LegMetrics, 3> simulate_three_legs_metrics(const DiscretePlant& plant,
-                                                                   const DisturbanceSamples& disturbance,
-                                                                   const std::array<LegOfThree, 3>& legs,
-                                                                   const SimulationOptions& options);
+//! How one leg of a batch ended: its metrics, or what simulate_leg_metrics would have thrown.
+struct LegRunOutcome {
+  LegMetrics metrics;         //!< when !failed
+  bool failed = false;
+  bool diverged = false;      //!< failed by SimulationDiverged; otherwise its inputs were refused
+  double failed_at_s = 0.0;   //!< SimulationDiverged::time_s(); 0 for refused inputs
+  std::string message;        //!< what() of the exception
+};
+
+//! simulate_leg_metrics for every leg, outcomes[i] for legs[i] (outcomes.size() == legs.size()):
+//! each leg's metrics, or its divergence, are those of the leg run alone, to the bit, and a leg
+//! that fails stops alone. Neighbouring legs with the same number of samples and laws of one
+//! class run interleaved, up to four at a time, sample by sample: independent chains the
+//! processor overlaps, where one leg alone waits on its own law -> command -> plant chain. The
+//! law is then called directly; laws of different classes go through the vtable.
+void simulate_legs_metrics(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes);
 
 }  // namespace fsmc

@@ -16,10 +16,12 @@
 // Hard goals (max |e| <= max_error, peak |u| <= max_u) are returned as constraint values
 // g = measured / goal - 1 (<= 0 when met), for NLopt's constrained algorithms.
 //
-// The cases run in parallel (std::jthread, one evaluation at a time): in joint space a case's
-// three legs run together on one thread (their chains overlap in the processor), in task space
-// every leg on its own; each writes only its own slot and the reduction runs in a fixed order,
-// so any thread count gives bit-identical results.
+// The legs run in parallel (std::jthread, one evaluation at a time): in joint space the set's
+// legs are cut into one contiguous share per thread, each share run in batches of up to four
+// legs interleaved (their chains overlap in the processor; simulate_legs_metrics), so the
+// threads' loads differ by one leg, not by one case; in task space every leg runs on its own.
+// Each leg writes only its own slot and the reduction runs in a fixed order, so any thread
+// count gives bit-identical results.
 #pragma once
 
 #include <array>

@@ -48,10 +48,9 @@ public:
   //! leg_metrics() of that run, to the bit, accumulated as it runs (no trace): the joint-space
   //! evaluation. Throws as simulate_leg does.
   [[nodiscard]] LegMetrics leg_metrics(int leg, Controller& controller) const;
-  //! The three legs' metrics, the legs run together (simulate_three_legs_metrics), controllers[i]
-  //! driving leg i: each as leg_metrics(i, *controllers[i]) gives it. A divergence throws the
-  //! earliest of the three (the first leg within a sample).
-  [[nodiscard]] std::array<LegMetrics, 3> leg_metrics(const std::array<Controller*, 3>& controllers) const;
+  //! Leg `leg` (0-based) under `controller` as one leg of a batch for simulate_legs_metrics, which
+  //! runs it as leg_metrics(leg, controller) does. It points into this case: keep the case alive.
+  [[nodiscard]] LegRun leg_run(int leg, Controller& controller) const;
 
   //! |C - C_d| in mm at every sample, C by forward kinematics from the three legs' positions
   //! (guess: the desired point), as simulate_robot and compute_metrics do. `out` is resized once.
