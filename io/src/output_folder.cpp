@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "fsmc/core/errors.hpp"
+#include "whole_file_writer.hpp"
 
 namespace fsmc::io {
 
@@ -125,14 +126,34 @@ void restore_or_remove_old(const fs::path& target) {
   }
 }
 
-void write_whole_file(const fs::path& file, std::string_view content, const fs::path& named) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(content.data(), static_cast<std::streamsize>(content.size()));
-  out.close();
-  if (!out) throw std::runtime_error(named.string() + ": cannot write the file");
-}
-
 }  // namespace
+
+void detail::write_whole_file(const fs::path& file, std::string_view content, const fs::path& named,
+                              FileSync sync) {
+  const auto fail = [&](int error) {
+    throw std::runtime_error(named.string() + ": cannot write the file (" + std::strerror(error) + ")");
+  };
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail(errno);
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      fail(error);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  // fsync: a crash after the rename must not leave an empty or partial file under the final name.
+  if (sync == FileSync::durable && ::fsync(fd) != 0 && errno != EINVAL) {
+    const int error = errno;
+    ::close(fd);
+    fail(error);
+  }
+  if (::close(fd) != 0) fail(errno);
+}
 
 void remove_stale_entries(const fs::path& folder, std::string_view prefix) {
   std::error_code error;
@@ -224,7 +245,7 @@ void OutputFolder::write(const fs::path& relative, std::string_view content) con
   const fs::path file = staging_ / relative;
   std::error_code error;
   fs::create_directories(file.parent_path(), error);
-  write_whole_file(file, content, target_ / relative);
+  detail::write_whole_file(file, content, target_ / relative);
 }
 
 void OutputFolder::publish() {
@@ -283,7 +304,7 @@ void replace_files(const std::vector<std::pair<fs::path, std::string>>& files) {
       if (error) throw std::runtime_error(folder.string() + ": cannot create the folder: " + error.message());
       remove_stale_entries(folder, temporary_prefix(file));
       temporaries.push_back(folder / (temporary_prefix(file) + std::to_string(::getpid())));
-      write_whole_file(temporaries.back(), content, file);
+      detail::write_whole_file(temporaries.back(), content, file);
     }
     for (std::size_t i = 0; i < files.size(); ++i)
       if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0)

@@ -10,13 +10,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
+#include "whole_file_writer.hpp"
 
 namespace fsmc::io {
 
@@ -96,15 +96,15 @@ void write_series(const PlotSeries& all, const fs::path& file) {
     throw std::invalid_argument("plot: series '" + all.title + "' has " + std::to_string(all.x.size()) +
                                 " x values but " + std::to_string(all.y.size()) + " y values");
   const PlotSeries series = decimated(all);
-  std::ofstream out(file);
+  std::string text;
   for (std::size_t i = 0; i < series.x.size(); ++i) {
     // A non-finite value is a gap in the curve, not an error.
     if (std::isfinite(series.x[i]) && std::isfinite(series.y[i]))
-      out << format_number(series.x[i]) << ' ' << format_number(series.y[i]) << '\n';
+      text += format_number(series.x[i]) + ' ' + format_number(series.y[i]) + '\n';
     else
-      out << '\n';
+      text += '\n';
   }
-  if (!out) throw std::runtime_error("plot: cannot write " + file.string());
+  detail::write_whole_file(file, text, "plot: " + file.string(), detail::FileSync::scratch);
 }
 
 void write_panel(std::ostream& script, const PlotPanel& panel, std::size_t panel_index, const fs::path& folder) {
@@ -230,7 +230,7 @@ std::string render_figure(const Figure& figure, const std::string& named) {
 
   const fs::path script_file = scratch.path() / "figure.gp";
   const fs::path errors = scratch.path() / "gnuplot.err";
-  std::ofstream(script_file) << script.str();
+  detail::write_whole_file(script_file, script.str(), "plot: " + script_file.string(), detail::FileSync::scratch);
   const int status = run_gnuplot(script_file, errors);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string message = read_text_file(errors.string());

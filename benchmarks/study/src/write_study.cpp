@@ -1,7 +1,8 @@
 // write_study: the report, the machine-readable results, the traces and the figures, staged in
 // the output folder's staging folder and published with one rename when everything is written
 // (io::OutputFolder: a failure or a kill leaves the old result as it was).
-#include <fstream>
+#include <algorithm>
+#include <filesystem>
 
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plot.hpp"
@@ -12,22 +13,10 @@
 
 namespace fsmc::study {
 
-namespace {
-
-namespace fs = std::filesystem;
-
-void write_text(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(file.string() + ": cannot write the file");
-}
-
-}  // namespace
-
 std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out) {
-  const fs::path& staging = out.staging();
-  fs::create_directories(staging / "figures");
-  fs::create_directories(staging / "traces");
+  namespace fs = std::filesystem;
+  fs::create_directories(out.staging() / "figures");
+  fs::create_directories(out.staging() / "traces");
   std::vector<std::string> files;
   // The figures and traces show the paper case of every controller that completed it.
   std::vector<ControllerRun> nominal;
@@ -35,7 +24,7 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
     if (c.runs.front().failure) continue;
     nominal.push_back(c.runs.front());
     const std::string csv = "traces/" + c.name + ".csv";
-    write_text(staging / csv, io::trace_to_csv(c.runs.front().trace));
+    out.write(csv, io::trace_to_csv(c.runs.front().trace));
     files.push_back(csv);
   }
   std::vector<ControllerRun> classic_and_fuzzy;
@@ -81,14 +70,14 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
       return std::any_of(p.series.begin(), p.series.end(), [](const io::PlotSeries& s) { return !s.x.empty(); });
     });
     if (!has_data) continue;
-    io::render_png(planned.figure, staging / planned.entry.file);
+    out.write(planned.entry.file, io::render_png_bytes(planned.figure));
     entries.push_back(planned.entry);
     files.push_back(planned.entry.file);
   }
 
   const std::vector<ClaimCheck> claims = check_claims(r);
-  write_text(staging / "results.json", detail::results_json(r, claims).dump(2) + "\n");
-  write_text(staging / "report.md", detail::report_markdown(r, claims, entries));
+  out.write("results.json", detail::results_json(r, claims).dump(2) + "\n");
+  out.write("report.md", detail::report_markdown(r, claims, entries));
   files.push_back("results.json");
   files.push_back("report.md");
 
