@@ -11,6 +11,7 @@
 #include "flag_checks.hpp"
 #include "run_limits.hpp"
 #include "fsmc/io/output_folder.hpp"
+#include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/study/study.hpp"
 
@@ -26,6 +27,7 @@ struct BenchmarkArguments {
   std::uint64_t seed = 1;
   int tuning_evaluations = 0;
   bool quiet = false;
+  bool no_figures = false;
 };
 
 void run_benchmark(const BenchmarkArguments& args) {
@@ -39,6 +41,7 @@ void run_benchmark(const BenchmarkArguments& args) {
       ControllerGains unused = scenario.gains;
       if (std::filesystem::exists(file)) io::load_gains(file.string(), unused, kind);
     }
+  if (!args.no_figures) io::require_gnuplot("the study's figures", "add --no-figures");
   // Checked and locked before the study, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
   io::OutputFolder output(args.out, inputs);
@@ -52,10 +55,11 @@ void run_benchmark(const BenchmarkArguments& args) {
     };
   const study::StudyResult result = study::run_study(scenario, options);
   if (options.progress) options.progress("writing the report, results and figures to " + args.out);
-  const std::vector<std::string> files = study::write_study(result, output);
+  const std::vector<std::string> files = study::write_study(result, output, !args.no_figures);
   if (!args.quiet) {
-    std::printf("wrote %zu files to %s/ (report.md, results.json, traces/, figures/) in %.1f s\n", files.size(),
-                args.out.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    std::printf("wrote %zu files to %s/ (report.md, results.json, traces/%s) in %.1f s\n", files.size(),
+                args.out.c_str(), args.no_figures ? "" : ", figures/",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
 }
 
@@ -74,6 +78,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
       ->check(CLI::Range(0, 1'000'000'000));
   command->add_flag("--quiet", args->quiet, "No progress, no summary");
+  command->add_flag("--no-figures", args->no_figures, "Do not draw figures/*.png (which need gnuplot)");
   command->footer(limits_footer);
   command->callback([args] { run_benchmark(*args); });
 }

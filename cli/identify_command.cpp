@@ -107,10 +107,10 @@ io::MotorModel motor_model(const IdentifyArguments& a) {
 using Validation = std::pair<const IoData*, const ValidationResult*>;
 
 //! The PNG bytes of measured vs fitted output and the residual, then one panel per validation
-//! record (measured vs predicted from its own initial state), drawn in a private folder.
+//! record (measured vs predicted from its own initial state), drawn in a private folder
+//! (io::render_png_bytes; gnuplot was required before the fit).
 std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title,
                     const std::vector<Validation>& validation = {}) {
-  if (!io::gnuplot_available()) throw std::runtime_error("--plot: gnuplot is not on the PATH (nothing was written)");
   const std::string unit = r.options.output == OutputKind::angle ? "rad" : "rad/s";
   std::vector<double> residual(data.size());
   for (std::size_t k = 0; k < data.size(); ++k) residual[k] = r.fitted_output[k] - data.y[k];
@@ -453,6 +453,7 @@ void add_identify_command(CLI::App& app) {
     const fs::path inputs[] = {a->data, a->motor, a->guess, a->plant};
     for (const auto& [file, option] : {std::pair{&a->out, "--out"}, {&a->plot, "--plot"}, {&a->make_sample, "--make-sample"}})
       if (c->count(option) > 0) io::check_output_file(*file, inputs, option);
+    if (!a->plot.empty()) io::require_gnuplot("the --plot figure", "leave out --plot");
     if (!a->data.empty()) run_fit(*a);
     else if (a->design) run_design(*a);
     else if (!a->make_sample.empty()) run_make_sample(*a);

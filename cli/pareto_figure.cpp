@@ -1,7 +1,8 @@
 #include "pareto_figure.hpp"
 
 #include <algorithm>
-#include <iostream>
+#include <string>
+#include <utility>
 
 #include "fsmc/io/plot.hpp"
 
@@ -10,11 +11,7 @@ namespace fsmc::cli {
 using namespace fsmc::tuning;
 
 //! The figure as PNG bytes, so that only the output folder's publish writes into DIR.
-std::optional<std::string> pareto_png(const ParetoResult& r, const std::string& title) {
-  if (!io::gnuplot_available()) {
-    std::cerr << "fuzzysmc: gnuplot is not on the PATH: pareto.png is not drawn (the CSV files are written)\n";
-    return std::nullopt;
-  }
+std::string pareto_png(const ParetoResult& r, const std::string& title) {
   io::PlotSeries all{.title = "every evaluation", .style = io::SeriesStyle::points, .line_width = 1.0, .color = "#b0b0b0"};
   for (const auto& p : r.all_points) {
     all.x.push_back(p[0]);

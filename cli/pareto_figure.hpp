@@ -3,7 +3,6 @@
 // the start.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "fsmc/tuning/pareto.hpp"
@@ -11,7 +10,8 @@
 namespace fsmc::cli {
 
 //! pareto.png as bytes (drawn in a private temporary folder, so that only the caller's staged
-//! output writes into the output folder); empty, with a note on stderr, without gnuplot.
-[[nodiscard]] std::optional<std::string> pareto_png(const tuning::ParetoResult& result, const std::string& title);
+//! output writes into the output folder). The caller required gnuplot before the sweep
+//! (io::require_gnuplot).
+[[nodiscard]] std::string pareto_png(const tuning::ParetoResult& result, const std::string& title);
 
 }  // namespace fsmc::cli

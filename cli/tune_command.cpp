@@ -68,6 +68,7 @@ struct TuneArguments {
   std::vector<std::string> params;
   std::vector<std::string> fixes;
   bool pareto = false;
+  bool no_figures = false;
   int pareto_points = 7;
   std::string pareto_weights = "0.001:10";
   std::string out;
@@ -250,8 +251,9 @@ void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
                        {"points", std::move(points)}, {"front_size", r.front.size()},
                        {"evaluations", r.evaluations}, {"time_s", r.time_s}, {"stopped", r.stopped}};
   output.write("result.json", result.dump(2) + "\n");
-  if (auto png = pareto_png(r, s.scenario.name + ", " + a.controller + " controller" + (a.robust ? ", robust set" : "")))
-    output.write("pareto.png", *png);
+  if (!a.no_figures)
+    output.write("pareto.png",
+                 pareto_png(r, s.scenario.name + ", " + a.controller + " controller" + (a.robust ? ", robust set" : "")));
   output.publish();
   if (!a.quiet) {
     std::printf("Pareto front of the %s controller: %zu points, %zu non-dominated evaluations, %d evaluations in %.1f s%s\n",
@@ -262,12 +264,13 @@ void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
       std::printf("%8zu %12.4g %12.4g %12.4g%s\n", i + 1, r.points[i].chatter_weight, r.points[i].error_ratio,
                   r.points[i].chatter_ratio, r.points[i].dominated ? "  (dominated)" : "");
     std::printf("wrote %s/pareto.csv, front.csv, result.json, gains-*.yaml%s\n", a.out.c_str(),
-                io::gnuplot_available() ? ", pareto.png" : "");
+                a.no_figures ? "" : ", pareto.png");
   }
 }
 
 void run_tune(const TuneArguments& a, const CLI::App& command) {
   Setup s = set_up(a, command);
+  if (a.pareto && !a.no_figures) io::require_gnuplot("pareto.png", "add --no-figures");
   // Checked and locked before the search, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {a.scenario, a.gains, a.plant, a.flc};
   io::OutputFolder output(a.out, inputs);
@@ -334,6 +337,7 @@ void add_tune_command(CLI::App& app) {
   c->add_option("--param", a->params, "Bounds and scale of a parameter, NAME=LOWER:UPPER[:log|linear] (repeatable)");
   c->add_option("--fix", a->fixes, "Hold a parameter at a value, NAME=VALUE (repeatable)");
   c->add_flag("--pareto", a->pareto, "Sweep the chatter weight and write the Pareto front (CSV and figure)");
+  c->add_flag("--no-figures", a->no_figures, "With --pareto: do not draw pareto.png (which needs gnuplot)");
   c->add_option("--pareto-points", a->pareto_points, "Points of the sweep")->capture_default_str()->check(whole_in(2, 1000));
   c->add_option("--pareto-weights", a->pareto_weights, "Chatter weights swept, LOWEST:HIGHEST (log grid)")->capture_default_str();
   c->add_option("--out", a->out, "Output folder")->required();

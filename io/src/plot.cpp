@@ -208,6 +208,13 @@ bool gnuplot_available() {
   }
 }
 
+void require_gnuplot(std::string_view figures, std::string_view without) {
+  if (gnuplot_available()) return;
+  throw std::runtime_error("gnuplot is not on the PATH, and it draws " + std::string(figures) +
+                           "; install gnuplot (Debian: gnuplot-nox) or " + std::string(without) +
+                           "; nothing was written");
+}
+
 namespace {
 
 //! The PNG's bytes; `named` (the target file, or "plot") starts the message of a failure.

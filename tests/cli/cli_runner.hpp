@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -72,6 +73,29 @@ inline std::string variant_of_paper(const std::filesystem::path& folder, const s
   const auto path = folder / name;
   std::ofstream(path) << text;
   return path.string();
+}
+
+//! Every file and folder below `root` (relative names), with each file's bytes ("<folder>" for a
+//! folder): to show that a refused run left a folder as it was.
+inline std::map<std::string, std::string> tree_of(const std::filesystem::path& root) {
+  std::map<std::string, std::string> tree;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
+    tree[std::filesystem::relative(entry.path(), root).string()] =
+        entry.is_regular_file() ? slurp(entry.path()) : "<folder>";
+  return tree;
+}
+
+//! paper.yaml on a 10 mm move in 1 s (1.3 s in all), written to `folder/short.yaml`, so that a
+//! tuning run takes a moment. The tuner works on the model (the scenario's `plant`, a reduced
+//! truth), as an engineer tunes in simulation; `simulate` runs the scenario's truth. With the
+//! reduced truth both run the same plant, so the tuned cost can be reproduced exactly.
+inline std::string short_scenario(const std::filesystem::path& folder) {
+  return variant_of_paper(folder, "short.yaml",
+                          {{"kind: mechanism", "kind: reduced"},
+                           {"end_mm: [300, 300]", "end_mm: [260, 260]"},
+                           {"duration_s: 10", "duration_s: 1"},
+                           {"rest_before_s: 0.5", "rest_before_s: 0.1"},
+                           {"rest_after_s: 1.0", "rest_after_s: 0.2"}});
 }
 
 }  // namespace fsmc::test

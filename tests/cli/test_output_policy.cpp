@@ -21,12 +21,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-std::map<std::string, std::string> tree_of(const fs::path& root) {
-  std::map<std::string, std::string> tree;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    tree[fs::relative(entry.path(), root).string()] = entry.is_regular_file() ? test::slurp(entry.path()) : "<folder>";
-  return tree;
-}
+using test::tree_of;
 
 //! A folder as the user had it: the scenario they run and a note of their own.
 fs::path users_folder(const fs::path& scratch) {

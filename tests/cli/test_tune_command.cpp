@@ -15,19 +15,7 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 namespace fs = std::filesystem;
 
-//! paper.yaml on a 10 mm move in 1 s (1.3 s in all), so that a tuning run takes a moment.
-//! The tuner works on the model (the scenario's `plant`, a reduced truth), as an engineer tunes in
-//! simulation; `simulate` runs the scenario's truth. With the reduced truth both run the same
-//! plant, so the tuned cost can be reproduced exactly.
-std::string short_scenario(const fs::path& folder) {
-  return test::variant_of_paper(folder, "short.yaml",
-                                {{"kind: mechanism", "kind: reduced"},
-                                 {"end_mm: [300, 300]", "end_mm: [260, 260]"},
-                                 {"duration_s: 10", "duration_s: 1"},
-                                 {"rest_before_s: 0.5", "rest_before_s: 0.1"},
-                                 {"rest_after_s: 1.0", "rest_after_s: 0.2"}});
-}
-
+using test::short_scenario;
 using test::line_count;
 
 TEST(TuneCommand, HelpListsItsOptions) {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/text_file.hpp"
@@ -130,6 +132,24 @@ TEST(GnuplotAvailable, LooksForAnExecutableOnThePathItself) {
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_FALSE(without);
   EXPECT_TRUE(with);
+}
+
+TEST(RequireGnuplot, WithoutItOneLineNamesGnuplotTheFiguresAndHowToGoWithout) {
+  const test::ScratchFolder dir("plot-require");
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", dir.path().c_str(), 1);
+  std::string message;
+  try {
+    require_gnuplot("the figures", "add --no-figures");
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(message,
+            "gnuplot is not on the PATH, and it draws the figures; install gnuplot (Debian: gnuplot-nox) or add "
+            "--no-figures; nothing was written");
+  ASSERT_TRUE(gnuplot_available()) << "scripts/setup.sh installs gnuplot-nox";
+  EXPECT_NO_THROW(require_gnuplot("the figures", "add --no-figures"));
 }
 
 }  // namespace

@@ -214,6 +214,7 @@ std::string report_markdown(const StudyResult& r, const std::vector<ClaimCheck>&
   verdict_section(md, r, claims);
   assumptions_section(md, r);
   md << "## 9. Figures\n\n";
+  if (figures.empty()) md << "None drawn (`benchmark --no-figures`, or no run to draw).\n\n";
   for (const FigureEntry& f : figures) md << "**" << f.caption << "**\n\n![" << f.caption << "](" << f.file << ")\n\n";
   return md.str();
 }

@@ -13,9 +13,9 @@
 
 namespace fsmc::study {
 
-std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out) {
+std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out, bool draw_figures) {
   namespace fs = std::filesystem;
-  fs::create_directories(out.staging() / "figures");
+  if (draw_figures) fs::create_directories(out.staging() / "figures");
   fs::create_directories(out.staging() / "traces");
   std::vector<std::string> files;
   // The figures and traces show the paper case of every controller that completed it.
@@ -64,6 +64,7 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
                        pareto_figure(fronts, "iae, mean over the robust set (rad s)")});
 
   std::vector<detail::FigureEntry> entries;
+  if (!draw_figures) figures.clear();
   for (const Planned& planned : figures) {
     // A figure of runs that all diverged has nothing to draw; the report's tables say why.
     const bool has_data = std::any_of(planned.figure.panels.begin(), planned.figure.panels.end(), [](const io::PlotPanel& p) {

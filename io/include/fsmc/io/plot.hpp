@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,5 +69,12 @@ void render_png(const Figure& figure, const std::filesystem::path& png);
 
 //! True when a gnuplot executable is on the PATH.
 [[nodiscard]] bool gnuplot_available();
+
+//! The one gnuplot policy of the commands: one that will draw figures calls this before it
+//! computes anything, so that a missing gnuplot costs no work and writes nothing (rather than a
+//! run that skips a figure silently, or fails after minutes of work). std::runtime_error
+//! "gnuplot is not on the PATH, and it draws <figures>; install gnuplot (Debian: gnuplot-nox) or
+//! <without>; nothing was written" when gnuplot_available() is false.
+void require_gnuplot(std::string_view figures, std::string_view without);
 
 }  // namespace fsmc::io

@@ -129,8 +129,9 @@ struct StudyResult {
 
 [[nodiscard]] StudyResult run_study(const Scenario& scenario, const StudyOptions& options);
 
-//! report.md, results.json, traces/<controller>.csv (nominal case), figures/*.png written into
-//! `out`'s staging folder, then published (all or nothing). Returns the files, relative to `out`.
-std::vector<std::string> write_study(const StudyResult& result, io::OutputFolder& out);
+//! report.md, results.json, traces/<controller>.csv (nominal case) and, unless `figures` is false
+//! (`benchmark --no-figures`), figures/*.png written into `out`'s staging folder, then published
+//! (all or nothing). Returns the files, relative to `out`.
+std::vector<std::string> write_study(const StudyResult& result, io::OutputFolder& out, bool figures = true);
 
 }  // namespace fsmc::study
