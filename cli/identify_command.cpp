@@ -322,9 +322,7 @@ void run_motor(const IdentifyArguments& a) {
       j["formula_fit_percent"] = f.formula_fit_percent;
       fits.push_back(j);
     }
-    const ThirdOrderPlant& p = m.formula;
-    std::cout << json{{"formula", io::to_json(p)}, {"fits", fits}}.dump(2)
-              << "\n";
+    std::cout << json{{"formula", io::to_json(m.formula)}, {"fits", fits}}.dump(2) << "\n";
     return;
   }
   std::cout << source << ": " << m.brief_report();

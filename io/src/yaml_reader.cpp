@@ -23,7 +23,7 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
 
 //! Counts the documents of a text, up to two, and where the second starts. (Not YAML::LoadAll:
 //! yaml-cpp 0.7 makes endless empty documents of a text starting with ',' and dies of bad_alloc
-//! at 4 GB; the fuzzer found it in 60 s.)
+//! at 4 GB; the fuzzer, tests/fuzz, found it.)
 class DocumentCounter : public YAML::EventHandler {
 public:
   void OnDocumentStart(const YAML::Mark& mark) override {

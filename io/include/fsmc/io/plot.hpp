@@ -52,8 +52,8 @@ struct Figure {
   int height_px = 800;
 };
 
-//! A series drawn with more points than this is decimated(): gnuplot spent 7 minutes on a
-//! million-row record, which 1200 pixels cannot show anyway.
+//! A series drawn with more points than this is decimated(): gnuplot's time grows with every row
+//! it draws, and a figure 1200 pixels wide cannot show more points than this anyway.
 inline constexpr std::size_t max_plotted_points = 20'000;
 
 //! At most `max_points` points that draw like `series` at a figure's resolution: the samples are
