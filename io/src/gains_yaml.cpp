@@ -2,48 +2,41 @@
 
 #include <algorithm>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/io/results.hpp"
 
 namespace fsmc::io {
 
 namespace {
 
-std::string surface_line(const SlidingSurface& s) {
-  return "    surface: {c0: " + format_number(s.c0) + ", c1: " + format_number(s.c1) + "}\n";
+std::string key(std::string_view name, double value) {
+  return "    " + std::string(name) + ": " + format_number(value) + "\n";
 }
 
-std::string key(const char* name, double value) { return std::string("    ") + name + ": " + format_number(value) + "\n"; }
-
-// Key order and spelling follow read_controllers() in scenario_yaml.cpp (and paper.yaml).
-std::string controller_block(const ControllerGains& g, ControllerKind kind) {
-  std::string text = "  " + std::string(to_string(kind)) + ":\n";
+void validate_gains(const ControllerGains& g, ControllerKind kind) {
   switch (kind) {
-    case ControllerKind::classic:
-      validate(g.classic, "controllers.classic");
-      text += surface_line(g.classic.surface) + key("k", g.classic.k) + key("epsilon", g.classic.epsilon) +
-              key("disturbance_bound", g.classic.disturbance_bound);
-      break;
-    case ControllerKind::boundary:
-      validate(g.boundary, "controllers.boundary");
-      text += surface_line(g.boundary.surface) + key("k", g.boundary.k) + key("epsilon", g.boundary.epsilon) +
-              key("disturbance_bound", g.boundary.disturbance_bound) + key("phi", g.boundary.phi);
-      break;
-    case ControllerKind::fuzzy:
-      validate(g.fuzzy, "controllers.fuzzy");
-      text += surface_line(g.fuzzy.surface) + key("k", g.fuzzy.k) + key("input_scale", g.fuzzy.input_scale) +
-              key("output_scale", g.fuzzy.output_scale) + key("spread_alpha", g.fuzzy.spread_alpha);
-      break;
-    case ControllerKind::super_twisting:
-      validate(g.super_twisting, "controllers.super_twisting");
-      text += surface_line(g.super_twisting.surface) + key("k1", g.super_twisting.k1) + key("k2", g.super_twisting.k2);
-      break;
-    case ControllerKind::pid:
-      validate(g.pid, "controllers.pid");
-      text += key("kp", g.pid.kp) + key("ki", g.pid.ki) + key("kd", g.pid.kd);
-      break;
+    case ControllerKind::classic: return validate(g.classic, "controllers.classic");
+    case ControllerKind::boundary: return validate(g.boundary, "controllers.boundary");
+    case ControllerKind::fuzzy: return validate(g.fuzzy, "controllers.fuzzy");
+    case ControllerKind::super_twisting: return validate(g.super_twisting, "controllers.super_twisting");
+    case ControllerKind::pid: return validate(g.pid, "controllers.pid");
   }
+}
+
+//! The keys of the kind's gain_fields.hpp table, in its order, which is the reader's.
+std::string controller_block(const ControllerGains& g, ControllerKind kind) {
+  validate_gains(g, kind);
+  ControllerGains values = g;  // the table reaches a member through a non-const reference
+  std::string text = "  " + std::string(to_string(kind)) + ":\n", surface;
+  for (const ControllerGainField& f : controller_gain_fields(kind))
+    if (f.in_surface) surface += (surface.empty() ? "" : ", ") + std::string(f.name) + ": " + format_number(f.value(values));
+  if (!surface.empty()) text += "    surface: {" + surface + "}\n";
+  for (const ControllerGainField& f : controller_gain_fields(kind))
+    if (!f.in_surface) text += key(f.name, f.value(values));
   return text;
 }
 

@@ -1,9 +1,11 @@
 #include "fsmc/io/scenario_yaml.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/io/text_file.hpp"
 #include "fsmc/io/yaml_reader.hpp"
 
@@ -159,74 +161,37 @@ TruthSpec read_truth(YamlSection section) {
   return t;
 }
 
-SlidingSurface read_surface(YamlSection section) {
-  SlidingSurface s{.c0 = section.number("c0", NumberRule::positive),
-                   .c1 = section.number("c1", NumberRule::positive)};
+NumberRule number_rule(GainRule rule) {
+  return rule == GainRule::positive ? NumberRule::positive : NumberRule::non_negative;
+}
+
+//! One controller's section, as its gain_fields.hpp table says: `surface: {c0, c1}` when the law
+//! has one, then its own keys.
+void read_gains(YamlSection section, ControllerKind kind, ControllerGains& gains) {
+  const auto fields = controller_gain_fields(kind);
+  if (fields.front().in_surface) {
+    YamlSection surface = section.section("surface");
+    for (const ControllerGainField& f : fields)
+      if (f.in_surface) f.value(gains) = surface.number(std::string(f.name), number_rule(f.rule));
+    surface.finish();
+  }
+  for (const ControllerGainField& f : fields)
+    if (!f.in_surface) f.value(gains) = section.number(std::string(f.name), number_rule(f.rule));
   section.finish();
-  return s;
-}
-
-ClassicSmcGains read_classic(YamlSection s) {
-  ClassicSmcGains g{.surface = read_surface(s.section("surface")),
-                    .k = s.number("k", NumberRule::non_negative),
-                    .epsilon = s.number("epsilon", NumberRule::non_negative),
-                    .disturbance_bound = s.number("disturbance_bound", NumberRule::non_negative)};
-  s.finish();
-  return g;
-}
-
-BoundaryLayerSmcGains read_boundary(YamlSection s) {
-  BoundaryLayerSmcGains g{.surface = read_surface(s.section("surface")),
-                          .k = s.number("k", NumberRule::non_negative),
-                          .epsilon = s.number("epsilon", NumberRule::non_negative),
-                          .disturbance_bound = s.number("disturbance_bound", NumberRule::non_negative),
-                          .phi = s.number("phi", NumberRule::positive)};
-  s.finish();
-  return g;
-}
-
-FuzzySmcGains read_fuzzy(YamlSection s) {
-  FuzzySmcGains g{.surface = read_surface(s.section("surface")),
-                  .k = s.number("k", NumberRule::non_negative),
-                  .input_scale = s.number("input_scale", NumberRule::positive),
-                  .output_scale = s.number("output_scale", NumberRule::non_negative),
-                  .spread_alpha = s.number("spread_alpha", NumberRule::positive)};
-  s.finish();
-  return g;
-}
-
-SuperTwistingSmcGains read_super_twisting(YamlSection s) {
-  SuperTwistingSmcGains g{.surface = read_surface(s.section("surface")),
-                          .k1 = s.number("k1", NumberRule::non_negative),
-                          .k2 = s.number("k2", NumberRule::non_negative)};
-  s.finish();
-  return g;
-}
-
-PidGains read_pid(YamlSection s) {
-  PidGains g{.kp = s.number("kp", NumberRule::non_negative),
-             .ki = s.number("ki", NumberRule::non_negative),
-             .kd = s.number("kd", NumberRule::non_negative)};
-  s.finish();
-  return g;
 }
 
 //! Reads the controllers present; with `all_required` every one must be there. Returns how many.
 int read_controllers(YamlSection section, ControllerGains& gains, bool all_required) {
   int read_count = 0;
-  auto read = [&](const char* key, auto reader, auto& target) {
+  for (const ControllerKind kind : all_controller_kinds) {
+    const std::string key(to_string(kind));
     if (all_required || section.has(key)) {
-      target = reader(section.section(key));
+      read_gains(section.section(key), kind, gains);
       ++read_count;
     } else {
       section.allow(key);
     }
-  };
-  read("classic", read_classic, gains.classic);
-  read("boundary", read_boundary, gains.boundary);
-  read("fuzzy", read_fuzzy, gains.fuzzy);
-  read("super_twisting", read_super_twisting, gains.super_twisting);
-  read("pid", read_pid, gains.pid);
+  }
   section.finish();
   return read_count;
 }

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/io/gains_yaml.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "support/input_error.hpp"
@@ -157,6 +159,45 @@ TEST(GainsYaml, RefusesGainsTheLawRejectsAndBadLists) {
               HasSubstr("listed twice"));
   EXPECT_THAT(test::input_error_of([&] { (void)gains_to_yaml(Scenario::paper().gains, {}); }),
               HasSubstr("no controller"));
+}
+
+// core/gain_fields.hpp drives the writer, the reader and the tuner; its rules must be the laws'
+// own (validate), and every row must reach the file and come back from it.
+TEST(GainsYaml, EveryRowOfTheGainTablesIsWrittenReadBackAndCheckedByItsRule) {
+  for (const ControllerKind kind : all_controller_kinds) {
+    const std::array kinds{kind};
+    const std::string prefix = "controllers." + std::string(to_string(kind)) + ".";
+    for (const ControllerGainField& f : controller_gain_fields(kind)) {
+      const std::string key = prefix + (f.in_surface ? "surface." : "") + std::string(f.name);
+      ControllerGains g = Scenario::paper().gains;
+      f.value(g) = 0.125;  // a value no other gain of the paper has
+      const std::string text = gains_to_yaml(g, kinds);
+      EXPECT_THAT(text, HasSubstr(std::string(f.name) + ": 0.125")) << key;
+      ControllerGains back = read_back(text, {});
+      EXPECT_EQ(f.value(back), 0.125) << key;
+
+      f.value(g) = -1.0;
+      EXPECT_THAT(test::input_error_of([&] { (void)gains_to_yaml(g, kinds); }), HasSubstr(key));
+      f.value(g) = 0.0;
+      if (f.rule == GainRule::positive) {
+        EXPECT_THAT(test::input_error_of([&] { (void)gains_to_yaml(g, kinds); }), HasSubstr(key));
+      } else {
+        EXPECT_NO_THROW((void)gains_to_yaml(g, kinds)) << key;
+      }
+
+      // The reader applies the same rule, and its one line names the file and the key.
+      std::string bad = text;
+      const std::string written = std::string(f.name) + ": 0.125";
+      bad.replace(bad.find(written), written.size(), std::string(f.name) + ": -1");
+      const fs::path file = write_temporary("bad-" + std::string(f.name) + ".yaml", bad);
+      ControllerGains unused;
+      const std::string message = test::input_error_of([&] { load_gains(file.string(), unused); });
+      fs::remove(file);
+      EXPECT_THAT(message, HasSubstr(file.string())) << key;
+      EXPECT_THAT(message, HasSubstr(std::string(f.name))) << key;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
 }
 
 }  // namespace

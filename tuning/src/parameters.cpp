@@ -5,8 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/gain_fields.hpp"
 #include "messages.hpp"
 
 namespace fsmc::tuning {
@@ -17,6 +20,39 @@ using detail::number;
 
 constexpr auto linear = ParameterScale::linear;
 constexpr auto log = ParameterScale::log;
+
+//! One row of a tuning table: the gain (by its name in core/gain_fields.hpp) and its box.
+struct Box {
+  std::string_view name;
+  double lower;
+  double upper;
+  ParameterScale scale;
+  double domain_max = 1e300;  //!< where the search must stop short of what the law accepts
+};
+
+//! The rows of `boxes`, each completed from the gain of that name: unit, domain (from the gain's
+//! rule) and where it lives. A name the kind has no gain of does not compile.
+template <std::size_t N>
+constexpr std::array<ParameterDefinition, N> table(std::span<const ControllerGainField> gains,
+                                                   const std::array<Box, N>& boxes) {
+  std::array<ParameterDefinition, N> rows{};
+  for (std::size_t i = 0; i < N; ++i) {
+    const ControllerGainField* gain = nullptr;
+    for (const ControllerGainField& g : gains)
+      if (g.name == boxes[i].name) gain = &g;
+    if (gain == nullptr) throw std::logic_error("a tuning box names a gain the controller does not have");
+    rows[i] = {.name = gain->name,
+               .unit = gain->unit,
+               .lower = boxes[i].lower,
+               .upper = boxes[i].upper,
+               .scale = boxes[i].scale,
+               .domain_min = 0.0,
+               .domain_min_included = gain->rule == GainRule::non_negative,
+               .domain_max = boxes[i].domain_max,
+               .field = gain->value};
+  }
+  return rows;
+}
 
 // The default boxes, for the paper's servo (b0 ~ 3007 rad/s^3/V, h = 1 ms) and gains of that
 // order; a user with another plant narrows or widens them with --param.
@@ -34,66 +70,21 @@ constexpr auto log = ParameterScale::log;
 //   ~10 V/s and k1 of ~0.1; both ends of the box break them, one by too little gain, the other by
 //   a v' that the 1 kHz loop turns into chattering.
 // - PID: kp, ki by ratio around the shipped 1500, 30000; kd linear from 0.
-constexpr std::array<ParameterDefinition, 4> classic_table{{
-    {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.classic.surface.c0; }},
-    {.name = "c1", .unit = "1/s", .lower = 10.0, .upper = 2000.0, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.classic.surface.c1; }},
-    {.name = "k", .unit = "V/(rad/s^2)", .lower = 0.0, .upper = 1.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.classic.k; }},
-    {.name = "epsilon", .unit = "V", .lower = 0.0, .upper = 1.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.classic.epsilon; }},
-}};
+constexpr Box c0_box{"c0", 1e2, 1e6, log}, c1_box{"c1", 10.0, 2000.0, log};
+constexpr Box k_box{"k", 0.0, 1.0, linear}, epsilon_box{"epsilon", 0.0, 1.0, linear};
 
-constexpr std::array<ParameterDefinition, 5> boundary_table{{
-    {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.boundary.surface.c0; }},
-    {.name = "c1", .unit = "1/s", .lower = 10.0, .upper = 2000.0, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.boundary.surface.c1; }},
-    {.name = "k", .unit = "V/(rad/s^2)", .lower = 0.0, .upper = 1.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.boundary.k; }},
-    {.name = "epsilon", .unit = "V", .lower = 0.0, .upper = 1.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.boundary.epsilon; }},
-    {.name = "phi", .unit = "rad/s^2", .lower = 0.01, .upper = 100.0, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.boundary.phi; }},
-}};
-
-constexpr std::array<ParameterDefinition, 6> fuzzy_table{{
-    {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.fuzzy.surface.c0; }},
-    {.name = "c1", .unit = "1/s", .lower = 10.0, .upper = 2000.0, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.fuzzy.surface.c1; }},
-    {.name = "k", .unit = "V/(rad/s^2)", .lower = 0.0, .upper = 1.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.fuzzy.k; }},
-    {.name = "input_scale", .unit = "1/(rad/s^2)", .lower = 0.01, .upper = 100.0, .scale = log,
-     .domain_min_included = false, .field = [](ControllerGains& g) -> double& { return g.fuzzy.input_scale; }},
-    {.name = "output_scale", .unit = "V", .lower = 0.01, .upper = 100.0, .scale = log,
-     .field = [](ControllerGains& g) -> double& { return g.fuzzy.output_scale; }},
-    // Beyond alpha ~ 600 the inner centres underflow onto 0 and the rule base refuses them.
-    {.name = "spread_alpha", .unit = "1", .lower = 1.0 / 3.0, .upper = 3.0, .scale = log,
-     .domain_min_included = false, .domain_max = 100.0,
-     .field = [](ControllerGains& g) -> double& { return g.fuzzy.spread_alpha; }},
-}};
-
-constexpr std::array<ParameterDefinition, 4> super_twisting_table{{
-    {.name = "c0", .unit = "1/s^2", .lower = 1e2, .upper = 1e6, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.super_twisting.surface.c0; }},
-    {.name = "c1", .unit = "1/s", .lower = 10.0, .upper = 2000.0, .scale = log, .domain_min_included = false,
-     .field = [](ControllerGains& g) -> double& { return g.super_twisting.surface.c1; }},
-    {.name = "k1", .unit = "V/(rad/s^2)^0.5", .lower = 3e-3, .upper = 30.0, .scale = log,
-     .field = [](ControllerGains& g) -> double& { return g.super_twisting.k1; }},
-    {.name = "k2", .unit = "V/s", .lower = 0.2, .upper = 2000.0, .scale = log,
-     .field = [](ControllerGains& g) -> double& { return g.super_twisting.k2; }},
-}};
-
-constexpr std::array<ParameterDefinition, 3> pid_table{{
-    {.name = "kp", .unit = "V/rad", .lower = 10.0, .upper = 1e5, .scale = log,
-     .field = [](ControllerGains& g) -> double& { return g.pid.kp; }},
-    {.name = "ki", .unit = "V/(rad s)", .lower = 10.0, .upper = 1e6, .scale = log,
-     .field = [](ControllerGains& g) -> double& { return g.pid.ki; }},
-    {.name = "kd", .unit = "V s/rad", .lower = 0.0, .upper = 100.0, .scale = linear,
-     .field = [](ControllerGains& g) -> double& { return g.pid.kd; }},
-}};
+constexpr auto classic_table = table(classic_gain_fields, std::array{c0_box, c1_box, k_box, epsilon_box});
+constexpr auto boundary_table =
+    table(boundary_gain_fields, std::array{c0_box, c1_box, k_box, epsilon_box, Box{"phi", 0.01, 100.0, log}});
+constexpr auto fuzzy_table = table(fuzzy_gain_fields, std::array{c0_box, c1_box, k_box, Box{"input_scale", 0.01, 100.0, log},
+                                                                 Box{"output_scale", 0.01, 100.0, log},
+                                                                 // Beyond alpha ~ 600 the inner centres underflow
+                                                                 // onto 0 and the rule base refuses them.
+                                                                 Box{"spread_alpha", 1.0 / 3.0, 3.0, log, 100.0}});
+constexpr auto super_twisting_table =
+    table(super_twisting_gain_fields, std::array{c0_box, c1_box, Box{"k1", 3e-3, 30.0, log}, Box{"k2", 0.2, 2000.0, log}});
+constexpr auto pid_table = table(pid_gain_fields, std::array{Box{"kp", 10.0, 1e5, log}, Box{"ki", 10.0, 1e6, log},
+                                                             Box{"kd", 0.0, 100.0, linear}});
 
 // Reading through the table's accessor; the accessor only forms a reference, it never writes.
 double read(const Parameter& p, const ControllerGains& gains) {

@@ -6,8 +6,8 @@
 //       ...
 // with exactly the keys of scenarios/paper.yaml's `controllers:` section, every number in the
 // shortest text that reads back to the same double (fsmc::format_number, core/format_number.hpp), so the round trip is exact.
-// Units as in the scenario: c0 1/s^2, c1 1/s, k V/(rad/s^2), epsilon V, disturbance_bound rad/s^3,
-// phi rad/s^2, input_scale 1/(rad/s^2), output_scale V, kp V/rad, ki V/(rad s), kd V s/rad.
+// The keys, their order, units and the values each accepts are the tables of core/gain_fields.hpp,
+// which the reader (scenario_yaml.hpp) follows too.
 #pragma once
 
 #include <span>

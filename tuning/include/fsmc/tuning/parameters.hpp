@@ -1,16 +1,15 @@
 // What the tuner may change, controller by controller, as tables: each row names one gain, gives
 // its default search box and scale, the domain the control law accepts, and where the value lives
-// in ControllerGains. A new controller (say super-twisting with k1, k2) is one more table in
-// parameters.cpp; nothing else in the tuner knows which controller it tunes.
+// in ControllerGains. The name, unit, domain and place come from the gain's row in
+// core/gain_fields.hpp; parameters.cpp adds the box. A new controller is one more table there;
+// nothing else in the tuner knows which controller it tunes.
 //
 // The optimiser never sees gains: it works on the free parameters only, each mapped onto [0, 1],
 //   linear: v = lower + x (upper - lower),   log: v = lower (upper / lower)^x,
 // so that every coordinate is equally long for DIRECT's boxes, CRS2's population and BOBYQA's trust
 // region, and a log-scaled gain moves by ratios. Bounds that the law's domain forbids are input
 // errors: c0 and c1 must stay > 0, which keeps s^2 + c1 s + c0 Hurwitz by construction.
-//
-// Units are those of the gains (sliding_mode.hpp, pid.hpp): c0 1/s^2, c1 1/s, k V/(rad/s^2),
-// epsilon V, phi rad/s^2, input_scale 1/(rad/s^2), output_scale V, kp V/rad, ki V/(rad s), kd V s/rad.
+
 #pragma once
 
 #include <cstddef>
