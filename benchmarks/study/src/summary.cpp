@@ -1,7 +1,5 @@
 #include "fsmc/study/summary.hpp"
 
-#include "fsmc/study/figures.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>

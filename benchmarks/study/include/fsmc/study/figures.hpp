@@ -6,35 +6,17 @@
 // Units on every axis: s, rad, mm, mm/s, V, rad/s^2.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "fsmc/core/fuzzy_diagonal.hpp"
 #include "fsmc/core/fuzzy_rule_base.hpp"
 #include "fsmc/core/kinematics.hpp"
-#include "fsmc/core/metrics.hpp"
-#include "fsmc/core/simulation.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/io/plot.hpp"
+#include "fsmc/study/controller_run.hpp"
 
 namespace fsmc::study {
-
-//! Why a run has no trace: it diverged (SimulationDiverged) at time_s on leg (0: no one leg).
-struct RunFailure {
-  double time_s = 0.0;
-  int leg = 0;
-  std::string message;
-};
-
-//! One controller's run on one scenario. A run that diverged keeps only its failure; the figures
-//! take runs that completed.
-struct ControllerRun {
-  std::string controller;  //!< "classic", "fuzzy", ...
-  Trace trace;
-  Metrics metrics;
-  std::optional<RunFailure> failure;
-};
 
 //! Paper Fig. 6: X and Y velocity of the end point, desired and actual per controller (mm/s).
 [[nodiscard]] io::Figure task_velocity_figure(const std::vector<ControllerRun>& runs);

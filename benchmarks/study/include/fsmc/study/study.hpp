@@ -25,10 +25,11 @@
 #include <string>
 #include <vector>
 
+#include "fsmc/study/controller_run.hpp"
 #include "fsmc/study/experiments.hpp"
-#include "fsmc/study/summary.hpp"
 #include "fsmc/study/figures.hpp"
 #include "fsmc/study/robustness.hpp"
+#include "fsmc/study/summary.hpp"
 #include "fsmc/tuning/pareto.hpp"
 #include "fsmc/tuning/tuner.hpp"
 

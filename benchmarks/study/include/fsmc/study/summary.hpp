@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "fsmc/core/metrics.hpp"
+#include "fsmc/study/controller_run.hpp"
 
 namespace fsmc::study {
 
@@ -29,7 +30,6 @@ struct RunSummary {
 
 [[nodiscard]] RunSummary summarise(const Metrics& metrics);
 
-struct ControllerRun;
 //! The summary of a run that completed; empty for one that diverged.
 [[nodiscard]] std::optional<RunSummary> summarise(const ControllerRun& run);
 
