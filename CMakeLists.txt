@@ -33,10 +33,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Unity build of our libraries and the command: each target's sources compiled as one or two
 # translation units. Most of our compile time is Eigen, Ceres, CLI11 and nlohmann::json headers
-# and their instantiations, paid once per file otherwise; on two cores this about halves a clean build
-# of `fuzzysmc`, which the README's first command pays on every new machine. It asks one thing of the code: helpers in anonymous namespaces of one library must
-# not share a name. The sanitizer preset builds file by file (FSMC_UNITY_BUILD=OFF), which keeps
-# every file compiling on its own includes; the test suites are always built file by file.
+# and their instantiations, paid once per file otherwise, and a clean build of `fuzzysmc` is what
+# the README's first command pays on every new machine (the README gives the times). It asks one
+# thing of the code: helpers in anonymous namespaces of one library must not share a name. The
+# sanitizer preset builds file by file (FSMC_UNITY_BUILD=OFF), which keeps every file compiling on
+# its own includes; the test suites are always built file by file.
 option(FSMC_UNITY_BUILD "Compile each library as one translation unit (faster clean builds)" ON)
 set(CMAKE_UNITY_BUILD ${FSMC_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)

@@ -1,6 +1,9 @@
 // The scenarios one tuning run is judged on. A TuningCase is a named Scenario plus, optionally,
 // measurement noise: white Gaussian noise added to the state (y, y', y'') that the controller
-// reads, never to the plant's true state (core's leg loop takes it as an argument).
+// reads, never to the plant's true state (core's leg loop takes it as an argument). It is the
+// cheaper of core's two sensor models: the other, a scenario's simulation.sensing (PositionSensing:
+// the encoder's quantised, noisy angle and an observer for y', y''), is part of the Scenario's
+// simulation options; the study judges its position_only case with it.
 //
 // robust_cases() builds a robust set from a nominal scenario:
 //   nominal          the scenario as given
@@ -51,9 +54,9 @@ struct RobustSetOptions {
   //! Factor on every disturbance component of the larger-disturbance case, >= 1.
   double disturbance_factor = 2.0;
   //! The sensors of the noisy case: ~ a 22-bit-per-turn encoder on y (1.5e-6 rad per count) and
-  //! filtered estimates of y', y''. On the paper case this triples the fuzzy SMC's chattering
-  //! (1.4 -> 4 V/s) and leaves its iae alone: noticeable, not dominating; ten times as much makes
-  //! the noise, not the gains, set the chattering of every controller.
+  //! filtered estimates of y', y''. Chosen so that on the paper case the noise raises the
+  //! chattering noticeably and leaves the iae alone: much more, and the noise, not the gains,
+  //! would set the chattering of every controller.
   MeasurementNoise noise{.position_rad = 1e-6, .velocity_rad_s = 1e-5, .acceleration_rad_s2 = 5e-3, .seed = 7};
 };
 
