@@ -108,21 +108,23 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
     out.records.push_back({.experiment = plans[i].first,
                            .input = describe(*plans[i].second),
                            .data = record(scenario, planned_input(*plans[i].second), seed + 17 * (i + 1))});
-  const IoData& held_out = out.records[2].data;
+  const IoData& held_out = out.records[index_of(Experiment::validation)].data;
   out.formula_validation_fit_percent = fit_percent_on(out.formula, held_out);
 
   IdentificationOptions options;  // the automatic start: no initial plant
-  for (std::size_t i = 0; i < 2; ++i) {
-    PlantFit fit{.experiment = out.records[i].experiment, .result = identify_third_order(out.records[i].data, options)};
+  for (Experiment fitted : {Experiment::step, Experiment::prbs}) {
+    const ExperimentRecord& rec = out.records[index_of(fitted)];
+    PlantFit fit{.experiment = rec.experiment, .result = identify_third_order(rec.data, options)};
     if (fit.result.converged()) fit.validation_fit_percent = fit_percent_on(fit.result.plant, held_out);
     out.fits.push_back(std::move(fit));
   }
-  const PlantFit& from_prbs = out.fits[1];
+  const PlantFit& from_prbs = out.fits[index_of(Experiment::prbs)];
+  const PlantFit& from_step = out.fits[index_of(Experiment::step)];
   if (from_prbs.result.converged()) {
     out.model = from_prbs.result.plant;
     out.model_source = "PRBS fit (automatic start)";
-  } else if (out.fits[0].result.converged()) {
-    out.model = out.fits[0].result.plant;
+  } else if (from_step.result.converged()) {
+    out.model = from_step.result.plant;
     out.model_source = "step fit: the PRBS fit did not converge (" + from_prbs.result.message + ")";
   } else {
     throw SolverFailed("identification on the truth: neither the step nor the PRBS fit converged (" +

@@ -12,8 +12,10 @@
 // of each plant on the validation record says which one reproduces the robot.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fsmc/core/io_data.hpp"
@@ -22,8 +24,13 @@
 
 namespace fsmc::study {
 
-enum class Experiment { step, prbs, validation };
+//! The experiments, in the order of PlantIdentification::records (fits: step and prbs).
+enum class Experiment : std::size_t { step, prbs, validation };
+//! "step", "prbs", "validation": the keys results.json gives the records and fits.
 [[nodiscard]] std::string_view to_string(Experiment experiment) noexcept;
+[[nodiscard]] constexpr std::size_t index_of(Experiment experiment) noexcept {
+  return static_cast<std::size_t>(experiment);
+}
 
 struct ExperimentRecord {
   Experiment experiment = Experiment::step;
@@ -42,8 +49,8 @@ struct PlantIdentification {
   std::string legs_held;       //!< how the other legs were held, in words
   double encoder_quantum_rad = 0.0;
   double encoder_noise_rad = 0.0;
-  std::vector<ExperimentRecord> records;  //!< step, prbs, validation
-  std::vector<PlantFit> fits;             //!< step, prbs (each converged, or said why not)
+  std::vector<ExperimentRecord> records;  //!< step, prbs, validation: records[index_of(e)] is e's
+  std::vector<PlantFit> fits;             //!< step, prbs, likewise (each converged, or said why not)
   ThirdOrderPlant formula;                //!< reduced_plant(scenario.motor)
   double formula_validation_fit_percent = 0.0;
   ThirdOrderPlant model;                  //!< what the controllers use
