@@ -49,6 +49,23 @@ TEST(Objective, GivenReferencesReplaceTheStartingGainsOwn) {
       HasSubstr("the chatter reference must be finite and > 0"));
 }
 
+TEST(ReferenceMeasures, AreTheReferencesAnObjectiveTakesFromTheGainsOnItsFirstCase) {
+  const auto cases = test::short_case();
+  const ControllerGains& start = cases[0].scenario.gains;
+  const Objective own(ControllerKind::classic, cases, start, {.measure = ErrorMeasure::itae});
+  // Given references are ignored: the measures are the gains' own.
+  const ReferenceMeasures m = reference_measures(ControllerKind::classic, cases[0], start,
+                                                 {.measure = ErrorMeasure::itae, .error_reference = 1.0});
+  EXPECT_EQ(m.error, own.error_reference());
+  EXPECT_EQ(m.chattering, own.chatter_reference());
+  EXPECT_GT(m.error, 0.0);
+  EXPECT_GT(m.chattering, 0.0);
+  // The measure chosen is the one measured.
+  const ReferenceMeasures iae = reference_measures(ControllerKind::classic, cases[0], start);
+  EXPECT_NE(iae.error, m.error);
+  EXPECT_EQ(iae.chattering, m.chattering);
+}
+
 TEST(Objective, MeasuresWhatCoreReportsForTheSameGains) {
   const auto cases = test::short_case();
   const Scenario& s = cases[0].scenario;

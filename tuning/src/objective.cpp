@@ -367,4 +367,14 @@ Evaluation Objective::evaluate(const ControllerGains& gains) {
   return ev;
 }
 
+ReferenceMeasures reference_measures(ControllerKind kind, const TuningCase& tuning_case, const ControllerGains& gains,
+                                     ObjectiveOptions options) {
+  // The Objective's own measuring, on this case alone, so that the numbers are those its
+  // constructor takes to the bit.
+  options.error_reference.reset();
+  options.chatter_reference.reset();
+  const Objective one(kind, {tuning_case}, gains, options);
+  return {.error = one.error_reference(), .chattering = one.chatter_reference()};
+}
+
 }  // namespace fsmc::tuning

@@ -48,14 +48,17 @@ tuning::TuningOptions tuning_options(const StudyOptions& options, const Yardstic
   return t;
 }
 
-//! E_ref, C_ref of the paper's own design (fuzzy SMC, hand-picked gains) on the nominal case.
+//! E_ref, C_ref of the paper's own design (fuzzy SMC, hand-picked gains) on the nominal case,
+//! with the objective's default weights.
 Yardstick yardstick_of(const tuning::TuningCase& nominal) {
-  const tuning::Objective paper_design(ControllerKind::fuzzy, {nominal}, nominal.scenario.gains);
+  const tuning::ObjectiveOptions objective;
+  const tuning::ReferenceMeasures paper_design =
+      tuning::reference_measures(ControllerKind::fuzzy, nominal, nominal.scenario.gains, objective);
   return {.controller = "fuzzy, hand-picked gains",
-          .error = paper_design.error_reference(),
-          .chattering = paper_design.chatter_reference(),
-          .chatter_weight = paper_design.options().chatter_weight,
-          .saturation_weight = paper_design.options().saturation_weight};
+          .error = paper_design.error,
+          .chattering = paper_design.chattering,
+          .chatter_weight = objective.chatter_weight,
+          .saturation_weight = objective.saturation_weight};
 }
 
 //! The tuner's world: the identified model as a reduced truth (the controllers' model too), with

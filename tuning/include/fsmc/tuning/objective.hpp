@@ -179,4 +179,16 @@ private:
   std::vector<ErrorMetrics> task_metrics_;
 };
 
+//! E and C of one set of gains on one case, as the objective measures them.
+struct ReferenceMeasures {
+  double error = 0.0;       //!< E, the measure's units
+  double chattering = 0.0;  //!< C, V/s
+};
+
+//! What an Objective on `tuning_case` first takes as E_ref, C_ref from `gains` (options' measure
+//! and space; its given references ignored): a yardstick for several tunings to share. Throws
+//! InputError as the Objective's constructor does.
+[[nodiscard]] ReferenceMeasures reference_measures(ControllerKind kind, const TuningCase& tuning_case,
+                                                   const ControllerGains& gains, ObjectiveOptions options = {});
+
 }  // namespace fsmc::tuning
