@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -28,22 +29,29 @@ struct BenchmarkArguments {
   bool quiet = false;
 };
 
+//! <dir>/<controller>.yaml of every controller of the study that has one, the scenario's gains
+//! updated from it, read here, before the study, at once. Each must hold its controller's gains
+//! (the study would label the scenario's gains "file" otherwise).
+std::map<std::string, study::GivenGains> gains_files_in(const std::filesystem::path& dir, const Scenario& scenario) {
+  std::map<std::string, study::GivenGains> given;
+  for (const auto& [kind, name] : study::study_controllers()) {
+    const std::filesystem::path file = dir / (name + ".yaml");
+    if (!std::filesystem::exists(file)) continue;
+    study::GivenGains read{.gains = scenario.gains, .source = "file " + file.string()};
+    io::load_gains(file.string(), read.gains, kind);
+    given.emplace(name, std::move(read));
+  }
+  return given;
+}
+
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
   check_run_size(scenario, args.scenario, 1);  // per run; the nominal runs' traces are written
-  // <dir>/<controller>.yaml must hold that controller (the study would label the scenario's
-  // gains "file" otherwise); checked here, before the study, at once.
-  if (!args.gains_dir.empty())
-    for (ControllerKind kind : all_controller_kinds) {
-      const std::filesystem::path file = std::filesystem::path(args.gains_dir) / (std::string(to_string(kind)) + ".yaml");
-      ControllerGains unused = scenario.gains;
-      if (std::filesystem::exists(file)) io::load_gains(file.string(), unused, kind);
-    }
+  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
+  if (!args.gains_dir.empty()) options.given_gains = gains_files_in(args.gains_dir, scenario);
   // Checked and locked before the study, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
   io::OutputFolder output(args.out, inputs);
-  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
-  if (!args.gains_dir.empty()) options.gains_dir = args.gains_dir;
   const auto started = std::chrono::steady_clock::now();
   if (!args.quiet)
     options.progress = [started](const std::string& line) {

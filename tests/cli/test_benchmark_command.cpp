@@ -89,6 +89,15 @@ TEST(BenchmarkCommand, AGainsDirFileMustHoldItsControllerAndIsCheckedAtOnce) {
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, ::testing::HasSubstr("classic.yaml:2: controllers: holds no gains for the classic controller"));
   EXPECT_FALSE(fs::exists(folder / "study"));
+  // fuzzy_paper.yaml is the fuzzy law's file too: it must hold fuzzy gains.
+  fs::remove(folder / "gains" / "classic.yaml");
+  std::ofstream(folder / "gains" / "fuzzy_paper.yaml") << "controllers:\n  pid: {kp: 1, ki: 0, kd: 0}\n";
+  const auto paper = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + (folder / "gains").string() +
+                                        " --out " + (folder / "study").string());
+  EXPECT_EQ(paper.exit_code, 2);
+  EXPECT_EQ(test::line_count(paper.err), 1u) << paper.err;
+  EXPECT_THAT(paper.err, ::testing::HasSubstr("fuzzy_paper.yaml:2: controllers: holds no gains for the fuzzy controller"));
+  EXPECT_FALSE(fs::exists(folder / "study"));
 }
 
 TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) {

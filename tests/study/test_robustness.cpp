@@ -30,6 +30,12 @@ TEST(RobustnessCases, PlantCasesChangeTheTruthAndModelCasesOnlyTheModel) {
   EXPECT_THAT(names, ::testing::ElementsAre("nominal", "inertia_x0.5", "inertia_x2", "friction_x3", "amplifier_+20",
                                             "amplifier_-20", "delay_1", "voltage_limit", "actuator_limit", "period_2ms",
                                             "position_only", "disturbance_x2", "model_+20", "model_-20"));
+  // One case per JudgingCase, at its index, named as to_string names it.
+  ASSERT_EQ(cases.size(), all_judging_cases.size());
+  for (JudgingCase id : all_judging_cases) {
+    EXPECT_TRUE(cases[index_of(id)].judging == id) << to_string(id);
+    EXPECT_EQ(cases[index_of(id)].name, to_string(id));
+  }
   for (const auto& c : cases) {
     EXPECT_NO_THROW(validate(c.scenario)) << c.name;
     EXPECT_EQ(c.scenario.truth.kind, TruthKind::mechanism) << c.name;
@@ -55,7 +61,12 @@ TEST(RobustnessCases, PlantCasesChangeTheTruthAndModelCasesOnlyTheModel) {
   Scenario geared = paper;
   geared.motor.gear_ratio = 80.0;
   const auto sensed = robustness_cases(geared, model);
-  EXPECT_NEAR(sensed[10].scenario.simulation.sensing->quantisation_rad, 2.0 * 3.141592653589793 / 131072.0 / 80.0, 1e-15);
+  const Scenario& position_only = sensed[index_of(JudgingCase::position_only)].scenario;
+  EXPECT_NEAR(position_only.simulation.sensing->quantisation_rad, 2.0 * 3.141592653589793 / 131072.0 / 80.0, 1e-15);
+  // Its noise seed is an option, fixed by default.
+  EXPECT_EQ(position_only.simulation.sensing->seed, RobustnessOptions{}.sensing_seed);
+  const auto reseeded = robustness_cases(paper, model, {.sensing_seed = 5});
+  EXPECT_EQ(reseeded[index_of(JudgingCase::position_only)].scenario.simulation.sensing->seed, 5u);
   // The model cases change the model only: the truth is the nominal one.
   EXPECT_DOUBLE_EQ(by_name("model_+20").model().b0, 0.8 * model.b0);
   EXPECT_EQ(by_name("model_+20").truth_motors()[0].j_motor, motor.j_motor);
@@ -84,6 +95,7 @@ TEST(MonteCarloCases, DrawEveryLegInItsRangeReproducibly) {
     legs_differ = legs_differ || motors[0].j_motor != motors[1].j_motor;
     EXPECT_NO_THROW(validate(a[i].scenario));
     EXPECT_EQ(a[i].family, CaseFamily::monte_carlo);
+    EXPECT_FALSE(a[i].judging) << "a drawn truth is no judging case";
   }
   EXPECT_TRUE(legs_differ) << "each leg is drawn on its own";
   EXPECT_NE(a[0].scenario.truth_motors()[0].j_motor, c[0].scenario.truth_motors()[0].j_motor);

@@ -1,8 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "fsmc/study/summary.hpp"
 #include "fsmc/study/verdict.hpp"
@@ -32,19 +34,23 @@ ControllerRun run_with(const std::string& controller, double max_error, double c
 }
 
 //! The judging cases the claims read, in this order.
-const std::vector<std::string> case_names = {"nominal",      "inertia_x0.5", "inertia_x2",    "friction_x3",
-                                             "amplifier_+20", "amplifier_-20", "disturbance_x2", "position_only",
-                                             "model_+20",    "model_-20"};
+const std::vector<JudgingCase> read_cases = {
+    JudgingCase::nominal,        JudgingCase::inertia_half,  JudgingCase::inertia_double, JudgingCase::friction_x3,
+    JudgingCase::amplifier_up,   JudgingCase::amplifier_down, JudgingCase::disturbance_x2, JudgingCase::position_only,
+    JudgingCase::model_up,       JudgingCase::model_down};
 
-//! Classic, fuzzy and fuzzy_paper on the cases the claims read; `fuzzy_error[case]` and the same
-//! for classic (fuzzy_paper runs as fuzzy does).
+//! Classic, fuzzy and fuzzy_paper on every judging case; on the cases the claims read,
+//! `fuzzy_error[i]` is the max |e| on read_cases[i] and the same for classic (fuzzy_paper runs as
+//! fuzzy does); the other cases run as nominal.
 StudyResult study_with(const std::vector<double>& classic_error, const std::vector<double>& fuzzy_error) {
   StudyResult r;
   r.model = r.scenario.plant;
-  for (const std::string& name : case_names) r.cases.push_back({.name = name});
   ControllerStudy classic{.kind = ControllerKind::classic, .name = "classic"};
   ControllerStudy fuzzy{.kind = ControllerKind::fuzzy, .name = "fuzzy"};
-  for (std::size_t k = 0; k < r.cases.size(); ++k) {
+  for (JudgingCase c : all_judging_cases) {
+    r.cases.push_back({.name = std::string(to_string(c)), .judging = c});
+    const auto read = std::find(read_cases.begin(), read_cases.end(), c);
+    const std::size_t k = read == read_cases.end() ? 0 : static_cast<std::size_t>(read - read_cases.begin());
     classic.runs.push_back(run_with("classic", classic_error[k], 1000.0));
     fuzzy.runs.push_back(run_with("fuzzy", fuzzy_error[k], k == 0 ? 50.0 : 300.0));
   }
@@ -90,8 +96,9 @@ TEST(CheckClaims, EachClaimIsTheRatioItsMeasureNamesAgainstItsThreshold) {
 
 TEST(CheckClaims, ARunThatDivergedFailsItsClaimAndAReferenceThatDivergedLeavesItUnjudged) {
   StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
-  r.controllers[1].runs[2].failure = RunFailure{.time_s = 2.0, .leg = 1, .message = "lost"};  // fuzzy, inertia_x2
-  r.controllers[0].runs[0].failure = RunFailure{.time_s = 1.0, .leg = 0, .message = "lost"};  // classic, nominal
+  const RunFailure lost{.time_s = 2.0, .leg = 1, .message = "lost"};
+  r.controllers[1].runs[index_of(JudgingCase::inertia_double)].failure = lost;  // fuzzy
+  r.controllers[0].runs[index_of(JudgingCase::nominal)].failure = lost;         // classic
   const std::vector<ClaimCheck> claims = check_claims(r);
   ASSERT_EQ(claims.size(), 4u);
   EXPECT_TRUE(std::isnan(claims[0].fuzzy_ratio));  // smooth is measured against classic's nominal run
@@ -103,14 +110,21 @@ TEST(CheckClaims, ARunThatDivergedFailsItsClaimAndAReferenceThatDivergedLeavesIt
 }
 
 TEST(CheckClaims, AMissingCaseOrControllerFailsLoudlyInsteadOfFallingBackToNominal) {
-  for (const std::string& missing : case_names) {
+  // A case left out moves every later one off its index: the first case out of place is named.
+  for (JudgingCase missing : all_judging_cases) {
     StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
-    std::size_t index = 0;
-    while (r.cases[index].name != missing) ++index;
-    r.cases.erase(r.cases.begin() + static_cast<std::ptrdiff_t>(index));
-    for (ControllerStudy& c : r.controllers) c.runs.erase(c.runs.begin() + static_cast<std::ptrdiff_t>(index));
-    EXPECT_THAT([&] { (void)check_claims(r); }, ::testing::ThrowsMessage<std::logic_error>(HasSubstr("'" + missing + "'")))
-        << missing;
+    const auto index = static_cast<std::ptrdiff_t>(index_of(missing));
+    r.cases.erase(r.cases.begin() + index);
+    for (ControllerStudy& c : r.controllers) c.runs.erase(c.runs.begin() + index);
+    const std::string name(to_string(missing));
+    EXPECT_THAT([&] { (void)check_claims(r); }, ::testing::ThrowsMessage<std::logic_error>(HasSubstr("'" + name + "'")))
+        << name;
+  }
+  {
+    // Two cases swapped: each is found by what it is, never by where a name happens to be.
+    StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
+    std::swap(r.cases[index_of(JudgingCase::delay_1)], r.cases[index_of(JudgingCase::position_only)]);
+    EXPECT_THAT([&] { (void)check_claims(r); }, ::testing::ThrowsMessage<std::logic_error>(HasSubstr("'delay_1'")));
   }
   StudyResult r = study_with(std::vector<double>(10, 1e-4), std::vector<double>(10, 1e-3));
   r.controllers.pop_back();

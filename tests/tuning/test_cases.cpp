@@ -23,6 +23,11 @@ TEST(RobustCases, AreTheNominalTheTwoModelCornersTheLargerDisturbanceAndTheNoise
   const Scenario nominal = Scenario::paper();
   const auto cases = robust_cases(nominal);
   EXPECT_THAT(names(cases), ElementsAre("nominal", "model_high", "model_low", "disturbance_x2", "noise"));
+  // RobustCase indexes the set: what a caller finds at index_of(c) is case c.
+  ASSERT_EQ(cases.size(), all_robust_cases.size());
+  EXPECT_TRUE(cases[index_of(RobustCase::noise)].noise.active());
+  EXPECT_EQ(cases[index_of(RobustCase::disturbance)].scenario.disturbance.bound(), 2.0 * nominal.disturbance.bound());
+  EXPECT_EQ(cases[index_of(RobustCase::model_low)].scenario.model().b0, nominal.plant.b0 * 1.2);
   for (const TuningCase& c : cases) {
     // Only what the case is about differs: the simulated plant and the gains stay nominal.
     EXPECT_EQ(c.scenario.plant.b0, nominal.plant.b0) << c.name;

@@ -1,8 +1,10 @@
 #include "fsmc/study/robustness.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "fsmc/tuning/cases.hpp"
 #include "printed.hpp"
@@ -31,9 +33,24 @@ void scale_masses(MechanismParameters& m, double factor) {
   m.end_effector_mass_kg *= factor;
 }
 
-StudyCase plant_case(const Scenario& base, std::string name, std::string description) {
-  return {.name = std::move(name), .description = std::move(description), .family = CaseFamily::plant, .scenario = base};
+StudyCase judging_case(JudgingCase id, CaseFamily family, const Scenario& base, std::string description) {
+  return {.name = std::string(to_string(id)),
+          .description = std::move(description),
+          .family = family,
+          .scenario = base,
+          .judging = id};
 }
+
+StudyCase plant_case(JudgingCase id, const Scenario& base, std::string description) {
+  return judging_case(id, CaseFamily::plant, base, std::move(description));
+}
+
+constexpr bool in_enum_order() {
+  for (std::size_t i = 0; i < all_judging_cases.size(); ++i)
+    if (index_of(all_judging_cases[i]) != i) return false;
+  return index_of(JudgingCase::model_down) + 1 == all_judging_cases.size();
+}
+static_assert(in_enum_order(), "all_judging_cases lists every JudgingCase once, in its order");
 
 }  // namespace
 
@@ -45,6 +62,26 @@ Disturbance another_realisation(const Disturbance& d, std::uint64_t seed, double
     if (auto* sine = std::get_if<SinusoidDisturbance>(&c)) sine->phase_rad += phase_rad;
   }
   return Disturbance(std::move(components));
+}
+
+std::string_view to_string(JudgingCase c) noexcept {
+  switch (c) {
+    case JudgingCase::nominal: return "nominal";
+    case JudgingCase::inertia_half: return "inertia_x0.5";
+    case JudgingCase::inertia_double: return "inertia_x2";
+    case JudgingCase::friction_x3: return "friction_x3";
+    case JudgingCase::amplifier_up: return "amplifier_+20";
+    case JudgingCase::amplifier_down: return "amplifier_-20";
+    case JudgingCase::delay_1: return "delay_1";
+    case JudgingCase::voltage_limit: return "voltage_limit";
+    case JudgingCase::actuator_limit: return "actuator_limit";
+    case JudgingCase::period_2ms: return "period_2ms";
+    case JudgingCase::position_only: return "position_only";
+    case JudgingCase::disturbance_x2: return "disturbance_x2";
+    case JudgingCase::model_up: return "model_+20";
+    case JudgingCase::model_down: return "model_-20";
+  }
+  return "unknown";
 }
 
 std::string_view to_string(CaseFamily family) noexcept {
@@ -72,73 +109,67 @@ std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrde
   Scenario base = nominal;
   base.controller_model = model;
   std::vector<StudyCase> cases;
-  cases.push_back({.name = "nominal",
-                   .description = "the " + std::string(to_string(base.truth.kind)) +
-                                  " truth as the scenario gives it; the controllers on the identified model",
-                   .family = CaseFamily::nominal,
-                   .scenario = base});
-  for (double factor : {0.5, 2.0}) {
-    StudyCase c = plant_case(base, "inertia_x" + printed(factor, "%g"),
-                             "every moving inertia (rotors, loads, links, payload) x " + printed(factor, "%g"));
+  cases.push_back(judging_case(JudgingCase::nominal, CaseFamily::nominal, base,
+                               "the " + std::string(to_string(base.truth.kind)) +
+                                   " truth as the scenario gives it; the controllers on the identified model"));
+  for (const auto& [id, factor] : {std::pair{JudgingCase::inertia_half, 0.5}, std::pair{JudgingCase::inertia_double, 2.0}}) {
+    StudyCase c = plant_case(id, base, "every moving inertia (rotors, loads, links, payload) x " + printed(factor, "%g"));
     scale_inertia(c.scenario, factor);
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "friction_x3", "viscous and Coulomb friction x 3");
+    StudyCase c = plant_case(JudgingCase::friction_x3, base, "viscous and Coulomb friction x 3");
     scale_friction(c.scenario, 3.0);
     cases.push_back(std::move(c));
   }
-  for (double change : {0.2, -0.2}) {
-    StudyCase c = plant_case(base, std::string("amplifier_") + (change > 0 ? "+" : "-") + "20",
-                             "the power amplifier's gain Ka x " + printed(1.0 + change, "%g"));
+  for (const auto& [id, change] : {std::pair{JudgingCase::amplifier_up, 0.2}, std::pair{JudgingCase::amplifier_down, -0.2}}) {
+    StudyCase c = plant_case(id, base, "the power amplifier's gain Ka x " + printed(1.0 + change, "%g"));
     std::array<ServoMotorParameters, 3> motors = c.scenario.truth_motors();
     for (ServoMotorParameters& m : motors) m.k_a *= 1.0 + change;
     c.scenario.truth.motors = motors;
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "delay_1", "one more sample between computing a command and applying it");
+    StudyCase c = plant_case(JudgingCase::delay_1, base, "one more sample between computing a command and applying it");
     c.scenario.simulation.delay_samples += 1;
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "voltage_limit",
+    StudyCase c = plant_case(JudgingCase::voltage_limit, base,
                              "the amplifier's output limited to " + printed(options.voltage_limit_v, "%g") + " V");
     for (MotorExtras& e : c.scenario.truth.extras) e.voltage_limit_v = options.voltage_limit_v;
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "actuator_limit", "|u| <= " + printed(options.actuator_limit_v, "%g") + " V");
+    StudyCase c = plant_case(JudgingCase::actuator_limit, base, "|u| <= " + printed(options.actuator_limit_v, "%g") + " V");
     c.scenario.simulation.u_max_v = options.actuator_limit_v;
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "period_2ms", "control period 2 ms");
+    StudyCase c = plant_case(JudgingCase::period_2ms, base, "control period 2 ms");
     c.scenario.simulation.sample_time_s = 2.0 * base.simulation.sample_time_s;
     c.description = "control period " + printed(1e3 * c.scenario.simulation.sample_time_s, "%g") + " ms";
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "position_only",
+    StudyCase c = plant_case(JudgingCase::position_only, base,
                              "the encoder's angle only (" + printed(base.encoder_quantum_rad(), "%.2g") +
                                  " rad quantum, " + printed(base.truth.encoder_noise_rad, "%.2g") +
                                  " rad noise); an observer on the controllers' model estimates y', y''");
     c.scenario.simulation.sensing = PositionSensing{.quantisation_rad = base.encoder_quantum_rad(),
                                                     .noise_rad = base.truth.encoder_noise_rad,
-                                                    .seed = 11};
+                                                    .seed = options.sensing_seed};
     cases.push_back(std::move(c));
   }
   {
-    StudyCase c = plant_case(base, "disturbance_x2", "every disturbance component doubled");
+    StudyCase c = plant_case(JudgingCase::disturbance_x2, base, "every disturbance component doubled");
     c.scenario.disturbance = tuning::scaled_disturbance(base.disturbance, 2.0);
     cases.push_back(std::move(c));
   }
-  for (double error : {0.2, -0.2}) {
-    StudyCase c{.name = std::string("model_") + (error > 0 ? "+" : "-") + "20",
-                .description = "the truth unchanged, the controllers' model off: a_i x " + printed(1.0 + error, "%g") +
-                               ", b0 x " + printed(1.0 - error, "%g"),
-                .family = CaseFamily::model,
-                .scenario = base};
+  for (const auto& [id, error] : {std::pair{JudgingCase::model_up, 0.2}, std::pair{JudgingCase::model_down, -0.2}}) {
+    StudyCase c = judging_case(id, CaseFamily::model, base,
+                               "the truth unchanged, the controllers' model off: a_i x " + printed(1.0 + error, "%g") +
+                                   ", b0 x " + printed(1.0 - error, "%g"));
     c.scenario.controller_model = tuning::perturbed_model(model, error);
     cases.push_back(std::move(c));
   }

@@ -1,5 +1,6 @@
 #include "fsmc/study/study.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -14,7 +15,6 @@
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
-#include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/tuning/objective.hpp"
 
 namespace fsmc::study {
@@ -64,9 +64,14 @@ Yardstick yardstick_of(const tuning::TuningCase& nominal) {
 //! The tuner's world: the identified model as a reduced truth (the controllers' model too), with
 //! a disturbance of the same kind as the scenario's but another realisation (its random part
 //! reseeded, its step at another time, its sinusoid at another phase), a robust set of its own
-//! magnitudes (1.5 x d, not the judges' 2 x) and its own noise seed.
+//! magnitudes (1.5 x d, not the judges' 2 x) and its own sensors: tuning's robust set, whose
+//! noisy case adds MeasurementNoise to the state (not the judges' encoder and observer). Both
+//! seeds derive from the study's `seed`: the disturbance's random part 0x7E57 + seed, the
+//! noise 1000 + seed (tuning::MeasurementNoise::seed).
 std::vector<tuning::TuningCase> tuning_set_of(const Scenario& scenario, const ThirdOrderPlant& model,
                                               std::uint64_t seed) {
+  const std::uint64_t disturbance_seed = 0x7E57ULL + seed;
+  const std::uint64_t noise_seed = 1000 + seed;
   Scenario s = scenario;
   s.truth = TruthSpec{};
   s.plant = model;
@@ -74,22 +79,26 @@ std::vector<tuning::TuningCase> tuning_set_of(const Scenario& scenario, const Th
   s.simulation.sensing.reset();
   double step_time = 1.0;
   for (const Disturbance::Step& step : scenario.disturbance.steps()) step_time = step.time_s;
-  s.disturbance = another_realisation(scenario.disturbance, 0x7E57ULL + seed, step_time + 0.75, std::numbers::pi / 3.0);
+  s.disturbance = another_realisation(scenario.disturbance, disturbance_seed, step_time + 0.75, std::numbers::pi / 3.0);
   tuning::RobustSetOptions robust;
   robust.disturbance_factor = 1.5;
-  robust.noise.seed = 1000 + seed;
+  robust.noise.seed = noise_seed;
   std::vector<tuning::TuningCase> set = tuning::robust_cases(s, robust);
   for (tuning::TuningCase& c : set) c.name = "tuning_" + c.name;
   return set;
 }
 
-std::string tuning_case_description(const tuning::TuningCase& c) {
+std::string tuning_case_description(tuning::RobustCase c) {
   const std::string base = "identified model as a reduced plant, another disturbance realisation";
-  if (c.name == "tuning_nominal") return base;
-  if (c.name == "tuning_model_high") return base + "; the controllers' model +20 % off it";
-  if (c.name == "tuning_model_low") return base + "; the controllers' model -20 % off it";
-  if (c.name == "tuning_disturbance_x2") return base + ", every component x 1.5";
-  if (c.name == "tuning_noise") return base + "; noisy sensors (own seed)";
+  switch (c) {
+    case tuning::RobustCase::nominal: return base;
+    case tuning::RobustCase::model_high: return base + "; the controllers' model +20 % off it";
+    case tuning::RobustCase::model_low: return base + "; the controllers' model -20 % off it";
+    // What the name lookup this replaces gave it: it asked for "tuning_disturbance_x2", and the
+    // case is "tuning_disturbance_x1.5".
+    case tuning::RobustCase::disturbance: return base;
+    case tuning::RobustCase::noise: return base + "; noisy sensors (own seed)";
+  }
   return base;
 }
 
@@ -189,14 +198,21 @@ const ControllerStudy& controller_named(const StudyResult& result, std::string_v
   throw std::logic_error("the study has no controller '" + std::string(name) + "'");
 }
 
-std::size_t case_named(const StudyResult& result, std::string_view name) {
-  for (std::size_t i = 0; i < result.cases.size(); ++i)
-    if (result.cases[i].name == name) return i;
-  throw std::logic_error("the study has no case '" + std::string(name) + "'");
+std::size_t case_index(const StudyResult& result, JudgingCase c) {
+  const std::size_t i = index_of(c);
+  if (i >= result.cases.size() || result.cases[i].judging != c)
+    throw std::logic_error("the study has no case '" + std::string(to_string(c)) + "' at its index " + std::to_string(i));
+  return i;
 }
 
 StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  if (options.given_gains) {
+    const auto controllers = study_controllers();
+    for (const auto& given : *options.given_gains)
+      if (std::none_of(controllers.begin(), controllers.end(), [&](const auto& c) { return c.second == given.first; }))
+        throw std::logic_error("run_study: gains given for '" + given.first + "', which is no controller of the study");
+  }
   const StudyBudget budget = budget_of(options);
   StudyResult result;
   result.scenario = scenario;
@@ -209,24 +225,22 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   result.model = result.identification.model;
 
   const std::vector<tuning::TuningCase> tuning_set = tuning_set_of(scenario, result.model, options.seed);
-  for (const tuning::TuningCase& c : tuning_set) result.tuning_cases.emplace_back(c.name, tuning_case_description(c));
+  for (tuning::RobustCase c : tuning::all_robust_cases)
+    result.tuning_cases.emplace_back(tuning_set.at(tuning::index_of(c)).name, tuning_case_description(c));
   result.cases = robustness_cases(scenario, result.model);
   const std::size_t truths = options.monte_carlo_truths > 0 ? static_cast<std::size_t>(options.monte_carlo_truths)
                                                             : (options.quick ? 8 : 50);
   result.monte_carlo_cases = monte_carlo_cases(scenario, result.model, truths, options.seed, result.monte_carlo_ranges);
-  if (!options.gains_dir) result.yardstick = yardstick_of(tuning_set.front());
+  if (!options.given_gains) result.yardstick = yardstick_of(tuning_set.at(tuning::index_of(tuning::RobustCase::nominal)));
   result.paper_fuzzy_reach_v = scenario.disturbance.bound() / result.model.b0 + scenario.gains.classic.epsilon;
 
-  // Every gains file is read before anything runs, so that a bad one fails the study at once.
   for (const auto& [kind, name] : study_controllers()) {
     ControllerStudy study{.kind = kind, .name = name, .gains_source = "hand-picked (scenario)", .gains = scenario.gains};
-    if (options.gains_dir) {
-      const std::filesystem::path file = *options.gains_dir / (name + ".yaml");
-      if (std::filesystem::exists(file)) {
-        io::load_gains(file.string(), study.gains);
-        study.gains_source = "file " + file.string();
+    if (options.given_gains)
+      if (const auto found = options.given_gains->find(name); found != options.given_gains->end()) {
+        study.gains = found->second.gains;
+        study.gains_source = found->second.source;
       }
-    }
     result.controllers.push_back(std::move(study));
   }
 
@@ -243,7 +257,7 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   std::vector<const ReferenceTable*> case_references, monte_carlo_references;
   for (const StudyCase& c : result.cases) case_references.push_back(&references_of(c));
   for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(&references_of(c));
-  const std::size_t doubled = case_named(result, "disturbance_x2");
+  const std::size_t doubled = case_index(result, JudgingCase::disturbance_x2);
 
   // One queue for the whole study: each controller's tuning is a job (its objective on one
   // thread: the controllers, not the legs, share the cores, which keeps both cores busy through
@@ -323,7 +337,7 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     queue_runs(i);  // this controller's slots only: no other job touches them
   };
   for (std::size_t i = 0; i < result.controllers.size(); ++i) {
-    if (options.gains_dir)
+    if (options.given_gains)
       queue_runs(i);
     else
       queue.add([&tune, i] { tune(i); });

@@ -128,7 +128,9 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
   const ControllerStudy* classic = &classic_study;
   const std::vector<MonteCarloSpread> spreads = monte_carlo_spreads(r);
   const MatchedComparison matched = matched_comparison(r);
-  const std::size_t nominal = case_named(r, "nominal");
+  // Every case the claims read is where its index says, or the study is a defect.
+  for (JudgingCase c : all_judging_cases) (void)case_index(r, c);
+  const std::size_t nominal = case_index(r, JudgingCase::nominal);
   const RunSummary fuzzy_nominal = summary_of(*fuzzy, nominal);
   const RunSummary classic_nominal = summary_of(*classic, nominal);
 
@@ -137,7 +139,7 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
                     .threshold = 0.1};
   rate(r, smooth, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).chattering, classic_nominal.chattering); });
   {
-    const std::size_t sensed = case_named(r, "position_only");
+    const std::size_t sensed = case_index(r, JudgingCase::position_only);
     std::ostringstream f;
     f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(fuzzy_nominal.chattering) << " V/s against classic SMC's "
       << num(classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
@@ -171,7 +173,7 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
     superposed.finding = f.str();
   }
 
-  const std::size_t doubled = case_named(r, "disturbance_x2");
+  const std::size_t doubled = case_index(r, JudgingCase::disturbance_x2);
   ClaimCheck rejection{.claim = "the anti-interference ability of the system is strong",
                        .measure = "max |e| with every disturbance component doubled relative to nominal (a loop whose "
                                   "error is proportional to d gives 2, one invariant to d gives 1)",
@@ -201,16 +203,17 @@ std::vector<ClaimCheck> check_claims(const StudyResult& r) {
     rejection.finding = f.str();
   }
 
-  const std::vector<std::string> plant_cases = {"inertia_x0.5", "inertia_x2", "friction_x3", "amplifier_+20",
-                                                 "amplifier_-20"};
   std::vector<std::size_t> plant_indices;
-  for (const std::string& name : plant_cases) plant_indices.push_back(case_named(r, name));
+  for (JudgingCase c : {JudgingCase::inertia_half, JudgingCase::inertia_double, JudgingCase::friction_x3,
+                        JudgingCase::amplifier_up, JudgingCase::amplifier_down})
+    plant_indices.push_back(case_index(r, c));
   auto worst_of = [](const ControllerStudy& c, const std::vector<std::size_t>& indices) {
     double worst = 0.0;
     for (std::size_t i : indices) worst = std::max(worst, summary_of(c, i).joint_max);
     return worst;
   };
-  const std::vector<std::size_t> model_indices = {case_named(r, "model_+20"), case_named(r, "model_-20")};
+  const std::vector<std::size_t> model_indices = {case_index(r, JudgingCase::model_up),
+                                                  case_index(r, JudgingCase::model_down)};
   ClaimCheck insensitive{.claim = "the change to the object's parameters is insensitive",
                          .measure = "worst max |e| over the truths with the object's parameters changed (inertia x0.5 "
                                     "and x2, friction x3, amplifier gain +-20 %) relative to the nominal truth",

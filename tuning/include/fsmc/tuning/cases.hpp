@@ -17,6 +17,8 @@
 // Units: noise in rad, rad/s, rad/s^2 (standard deviations).
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -70,7 +72,13 @@ void validate(const RobustSetOptions& options);
 //! The scenario's disturbance with every component scaled by `factor` (value, amplitude).
 [[nodiscard]] Disturbance scaled_disturbance(const Disturbance& disturbance, double factor);
 
-//! The five cases above, in that order, from `nominal` (its own controller_model, if any, is the
+//! The cases of robust_cases(), in its order: a case's index in the set is its value.
+enum class RobustCase : std::size_t { nominal, model_high, model_low, disturbance, noise };
+inline constexpr std::array all_robust_cases = {RobustCase::nominal, RobustCase::model_high, RobustCase::model_low,
+                                                RobustCase::disturbance, RobustCase::noise};
+[[nodiscard]] constexpr std::size_t index_of(RobustCase c) noexcept { return static_cast<std::size_t>(c); }
+
+//! The five cases above, one per RobustCase in its order, from `nominal` (its own controller_model, if any, is the
 //! nominal model the ±20 % are applied to).
 [[nodiscard]] std::vector<TuningCase> robust_cases(const Scenario& nominal, const RobustSetOptions& options = {});
 

@@ -19,8 +19,12 @@
 // Monte Carlo truths (monte_carlo_cases) draw every leg's parameters in stated ranges.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fsmc/core/scenario.hpp"
@@ -35,19 +39,51 @@ enum class CaseFamily {
 };
 [[nodiscard]] std::string_view to_string(CaseFamily family) noexcept;
 
+//! The judging cases above, in the order robustness_cases() returns them: a case's index in
+//! that list (StudyResult::cases, every ControllerStudy::runs) is its value.
+enum class JudgingCase : std::size_t {
+  nominal,
+  inertia_half,
+  inertia_double,
+  friction_x3,
+  amplifier_up,
+  amplifier_down,
+  delay_1,
+  voltage_limit,
+  actuator_limit,
+  period_2ms,
+  position_only,
+  disturbance_x2,
+  model_up,
+  model_down,
+};
+inline constexpr std::array all_judging_cases = {
+    JudgingCase::nominal,        JudgingCase::inertia_half,   JudgingCase::inertia_double, JudgingCase::friction_x3,
+    JudgingCase::amplifier_up,   JudgingCase::amplifier_down, JudgingCase::delay_1,        JudgingCase::voltage_limit,
+    JudgingCase::actuator_limit, JudgingCase::period_2ms,     JudgingCase::position_only,  JudgingCase::disturbance_x2,
+    JudgingCase::model_up,       JudgingCase::model_down};
+//! The case's name in the report and results.json: "nominal", "inertia_x0.5", ..., "model_-20".
+[[nodiscard]] std::string_view to_string(JudgingCase c) noexcept;
+[[nodiscard]] constexpr std::size_t index_of(JudgingCase c) noexcept { return static_cast<std::size_t>(c); }
+
 struct StudyCase {
-  std::string name;
+  std::string name;  //!< to_string(*judging) for a judging case, "mc_001" ... for a Monte Carlo truth
   std::string description;
   CaseFamily family = CaseFamily::plant;
   Scenario scenario;
+  std::optional<JudgingCase> judging;  //!< which judging case it is; empty for a Monte Carlo truth
 };
 
 struct RobustnessOptions {
   double voltage_limit_v = 60.0;  //!< the voltage_limit case's amplifier limit, V
   double actuator_limit_v = 2.0;  //!< the actuator_limit case's |u| limit, V
+  //! The position_only case's encoder noise (core's PositionSensing: leg n, 1-based, draws from
+  //! seed + n). Fixed, not the study's seed: every study judges on the same sensor noise.
+  std::uint64_t sensing_seed = 11;
 };
 
-//! The cases above, nominal first; `model` is what the controllers use (the identified plant).
+//! The cases above, one per JudgingCase in its order; `model` is what the controllers use (the
+//! identified plant).
 [[nodiscard]] std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model,
                                                       const RobustnessOptions& options = {});
 

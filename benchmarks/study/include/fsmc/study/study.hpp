@@ -19,8 +19,8 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,13 +39,24 @@ class OutputFolder;
 
 namespace fsmc::study {
 
+//! A controller's gains given to the study instead of tuned, and where they came from.
+struct GivenGains {
+  ControllerGains gains;
+  std::string source;  //!< how the report names it: "file <path>"
+};
+
 struct StudyOptions {
   //! Small budgets (tuning, Pareto) for a run of seconds; the same steps and outputs.
   bool quick = false;
+  //! The study's one seed; each draw's own derives from it: the tuner's search (seed), the
+  //! identification records' encoder (experiments.hpp), the tuning set's disturbance realisation
+  //! and sensor noise (study.cpp, tuning_set_of), the Monte Carlo truths (robustness.hpp). The
+  //! judging cases' own noise is fixed (RobustnessOptions::sensing_seed).
   std::uint64_t seed = 1;
-  //! Read <dir>/<controller>.yaml (as `tune` writes gains.yaml) instead of tuning; a controller
-  //! whose file is missing keeps the scenario's hand-picked gains.
-  std::optional<std::filesystem::path> gains_dir;
+  //! When set, nothing is tuned (`benchmark --gains-dir`, whose files the command reads): the
+  //! controllers it holds, by their study_controllers() name, run its gains; the others keep the
+  //! scenario's hand-picked gains. A name that is no controller of the study is a logic_error.
+  std::optional<std::map<std::string, GivenGains>> given_gains;
   //! Evaluations per controller for the tuning, and per Pareto point; 0: the default of the mode.
   int tuning_evaluations = 0;
   int pareto_evaluations = 0;
@@ -111,7 +122,7 @@ struct StudyResult {
   ThirdOrderPlant model;  //!< what the controllers use
   //! The fuzzy term's reach the paper's law needs: D / b0 of the model plus a margin, V.
   double paper_fuzzy_reach_v = 0.0;
-  std::vector<StudyCase> cases;              //!< the judging cases, nominal first (robustness.hpp)
+  std::vector<StudyCase> cases;              //!< the judging cases, in JudgingCase order (robustness.hpp)
   std::vector<StudyCase> monte_carlo_cases;  //!< their scenarios, for the report's ranges
   MonteCarloRanges monte_carlo_ranges;
   std::vector<ControllerStudy> controllers;
@@ -125,8 +136,10 @@ struct StudyResult {
 //! The study's controller named `name`; std::logic_error when the study has none (a report
 //! that asks for a missing controller is a defect, not a "not supported").
 [[nodiscard]] const ControllerStudy& controller_named(const StudyResult& result, std::string_view name);
-//! The index of the judging case named `name`; std::logic_error when the study has none.
-[[nodiscard]] std::size_t case_named(const StudyResult& result, std::string_view name);
+//! index_of(c), the judging case's index in result.cases and in every controller's runs;
+//! std::logic_error when result.cases does not hold that case there (a result not built by
+//! robustness_cases() is a defect, not a "not supported").
+[[nodiscard]] std::size_t case_index(const StudyResult& result, JudgingCase c);
 
 [[nodiscard]] StudyResult run_study(const Scenario& scenario, const StudyOptions& options);
 
