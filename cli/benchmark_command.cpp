@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "flag_checks.hpp"
 #include "run_limits.hpp"
 #include "fsmc/io/output_folder.hpp"
+#include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 #include "fsmc/study/study.hpp"
 
@@ -26,24 +28,33 @@ struct BenchmarkArguments {
   std::uint64_t seed = 1;
   int tuning_evaluations = 0;
   bool quiet = false;
+  bool no_figures = false;
 };
+
+//! <dir>/<controller>.yaml of every controller of the study that has one, the scenario's gains
+//! updated from it, read here, before the study, at once. Each must hold its controller's gains
+//! (the study would label the scenario's gains "file" otherwise).
+std::map<std::string, study::GivenGains> gains_files_in(const std::filesystem::path& dir, const Scenario& scenario) {
+  std::map<std::string, study::GivenGains> given;
+  for (const auto& [kind, name] : study::study_controllers()) {
+    const std::filesystem::path file = dir / (name + ".yaml");
+    if (!std::filesystem::exists(file)) continue;
+    study::GivenGains read{.gains = scenario.gains, .source = "file " + file.string()};
+    io::load_gains(file.string(), read.gains, kind);
+    given.emplace(name, std::move(read));
+  }
+  return given;
+}
 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
   check_run_size(scenario, args.scenario, 1);  // per run; the nominal runs' traces are written
-  // <dir>/<controller>.yaml must hold that controller (the study would label the scenario's
-  // gains "file" otherwise); checked here, before the study, at once.
-  if (!args.gains_dir.empty())
-    for (ControllerKind kind : all_controller_kinds) {
-      const std::filesystem::path file = std::filesystem::path(args.gains_dir) / (std::string(to_string(kind)) + ".yaml");
-      ControllerGains unused = scenario.gains;
-      if (std::filesystem::exists(file)) io::load_gains(file.string(), unused, kind);
-    }
+  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
+  if (!args.gains_dir.empty()) options.given_gains = gains_files_in(args.gains_dir, scenario);
+  if (!args.no_figures) io::require_gnuplot("the study's figures", "add --no-figures");
   // Checked and locked before the study, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
   io::OutputFolder output(args.out, inputs);
-  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
-  if (!args.gains_dir.empty()) options.gains_dir = args.gains_dir;
   const auto started = std::chrono::steady_clock::now();
   if (!args.quiet)
     options.progress = [started](const std::string& line) {
@@ -52,10 +63,11 @@ void run_benchmark(const BenchmarkArguments& args) {
     };
   const study::StudyResult result = study::run_study(scenario, options);
   if (options.progress) options.progress("writing the report, results and figures to " + args.out);
-  const std::vector<std::string> files = study::write_study(result, output);
+  const std::vector<std::string> files = study::write_study(result, output, !args.no_figures);
   if (!args.quiet) {
-    std::printf("wrote %zu files to %s/ (report.md, results.json, traces/, figures/) in %.1f s\n", files.size(),
-                args.out.c_str(), std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    std::printf("wrote %zu files to %s/ (report.md, results.json, traces/%s) in %.1f s\n", files.size(),
+                args.out.c_str(), args.no_figures ? "" : ", figures/",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
 }
 
@@ -74,6 +86,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
       ->check(CLI::Range(0, 1'000'000'000));
   command->add_flag("--quiet", args->quiet, "No progress, no summary");
+  command->add_flag("--no-figures", args->no_figures, "Do not draw figures/*.png (which need gnuplot)");
   command->footer(limits_footer);
   command->callback([args] { run_benchmark(*args); });
 }

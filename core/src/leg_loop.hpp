@@ -41,6 +41,19 @@ namespace fsmc::detail {
   throw SimulationDiverged(message.str(), t, leg_number);
 }
 
+inline void require_covered(const DisturbanceSamples& disturbance, double h, std::size_t samples) {
+  if (disturbance.sample_time_s != h || disturbance.intervals() + 1 < samples)
+    throw InputError("simulation: the disturbance samples do not cover the reference at this sample time");
+}
+
+//! What every leg-alone run checks before its first sample (InputError).
+inline void check_leg_inputs(const DiscretePlant& plant, const DisturbanceSamples& disturbance,
+                             std::span<const JointReference> reference, const SimulationOptions& options) {
+  validate(options);
+  if (reference.empty()) throw InputError("simulation: the reference has no samples");
+  require_covered(disturbance, plant.sample_time_s, reference.size());
+}
+
 //! Calls f(law) with `controller` as its concrete final class when it is one of core's laws, as
 //! Controller& otherwise. Once per run: a dynamic_cast per kind.
 template <class F>
@@ -119,7 +132,8 @@ public:
   }
 
   //! Sample k at time t with the truth's state x: the command the truth holds over [t_k, t_k+1).
-  double sample(std::size_t k, double t, const Eigen::Vector3d& x, const JointReference& r) {
+  //! Always inlined into the loop, as the plant's step: the state would otherwise cross a call.
+  [[gnu::always_inline]] double sample(std::size_t k, double t, const Eigen::Vector3d& x, const JointReference& r) {
     Eigen::Vector3d measured = observer_ ? observer_->correct(encoder_->measure(x[0])) : x;
     if (!noise_.empty()) measured += noise_[std::min(k, noise_.size() - 1)];
     const ControlOutput out = controller_->compute({.time_s = t, .state = measured, .reference = r});

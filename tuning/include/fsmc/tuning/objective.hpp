@@ -16,10 +16,12 @@
 // Hard goals (max |e| <= max_error, peak |u| <= max_u) are returned as constraint values
 // g = measured / goal - 1 (<= 0 when met), for NLopt's constrained algorithms.
 //
-// The cases run in parallel (std::jthread, one evaluation at a time): in joint space a case's
-// three legs run together on one thread (their chains overlap in the processor), in task space
-// every leg on its own; each writes only its own slot and the reduction runs in a fixed order,
-// so any thread count gives bit-identical results.
+// The legs run in parallel (std::jthread, one evaluation at a time): in joint space the set's
+// legs are cut into one contiguous share per thread, each share run in batches of up to four
+// legs interleaved (their chains overlap in the processor; simulate_legs_metrics), so the
+// threads' loads differ by one leg, not by one case; in task space every leg runs on its own.
+// Each leg writes only its own slot and the reduction runs in a fixed order, so any thread
+// count gives bit-identical results.
 #pragma once
 
 #include <array>
@@ -179,5 +181,17 @@ private:
   std::vector<std::vector<double>> task_error_mm_;
   std::vector<ErrorMetrics> task_metrics_;
 };
+
+//! E and C of one set of gains on one case, as the objective measures them.
+struct ReferenceMeasures {
+  double error = 0.0;       //!< E, the measure's units
+  double chattering = 0.0;  //!< C, V/s
+};
+
+//! What an Objective on `tuning_case` first takes as E_ref, C_ref from `gains` (options' measure
+//! and space; its given references ignored): a yardstick for several tunings to share. Throws
+//! InputError as the Objective's constructor does.
+[[nodiscard]] ReferenceMeasures reference_measures(ControllerKind kind, const TuningCase& tuning_case,
+                                                   const ControllerGains& gains, ObjectiveOptions options = {});
 
 }  // namespace fsmc::tuning
