@@ -32,10 +32,11 @@ namespace {
 // Our tolerances are tight on purpose (a clean record is fitted to ~1e-9); on a cost that is flat
 // along a direction the record cannot see (a pole faster than the sampling shows, an estimated
 // initial state against a slow pole) Levenberg-Marquardt then crawls along the valley for
-// thousands of iterations without changing the fit (the run that did not converge in
-// 2000). When the last 10 iterations lowered the sum of squares by less than a tenth of the noise
-// variance sigma^2 = SSR/(N - m) (an estimated parameter is worth sigma^2 on average), the rest is
-// noise-fitting: stop, as converged (counted over successful steps only). A noise-free record has sigma -> 0, and this never fires.
+// thousands of iterations without changing the fit (tests/identification's flat-cost record ran
+// out of 2000). When the last 10 iterations lowered the sum of squares by less than a tenth of
+// the noise variance sigma^2 = SSR/(N - m) (an estimated parameter is worth sigma^2 on average),
+// the rest is noise-fitting: stop, as converged (counted over successful steps only). A
+// noise-free record has sigma -> 0, and this never fires.
 constexpr std::size_t stall_window = 10;
 constexpr double worth_of_a_parameter = 0.1;
 constexpr const char* stall_message =

@@ -27,7 +27,7 @@ inline double peak(const std::vector<double>& y) {
   return p;
 }
 
-//! The unit step: 1 kHz over 1 s, the plant at rest for the first 10 ms.
+//! The acceptance cases' unit step: 1 kHz over 1 s, the plant at rest for the first 10 ms.
 inline ExperimentPlan unit_step_plan(double noise_fraction_of_peak) {
   return {.input = {.kind = InputKind::step, .amplitude = 1.0},
           .duration_s = 1.0,
@@ -36,7 +36,7 @@ inline ExperimentPlan unit_step_plan(double noise_fraction_of_peak) {
           .noise_fraction_of_peak = noise_fraction_of_peak};
 }
 
-//! The PRBS: switching every 5 ms for 2 s at 1 kHz.
+//! The acceptance cases' PRBS: switching every 5 ms for 2 s at 1 kHz.
 inline ExperimentPlan prbs_plan(double noise_fraction_of_peak) {
   return {.input = {.kind = InputKind::prbs, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
           .duration_s = 2.0,

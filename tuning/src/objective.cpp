@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/validation.hpp"
 #include "messages.hpp"
 
 namespace fsmc::tuning {
@@ -49,11 +50,9 @@ double pick(const ErrorMetrics& m, ErrorMeasure measure) {
   return m.iae;
 }
 
+//! "<option> must be <expected>, got <got>" unless ok: core's wording (core/validation.hpp).
 void require(bool ok, const std::string& option, const std::string& expected, double got) {
-  if (ok) return;
-  std::ostringstream m;
-  m << option << " must be " << expected << ", got " << got;
-  throw InputError(m.str());
+  if (!ok) fsmc::detail::fail(option, expected, got);
 }
 
 }  // namespace

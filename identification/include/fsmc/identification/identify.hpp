@@ -24,7 +24,7 @@
 // the Jacobian filtered backwards by the inverse AR filter, O(n p) per column). Chosen over
 // Newey-West, whose Bartlett kernel at the usual bandwidth (~4 (N/100)^(2/9) lags) truncates the
 // slowly decaying correlation of noise through a servo's dynamics and under-covers, and over a
-// block bootstrap, which costs hundreds of refits and so breaks the milliseconds budget. For
+// block bootstrap, which needs hundreds of refits (this needs none). For
 // white residuals BIC picks p = 0 and this is sigma^2 (J^T J)^-1, the Cramer-Rao bound at the fit.
 // (J^T J)^-1 comes from the exact Jacobian or from ceres::Covariance (CovarianceMethod); a
 // direction J cannot see (reciprocal condition below 1e-14) gets an infinite standard error for
@@ -91,7 +91,7 @@ struct IdentificationOptions {
   std::size_t delay_samples = 0;
   //! Estimate the delay instead (delay_samples is then ignored): whole numbers of samples from 0
   //! up, each fit started from the best so far, until two in a row fit worse than the best or
-  //! max_delay_samples is reached. One fit per candidate, so a few milliseconds each.
+  //! max_delay_samples is reached. One fit per candidate.
   bool estimate_delay = false;
   std::size_t max_delay_samples = 10;
   //! Against outliers (a glitching encoder, a dropped sample). With a robust loss the fit is first
@@ -105,8 +105,9 @@ struct IdentificationOptions {
   //! Levenberg-Marquardt iterations per fit; reaching it ends the fit as no_convergence.
   int max_iterations = 200;
   //! Ceres' convergence tests (see ceres::Solver::Options): stop when the relative decrease of the
-  //! cost, the scaled gradient or the relative step falls below these. They are tight on purpose:
-  //! a noise-free record is fitted to ~1e-9 relative, and one iteration costs microseconds.
+  //! cost, the scaled gradient or the relative step falls below these. They are tight on purpose,
+  //! so that a noise-free record is fitted to ~1e-9 relative; a cost too flat for them ends by
+  //! the stall test as converged, not after max_iterations.
   double function_tolerance = 1e-13;
   double gradient_tolerance = 1e-16;
   double parameter_tolerance = 1e-11;

@@ -6,8 +6,9 @@
 // C_c: the chattering, the legs' mean total variation of u per second (V/s); s_c: the legs' mean
 // share of samples at the actuator limit. E_ref and C_ref are E and C of the reference (starting)
 // gains on the first case, so the weights have no units, the starting gains cost w_error +
-// w_chatter on it, and every case is measured on the same scale; or they are given (options). The cases' costs are aggregated
-// as their mean or their maximum (worst case), and so are the reported parts.
+// w_chatter on it, and every case is measured on the same scale; or they are given (options).
+// The cases' costs are aggregated as their mean or their maximum (worst case), and so are the
+// reported parts.
 //
 // A divergent or non-finite run never reaches the optimiser as an exception or a NaN: the case
 // costs divergence_cost (2 - t_div / T), finite, larger for an earlier divergence so that even

@@ -2,8 +2,7 @@
 // gains is computed once (the robot, the joint references of every leg, the exact ZOH plant, the
 // disturbance at every half sample, the measurement noise of every leg), so that an evaluation
 // only builds a controller and runs core's sampled loop (fsmc::simulate_leg on the shared
-// DisturbanceSamples: on the paper's 34-term disturbance that is ~7x cheaper than re-evaluating
-// d(t) at every step).
+// DisturbanceSamples, so that no evaluation re-evaluates the many-term d(t) at every step).
 //
 // With measurement noise the controller reads the state plus the leg's noise sample of that time
 // on (y, y', y'') (core's simulate_leg with noise); the plant, the metrics and the divergence
@@ -27,7 +26,8 @@ class PreparedCase {
 public:
   //! Validates the scenario (as fsmc::validate) and the noise; InputError names the case.
   //! `sibling`, when it runs the same geometry, motion and sample time (a robust set's cases
-  //! all do), lends its references instead of sampling them again (~7 ms a case).
+  //! all do), lends its references instead of sampling them again (the inverse kinematics at
+  //! every sample of every leg).
   explicit PreparedCase(TuningCase tuning_case, const PreparedCase* sibling = nullptr);
 
   [[nodiscard]] const TuningCase& tuning_case() const noexcept { return case_; }
