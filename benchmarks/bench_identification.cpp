@@ -21,6 +21,7 @@
 namespace {
 
 using namespace fsmc;
+using namespace fsmc::identification;
 
 //! `samples` samples at 1 kHz of the paper's servo: a PRBS (5 ms clock) or a unit step, 0.1 % noise.
 IoData record(InputKind kind, int samples = 1000) {

@@ -36,6 +36,8 @@
 
 namespace fsmc::cli {
 
+using namespace fsmc::identification;
+
 namespace {
 
 namespace fs = std::filesystem;

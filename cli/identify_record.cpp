@@ -9,6 +9,8 @@
 
 namespace fsmc::cli {
 
+using namespace fsmc::identification;
+
 namespace {
 
 nlohmann::json test_json(const CorrelationTest& t) {

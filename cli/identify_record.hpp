@@ -35,20 +35,20 @@ void add_record_options(CLI::App& command, RecordArguments& a);
 //! --output, or what the unit of y says (InputError when they disagree).
 [[nodiscard]] OutputKind output_of(const RecordArguments& a, const io::RecordFormat& format);
 //! The options with the record's output, structure, known delay, dead zone and offset.
-void apply_record_options(const RecordArguments& a, const io::RecordFormat& format, IdentificationOptions& options);
+void apply_record_options(const RecordArguments& a, const io::RecordFormat& format, identification::IdentificationOptions& options);
 
 //! A fitted record: the fit, the candidates when the structure was chosen, the validations.
 struct RecordFit {
   IoData data;
-  IdentificationResult result;
-  std::optional<StructureSelection> selection;
+  identification::IdentificationResult result;
+  std::optional<identification::StructureSelection> selection;
   std::vector<IoData> validation_data;
-  std::vector<ValidationResult> validation;
+  std::vector<identification::ValidationResult> validation;
 };
 
 //! Reads the record and the validation records, fits (every candidate for --structure auto) and
 //! validates. A refusal of the record by the identification names the record (InputError).
-[[nodiscard]] RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& options);
+[[nodiscard]] RecordFit fit_record(const std::string& file, const RecordArguments& a, const identification::IdentificationOptions& options);
 
 //! The validations, the structure table and the units, as printed after the fit's report.
 [[nodiscard]] std::string record_report(const RecordFit& fit, const io::RecordFormat& format);

@@ -19,13 +19,14 @@ int main(int argc, char** argv) {
   }
   try {
     const fsmc::IoData record = fsmc::io::load_io_data_csv(argv[1]);
-    const fsmc::IdentificationResult fit = fsmc::identify(record);  // third order, at rest before t_0
+    // The third order, the plant at rest before t_0: every option at its default.
+    const fsmc::identification::IdentificationResult fit = fsmc::identification::identify(record);
     std::printf("%s\n", fit.brief_report().c_str());
     if (!fit.converged()) {
       std::fprintf(stderr, "identify_plant: the fit did not converge: %s\n", fit.message.c_str());
       return 3;
     }
-    for (const fsmc::CoefficientEstimate& c : fit.coefficients)
+    for (const fsmc::identification::CoefficientEstimate& c : fit.coefficients)
       if (c.estimated) std::printf("%s = %.9g +- %.3g\n", c.name.c_str(), c.value, c.standard_error);
     // What a step determines best: the speed per volt the ramp settles to.
     std::printf("velocity gain b0/a1 = %.9g rad/s per V\n", fit.plant.b0 / fit.plant.a1);

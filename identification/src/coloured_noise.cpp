@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 ArNoise fit_ar_noise(std::span<const double> e, std::size_t parameters, std::size_t max_order) {
   const std::size_t n = e.size();
@@ -60,4 +60,4 @@ Eigen::MatrixXd coloured_information(std::span<const double> jacobian, std::size
   return noise.innovation_variance * (k.transpose() * k);
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

@@ -14,7 +14,7 @@
 #include <span>
 #include <vector>
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 struct ArNoise {
   std::vector<double> phi;          //!< phi_1..phi_p
@@ -29,4 +29,4 @@ struct ArNoise {
 [[nodiscard]] Eigen::MatrixXd coloured_information(std::span<const double> jacobian, std::size_t n, std::size_t m,
                                                    const ArNoise& noise);
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

@@ -11,7 +11,7 @@
 #include "fsmc/identification/output_sensitivity.hpp"
 #include "identification_report.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 namespace {
 
@@ -34,21 +34,21 @@ double peak(const std::vector<double>& y) {
 void validate(const ExperimentPlan& plan, const std::string& field) {
   validate(plan.input, field + ".input");
   const double h = plan.sample_time_s;
-  if (!std::isfinite(h) || h <= 0.0) detail::fail(field + ".sample_time_s", "finite and > 0", h);
+  if (!std::isfinite(h) || h <= 0.0) fsmc::detail::fail(field + ".sample_time_s", "finite and > 0", h);
   if (!std::isfinite(plan.duration_s) || plan.duration_s < 49.5 * h)
-    detail::fail(field + ".duration_s", "finite and at least 49 samples long (49 h)", plan.duration_s);
+    fsmc::detail::fail(field + ".duration_s", "finite and at least 49 samples long (49 h)", plan.duration_s);
   if (!std::isfinite(plan.rest_s) || plan.rest_s < 0.0 || plan.rest_s >= plan.duration_s)
-    detail::fail(field + ".rest_s", "finite, >= 0 and shorter than the record", plan.rest_s);
+    fsmc::detail::fail(field + ".rest_s", "finite, >= 0 and shorter than the record", plan.rest_s);
   if (plan.input.kind == InputKind::step && rest_samples(plan) < 1)
-    detail::fail(field + ".rest_s", "at least one sample (h/2) for a step, so that the record shows it begin", plan.rest_s);
+    fsmc::detail::fail(field + ".rest_s", "at least one sample (h/2) for a step, so that the record shows it begin", plan.rest_s);
   if (plan.noise_std_rad) {
     if (!std::isfinite(*plan.noise_std_rad) || *plan.noise_std_rad < 0.0)
-      detail::fail(field + ".noise_std_rad", "finite and >= 0", *plan.noise_std_rad);
+      fsmc::detail::fail(field + ".noise_std_rad", "finite and >= 0", *plan.noise_std_rad);
   } else if (!std::isfinite(plan.noise_fraction_of_peak) || plan.noise_fraction_of_peak < 0.0) {
-    detail::fail(field + ".noise_fraction_of_peak", "finite and >= 0", plan.noise_fraction_of_peak);
+    fsmc::detail::fail(field + ".noise_fraction_of_peak", "finite and >= 0", plan.noise_fraction_of_peak);
   }
   if (!std::isfinite(plan.warn_relative_standard_error) || plan.warn_relative_standard_error <= 0.0)
-    detail::fail(field + ".warn_relative_standard_error", "finite and > 0", plan.warn_relative_standard_error);
+    fsmc::detail::fail(field + ".warn_relative_standard_error", "finite and > 0", plan.warn_relative_standard_error);
 }
 
 std::vector<double> planned_input(const ExperimentPlan& plan) {
@@ -175,4 +175,4 @@ std::string ExperimentDesign::brief_report() const {
   return out.str();
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

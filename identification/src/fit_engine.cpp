@@ -7,7 +7,7 @@
 
 #include "robust_statistics.hpp"
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 TerminationType termination_of(ceres::TerminationType type) {
   switch (type) {
@@ -210,4 +210,4 @@ Eigen::MatrixXd ceres_covariance(ceres::Problem& problem, std::vector<double>& p
   return values;
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

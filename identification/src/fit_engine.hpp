@@ -16,7 +16,7 @@
 #include "fsmc/identification/record_simulator.hpp"
 #include "output_error_cost.hpp"
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 struct Fit {
   std::vector<double> p;
@@ -81,4 +81,4 @@ private:
 [[nodiscard]] Eigen::MatrixXd ceres_covariance(ceres::Problem& problem, std::vector<double>& p,
                                                double reciprocal_condition);
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

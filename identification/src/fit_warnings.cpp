@@ -7,7 +7,7 @@
 
 #include "identification_report.hpp"
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 namespace {
 
@@ -134,4 +134,4 @@ std::vector<std::string> fit_warnings(const IoData& data, const IdentificationRe
   return w;
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

@@ -3,7 +3,7 @@
 
 #include "identification_report.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 std::string IdentificationResult::structure_name() const {
   std::string s;
@@ -81,4 +81,4 @@ std::string IdentificationResult::brief_report() const {
   return out.str();
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -11,7 +11,7 @@
 #include <Eigen/SVD>
 #include <limits>
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 namespace {
 
@@ -338,4 +338,4 @@ void complete_result(const IoData& data, const CovarianceInput& input, Identific
                       "at the fit.");
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

@@ -17,7 +17,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 using fsmc::printf_string;
 
@@ -128,4 +128,4 @@ struct CovarianceInput {
 //! `result`, whose model, plant, initial state, fitted output, delay and options are set.
 void complete_result(const IoData& data, const CovarianceInput& input, IdentificationResult& result);
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

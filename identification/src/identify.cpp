@@ -18,7 +18,7 @@
 #include "fsmc/identification/initial_estimate.hpp"
 #include "identification_report.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 std::string_view to_string(RobustLoss loss) {
   switch (loss) {
@@ -46,19 +46,19 @@ ModelStructure IdentificationOptions::structure() const {
 
 void validate(const IdentificationOptions& o, const std::string& field) {
   const std::string at = field + ".";
-  if (o.max_iterations < 1) detail::fail(at + "max_iterations", ">= 1", o.max_iterations);
+  if (o.max_iterations < 1) fsmc::detail::fail(at + "max_iterations", ">= 1", o.max_iterations);
   for (const auto& [name, value] : {std::pair{"function_tolerance", o.function_tolerance},
                                     std::pair{"gradient_tolerance", o.gradient_tolerance},
                                     std::pair{"parameter_tolerance", o.parameter_tolerance}})
-    detail::require_non_negative(value, at + name);
-  detail::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
-  if (o.loss_scale_rad) detail::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
+    fsmc::detail::require_non_negative(value, at + name);
+  fsmc::detail::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
+  if (o.loss_scale_rad) fsmc::detail::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
   if (o.estimate_delay && o.max_delay_samples > 1000)
-    detail::fail(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
-  if (o.delay_s) detail::require_non_negative(*o.delay_s, at + "delay_s");
-  detail::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
-  detail::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
-  if (o.residual_lags < 1) detail::fail(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
+    fsmc::detail::fail(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
+  if (o.delay_s) fsmc::detail::require_non_negative(*o.delay_s, at + "delay_s");
+  fsmc::detail::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
+  fsmc::detail::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
+  if (o.residual_lags < 1) fsmc::detail::fail(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
   if (o.initial_model) {
     const ServoModel& m = *o.initial_model;
     if (m.order != o.order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||
@@ -349,4 +349,4 @@ IdentificationResult identify(const IoData& data, const IdentificationOptions& o
   return result;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -12,7 +12,7 @@
 #include "fsmc/identification/record_simulator.hpp"
 #include "robust_statistics.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 namespace {
 
@@ -345,4 +345,4 @@ std::vector<InitialEstimate> alternative_starts(const IoData& data, const ModelS
   return distinct;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -5,7 +5,7 @@
 
 #include "fsmc/core/errors.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 std::string_view to_string(A0Mode mode) { return mode == A0Mode::zero ? "zero" : "free"; }
 
@@ -135,4 +135,4 @@ void ParameterMap::chain_factors(std::span<const double> p, std::span<double> fa
   }
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

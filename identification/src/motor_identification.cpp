@@ -9,7 +9,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/output_sensitivity.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 namespace {
 
@@ -96,4 +96,4 @@ std::string MotorIdentification::brief_report() const {
   return out.str();
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <span>
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 OutputErrorCost::OutputErrorCost(const IoData& data, const ParameterMap& map, RecordSimulator& simulator,
                                  double output_scale, std::shared_ptr<const ceres::LossFunction> loss)
@@ -54,4 +54,4 @@ bool OutputErrorCost::Evaluate(double const* const* parameters, double* residual
   return true;
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

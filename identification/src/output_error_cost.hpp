@@ -17,7 +17,7 @@
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/record_simulator.hpp"
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 class OutputErrorCost final : public ceres::CostFunction {
 public:
@@ -42,4 +42,4 @@ private:
   mutable std::vector<double> factors_;
 };
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

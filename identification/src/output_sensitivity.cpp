@@ -6,7 +6,7 @@
 
 #include "fsmc/core/errors.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 bool companion_transition(int degree, const std::array<double, 3>& alpha, double tau, bool with_derivatives,
                           CompanionTransition& out) noexcept {
@@ -130,4 +130,4 @@ std::vector<double> simulate_output(const ThirdOrderPlant& plant, double sample_
   return y;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -7,7 +7,7 @@
 
 #include "fsmc/core/errors.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 namespace {
 
@@ -179,4 +179,4 @@ void RecordSimulator::simulate(std::span<const double> u, const Eigen::Vector3d&
   }
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace fsmc {
+namespace fsmc::identification {
 
 namespace {
 
@@ -110,4 +110,4 @@ ResidualTests test_residuals(std::span<const double> residuals, std::span<const 
   return out;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-namespace fsmc::detail {
+namespace fsmc::identification::detail {
 
 //! The upper median (the middle element; of an even count, the higher of the two); NaN when empty.
 inline double median(std::vector<double> values) {
@@ -16,4 +16,4 @@ inline double median(std::vector<double> values) {
   return *middle;
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc::identification::detail

@@ -8,7 +8,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/record_simulator.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 std::string_view to_string(ModelOrder order) {
   switch (order) {
@@ -57,7 +57,7 @@ std::string ServoModel::to_string() const {
   std::snprintf(line, sizeof line,
                 "%s order: a0 = %.17g, a1 = %.17g, a2 = %.17g, b0 = %.17g, delay = %.17g s, offset = %.17g V, "
                 "dead zone = %.17g V",
-                std::string(fsmc::to_string(order)).c_str(), a0, a1, a2, b0, delay_s, input_offset_v, dead_zone_v);
+                std::string(identification::to_string(order)).c_str(), a0, a1, a2, b0, delay_s, input_offset_v, dead_zone_v);
   return line;
 }
 
@@ -81,4 +81,4 @@ std::vector<double> simulate_servo(const ServoModel& model, std::span<const doub
   return y;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -9,7 +9,7 @@
 #include "fsmc/core/errors.hpp"
 #include "identification_report.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 StructureSelection select_structure(const IoData& data, const IdentificationOptions& base,
                                     std::span<const IoData> validation, std::span<const std::string> validation_names,
@@ -117,4 +117,4 @@ std::string StructureSelection::table() const {
   return out.str();
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

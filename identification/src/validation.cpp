@@ -6,7 +6,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/record_simulator.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 ValidationResult validate_fit(const IdentificationResult& fit, const IoData& record, const std::string& name) {
   validate(record, name);
@@ -54,4 +54,4 @@ ValidationResult validate_fit(const IdentificationResult& fit, const IoData& rec
   return out;
 }
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

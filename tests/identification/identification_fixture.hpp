@@ -28,8 +28,8 @@ inline double peak(const std::vector<double>& y) {
 }
 
 //! The acceptance cases' unit step: 1 kHz over 1 s, the plant at rest for the first 10 ms.
-inline ExperimentPlan unit_step_plan(double noise_fraction_of_peak) {
-  return {.input = {.kind = InputKind::step, .amplitude = 1.0},
+inline identification::ExperimentPlan unit_step_plan(double noise_fraction_of_peak) {
+  return {.input = {.kind = identification::InputKind::step, .amplitude = 1.0},
           .duration_s = 1.0,
           .sample_time_s = 1e-3,
           .rest_s = 0.01,
@@ -37,8 +37,8 @@ inline ExperimentPlan unit_step_plan(double noise_fraction_of_peak) {
 }
 
 //! The acceptance cases' PRBS: switching every 5 ms for 2 s at 1 kHz.
-inline ExperimentPlan prbs_plan(double noise_fraction_of_peak) {
-  return {.input = {.kind = InputKind::prbs, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
+inline identification::ExperimentPlan prbs_plan(double noise_fraction_of_peak) {
+  return {.input = {.kind = identification::InputKind::prbs, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
           .duration_s = 2.0,
           .sample_time_s = 1e-3,
           .rest_s = 0.01,

@@ -12,7 +12,7 @@
 
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -113,4 +113,4 @@ TEST(Excitation, NamesRoundTripAndBadSignalsAreRefused) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

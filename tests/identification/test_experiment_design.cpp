@@ -13,7 +13,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -133,4 +133,4 @@ TEST(ExperimentDesign, RefusesBadPlans) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

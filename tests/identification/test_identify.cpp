@@ -12,7 +12,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::AllOf;
@@ -242,4 +242,4 @@ TEST(Identify, LossNamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -16,7 +16,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "identification_fixture.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 constexpr int seeds = 200;
@@ -77,4 +77,4 @@ TEST(IdentifyColouredNoise, WhiteResidualsKeepTheCramerRaoStandardErrors) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -12,7 +12,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "identification_fixture.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::AllOf;
@@ -234,4 +234,4 @@ TEST(IdentifyRecords, TheChirpSuggestionStaysBelowTheSampleRate) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -17,7 +17,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "identification_fixture.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 constexpr int seeds = 50;
@@ -58,4 +58,4 @@ TEST(IdentifyStatistics, FiftyNoiseSeedsCoverTheTruthAndSpreadAsTheCramerRaoBoun
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -10,7 +10,7 @@
 #include "fsmc/identification/experiment_design.hpp"
 #include "identification_fixture.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using test::relative_error;
@@ -92,4 +92,4 @@ TEST(InitialEstimate, UsesTheGivenDelay) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

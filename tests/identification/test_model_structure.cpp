@@ -10,7 +10,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::ElementsAre;
@@ -97,4 +97,4 @@ TEST(A0Mode, NamesRoundTrip) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

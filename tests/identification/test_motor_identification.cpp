@@ -12,7 +12,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -99,4 +99,4 @@ TEST(MotorIdentification, RefusesABadMotor) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

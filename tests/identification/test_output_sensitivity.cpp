@@ -13,7 +13,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -160,4 +160,4 @@ TEST(OutputSensitivity, RefusesBadSizesColumnsAndOverflow) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -14,7 +14,7 @@
 #include "identification_fixture.hpp"
 #include "support/input_error.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -203,4 +203,4 @@ TEST(RecordSimulator, RefusesBadTimesDelaysAndColumns) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

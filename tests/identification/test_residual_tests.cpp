@@ -10,7 +10,7 @@
 
 #include "fsmc/identification/excitation.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 TEST(ResidualTests, ChiSquareQuantileMatchesTheTables) {
@@ -75,4 +75,4 @@ TEST(ResidualTests, AResidualThatFollowsThePastInputFailsIndependence) {
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -12,7 +12,7 @@
 #include "fsmc/identification/validation.hpp"
 #include "identification_fixture.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 namespace {
 
 using ::testing::HasSubstr;
@@ -90,4 +90,4 @@ TEST(StructureSelection, ValidationRecordsDecideAndTheTableListsEveryCandidate) 
 }
 
 }  // namespace
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -43,11 +43,11 @@ IoData record(const Scenario& scenario, const std::vector<double>& u, std::uint6
   return make_io_data(h, u, std::move(y));
 }
 
-std::string describe(const ExperimentPlan& plan) {
+std::string describe(const identification::ExperimentPlan& plan) {
   using detail::printed;
   std::string text = std::string(to_string(plan.input.kind)) + " of " + printed(plan.input.amplitude, "%g") + " V, " +
                      printed(plan.duration_s, "%g") + " s after " + printed(1e3 * plan.rest_s, "%g") + " ms at rest";
-  if (plan.input.kind == InputKind::prbs)
+  if (plan.input.kind == identification::InputKind::prbs)
     text += ", clock " + printed(1e3 * plan.input.clock_period_s, "%g") + " ms, seed " + std::to_string(plan.input.seed);
   return text;
 }
@@ -98,11 +98,12 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
   out.formula = reduced_plant(scenario.motor);
 
   // The plans `identify --design` evaluates by default, at the scenario's sample time.
-  const MotorExperimentOptions defaults;
-  ExperimentPlan step = defaults.step, prbs = defaults.prbs, validation = defaults.prbs;
-  for (ExperimentPlan* plan : {&step, &prbs, &validation}) plan->sample_time_s = scenario.simulation.sample_time_s;
+  const identification::MotorExperimentOptions defaults;
+  identification::ExperimentPlan step = defaults.step, prbs = defaults.prbs, validation = defaults.prbs;
+  for (identification::ExperimentPlan* plan : {&step, &prbs, &validation})
+    plan->sample_time_s = scenario.simulation.sample_time_s;
   validation.input.seed = prbs.input.seed + 1;
-  const std::vector<std::pair<Experiment, const ExperimentPlan*>> plans = {
+  const std::vector<std::pair<Experiment, const identification::ExperimentPlan*>> plans = {
       {Experiment::step, &step}, {Experiment::prbs, &prbs}, {Experiment::validation, &validation}};
   for (std::size_t i = 0; i < plans.size(); ++i)
     out.records.push_back({.experiment = plans[i].first,
@@ -111,7 +112,7 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
   const IoData& held_out = out.records[index_of(Experiment::validation)].data;
   out.formula_validation_fit_percent = fit_percent_on(out.formula, held_out);
 
-  IdentificationOptions options;  // the automatic start: no initial plant
+  identification::IdentificationOptions options;  // the automatic start: no initial plant
   for (Experiment fitted : {Experiment::step, Experiment::prbs}) {
     const ExperimentRecord& rec = out.records[index_of(fitted)];
     PlantFit fit{.experiment = rec.experiment, .result = identify_third_order(rec.data, options)};

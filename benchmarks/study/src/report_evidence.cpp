@@ -12,8 +12,8 @@ namespace fsmc::study::detail {
 
 namespace {
 
-std::string coefficient(const IdentificationResult& r, std::size_t i) {
-  const CoefficientEstimate& c = r.coefficients[i];
+std::string coefficient(const identification::IdentificationResult& r, std::size_t i) {
+  const identification::CoefficientEstimate& c = r.coefficients[i];
   return printed(c.value, "%.6g") + " ± " + printed(c.standard_error, "%.2g");
 }
 

@@ -43,7 +43,7 @@ nlohmann::json results_json(const StudyResult& r, const std::vector<ClaimCheck>&
     nlohmann::json f = {{"converged", fit.result.converged()}, {"message", fit.result.message}};
     if (fit.result.converged()) {
       f["plant"] = io::to_json(fit.result.plant);
-      for (const CoefficientEstimate& c : fit.result.coefficients) f["standard_errors"][c.name] = c.standard_error;
+      for (const identification::CoefficientEstimate& c : fit.result.coefficients) f["standard_errors"][c.name] = c.standard_error;
       f["fit_percent"] = fit.result.fit_percent;
       f["validation_fit_percent"] = fit.validation_fit_percent;
       f["warnings"] = fit.result.warnings;

@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace fsmc {
+namespace fsmc::identification {
 
 enum class InputKind {
   step,   //!< u = amplitude from t = 0
@@ -68,4 +68,4 @@ void add_noise(std::vector<double>& y, double sigma, std::uint64_t seed);
 //! sqrt(mean(y^2)), the scale that a relative noise level refers to; 0 for an empty y.
 [[nodiscard]] double rms(const std::vector<double>& y);
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -27,7 +27,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct ExperimentPlan {
   InputSignal input;
@@ -84,4 +84,4 @@ struct ExperimentDesign {
 //! The expected standard errors of fitting `nominal` to a record made as `plan` says.
 [[nodiscard]] ExperimentDesign design_experiment(const ThirdOrderPlant& nominal, const ExperimentPlan& plan);
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

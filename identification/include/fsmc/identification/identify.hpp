@@ -56,7 +56,7 @@
 #include "fsmc/identification/residual_tests.hpp"
 #include "fsmc/identification/servo_model.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 enum class RobustLoss {
   none,    //!< least squares: the maximum-likelihood fit for Gaussian noise
@@ -256,4 +256,4 @@ struct IdentificationResult {
 //! when the input cannot determine the offset or the dead zone asked for.
 [[nodiscard]] IdentificationResult identify(const IoData& data, const IdentificationOptions& options = {});
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

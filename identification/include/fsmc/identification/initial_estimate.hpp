@@ -34,7 +34,7 @@
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/servo_model.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct InitialEstimate {
   ThirdOrderPlant plant;  //!< the third-order form (model's lift below third order)
@@ -62,4 +62,4 @@ struct InitialEstimate {
 //! y linear between samples), and the angle (a speed record integrated by trapezoids from 0).
 [[nodiscard]] IoData working_record(const IoData& data, OutputKind output);
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

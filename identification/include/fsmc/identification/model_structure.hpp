@@ -28,7 +28,7 @@
 #include "fsmc/identification/record_simulator.hpp"
 #include "fsmc/identification/servo_model.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 enum class A0Mode {
   zero,  //!< a0 = 0: an integrating plant, y the shaft angle (the default)
@@ -97,4 +97,4 @@ private:
   std::vector<std::size_t> columns_;
 };
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -20,7 +20,7 @@
 #include "fsmc/identification/experiment_design.hpp"
 #include "fsmc/identification/identify.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct MotorExperimentOptions {
   //! The two experiments (input, duration, sample time, rest, noise level); their a0,
@@ -68,4 +68,4 @@ struct MotorIdentification {
 [[nodiscard]] MotorIdentification identify_motor(const ServoMotorParameters& parameters, const MotorExtras& extras = {},
                                                  const MotorExperimentOptions& options = {});
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -25,7 +25,7 @@
 
 #include "fsmc/core/plant.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 //! Columns of a sensitivity row: dy_k / d(a0, a1, a2, b0, y(0), y'(0), y''(0)).
 inline constexpr std::size_t sensitivity_columns = 7;
@@ -80,4 +80,4 @@ void simulate_output(const SensitivityDiscretisation& model, std::span<const dou
                                                   const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero(),
                                                   std::size_t delay_samples = 0);
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -27,7 +27,7 @@
 #include "fsmc/identification/output_sensitivity.hpp"
 #include "fsmc/identification/servo_model.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 //! Columns of the generalised sensitivities: SensitivityColumn's seven, then these two.
 enum ModelColumn : std::size_t { col_offset = sensitivity_columns, col_dead_zone };
@@ -80,4 +80,4 @@ private:
   bool with_derivatives_ = false;
 };
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct CorrelationTest {
   std::vector<double> values;  //!< the correlation at each lag (whiteness: 1..M, independence: 0..M)
@@ -48,4 +48,4 @@ struct ResidualTests {
 //! k >= 3).
 [[nodiscard]] double chi_square_99(double k);
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -26,7 +26,7 @@
 #include "fsmc/core/io_data.hpp"  // OutputKind
 #include "fsmc/core/plant.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 enum class ModelOrder {
   first,   //!< integrator + first order K/(s(tau s + 1)) = b0/(s^2 + a1 s)
@@ -76,4 +76,4 @@ struct ServoModel {
                                                  std::span<const double> u, OutputKind output = OutputKind::angle,
                                                  const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero());
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -18,7 +18,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/validation.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct StructureCandidate {
   std::string name;               //!< "third", "first + delay + dead zone", ...
@@ -57,4 +57,4 @@ struct StructureSelectionOptions {
                                                   std::span<const std::string> validation_names = {},
                                                   const StructureSelectionOptions& selection = {});
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

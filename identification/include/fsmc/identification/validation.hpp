@@ -15,7 +15,7 @@
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/residual_tests.hpp"
 
-namespace fsmc {
+namespace fsmc::identification {
 
 struct ValidationResult {
   std::string name;  //!< the record's name (a file), for the report
@@ -31,4 +31,4 @@ struct ValidationResult {
 [[nodiscard]] ValidationResult validate_fit(const IdentificationResult& fit, const IoData& record,
                                             const std::string& name = "validation");
 
-}  // namespace fsmc
+}  // namespace fsmc::identification

@@ -40,7 +40,7 @@ struct ExperimentRecord {
 
 struct PlantFit {
   Experiment experiment = Experiment::step;  //!< the record fitted
-  IdentificationResult result;
+  identification::IdentificationResult result;
   double validation_fit_percent = 0.0;  //!< the fitted plant on the validation record, from rest
 };
 
