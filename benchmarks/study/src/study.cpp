@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/tuning/objective.hpp"
 
 namespace fsmc::study {
@@ -23,7 +24,7 @@ namespace {
 
 StudyBudget budget_of(const StudyOptions& options) {
   StudyBudget b = options.quick ? StudyBudget{.tuning = 40, .pareto = 12, .pareto_points = 3}
-                                : StudyBudget{.tuning = 300, .pareto = 60, .pareto_points = 5};
+                                : StudyBudget{.tuning = 1000, .pareto = 60, .pareto_points = 5};
   if (options.tuning_evaluations > 0) b.tuning = options.tuning_evaluations;
   if (options.pareto_evaluations > 0) b.pareto = options.pareto_evaluations;
   if (options.pareto_points > 0) b.pareto_points = options.pareto_points;
@@ -68,6 +69,10 @@ Yardstick yardstick_of(const tuning::TuningCase& nominal) {
 //! noisy case adds MeasurementNoise to the state (not the judges' encoder and observer). Both
 //! seeds derive from the study's `seed`: the disturbance's random part 0x7E57 + seed, the
 //! noise 1000 + seed (tuning::MeasurementNoise::seed).
+//! The tuner's larger disturbance: smaller than the judges' (2 x), so that no judging case is a
+//! case the tuner saw.
+constexpr double tuning_disturbance_factor = 1.5;
+
 std::vector<tuning::TuningCase> tuning_set_of(const Scenario& scenario, const ThirdOrderPlant& model,
                                               std::uint64_t seed) {
   const std::uint64_t disturbance_seed = 0x7E57ULL + seed;
@@ -81,7 +86,7 @@ std::vector<tuning::TuningCase> tuning_set_of(const Scenario& scenario, const Th
   for (const Disturbance::Step& step : scenario.disturbance.steps()) step_time = step.time_s;
   s.disturbance = another_realisation(scenario.disturbance, disturbance_seed, step_time + 0.75, std::numbers::pi / 3.0);
   tuning::RobustSetOptions robust;
-  robust.disturbance_factor = 1.5;
+  robust.disturbance_factor = tuning_disturbance_factor;
   robust.noise.seed = noise_seed;
   std::vector<tuning::TuningCase> set = tuning::robust_cases(s, robust);
   for (tuning::TuningCase& c : set) c.name = "tuning_" + c.name;
@@ -94,9 +99,8 @@ std::string tuning_case_description(tuning::RobustCase c) {
     case tuning::RobustCase::nominal: return base;
     case tuning::RobustCase::model_high: return base + "; the controllers' model +20 % off it";
     case tuning::RobustCase::model_low: return base + "; the controllers' model -20 % off it";
-    // What the name lookup this replaces gave it: it asked for "tuning_disturbance_x2", and the
-    // case is "tuning_disturbance_x1.5".
-    case tuning::RobustCase::disturbance: return base;
+    case tuning::RobustCase::disturbance:
+      return base + "; every disturbance component x " + format_number(tuning_disturbance_factor);
     case tuning::RobustCase::noise: return base + "; noisy sensors (own seed)";
   }
   return base;
