@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "fsmc/core/validation.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 
 namespace fsmc {
 
@@ -18,9 +19,6 @@ namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr int max_random_components = 4096;
 
-//! Uniform in [0, 1) from the top 53 bits: std::uniform_real_distribution is not specified
-//! bit for bit, mt19937_64 is, so this keeps a seed's signal the same on every platform.
-double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
 
 //! Lane count of sample_continuous (Disturbance::sample_lanes).
 constexpr std::size_t lanes = 8;
@@ -125,10 +123,10 @@ Disturbance::Disturbance(std::vector<DisturbanceComponent> components, const std
                      double weight_sum = 0.0;
                      for (std::size_t j = 0; j < n; ++j) {
                        // 1 - U is in (0, 1]: no zero frequency, so no term is a hidden offset.
-                       const double frequency_hz = r.max_frequency_hz * (1.0 - uniform01(generator));
-                       const double phase = two_pi * uniform01(generator);
+                       const double frequency_hz = r.max_frequency_hz * (1.0 - uniform_01(generator));
+                       const double phase = two_pi * uniform_01(generator);
                        // Weights in [0.5, 1.5): no term negligible, none dominant.
-                       const double weight = 0.5 + uniform01(generator);
+                       const double weight = 0.5 + uniform_01(generator);
                        weight_sum += weight;
                        sinusoids_.push_back({weight, two_pi * frequency_hz, phase});
                      }

@@ -5,6 +5,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 
 namespace fsmc {
 
@@ -19,8 +20,8 @@ Encoder::Encoder(const PositionSensing& sensing, std::uint64_t seed)
 
 double Encoder::gaussian() noexcept {
   // Box-Muller on the generator's raw bits: std::normal_distribution differs between libraries.
-  const double u1 = (static_cast<double>(generator_() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
-  const double u2 = static_cast<double>(generator_() >> 11) * 0x1.0p-53;
+  const double u1 = uniform_01_never_zero(generator_);
+  const double u2 = uniform_01(generator_);
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 

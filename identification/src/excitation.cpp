@@ -5,6 +5,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 
 namespace fsmc::identification {
 
@@ -101,7 +102,7 @@ double GaussianNoise::operator()(double sigma) {
     return sigma * spare_;
   }
   // Box-Muller on two uniforms in (0, 1]: 53 random bits each, never 0, so the log is finite.
-  auto uniform = [this] { return (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53; };
+  auto uniform = [this] { return uniform_01_never_zero(engine_); };
   const double radius = std::sqrt(-2.0 * std::log(uniform()));
   const double angle = 2.0 * std::numbers::pi * uniform();
   spare_ = radius * std::sin(angle);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 
 namespace fsmc::tuning {
 
@@ -21,9 +22,8 @@ Scenario validated(const TuningCase& c) {
   return c.scenario;
 }
 
-//! Uniform in [0, 1) from the top 53 bits, and standard normals by Box-Muller: unlike the std
-//! distributions, both are specified bit for bit, so a seed gives the same noise everywhere.
-double uniform01(std::mt19937_64& generator) { return static_cast<double>(generator() >> 11) * 0x1.0p-53; }
+// Standard normals by Box-Muller on uniform_01 (uniform_draws.hpp): unlike the std distributions,
+// specified bit for bit, so a seed gives the same noise everywhere.
 
 std::vector<Eigen::Vector3d> noise_samples(const MeasurementNoise& noise, int leg, std::size_t n) {
   std::mt19937_64 generator(noise.seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(leg + 1)));
@@ -36,8 +36,8 @@ std::vector<Eigen::Vector3d> noise_samples(const MeasurementNoise& noise, int le
       has_spare = false;
       return spare;
     }
-    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform01(generator)));  // 1 - U in (0, 1]
-    const double angle = 2.0 * std::numbers::pi * uniform01(generator);
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform_01(generator)));  // 1 - U in (0, 1]
+    const double angle = 2.0 * std::numbers::pi * uniform_01(generator);
     spare = radius * std::sin(angle);
     has_spare = true;
     return radius * std::cos(angle);

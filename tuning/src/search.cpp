@@ -12,6 +12,7 @@
 
 #include "algorithm_table.hpp"
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 #include "messages.hpp"
 
 namespace fsmc::tuning {
@@ -251,7 +252,7 @@ std::vector<std::vector<double>> local_starts(const Run& run) {
   std::mt19937_64 generator(run.options.seed);
   while (static_cast<int>(starts.size()) < wanted) {
     std::vector<double> p(run.dimension);
-    for (double& c : p) c = static_cast<double>(generator() >> 11) * 0x1.0p-53;
+    for (double& c : p) c = uniform_01(generator);
     starts.push_back(std::move(p));
   }
   return starts;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "fsmc/tuning/cases.hpp"
+#include "fsmc/core/uniform_draws.hpp"
 #include "printed.hpp"
 
 namespace fsmc::study {
@@ -15,10 +16,8 @@ namespace {
 
 using detail::printed;
 
-//! Uniform in [lo, hi) from the top 53 bits: specified bit for bit, unlike std distributions.
-double uniform(std::mt19937_64& generator, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(generator() >> 11) * 0x1.0p-53;
-}
+//! Uniform in [lo, hi), from uniform_01: specified bit for bit, unlike std distributions.
+double uniform(std::mt19937_64& generator, double lo, double hi) { return lo + (hi - lo) * uniform_01(generator); }
 
 void scale_friction(Scenario& s, double factor) {
   for (MotorExtras& e : s.truth.extras) {
