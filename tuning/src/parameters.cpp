@@ -37,19 +37,22 @@ constexpr std::array<ParameterDefinition, N> table(std::span<const ControllerGai
                                                    const std::array<Box, N>& boxes) {
   std::array<ParameterDefinition, N> rows{};
   for (std::size_t i = 0; i < N; ++i) {
-    const ControllerGainField* gain = nullptr;
-    for (const ControllerGainField& g : gains)
-      if (g.name == boxes[i].name) gain = &g;
-    if (gain == nullptr) throw std::logic_error("a tuning box names a gain the controller does not have");
-    rows[i] = {.name = gain->name,
-               .unit = gain->unit,
+    // Found by index, not by pointer: GCC's UBSan instruments a pointer's comparison with
+    // nullptr, which then is no longer a constant expression.
+    std::size_t found = gains.size();
+    for (std::size_t j = 0; j < gains.size(); ++j)
+      if (gains[j].name == boxes[i].name) found = j;
+    if (found == gains.size()) throw std::logic_error("a tuning box names a gain the controller does not have");
+    const ControllerGainField& gain = gains[found];
+    rows[i] = {.name = gain.name,
+               .unit = gain.unit,
                .lower = boxes[i].lower,
                .upper = boxes[i].upper,
                .scale = boxes[i].scale,
                .domain_min = 0.0,
-               .domain_min_included = gain->rule == GainRule::non_negative,
+               .domain_min_included = gain.rule == GainRule::non_negative,
                .domain_max = boxes[i].domain_max,
-               .field = gain->value};
+               .field = gain.value};
   }
   return rows;
 }
