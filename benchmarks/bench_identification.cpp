@@ -24,7 +24,7 @@ using namespace fsmc;
 using namespace fsmc::identification;
 
 //! `samples` samples at 1 kHz of the paper's servo: a PRBS (5 ms clock) or a unit step, 0.1 % noise.
-IoData record(InputKind kind, int samples = 1000) {
+SampledRecord record(InputKind kind, int samples = 1000) {
   const ExperimentPlan plan{.input = {.kind = kind, .amplitude = 1.0, .clock_period_s = 5e-3, .seed = 1},
                             .duration_s = 1e-3 * (samples - 1),
                             .sample_time_s = 1e-3,
@@ -34,7 +34,7 @@ IoData record(InputKind kind, int samples = 1000) {
 }
 
 void fit(benchmark::State& state, InputKind kind, IdentificationOptions options, int samples = 1000) {
-  const IoData data = record(kind, samples);
+  const SampledRecord data = record(kind, samples);
   const double a1 = reduced_plant(ServoMotorParameters{}).a1;
   IdentificationResult r;
   for (auto _ : state) {
@@ -69,7 +69,7 @@ BENCHMARK(BM_Fit1000PrbsCeresCovariance)->Unit(benchmark::kMillisecond);
 //! The structures, one at a time, on 1000 PRBS samples of the paper's servo.
 void BM_Fit1000Structure(benchmark::State& state) {
   const auto order = static_cast<ModelOrder>(state.range(0));
-  const IoData data = record(InputKind::prbs);
+  const SampledRecord data = record(InputKind::prbs);
   IdentificationResult r;
   for (auto _ : state) {
     r = identify(data, {.order = order});
@@ -93,7 +93,7 @@ void BM_Fit1000Irregular(benchmark::State& state) {
   for (std::size_t k = 1; k < t.size(); ++k)
     t[k] = t[k - 1] + 1e-3 * (0.5 + std::fmod(0.618034 * static_cast<double>(k), 1.0));
   for (std::size_t k = 0; k < t.size(); ++k) u[k] = std::fmod(t[k], 0.01) < 0.005 ? 1.0 : -1.0;
-  const IoData data{.t = t, .u = u, .y = simulate_servo(servo_model_of(plant), t, u)};
+  const SampledRecord data{.t = t, .u = u, .y = simulate_servo(servo_model_of(plant), t, u)};
   IdentificationResult r;
   for (auto _ : state) {
     r = identify_third_order(data);
@@ -108,7 +108,7 @@ BENCHMARK(BM_Fit1000Irregular)->Unit(benchmark::kMillisecond);
 //! --structure auto: first, second and third order, each with and without a delay and a dead zone
 //! (a three-level PRBS, so that the dead zone is a candidate: 12 fits).
 void BM_StructureAuto1000(benchmark::State& state) {
-  IoData data = record(InputKind::prbs);
+  SampledRecord data = record(InputKind::prbs);
   for (std::size_t k = 0; k < data.size(); ++k) data.u[k] *= 1.0 + 0.5 * static_cast<double>((k / 200) % 3);
   data.y = simulate_output(reduced_plant(ServoMotorParameters{}), data.sample_time_s(), data.u);
   add_noise(data.y, 1e-3 * rms(data.y), 2);
@@ -123,14 +123,14 @@ void BM_StructureAuto1000(benchmark::State& state) {
 BENCHMARK(BM_StructureAuto1000)->Unit(benchmark::kMillisecond);
 
 void BM_InitialEstimate1000(benchmark::State& state) {
-  const IoData data = record(InputKind::prbs);
+  const SampledRecord data = record(InputKind::prbs);
   for (auto _ : state) benchmark::DoNotOptimize(estimate_initial_plant(data, {}));
 }
 BENCHMARK(BM_InitialEstimate1000)->Unit(benchmark::kMicrosecond);
 
 void BM_SimulateWithJacobian1000(benchmark::State& state) {
   // One evaluation of the fit's residuals and exact Jacobian (3 columns), discretisation included.
-  const IoData data = record(InputKind::prbs);
+  const SampledRecord data = record(InputKind::prbs);
   const ThirdOrderPlant plant = reduced_plant(ServoMotorParameters{});
   std::vector<double> y(data.size()), jacobian(3 * data.size());
   const std::array<std::size_t, 3> columns = {col_a1, col_a2, col_b0};

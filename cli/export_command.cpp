@@ -46,10 +46,7 @@ struct ExportArguments {
 //! The controller the gains file is for: --controller, or the file's only one.
 ControllerKind chosen_kind(const ExportArguments& a) {
   if (!a.controller.empty()) {
-    const auto kind = parse_controller_kind(a.controller);
-    if (!kind)
-      throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + a.controller + "'");
-    return *kind;
+    return parse_controller_kind(a.controller, "--controller");
   }
   io::YamlSection root = io::YamlSection::load_file(a.gains);
   const io::YamlSection controllers = root.section("controllers");

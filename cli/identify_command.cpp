@@ -27,10 +27,10 @@
 #include "fsmc/identification/experiment_design.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/motor_identification.hpp"
-#include "fsmc/io/io_data_csv.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plant_yaml.hpp"
 #include "fsmc/io/plot.hpp"
+#include "fsmc/io/record_csv.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 
@@ -105,12 +105,12 @@ io::MotorModel motor_model(const IdentifyArguments& a) {
 // ---- outputs ------------------------------------------------------------------------------------
 
 //! A validation record and what the fit predicted of it, for the figure.
-using Validation = std::pair<const IoData*, const ValidationResult*>;
+using Validation = std::pair<const SampledRecord*, const ValidationResult*>;
 
 //! The PNG bytes of measured vs fitted output and the residual, then one panel per validation
 //! record (measured vs predicted from its own initial state), drawn in a private folder
 //! (io::render_png_bytes; gnuplot was required before the fit).
-std::string fit_png(const IoData& data, const IdentificationResult& r, const std::string& title,
+std::string fit_png(const SampledRecord& data, const IdentificationResult& r, const std::string& title,
                     const std::vector<Validation>& validation = {}) {
   const std::string unit = r.options.output == OutputKind::angle ? "rad" : "rad/s";
   std::vector<double> residual(data.size());
@@ -263,14 +263,14 @@ void require_converged(const IdentificationResult& r, const std::string& source)
 }
 
 //! An output that does not vary carries nothing to fit (any b0 "fits" a zero output).
-void require_varying_output(const IoData& data, const std::string& source) {
+void require_varying_output(const SampledRecord& data, const std::string& source) {
   const auto [low, high] = std::minmax_element(data.y.begin(), data.y.end());
   if (low != data.y.end() && *low == *high)
     throw InputError(source + ": column 'y': the output does not vary (every sample is " + format_number(*low) +
                      "): there is nothing to fit");
 }
 
-void write_fit_outputs(const IdentifyArguments& a, const IoData& data, const IdentificationResult& r,
+void write_fit_outputs(const IdentifyArguments& a, const SampledRecord& data, const IdentificationResult& r,
                        const std::string& source, const std::vector<Validation>& validation = {}) {
   std::vector<std::pair<fs::path, std::string>> files;
   if (!a.out.empty()) files.emplace_back(a.out, io::plant_to_yaml(plant_record(r, source, a.command_line)));
@@ -282,7 +282,7 @@ void run_fit(const IdentifyArguments& a) {
   IdentificationOptions options = fit_options(a);
   const io::RecordFormat format = record_format(a.record);
   apply_record_options(a.record, format, options);
-  require_varying_output(io::load_io_data_csv(a.data, format), a.data);
+  require_varying_output(io::load_record_csv(a.data, format), a.data);
   const RecordFit fit = fit_record(a.data, a.record, options);
   const IdentificationResult& r = fit.result;
   require_converged(r, a.data);
@@ -355,13 +355,13 @@ void run_make_sample(const IdentifyArguments& a) {
   const io::MotorModel model = motor_model(a);
   const ExperimentPlan plan = experiment_plan(a, 0.1);
   const FullOrderMotor motor(model.parameters, model.extras);
-  const IoData data = simulate_motor_experiment(motor, plan, a.noise_seed);
+  const SampledRecord data = simulate_motor_experiment(motor, plan, a.noise_seed);
   std::ostringstream comment;
   comment << "A " << to_string(plan.input.kind) << " response of the full-order motor model ("
           << (a.motor.empty() ? "the paper's motor" : a.motor) << "), exact to the RK4 integration,\n"
           << "with Gaussian output noise; made reproducibly by\n  fuzzysmc identify " << a.command_line << "\n"
           << "t in s, u in V (held over each sample), y in rad (the output-shaft angle).";
-  io::replace_files({{a.make_sample, io::io_data_to_csv(data, comment.str())}});
+  io::replace_files({{a.make_sample, io::record_to_csv(data, comment.str())}});
   std::cout << "wrote " << a.make_sample << " (" << data.size() << " samples)\n";
 }
 

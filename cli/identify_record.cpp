@@ -87,8 +87,8 @@ void apply_record_options(const RecordArguments& a, const io::RecordFormat& form
 RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& options) {
   const io::RecordFormat format = record_format(a);
   RecordFit fit;
-  fit.data = io::load_io_data_csv(file, format);
-  for (const std::string& v : a.validate) fit.validation_data.push_back(io::load_io_data_csv(v, format));
+  fit.data = io::load_record_csv(file, format);
+  for (const std::string& v : a.validate) fit.validation_data.push_back(io::load_record_csv(v, format));
   if (a.structure == "auto") {
     fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate); });
     fit.result = fit.selection->best().result;

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/structure_selection.hpp"
 #include "fsmc/identification/validation.hpp"
-#include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/record_csv.hpp"
 
 namespace fsmc::cli {
 
@@ -39,10 +39,10 @@ void apply_record_options(const RecordArguments& a, const io::RecordFormat& form
 
 //! A fitted record: the fit, the candidates when the structure was chosen, the validations.
 struct RecordFit {
-  IoData data;
+  SampledRecord data;
   identification::IdentificationResult result;
   std::optional<identification::StructureSelection> selection;
-  std::vector<IoData> validation_data;
+  std::vector<SampledRecord> validation_data;
   std::vector<identification::ValidationResult> validation;
 };
 

@@ -46,12 +46,11 @@ void print_table(const Scenario& scenario, ControllerKind kind, const Metrics& m
 }
 
 void run_simulate(const SimulateArguments& args) {
-  const auto kind = parse_controller_kind(args.controller);
-  if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + args.controller + "'");
+  const ControllerKind kind = parse_controller_kind(args.controller, "--controller");
   Scenario scenario = io::load_scenario(args.scenario);
-  if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, *kind);
+  if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, kind);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
-  if (!args.flc.empty()) scenario.fuzzy_rule_base = load_flc(args.flc, *kind);
+  if (!args.flc.empty()) scenario.fuzzy_rule_base = load_flc(args.flc, kind);
   check_run_size(scenario, args.scenario, args.trace_every);
   // Checked and locked before the run, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant, args.flc};
@@ -64,7 +63,7 @@ void run_simulate(const SimulateArguments& args) {
                  scenario.motion.total_time_s(), scenario.simulation.sample_time_s);
   const RunResult result = [&] {
     try {
-      return run(scenario, *kind);
+      return run(scenario, kind);
     } catch (const SimulationDiverged& error) {
       throw SimulationDiverged(args.scenario + ": " + error.what(), error.time_s(), error.leg());
     }
@@ -72,7 +71,7 @@ void run_simulate(const SimulateArguments& args) {
 
   nlohmann::json metrics = io::to_json(result.metrics);
   metrics["scenario"] = scenario.name;
-  metrics["controller"] = std::string(to_string(*kind));
+  metrics["controller"] = std::string(to_string(kind));
   if (!args.flc.empty()) metrics["flc"] = args.flc;
   metrics["sample_time_s"] = scenario.simulation.sample_time_s;
   metrics["duration_s"] = result.trace.time_s.back();
@@ -82,7 +81,7 @@ void run_simulate(const SimulateArguments& args) {
   output.write("metrics.json", metrics.dump(2) + "\n");
   output.publish();
   if (!args.quiet) {
-    print_table(scenario, *kind, result.metrics);
+    print_table(scenario, kind, result.metrics);
     std::printf("wrote %s/trace.csv and %s/metrics.json\n", args.out.c_str(), args.out.c_str());
   }
 }

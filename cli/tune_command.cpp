@@ -131,9 +131,7 @@ struct Setup {
 
 Setup set_up(const TuneArguments& a, const CLI::App& command) {
   Setup s;
-  const auto kind = parse_controller_kind(a.controller);
-  if (!kind) throw InputError("--controller: expected one of " + controller_kind_names(", ") + ", got '" + a.controller + "'");
-  s.kind = *kind;
+  s.kind = parse_controller_kind(a.controller, "--controller");
 
   ObjectiveOptions& o = s.options.objective;
   const bool hard_goal = command.count("--max-error") || command.count("--max-u");
@@ -246,13 +244,7 @@ void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
                  pareto_png(r, s.scenario.name + ", " + a.controller + " controller" + (a.robust ? ", robust set" : "")));
   output.publish();
   if (!a.quiet) {
-    std::printf("Pareto front of the %s controller: %zu points, %zu non-dominated evaluations, %d evaluations in %.1f s%s\n",
-                a.controller.c_str(), r.points.size(), r.front.size(), r.evaluations, r.time_s,
-                r.stopped ? " (stopped early)" : "");
-    std::printf("%8s %12s %12s %s\n", "point", "w_chatter", "E/E_ref", "C/C_ref");
-    for (std::size_t i = 0; i < r.points.size(); ++i)
-      std::printf("%8zu %12.4g %12.4g %12.4g%s\n", i + 1, r.points[i].chatter_weight, r.points[i].error_ratio,
-                  r.points[i].chatter_ratio, r.points[i].dominated ? "  (dominated)" : "");
+    std::fputs(r.brief_report().c_str(), stdout);
     std::printf("wrote %s/pareto.csv, front.csv, result.json, gains-*.yaml%s\n", a.out.c_str(),
                 a.no_figures ? "" : ", pareto.png");
   }

@@ -1,7 +1,7 @@
 // A servo's plant b0 / (s^3 + a2 s^2 + a1 s) identified from a measured record (fsmc::io reads the
 // CSV, fsmc::identification fits it by output error):
 //   identify_plant RECORD.csv
-// The record has the columns t_s, u_v, y_rad (see fsmc/io/io_data_csv.hpp for other names and
+// The record has the columns t_s, u_v, y_rad (see fsmc/io/record_csv.hpp for other names and
 // units), e.g. the repository's scenarios/servo-step.csv, a step of the paper's motor, or a PRBS
 // record of it from `fuzzysmc identify --make-sample prbs.csv --input prbs`. A step determines
 // b0/a1 and a2/a1; b0, a1 and a2 apart need an input that shows the transient (a PRBS).
@@ -10,7 +10,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/identify.hpp"
-#include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/record_csv.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const fsmc::IoData record = fsmc::io::load_io_data_csv(argv[1]);
+    const fsmc::SampledRecord record = fsmc::io::load_record_csv(argv[1]);
     // The third order, the plant at rest before t_0: every option at its default.
     const fsmc::identification::IdentificationResult fit = fsmc::identification::identify(record);
     std::printf("%s\n", fit.brief_report().c_str());

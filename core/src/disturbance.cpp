@@ -69,21 +69,21 @@ Overloaded(F...) -> Overloaded<F...>;
 
 void validate(const DisturbanceComponent& component, const std::string& field) {
   std::visit(Overloaded{
-                 [&](const ConstantDisturbance& c) { detail::require_finite(c.value, field + ".value"); },
+                 [&](const ConstantDisturbance& c) { require_finite(c.value, field + ".value"); },
                  [&](const StepDisturbance& s) {
-                   detail::require_finite(s.amplitude, field + ".amplitude");
-                   detail::require_finite(s.time_s, field + ".time_s");
+                   require_finite(s.amplitude, field + ".amplitude");
+                   require_finite(s.time_s, field + ".time_s");
                  },
                  [&](const SinusoidDisturbance& s) {
-                   detail::require_non_negative(s.amplitude, field + ".amplitude");
-                   detail::require_non_negative(s.frequency_hz, field + ".frequency_hz");
-                   detail::require_finite(s.phase_rad, field + ".phase_rad");
+                   require_non_negative(s.amplitude, field + ".amplitude");
+                   require_non_negative(s.frequency_hz, field + ".frequency_hz");
+                   require_finite(s.phase_rad, field + ".phase_rad");
                  },
                  [&](const BandLimitedRandomDisturbance& r) {
-                   detail::require_non_negative(r.amplitude, field + ".amplitude");
-                   detail::require_positive(r.max_frequency_hz, field + ".max_frequency_hz");
+                   require_non_negative(r.amplitude, field + ".amplitude");
+                   require_positive(r.max_frequency_hz, field + ".max_frequency_hz");
                    if (r.components < 1 || r.components > max_random_components)
-                     detail::fail(field + ".components", "an integer in [1, 4096]", r.components);
+                     reject(field + ".components", "an integer in [1, 4096]", r.components);
                  },
              },
              component);
@@ -171,7 +171,7 @@ double Disturbance::continuous(double t) const noexcept {
 // A_j0 <= A_j, this is the bound stated in the header, rounded up.
 void Disturbance::sample_continuous(double step_s, std::span<double> values) const {
   // Tested before any field name is built: the std::string would be the call's one allocation.
-  if (!std::isfinite(step_s)) detail::fail("sample_continuous.step_s", "a finite number", step_s);
+  if (!std::isfinite(step_s)) reject("sample_continuous.step_s", "a finite number", step_s);
   constexpr std::size_t K = sample_anchor_period;
   constexpr std::size_t L = sample_lanes;
   static_assert(K % L == 0 && L == lanes);

@@ -11,7 +11,7 @@
 namespace fsmc {
 
 DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sample_time_s, std::size_t samples) {
-  detail::require_positive(sample_time_s, "simulation.sample_time_s");
+  require_positive(sample_time_s, "simulation.sample_time_s");
   const double h = sample_time_s;
   const std::size_t intervals = samples == 0 ? 0 : samples - 1;
   DisturbanceSamples result{.sample_time_s = h};

@@ -34,10 +34,9 @@ void record_failure(const std::exception& error, LegRunOutcome& out) {
   }
 }
 
-//! The `width` legs of a batch, their inputs already checked and their laws all `Law`s; `active`
-//! says which of them are still running.
+//! The `width` legs of a batch, their inputs already checked and their laws all `Law`s.
 template <class Law, std::size_t width>
-void run_batch(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes, std::array<bool, width> active) {
+void run_batch(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes) {
   using Loop = detail::LegLoop<Law, detail::MetricsRecord>;
   std::vector<Loop> loop;  // LegLoop has no default state; one allocation per batch, none per sample
   loop.reserve(width);
@@ -53,6 +52,8 @@ void run_batch(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes, 
     x[i] = start + leg.options->initial_error;
   }
   const std::size_t n = legs[0].reference.size();
+  std::array<bool, width> active;  // which legs are still running
+  active.fill(true);
   std::size_t k = 0, i = 0;
   for (;;) {
     try {
@@ -79,11 +80,7 @@ void run_batch(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes, 
 //! run_batch for the width the batch has, at compile time.
 template <class Law>
 void run_batch_of(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes) {
-  auto go = [&]<std::size_t width>() {
-    std::array<bool, width> active;
-    active.fill(true);
-    run_batch<Law, width>(legs, outcomes, active);
-  };
+  auto go = [&]<std::size_t width>() { run_batch<Law, width>(legs, outcomes); };
   switch (legs.size()) {
     case 1: go.template operator()<1>(); break;
     case 2: go.template operator()<2>(); break;

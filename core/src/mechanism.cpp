@@ -88,10 +88,10 @@ using namespace mechanism_detail;
 void validate(const MechanismParameters& parameters, const std::string& field) {
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
     const std::string k = "[" + std::to_string(i) + "]";
-    detail::require_non_negative(parameters.proximal_mass_kg[i], field + ".proximal_mass_kg" + k);
-    detail::require_non_negative(parameters.distal_mass_kg[i], field + ".distal_mass_kg" + k);
+    require_non_negative(parameters.proximal_mass_kg[i], field + ".proximal_mass_kg" + k);
+    require_non_negative(parameters.distal_mass_kg[i], field + ".distal_mass_kg" + k);
   }
-  detail::require_non_negative(parameters.end_effector_mass_kg, field + ".end_effector_mass_kg");
+  require_non_negative(parameters.end_effector_mass_kg, field + ".end_effector_mass_kg");
 }
 
 struct Mechanism::Dynamics {
@@ -189,7 +189,7 @@ MechanismState Mechanism::rest(const Vec2& c0) const {
 
 MechanismState Mechanism::advance(const MechanismState& state, const std::array<SampleInput, 3>& inputs,
                                   double sample_time_s, double start_time_s) const {
-  detail::require_positive(sample_time_s, "sample_time_s");
+  require_positive(sample_time_s, "sample_time_s");
   const double h = sample_time_s;
   auto system = [&](const OdeState& x, OdeState& dx, double tau, double piece_start) {
     const Dynamics dyn = evaluate({x[0], x[1]}, {x[2], x[3]}, {x[4], x[5], x[6]}, start_time_s + tau);

@@ -12,8 +12,8 @@ MechanismTruth::MechanismTruth(const ParallelRobot& robot, const std::array<Serv
                                const std::array<MotorExtras, 3>& extras, const MechanismParameters& parameters,
                                double b0_ref, double sample_time_s)
     : mechanism_(robot, motors, extras, parameters, {true, true, true}, integration), b0_ref_(b0_ref), h_(sample_time_s) {
-  detail::require_positive(b0_ref, "truth.b0_ref");
-  detail::require_positive(sample_time_s, "simulation.sample_time_s");
+  require_positive(b0_ref, "truth.b0_ref");
+  require_positive(sample_time_s, "simulation.sample_time_s");
 }
 
 void MechanismTruth::reset(const JointStates& start, const Vec2& start_point_m) {

@@ -11,8 +11,8 @@ MotorTruth::MotorTruth(const std::array<ServoMotorParameters, 3>& motors, const 
     : motors_{FullOrderMotor(motors[0], extras[0]), FullOrderMotor(motors[1], extras[1]),
               FullOrderMotor(motors[2], extras[2])},
       b0_ref_(b0_ref), h_(sample_time_s) {
-  detail::require_positive(b0_ref, "truth.b0_ref");
-  detail::require_positive(sample_time_s, "simulation.sample_time_s");
+  require_positive(b0_ref, "truth.b0_ref");
+  require_positive(sample_time_s, "simulation.sample_time_s");
 }
 
 void MotorTruth::reset(const JointStates& start, const Vec2& /*start_point_m*/) {

@@ -2,21 +2,20 @@
 
 #include <cmath>
 
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 
 void validate(const PidGains& gains, const std::string& field) {
-  detail::require_non_negative(gains.kp, field + ".kp");
-  detail::require_non_negative(gains.ki, field + ".ki");
-  detail::require_non_negative(gains.kd, field + ".kd");
+  validate_fields(gains, pid_fields, field);
 }
 
 Pid::Pid(PidGains gains, double sample_time_s, double u_max, SlidingSurface reported_surface)
     : gains_(gains), sample_time_s_(sample_time_s), u_max_(u_max), reported_surface_(reported_surface) {
   validate(gains_);
-  detail::require_positive(sample_time_s_, "pid.sample_time_s");
-  detail::require_positive_or_infinite(u_max_, "pid.u_max");
+  require_positive(sample_time_s_, "pid.sample_time_s");
+  require_positive_or_infinite(u_max_, "pid.u_max");
 }
 
 ControlOutput Pid::compute(const ControlInput& input) noexcept {

@@ -48,16 +48,16 @@ std::string ThirdOrderPlant::to_string() const {
 }
 
 void validate(const ThirdOrderPlant& plant, const std::string& field) {
-  detail::require_finite(plant.a0, field + ".a0");
-  detail::require_finite(plant.a1, field + ".a1");
-  detail::require_finite(plant.a2, field + ".a2");
+  require_finite(plant.a0, field + ".a0");
+  require_finite(plant.a1, field + ".a1");
+  require_finite(plant.a2, field + ".a2");
   if (!std::isfinite(plant.b0) || plant.b0 == 0.0)
-    detail::fail(field + ".b0", "finite and non-zero (u must reach the plant)", plant.b0);
+    reject(field + ".b0", "finite and non-zero (u must reach the plant)", plant.b0);
 }
 
 DiscretePlant DiscretePlant::discretise(const ThirdOrderPlant& plant, double sample_time_s) {
   validate(plant);
-  detail::require_positive(sample_time_s, "sample_time_s");
+  require_positive(sample_time_s, "sample_time_s");
   const double h = sample_time_s;
 
   // Work in the scaled time sigma = t / h and state z = S x, S = diag(1, h, h^2):
@@ -97,13 +97,13 @@ DiscretePlant DiscretePlant::discretise(const ThirdOrderPlant& plant, double sam
   const bool finite = result.phi.allFinite() && result.gamma_u.allFinite() &&
                       std::all_of(result.gamma_d.begin(), result.gamma_d.end(),
                                   [](const Eigen::Vector3d& v) { return v.allFinite(); });
-  if (!finite) detail::fail("sample_time_s", "short enough for exp(A h) to stay finite", h);
+  if (!finite) reject("sample_time_s", "short enough for exp(A h) to stay finite", h);
   return result;
 }
 
 std::vector<double> step_response(const ThirdOrderPlant& plant, double sample_time_s, std::size_t n,
                                   double amplitude) {
-  detail::require_finite(amplitude, "amplitude");
+  require_finite(amplitude, "amplitude");
   const DiscretePlant discrete = DiscretePlant::discretise(plant, sample_time_s);
   std::vector<double> y;
   y.reserve(n + 1);

@@ -23,7 +23,7 @@ fuzzy::LinguisticVariable scaled(fuzzy::LinguisticVariable v, F f) {
 
 fuzzy::MamdaniRuleBase scaled_diagonal_rule_base(const FuzzySmcGains& gains, const std::string& field) {
   validate(gains, field);
-  detail::require_positive(gains.output_scale, field + ".output_scale");
+  require_positive(gains.output_scale, field + ".output_scale");
   const fuzzy::MamdaniRuleBase unit = fuzzy::diagonal_rule_base(gains.spread_alpha);
   // mu(input_scale S) on the unit universe is mu'(S) with every vertex divided by input_scale
   // (divided, not multiplied by 1 / input_scale: one rounding, not two).
@@ -37,7 +37,7 @@ RuleBaseSmc::RuleBaseSmc(ThirdOrderPlant model, FuzzySmcGains gains, std::shared
     : model_(model), gains_(gains), flc_(std::move(flc)) {
   validate(model_, "model");
   validate(gains_.surface, "fuzzy.surface");
-  detail::require_non_negative(gains_.k, "fuzzy.k");
+  require_non_negative(gains_.k, "fuzzy.k");
   if (!flc_) throw InputError("RuleBaseSmc: no rule base given");
 }
 

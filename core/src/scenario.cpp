@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <ostream>
 
 namespace fsmc {
 
@@ -23,10 +24,12 @@ std::string_view to_string(ControllerKind kind) noexcept {
   return "unknown";
 }
 
-std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexcept {
+std::ostream& operator<<(std::ostream& os, ControllerKind kind) { return os << to_string(kind); }
+
+ControllerKind parse_controller_kind(std::string_view text, const std::string& field) {
   for (ControllerKind kind : all_controller_kinds)
-    if (to_string(kind) == name) return kind;
-  return std::nullopt;
+    if (to_string(kind) == text) return kind;
+  throw InputError(field + ": expected one of " + controller_kind_names(", ") + ", got '" + std::string(text) + "'");
 }
 
 std::string controller_kind_names(std::string_view separator) {
@@ -58,8 +61,8 @@ void validate(const Scenario& scenario) {
   for (std::size_t leg = 0; leg < 3; ++leg)
     validate(scenario.truth.extras[leg], "truth.extras[" + std::to_string(leg) + "]");
   validate(scenario.truth.mechanism, "truth.mechanism");
-  detail::require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
-  detail::require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
+  require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
+  require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
   if (scenario.truth.kind == TruthKind::mechanism && !scenario.simulation.initial_error.isZero())
     throw InputError("simulation.initial_error: must be zero with the mechanism truth (its three legs cannot be "
                      "displaced independently)");

@@ -14,17 +14,17 @@ namespace fsmc {
 double ServoMotorParameters::total_inertia() const { return j_motor + j_load / (gear_ratio * gear_ratio); }
 
 void validate(const ServoMotorParameters& p, const std::string& field) {
-  detail::require_positive(p.k_pre, field + ".k_pre");
-  detail::require_non_negative(p.k_i, field + ".k_i");
-  detail::require_positive(p.k_a, field + ".k_a");
-  detail::require_positive(p.k_tp, field + ".k_tp");
-  detail::require_positive(p.l_p, field + ".l_p");
-  detail::require_positive(p.r_p, field + ".r_p");
-  detail::require_positive(p.j_motor, field + ".j_motor");
-  detail::require_positive(p.gear_ratio, field + ".gear_ratio");
-  detail::require_non_negative(p.j_load, field + ".j_load");
-  detail::require_non_negative(p.k_v, field + ".k_v");
-  detail::require_non_negative(p.k_e, field + ".k_e");
+  require_positive(p.k_pre, field + ".k_pre");
+  require_non_negative(p.k_i, field + ".k_i");
+  require_positive(p.k_a, field + ".k_a");
+  require_positive(p.k_tp, field + ".k_tp");
+  require_positive(p.l_p, field + ".l_p");
+  require_positive(p.r_p, field + ".r_p");
+  require_positive(p.j_motor, field + ".j_motor");
+  require_positive(p.gear_ratio, field + ".gear_ratio");
+  require_non_negative(p.j_load, field + ".j_load");
+  require_non_negative(p.k_v, field + ".k_v");
+  require_non_negative(p.k_e, field + ".k_e");
 }
 
 ThirdOrderPlant reduced_plant(const ServoMotorParameters& p) {
@@ -41,10 +41,10 @@ ThirdOrderPlant reduced_plant(const ServoMotorParameters& p) {
 }
 
 void validate(const MotorExtras& extras, const std::string& field) {
-  if (extras.voltage_limit_v) detail::require_positive(*extras.voltage_limit_v, field + ".voltage_limit_v");
-  detail::require_non_negative(extras.viscous_friction, field + ".viscous_friction");
-  detail::require_non_negative(extras.coulomb_friction, field + ".coulomb_friction");
-  detail::require_positive(extras.coulomb_smoothing, field + ".coulomb_smoothing");
+  if (extras.voltage_limit_v) require_positive(*extras.voltage_limit_v, field + ".voltage_limit_v");
+  require_non_negative(extras.viscous_friction, field + ".viscous_friction");
+  require_non_negative(extras.coulomb_friction, field + ".coulomb_friction");
+  require_positive(extras.coulomb_smoothing, field + ".coulomb_smoothing");
 }
 
 namespace {
@@ -104,7 +104,7 @@ Eigen::Vector3d FullOrderMotor::advance(const Eigen::Vector3d& state, const Samp
                                         double sample_time_s, const OdeSampleOptions& options,
                                         double start_time_s) const {
   using State = std::array<double, 3>;
-  detail::require_positive(sample_time_s, "sample_time_s");
+  require_positive(sample_time_s, "sample_time_s");
   // The amplifier sees u + d(tau): the command and the disturbance in volts, eq. (2) / b0.
   auto system = [&](const State& x, State& dx, double tau, double piece_start) {
     const double w_in = input.u + disturbance_on_piece(input, tau, sample_time_s, piece_start);
@@ -124,9 +124,9 @@ Eigen::Vector3d FullOrderMotor::advance(const Eigen::Vector3d& state, const Samp
 
 std::vector<Eigen::Vector3d> FullOrderMotor::simulate_states(const std::vector<double>& u,
                                                              double sample_time_s, int substeps) const {
-  detail::require_positive(sample_time_s, "sample_time_s");
-  if (substeps < 1) detail::fail("substeps", "an integer >= 1", substeps);
-  for (std::size_t k = 0; k < u.size(); ++k) detail::require_finite(u[k], "u[" + std::to_string(k) + "]");
+  require_positive(sample_time_s, "sample_time_s");
+  if (substeps < 1) reject("substeps", "an integer >= 1", substeps);
+  for (std::size_t k = 0; k < u.size(); ++k) require_finite(u[k], "u[" + std::to_string(k) + "]");
   std::vector<Eigen::Vector3d> states;
   states.reserve(u.size() + 1);
   states.push_back(Eigen::Vector3d::Zero());

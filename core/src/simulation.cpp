@@ -15,12 +15,12 @@
 namespace fsmc {
 
 void validate(const SimulationOptions& options, const std::string& field) {
-  detail::require_positive(options.sample_time_s, field + ".sample_time_s");
-  detail::require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
-  detail::require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
-  for (int i = 0; i < 3; ++i) detail::require_finite(options.initial_error[i], field + ".initial_error");
+  require_positive(options.sample_time_s, field + ".sample_time_s");
+  require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
+  require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
+  for (int i = 0; i < 3; ++i) require_finite(options.initial_error[i], field + ".initial_error");
   if (options.delay_samples < 0 || options.delay_samples > 1000)
-    detail::fail(field + ".delay_samples", "an integer in [0, 1000]", options.delay_samples);
+    reject(field + ".delay_samples", "an integer in [0, 1000]", options.delay_samples);
   if (options.sensing) validate(*options.sensing, field + ".sensing");
 }
 

@@ -1,34 +1,23 @@
 #include "fsmc/core/sliding_mode.hpp"
 
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 
-namespace {
-void validate_switching(double k, double epsilon, double disturbance_bound, const std::string& field) {
-  detail::require_non_negative(k, field + ".k");
-  detail::require_non_negative(epsilon, field + ".epsilon");
-  detail::require_non_negative(disturbance_bound, field + ".disturbance_bound");
-}
-}  // namespace
-
 void validate(const ClassicSmcGains& gains, const std::string& field) {
   validate(gains.surface, field + ".surface");
-  validate_switching(gains.k, gains.epsilon, gains.disturbance_bound, field);
+  validate_fields(gains, classic_fields, field);
 }
 
 void validate(const BoundaryLayerSmcGains& gains, const std::string& field) {
   validate(gains.surface, field + ".surface");
-  validate_switching(gains.k, gains.epsilon, gains.disturbance_bound, field);
-  detail::require_positive(gains.phi, field + ".phi");
+  validate_fields(gains, boundary_fields, field);
 }
 
 void validate(const FuzzySmcGains& gains, const std::string& field) {
   validate(gains.surface, field + ".surface");
-  detail::require_non_negative(gains.k, field + ".k");
-  detail::require_positive(gains.input_scale, field + ".input_scale");
-  detail::require_non_negative(gains.output_scale, field + ".output_scale");
-  detail::require_positive(gains.spread_alpha, field + ".spread_alpha");
+  validate_fields(gains, fuzzy_fields, field);
 }
 
 ClassicSmc::ClassicSmc(ThirdOrderPlant model, ClassicSmcGains gains) : model_(model), gains_(gains) {

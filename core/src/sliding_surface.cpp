@@ -1,13 +1,12 @@
 #include "fsmc/core/sliding_surface.hpp"
 
-#include "fsmc/core/validation.hpp"
+#include "fsmc/core/gain_fields.hpp"
 
 namespace fsmc {
 
 void validate(const SlidingSurface& surface, const std::string& field) {
   // c0, c1 > 0 is exactly the Hurwitz condition for s^2 + c1 s + c0.
-  detail::require_positive(surface.c0, field + ".c0");
-  detail::require_positive(surface.c1, field + ".c1");
+  validate_fields(surface, surface_fields, field);
 }
 
 }  // namespace fsmc

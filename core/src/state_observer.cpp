@@ -10,9 +10,9 @@
 namespace fsmc {
 
 void validate(const PositionSensing& sensing, const std::string& field) {
-  detail::require_non_negative(sensing.quantisation_rad, field + ".quantisation_rad");
-  detail::require_non_negative(sensing.noise_rad, field + ".noise_rad");
-  detail::require_positive(sensing.disturbance_intensity, field + ".disturbance_intensity");
+  require_non_negative(sensing.quantisation_rad, field + ".quantisation_rad");
+  require_non_negative(sensing.noise_rad, field + ".noise_rad");
+  require_positive(sensing.disturbance_intensity, field + ".disturbance_intensity");
 }
 
 Encoder::Encoder(const PositionSensing& sensing, std::uint64_t seed)

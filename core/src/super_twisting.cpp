@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/validation.hpp"
 
@@ -10,8 +11,7 @@ namespace fsmc {
 
 void validate(const SuperTwistingSmcGains& gains, const std::string& field) {
   validate(gains.surface, field + ".surface");
-  detail::require_non_negative(gains.k1, field + ".k1");
-  detail::require_non_negative(gains.k2, field + ".k2");
+  validate_fields(gains, super_twisting_fields, field);
 }
 
 SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s,
@@ -19,8 +19,8 @@ SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains 
     : model_(model), gains_(gains), sample_time_s_(sample_time_s), u_max_(u_max) {
   validate(model_, "model");
   validate(gains_);
-  detail::require_positive(sample_time_s_, "super_twisting.sample_time_s");
-  detail::require_positive_or_infinite(u_max_, "super_twisting.u_max");
+  require_positive(sample_time_s_, "super_twisting.sample_time_s");
+  require_positive_or_infinite(u_max_, "super_twisting.u_max");
 }
 
 ControlOutput SuperTwistingSmc::compute(const ControlInput& input) noexcept {

@@ -17,10 +17,10 @@ std::string_view to_string(TruthKind kind) noexcept {
   return "unknown";
 }
 
-std::optional<TruthKind> parse_truth_kind(std::string_view name) noexcept {
+TruthKind parse_truth_kind(std::string_view text, const std::string& field) {
   for (TruthKind kind : all_truth_kinds)
-    if (to_string(kind) == name) return kind;
-  return std::nullopt;
+    if (to_string(kind) == text) return kind;
+  throw InputError(field + ": expected reduced, motor or mechanism, got '" + std::string(text) + "'");
 }
 
 }  // namespace fsmc

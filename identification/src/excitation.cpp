@@ -75,19 +75,19 @@ InputKind parse_input_kind(std::string_view text, const std::string& field) {
 
 void validate(const InputSignal& s, const std::string& field) {
   if (!std::isfinite(s.amplitude) || s.amplitude == 0.0)
-    fsmc::detail::fail(field + ".amplitude", "finite and non-zero", s.amplitude);
+    fsmc::reject(field + ".amplitude", "finite and non-zero", s.amplitude);
   if (!std::isfinite(s.clock_period_s) || s.clock_period_s <= 0.0)
-    fsmc::detail::fail(field + ".clock_period_s", "finite and > 0", s.clock_period_s);
+    fsmc::reject(field + ".clock_period_s", "finite and > 0", s.clock_period_s);
   if (!std::isfinite(s.chirp_start_hz) || s.chirp_start_hz <= 0.0)
-    fsmc::detail::fail(field + ".chirp_start_hz", "finite and > 0", s.chirp_start_hz);
+    fsmc::reject(field + ".chirp_start_hz", "finite and > 0", s.chirp_start_hz);
   if (!std::isfinite(s.chirp_end_hz) || s.chirp_end_hz < s.chirp_start_hz)
-    fsmc::detail::fail(field + ".chirp_end_hz", "finite and >= chirp_start_hz", s.chirp_end_hz);
+    fsmc::reject(field + ".chirp_end_hz", "finite and >= chirp_start_hz", s.chirp_end_hz);
 }
 
 std::vector<double> make_input(const InputSignal& signal, std::size_t n, double sample_time_s) {
   validate(signal);
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
-    fsmc::detail::fail("sample_time_s", "finite and > 0", sample_time_s);
+    fsmc::reject("sample_time_s", "finite and > 0", sample_time_s);
   switch (signal.kind) {
     case InputKind::step: return std::vector<double>(n, signal.amplitude);
     case InputKind::prbs: return prbs(signal, n, sample_time_s);
@@ -111,7 +111,7 @@ double GaussianNoise::operator()(double sigma) {
 }
 
 void add_noise(std::vector<double>& y, double sigma, std::uint64_t seed) {
-  if (!std::isfinite(sigma) || sigma < 0.0) fsmc::detail::fail("noise sigma", "finite and >= 0", sigma);
+  if (!std::isfinite(sigma) || sigma < 0.0) fsmc::reject("noise sigma", "finite and >= 0", sigma);
   GaussianNoise noise(seed);
   for (double& value : y) value += noise(sigma);
 }

@@ -34,21 +34,21 @@ double peak(const std::vector<double>& y) {
 void validate(const ExperimentPlan& plan, const std::string& field) {
   validate(plan.input, field + ".input");
   const double h = plan.sample_time_s;
-  if (!std::isfinite(h) || h <= 0.0) fsmc::detail::fail(field + ".sample_time_s", "finite and > 0", h);
+  if (!std::isfinite(h) || h <= 0.0) fsmc::reject(field + ".sample_time_s", "finite and > 0", h);
   if (!std::isfinite(plan.duration_s) || plan.duration_s < 49.5 * h)
-    fsmc::detail::fail(field + ".duration_s", "finite and at least 49 samples long (49 h)", plan.duration_s);
+    fsmc::reject(field + ".duration_s", "finite and at least 49 samples long (49 h)", plan.duration_s);
   if (!std::isfinite(plan.rest_s) || plan.rest_s < 0.0 || plan.rest_s >= plan.duration_s)
-    fsmc::detail::fail(field + ".rest_s", "finite, >= 0 and shorter than the record", plan.rest_s);
+    fsmc::reject(field + ".rest_s", "finite, >= 0 and shorter than the record", plan.rest_s);
   if (plan.input.kind == InputKind::step && rest_samples(plan) < 1)
-    fsmc::detail::fail(field + ".rest_s", "at least one sample (h/2) for a step, so that the record shows it begin", plan.rest_s);
+    fsmc::reject(field + ".rest_s", "at least one sample (h/2) for a step, so that the record shows it begin", plan.rest_s);
   if (plan.noise_std_rad) {
     if (!std::isfinite(*plan.noise_std_rad) || *plan.noise_std_rad < 0.0)
-      fsmc::detail::fail(field + ".noise_std_rad", "finite and >= 0", *plan.noise_std_rad);
+      fsmc::reject(field + ".noise_std_rad", "finite and >= 0", *plan.noise_std_rad);
   } else if (!std::isfinite(plan.noise_fraction_of_peak) || plan.noise_fraction_of_peak < 0.0) {
-    fsmc::detail::fail(field + ".noise_fraction_of_peak", "finite and >= 0", plan.noise_fraction_of_peak);
+    fsmc::reject(field + ".noise_fraction_of_peak", "finite and >= 0", plan.noise_fraction_of_peak);
   }
   if (!std::isfinite(plan.warn_relative_standard_error) || plan.warn_relative_standard_error <= 0.0)
-    fsmc::detail::fail(field + ".warn_relative_standard_error", "finite and > 0", plan.warn_relative_standard_error);
+    fsmc::reject(field + ".warn_relative_standard_error", "finite and > 0", plan.warn_relative_standard_error);
 }
 
 std::vector<double> planned_input(const ExperimentPlan& plan) {
@@ -67,12 +67,12 @@ double planned_noise_std(const ThirdOrderPlant& plant, const ExperimentPlan& pla
   return plan.noise_fraction_of_peak * peak(y);
 }
 
-IoData simulate_experiment(const ThirdOrderPlant& plant, const ExperimentPlan& plan, std::uint64_t noise_seed) {
+SampledRecord simulate_experiment(const ThirdOrderPlant& plant, const ExperimentPlan& plan, std::uint64_t noise_seed) {
   std::vector<double> u = planned_input(plan);
   std::vector<double> y = simulate_output(plant, plan.sample_time_s, u);
   const double sigma = plan.noise_std_rad.value_or(plan.noise_fraction_of_peak * peak(y));
   add_noise(y, sigma, noise_seed);
-  return make_io_data(plan.sample_time_s, std::move(u), std::move(y));
+  return make_sampled_record(plan.sample_time_s, std::move(u), std::move(y));
 }
 
 ExperimentDesign design_experiment(const ThirdOrderPlant& nominal, const ExperimentPlan& plan) {

@@ -18,7 +18,7 @@ TerminationType termination_of(ceres::TerminationType type) {
   }
 }
 
-FitProblem::FitProblem(const IoData& data, const ParameterMap& map, double delay_s, double scale,
+FitProblem::FitProblem(const SampledRecord& data, const ParameterMap& map, double delay_s, double scale,
                        std::shared_ptr<const ceres::LossFunction> loss, std::vector<double>& p)
     : simulator(data.t, delay_s, map.structure().order, map.structure().output) {
   cost = new OutputErrorCost(data, map, simulator, scale, std::move(loss));
@@ -68,7 +68,7 @@ private:
 
 }  // namespace
 
-Fitter::Fitter(const IoData& data, const ParameterMap& map, double scale, const IdentificationOptions& options)
+Fitter::Fitter(const SampledRecord& data, const ParameterMap& map, double scale, const IdentificationOptions& options)
     : data_(data), map_(map), scale_(scale), spread_(0.0), options_(options) {
   const double mean = std::accumulate(data.y.begin(), data.y.end(), 0.0) / static_cast<double>(data.size());
   for (const double v : data.y) spread_ += (v - mean) * (v - mean);
@@ -156,7 +156,7 @@ bool Fitter::better(const Fit& a, const Fit& b) {
   return a.cost < b.cost;
 }
 
-std::vector<double> residuals_of(const IoData& data, const ParameterMap& map, double delay_s,
+std::vector<double> residuals_of(const SampledRecord& data, const ParameterMap& map, double delay_s,
                                  std::span<const double> p) {
   ServoModel model;
   Eigen::Vector3d x0;

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/record_simulator.hpp"
@@ -34,43 +34,43 @@ struct FitProblem {
   ceres::Problem problem;
   OutputErrorCost* cost = nullptr;
 
-  FitProblem(const IoData& data, const ParameterMap& map, double delay_s, double scale,
+  FitProblem(const SampledRecord& data, const ParameterMap& map, double delay_s, double scale,
              std::shared_ptr<const ceres::LossFunction> loss, std::vector<double>& p);
 };
 
 class Fitter {
 public:
   //! `data` and `options` must outlive the fitter; `scale` normalises the residuals.
-  Fitter(const IoData& data, const ParameterMap& map, double scale, const IdentificationOptions& options);
+ Fitter(const SampledRecord& data, const ParameterMap& map, double scale, const IdentificationOptions& options);
 
-  //! One fit at the delay from `start`.
-  [[nodiscard]] Fit solve(double delay_s, std::vector<double> start,
-                          const std::shared_ptr<const ceres::LossFunction>& loss = nullptr);
-  //! The options' delay: fixed, or searched (whole samples from 0 up, each fit started from the
-  //! best so far, until two in a row fit worse or max_delay_samples; then, with
-  //! fractional_delay, successive parabolic interpolation within a sample of the best).
-  [[nodiscard]] Fit solve_with_delay(std::vector<double> start);
-  //! The fit percentage of a least-squares fit, from its cost.
-  [[nodiscard]] double fit_percent(const Fit& fit) const;
-  //! Converged beats not; then the lower cost.
-  [[nodiscard]] static bool better(const Fit& a, const Fit& b);
+ //! One fit at the delay from `start`.
+ [[nodiscard]] Fit solve(double delay_s, std::vector<double> start,
+                         const std::shared_ptr<const ceres::LossFunction>& loss = nullptr);
+ //! The options' delay: fixed, or searched (whole samples from 0 up, each fit started from the
+ //! best so far, until two in a row fit worse or max_delay_samples; then, with
+ //! fractional_delay, successive parabolic interpolation within a sample of the best).
+ [[nodiscard]] Fit solve_with_delay(std::vector<double> start);
+ //! The fit percentage of a least-squares fit, from its cost.
+ [[nodiscard]] double fit_percent(const Fit& fit) const;
+ //! Converged beats not; then the lower cost.
+ [[nodiscard]] static bool better(const Fit& a, const Fit& b);
 
-  [[nodiscard]] const ParameterMap& map() const noexcept { return map_; }
-  [[nodiscard]] double scale() const noexcept { return scale_; }
-  int fits = 0;
-  int iterations = 0;
-  bool delay_at_limit = false;  //!< the searched delay ended on max_delay_samples
+ [[nodiscard]] const ParameterMap& map() const noexcept { return map_; }
+ [[nodiscard]] double scale() const noexcept { return scale_; }
+ int fits = 0;
+ int iterations = 0;
+ bool delay_at_limit = false;  //!< the searched delay ended on max_delay_samples
 
 private:
-  const IoData& data_;
-  ParameterMap map_;
-  double scale_;
-  double spread_;  //!< sum (y - mean y)^2, rad^2
-  const IdentificationOptions& options_;
+ const SampledRecord& data_;
+ ParameterMap map_;
+ double scale_;
+ double spread_;  //!< sum (y - mean y)^2, rad^2
+ const IdentificationOptions& options_;
 };
 
 //! (y_sim - y) in rad for parameters p at a delay.
-[[nodiscard]] std::vector<double> residuals_of(const IoData& data, const ParameterMap& map, double delay_s,
+[[nodiscard]] std::vector<double> residuals_of(const SampledRecord& data, const ParameterMap& map, double delay_s,
                                                std::span<const double> p);
 //! 1.4826 MAD: the standard deviation of Gaussian residuals, unmoved by a few outliers.
 [[nodiscard]] double robust_spread(const std::vector<double>& r);

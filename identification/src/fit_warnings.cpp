@@ -55,7 +55,7 @@ double measurement_noise(const std::vector<double>& y) {
 
 }  // namespace
 
-std::vector<std::string> fit_warnings(const IoData& data, const IdentificationResult& r, bool delay_at_limit) {
+std::vector<std::string> fit_warnings(const SampledRecord& data, const IdentificationResult& r, bool delay_at_limit) {
   std::vector<std::string> w;
   const IdentificationOptions& o = r.options;
   const bool speed = o.output == OutputKind::speed;

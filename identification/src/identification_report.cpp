@@ -264,7 +264,7 @@ std::vector<std::string> uncertainty_warnings(const std::array<CoefficientEstima
   return {w.str()};
 }
 
-void complete_result(const IoData& data, const CovarianceInput& input, IdentificationResult& r) {
+void complete_result(const SampledRecord& data, const CovarianceInput& input, IdentificationResult& r) {
   const std::size_t n = data.size();
   const std::size_t m = input.map.size();
   double ssr = 0.0, sst = 0.0;

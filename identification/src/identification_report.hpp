@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
 #include "fsmc/core/printf_string.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
 
@@ -121,11 +121,11 @@ struct CovarianceInput {
 //! The checks of a finished fit in plain words (fit_warnings.cpp): a fit below
 //! options.warn_fit_percent, a delay on the search limit, a first sample or an estimated
 //! initial state that no plant at rest before the record can have, residual tests that fail.
-[[nodiscard]] std::vector<std::string> fit_warnings(const IoData& data, const IdentificationResult& result,
+[[nodiscard]] std::vector<std::string> fit_warnings(const SampledRecord& data, const IdentificationResult& result,
                                                     bool delay_at_limit);
 
 //! Fills the coefficients, initial state, correlation, combinations, fit figures and warnings of
 //! `result`, whose model, plant, initial state, fitted output, delay and options are set.
-void complete_result(const IoData& data, const CovarianceInput& input, IdentificationResult& result);
+void complete_result(const SampledRecord& data, const CovarianceInput& input, IdentificationResult& result);
 
 }  // namespace fsmc::identification::detail

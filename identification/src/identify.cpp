@@ -46,19 +46,19 @@ ModelStructure IdentificationOptions::structure() const {
 
 void validate(const IdentificationOptions& o, const std::string& field) {
   const std::string at = field + ".";
-  if (o.max_iterations < 1) fsmc::detail::fail(at + "max_iterations", ">= 1", o.max_iterations);
+  if (o.max_iterations < 1) fsmc::reject(at + "max_iterations", ">= 1", o.max_iterations);
   for (const auto& [name, value] : {std::pair{"function_tolerance", o.function_tolerance},
                                     std::pair{"gradient_tolerance", o.gradient_tolerance},
                                     std::pair{"parameter_tolerance", o.parameter_tolerance}})
-    fsmc::detail::require_non_negative(value, at + name);
-  fsmc::detail::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
-  if (o.loss_scale_rad) fsmc::detail::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
+    fsmc::require_non_negative(value, at + name);
+  fsmc::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
+  if (o.loss_scale_rad) fsmc::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
   if (o.estimate_delay && o.max_delay_samples > 1000)
-    fsmc::detail::fail(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
-  if (o.delay_s) fsmc::detail::require_non_negative(*o.delay_s, at + "delay_s");
-  fsmc::detail::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
-  fsmc::detail::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
-  if (o.residual_lags < 1) fsmc::detail::fail(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
+    fsmc::reject(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
+  if (o.delay_s) fsmc::require_non_negative(*o.delay_s, at + "delay_s");
+  fsmc::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
+  fsmc::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
+  if (o.residual_lags < 1) fsmc::reject(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
   if (o.initial_model) {
     const ServoModel& m = *o.initial_model;
     if (m.order != o.order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||
@@ -109,7 +109,7 @@ ServoModel start_model_of(const ThirdOrderPlant& plant, const ModelStructure& st
   return m;
 }
 
-Start primary_start(const IoData& data, const IdentificationOptions& options, const ModelStructure& structure,
+Start primary_start(const SampledRecord& data, const IdentificationOptions& options, const ModelStructure& structure,
                     std::size_t whole_delay) {
   if (options.initial_model || options.initial_plant) {
     Start s{.model = options.initial_model ? *options.initial_model : start_model_of(*options.initial_plant, structure),
@@ -129,7 +129,7 @@ Start primary_start(const IoData& data, const IdentificationOptions& options, co
 
 //! The starts of the restart: the other estimates, and for the third order the integrator + first
 //! order fit lifted by a fast pole (two choices of the pole).
-std::vector<Start> other_starts(const IoData& data, const IdentificationOptions& options,
+std::vector<Start> other_starts(const SampledRecord& data, const IdentificationOptions& options,
                                 const ModelStructure& structure, double delay_s) {
   const double h = data.sample_time_s();
   const auto whole = static_cast<std::size_t>(std::lround(delay_s / h));
@@ -166,7 +166,7 @@ std::vector<Start> other_starts(const IoData& data, const IdentificationOptions&
 
 }  // namespace
 
-std::string input_nonlinearity_issue(const IoData& data, bool offset, bool dead_zone) {
+std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, bool dead_zone) {
   std::vector<double> levels, magnitudes;
   for (const double u : data.u) {
     levels.push_back(u);
@@ -186,13 +186,13 @@ std::string input_nonlinearity_issue(const IoData& data, bool offset, bool dead_
   return {};
 }
 
-IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options) {
+IdentificationResult identify_third_order(const SampledRecord& data, const IdentificationOptions& options) {
   IdentificationOptions third = options;
   third.order = ModelOrder::third;
   return identify(data, third);
 }
 
-IdentificationResult identify(const IoData& data, const IdentificationOptions& options) {
+IdentificationResult identify(const SampledRecord& data, const IdentificationOptions& options) {
   const auto started = Clock::now();
   validate(options);
   validate(data);

@@ -79,8 +79,8 @@ private:
 };
 
 //! Candidate model from the SVF least squares at one lambda; false when the system is singular.
-bool svf_least_squares(const IoData& data, const ModelStructure& structure, std::size_t delay, const SvfFilter& f,
-                       ServoModel& model) {
+bool svf_least_squares(const SampledRecord& data, const ModelStructure& structure, std::size_t delay,
+                       const SvfFilter& f, ServoModel& model) {
   const std::size_t n = data.size();
   const int degree = f.degree;
   const bool a0_free = structure.estimates_a0();
@@ -125,12 +125,12 @@ bool in_family(const ServoModel& m) {
 
 //! What the candidates of one record share: its simulator (angle, the estimate's delay) and work space.
 struct CandidateScorer {
-  const IoData& data;
+  const SampledRecord& data;
   ModelStructure structure;
   RecordSimulator simulator;
   std::vector<double> y, jacobian;
 
-  CandidateScorer(const IoData& record, const ModelStructure& s, std::size_t delay)
+  CandidateScorer(const SampledRecord& record, const ModelStructure& s, std::size_t delay)
       : data(record),
         structure(s),
         simulator(record.t, static_cast<double>(delay) * record.sample_time_s(), s.order, OutputKind::angle),
@@ -183,7 +183,7 @@ struct CandidateScorer {
 //! The SVF candidates of the ladder lambda = 0.5/h, 0.5/(h r), ... down to 4/T, each scored.
 std::vector<InitialEstimate> svf_ladder(CandidateScorer& scorer, std::size_t delay, double ratio,
                                         std::vector<double>* a1s = nullptr, std::vector<double>* a2s = nullptr) {
-  const IoData& data = scorer.data;
+  const SampledRecord& data = scorer.data;
   const double h = data.sample_time_s();
   const double duration = h * static_cast<double>(data.size() - 1);
   std::vector<InitialEstimate> out;
@@ -221,7 +221,7 @@ std::vector<double> polynomial_of(const std::vector<std::complex<double>>& poles
 
 //! The ARX candidate (see the header); false when its poles cannot be those of a servo.
 bool arx_estimate(CandidateScorer& scorer, std::size_t delay, InitialEstimate& out) {
-  const IoData& data = scorer.data;
+  const SampledRecord& data = scorer.data;
   const std::size_t n = data.size();
   const double h = data.sample_time_s();
   const bool integrating = !scorer.structure.estimates_a0();
@@ -262,8 +262,8 @@ bool arx_estimate(CandidateScorer& scorer, std::size_t delay, InitialEstimate& o
 
 }  // namespace
 
-IoData working_record(const IoData& data, OutputKind output) {
-  IoData w = data;
+SampledRecord working_record(const SampledRecord& data, OutputKind output) {
+  SampledRecord w = data;
   const std::size_t n = data.size();
   if (!data.uniformly_sampled(1e-6)) {
     const double h = data.sample_time_s();
@@ -288,9 +288,10 @@ IoData working_record(const IoData& data, OutputKind output) {
   return w;
 }
 
-InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure& structure, std::size_t delay_samples) {
+InitialEstimate estimate_initial_plant(const SampledRecord& data, const ModelStructure& structure,
+                                       std::size_t delay_samples) {
   validate(data);
-  const IoData record = working_record(data, structure.output);
+  const SampledRecord record = working_record(data, structure.output);
   const double h = record.sample_time_s();
   CandidateScorer scorer(record, structure, delay_samples);
   std::vector<double> a1s, a2s;
@@ -321,10 +322,10 @@ InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure&
   return best;
 }
 
-std::vector<InitialEstimate> alternative_starts(const IoData& data, const ModelStructure& structure,
+std::vector<InitialEstimate> alternative_starts(const SampledRecord& data, const ModelStructure& structure,
                                                 std::size_t delay_samples, std::size_t count) {
   validate(data);
-  const IoData record = working_record(data, structure.output);
+  const SampledRecord record = working_record(data, structure.output);
   CandidateScorer scorer(record, structure, delay_samples);
   std::vector<InitialEstimate> starts = svf_ladder(scorer, delay_samples, std::cbrt(2.5));
   std::sort(starts.begin(), starts.end(),

@@ -25,8 +25,8 @@ double fit_percent(const std::vector<double>& measured, const std::vector<double
 
 }  // namespace
 
-IoData simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan, std::uint64_t noise_seed,
-                                 int substeps) {
+SampledRecord simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan,
+                                        std::uint64_t noise_seed, int substeps) {
   if (substeps < 1) throw InputError("substeps must be >= 1, got " + std::to_string(substeps));
   std::vector<double> u = planned_input(plan);
   // simulate() gives y at t_0..t_n for u_0..u_n-1: the record keeps the first n outputs.
@@ -35,7 +35,7 @@ IoData simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPl
   double peak = 0.0;
   for (const double v : y) peak = std::max(peak, std::abs(v));
   add_noise(y, plan.noise_std_rad.value_or(plan.noise_fraction_of_peak * peak), noise_seed);
-  return make_io_data(plan.sample_time_s, std::move(u), std::move(y));
+  return make_sampled_record(plan.sample_time_s, std::move(u), std::move(y));
 }
 
 MotorIdentification identify_motor(const ServoMotorParameters& parameters, const MotorExtras& extras,

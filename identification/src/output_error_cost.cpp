@@ -5,7 +5,7 @@
 
 namespace fsmc::identification::detail {
 
-OutputErrorCost::OutputErrorCost(const IoData& data, const ParameterMap& map, RecordSimulator& simulator,
+OutputErrorCost::OutputErrorCost(const SampledRecord& data, const ParameterMap& map, RecordSimulator& simulator,
                                  double output_scale, std::shared_ptr<const ceres::LossFunction> loss)
     : data_(data),
       map_(map),

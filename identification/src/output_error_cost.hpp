@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/record_simulator.hpp"
 
@@ -23,23 +23,23 @@ class OutputErrorCost final : public ceres::CostFunction {
 public:
   //! `data` and `simulator` (built for the record's times and the fit's delay) must outlive the
   //! cost. Residuals are (y_sim - y) / output_scale; `loss` may be null.
-  OutputErrorCost(const IoData& data, const ParameterMap& map, RecordSimulator& simulator, double output_scale,
-                  std::shared_ptr<const ceres::LossFunction> loss);
+ OutputErrorCost(const SampledRecord& data, const ParameterMap& map, RecordSimulator& simulator, double output_scale,
+                 std::shared_ptr<const ceres::LossFunction> loss);
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
+ bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
 
-  //! The simulated output (rad) of the last Evaluate.
-  [[nodiscard]] const std::vector<double>& simulated() const noexcept { return y_; }
+ //! The simulated output (rad) of the last Evaluate.
+ [[nodiscard]] const std::vector<double>& simulated() const noexcept { return y_; }
 
 private:
-  const IoData& data_;
-  ParameterMap map_;
-  RecordSimulator* simulator_;
-  double scale_;
-  std::shared_ptr<const ceres::LossFunction> loss_;
-  // Work space of Evaluate, sized once: the hot loop allocates nothing.
-  mutable std::vector<double> y_;
-  mutable std::vector<double> factors_;
+ const SampledRecord& data_;
+ ParameterMap map_;
+ RecordSimulator* simulator_;
+ double scale_;
+ std::shared_ptr<const ceres::LossFunction> loss_;
+ // Work space of Evaluate, sized once: the hot loop allocates nothing.
+ mutable std::vector<double> y_;
+ mutable std::vector<double> factors_;
 };
 
 }  // namespace fsmc::identification::detail

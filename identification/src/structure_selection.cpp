@@ -11,8 +11,9 @@
 
 namespace fsmc::identification {
 
-StructureSelection select_structure(const IoData& data, const IdentificationOptions& base,
-                                    std::span<const IoData> validation, std::span<const std::string> validation_names,
+StructureSelection select_structure(const SampledRecord& data, const IdentificationOptions& base,
+                                    std::span<const SampledRecord> validation,
+                                    std::span<const std::string> validation_names,
                                     const StructureSelectionOptions& selection) {
   const auto started = std::chrono::steady_clock::now();
   StructureSelection out;

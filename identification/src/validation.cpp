@@ -8,7 +8,7 @@
 
 namespace fsmc::identification {
 
-ValidationResult validate_fit(const IdentificationResult& fit, const IoData& record, const std::string& name) {
+ValidationResult validate_fit(const IdentificationResult& fit, const SampledRecord& record, const std::string& name) {
   validate(record, name);
   ValidationResult out{.name = name, .samples = record.size()};
   const OutputKind output = fit.options.output;

@@ -433,8 +433,8 @@ std::string vectors_text(const CControllerSpec& spec, std::size_t count, std::ui
 void validate_spec(const CControllerSpec& spec) {
   check_c_identifier(spec.name);
   validate(spec.model, "model");
-  detail::require_positive(spec.sample_time_s, "simulation.sample_time_s");
-  detail::require_positive_or_infinite(spec.u_max_v, "simulation.u_max_v");
+  require_positive(spec.sample_time_s, "simulation.sample_time_s");
+  require_positive_or_infinite(spec.u_max_v, "simulation.u_max_v");
   const ControllerGains& g = spec.gains;
   switch (spec.kind) {
     case ControllerKind::classic: validate(g.classic, "controllers.classic"); break;

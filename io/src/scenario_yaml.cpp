@@ -126,10 +126,7 @@ SimulationOptions read_simulation(YamlSection section) {
 //! every leg's motor.
 TruthSpec read_truth(YamlSection section) {
   TruthSpec t;
-  const std::string kind = section.text("kind");
-  const auto parsed = parse_truth_kind(kind);
-  if (!parsed) section.fail("kind", "expected reduced, motor or mechanism, got '" + kind + "'");
-  t.kind = *parsed;
+  t.kind = section.word("kind", parse_truth_kind);
   MotorExtras extras;
   if (auto friction = section.optional_section("friction")) {
     extras.viscous_friction = friction->number("viscous", NumberRule::non_negative);

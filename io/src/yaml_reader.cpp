@@ -156,6 +156,11 @@ void YamlSection::fail_at(const YAML::Node& node, const std::string& key, const 
   throw InputError(location(*source_, node.Mark()) + ": " + key_path(key) + ": " + what);
 }
 
+void YamlSection::rethrow_at(const std::string& key, const InputError& error) const {
+  const YAML::Node value = node_[key];
+  throw InputError(location(*source_, (value.IsDefined() ? value : node_).Mark()) + ": " + error.what());
+}
+
 void YamlSection::fail(const std::string& key, const std::string& what) const {
   const YAML::Node value = node_[key];
   fail_at(value.IsDefined() ? value : node_, key, what);

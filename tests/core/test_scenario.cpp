@@ -5,14 +5,17 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "support/input_error.hpp"
 
 namespace fsmc {
 namespace {
 
 TEST(ControllerKind, NamesRoundTrip) {
   for (ControllerKind kind : all_controller_kinds) EXPECT_EQ(parse_controller_kind(to_string(kind)), kind);
-  EXPECT_FALSE(parse_controller_kind("Classic").has_value());
-  EXPECT_FALSE(parse_controller_kind("").has_value());
+  EXPECT_EQ(test::input_error_of([] { (void)parse_controller_kind("Classic", "--controller"); }),
+            "--controller: expected one of classic, boundary, fuzzy, super_twisting, pid, got 'Classic'");
+  EXPECT_EQ(test::input_error_of([] { (void)parse_controller_kind(""); }),
+            "controller: expected one of classic, boundary, fuzzy, super_twisting, pid, got ''");
 }
 
 TEST(Scenario, PaperCaseUsesThePaperMotorAndTheDisturbanceBound) {

@@ -10,6 +10,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "support/input_error.hpp"
 
 namespace fsmc {
 namespace {
@@ -29,7 +30,8 @@ Scenario short_paper(TruthKind kind) {
 TEST(Truth, KindsAreNamedAndParsedBack) {
   for (TruthKind kind : {TruthKind::reduced, TruthKind::motor, TruthKind::mechanism})
     EXPECT_EQ(parse_truth_kind(to_string(kind)), kind);
-  EXPECT_FALSE(parse_truth_kind("rigid").has_value());
+  EXPECT_EQ(test::input_error_of([] { (void)parse_truth_kind("rigid"); }),
+            "truth.kind: expected reduced, motor or mechanism, got 'rigid'");
 }
 
 TEST(Truth, TheMotorTruthWithItsExtrasOffIsTheReducedPlant) {

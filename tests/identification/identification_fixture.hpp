@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/identification/experiment_design.hpp"
 #include "fsmc/identification/output_sensitivity.hpp"

@@ -100,10 +100,10 @@ TEST(ExperimentDesign, EstimatingMoreCostsAccuracy) {
 
 TEST(ExperimentDesign, SimulatedRecordHasThePlannedNoise) {
   const ExperimentPlan plan = test::prbs_plan(0.01);
-  const IoData clean = simulate_experiment(test::paper_plant(), {.input = plan.input, .duration_s = plan.duration_s,
-                                                                 .rest_s = plan.rest_s, .noise_fraction_of_peak = 0.0},
-                                           1);
-  const IoData noisy = simulate_experiment(test::paper_plant(), plan, 1);
+  const SampledRecord clean = simulate_experiment(
+      test::paper_plant(),
+      {.input = plan.input, .duration_s = plan.duration_s, .rest_s = plan.rest_s, .noise_fraction_of_peak = 0.0}, 1);
+  const SampledRecord noisy = simulate_experiment(test::paper_plant(), plan, 1);
   EXPECT_EQ(noisy.u, clean.u);
   double sum = 0.0;
   for (std::size_t k = 0; k < clean.size(); ++k) sum += (noisy.y[k] - clean.y[k]) * (noisy.y[k] - clean.y[k]);

@@ -30,7 +30,7 @@ void expect_coefficients_within(const IdentificationResult& r, const ThirdOrderP
 
 TEST(Identify, NoiseFreeStepFromTheAutomaticEstimateIsExact) {
   const ThirdOrderPlant truth = test::paper_plant();
-  const IoData data = simulate_experiment(truth, test::unit_step_plan(0.0), 1);
+  const SampledRecord data = simulate_experiment(truth, test::unit_step_plan(0.0), 1);
   const IdentificationResult r = identify_third_order(data);
   ASSERT_TRUE(r.converged()) << r.message;
   expect_coefficients_within(r, truth, 1e-6);
@@ -41,7 +41,7 @@ TEST(Identify, NoiseFreeStepFromTheAutomaticEstimateIsExact) {
 
 TEST(Identify, NoiseFreeStepFromAGuessFiveTimesOffIsExact) {
   const ThirdOrderPlant truth = test::paper_plant();
-  const IoData data = simulate_experiment(truth, test::unit_step_plan(0.0), 1);
+  const SampledRecord data = simulate_experiment(truth, test::unit_step_plan(0.0), 1);
   const std::vector<std::array<double, 3>> factors = {{5, 5, 5}, {0.2, 0.2, 0.2}, {5, 0.2, 5}, {0.2, 5, 0.2}};
   for (const auto& [f1, f2, f0] : factors) {
     const ThirdOrderPlant guess{.a1 = truth.a1 * f1, .a2 = truth.a2 * f2, .b0 = truth.b0 * f0};
@@ -99,14 +99,15 @@ TEST(Identify, PrbsFromAnInitialStateEstimatesIt) {
   std::vector<double> y = simulate_output(truth, 1e-3, u, x0);
   const double sigma = 0.001 * test::peak(simulate_output(truth, 1e-3, u));  // the noise of the rest case
   add_noise(y, sigma, 8);
-  const IdentificationResult r = identify_third_order(make_io_data(1e-3, u, y), {.estimate_initial_state = true});
+  const IdentificationResult r =
+      identify_third_order(make_sampled_record(1e-3, u, y), {.estimate_initial_state = true});
   ASSERT_TRUE(r.converged()) << r.message;
   expect_coefficients_within(r, truth, 0.01);
   for (Eigen::Index i = 0; i < 3; ++i)
     EXPECT_LT(std::abs(r.initial_state(i) - x0(i)), 4.0 * r.initial_state_standard_errors(i)) << i;
   EXPECT_THAT(r.parameter_names, testing::ElementsAre("a1", "a2", "b0", "y(0)", "y'(0)", "y''(0)"));
   // Fitted as if at rest, the same record is badly fitted.
-  EXPECT_LT(identify_third_order(make_io_data(1e-3, u, y)).fit_percent, r.fit_percent - 1.0);
+  EXPECT_LT(identify_third_order(make_sampled_record(1e-3, u, y)).fit_percent, r.fit_percent - 1.0);
 }
 
 TEST(Identify, PrbsWithAThreeSampleDelayFindsTheDelay) {
@@ -115,7 +116,7 @@ TEST(Identify, PrbsWithAThreeSampleDelayFindsTheDelay) {
   const std::vector<double> u = planned_input(plan);
   std::vector<double> y = simulate_output(truth, 1e-3, u, Eigen::Vector3d::Zero(), 3);
   add_noise(y, 0.001 * test::peak(y), 9);
-  const IoData data = make_io_data(1e-3, u, y);
+  const SampledRecord data = make_sampled_record(1e-3, u, y);
   const IdentificationResult r = identify_third_order(data, {.estimate_delay = true});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_EQ(r.delay_samples, 3u);
@@ -129,7 +130,7 @@ TEST(Identify, PrbsWithAThreeSampleDelayFindsTheDelay) {
 
 TEST(Identify, RobustLossKeepsOutliersFromMovingTheCoefficients) {
   const ThirdOrderPlant truth = test::paper_plant();
-  IoData data = simulate_experiment(truth, test::prbs_plan(0.001), 10);
+  SampledRecord data = simulate_experiment(truth, test::prbs_plan(0.001), 10);
   const double spike = 0.3 * test::peak(data.y);
   for (const std::size_t k : {150, 420, 777, 1200, 1650}) data.y[k] += (k % 2 ? spike : -spike);
   const IdentificationResult plain = identify_third_order(data);
@@ -162,7 +163,7 @@ TEST(Identify, FreeA0IsEstimated) {
 }
 
 TEST(Identify, CeresCovarianceAgreesWithTheJacobians) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.001), 11);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.001), 11);
   // The two computations of (J^T J)^-1, compared through sigma^2 (J^T J)^-1 (the sandwich of the
   // coloured standard errors multiplies their ~1e-10 difference by J^T J's condition number).
   const IdentificationResult ours =
@@ -176,7 +177,7 @@ TEST(Identify, CeresCovarianceAgreesWithTheJacobians) {
 }
 
 TEST(Identify, FitFiguresAreThoseOfTheFittedOutput) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.01), 12);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.01), 12);
   const IdentificationResult r = identify_third_order(data);
   ASSERT_EQ(r.fitted_output.size(), data.size());
   const std::vector<double> again = simulate_output(r.plant, data.sample_time_s(), data.u);
@@ -198,7 +199,7 @@ TEST(Identify, FitFiguresAreThoseOfTheFittedOutput) {
 }
 
 TEST(Identify, TooFewIterationsEndsAsNoConvergenceWithCeresMessage) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.001), 3);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.001), 3);
   const IdentificationResult r = identify_third_order(data, {.max_iterations = 1});
   EXPECT_EQ(r.termination, TerminationType::no_convergence);
   EXPECT_FALSE(r.converged());
@@ -207,7 +208,7 @@ TEST(Identify, TooFewIterationsEndsAsNoConvergenceWithCeresMessage) {
 }
 
 TEST(Identify, BriefReportShowsTheCoefficientsTheSolverAndTheWarnings) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.01), 5);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.01), 5);
   const IdentificationResult r = identify_third_order(data);
   const std::string report = r.brief_report();
   for (const char* text : {"a0   = 0", "(fixed)", "a1   =", "velocity_gain b0/a1", "lag a2/a1", "poles (rad/s)",
@@ -216,7 +217,7 @@ TEST(Identify, BriefReportShowsTheCoefficientsTheSolverAndTheWarnings) {
 }
 
 TEST(Identify, RefusesBadOptionsAndBadData) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.0), 1);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.0), 1);
   EXPECT_THAT(input_error_of([&] { (void)identify_third_order(data, {.max_iterations = 0}); }),
               HasSubstr("max_iterations"));
   EXPECT_THAT(input_error_of([&] { (void)identify_third_order(data, {.loss_scale_rad = -1.0}); }),
@@ -225,7 +226,7 @@ TEST(Identify, RefusesBadOptionsAndBadData) {
                 (void)identify_third_order(data, {.initial_plant = ThirdOrderPlant{.a1 = -5, .a2 = 1, .b0 = 1}});
               }),
               HasSubstr("initial_plant"));
-  IoData bad = data;
+  SampledRecord bad = data;
   bad.y[12] = std::nan("");
   EXPECT_THAT(input_error_of([&] { (void)identify_third_order(bad); }), HasSubstr("data.y[12]"));
   validate(IdentificationOptions{});

@@ -42,7 +42,7 @@ TEST(IdentifyColouredNoise, NinetyFivePercentIntervalsCoverTheTruthUnderAr2Noise
     const std::vector<double> e = ar2_noise(u.size(), 7000 + static_cast<std::uint64_t>(s));
     std::vector<double> y = clean;
     for (std::size_t k = 0; k < y.size(); ++k) y[k] += sigma * e[k];
-    const IoData data = make_io_data(1e-3, u, y);
+    const SampledRecord data = make_sampled_record(1e-3, u, y);
     const IdentificationResult r = identify_third_order(data);
     const IdentificationResult white = identify_third_order(data, {.standard_errors = StandardErrors::white});
     ASSERT_TRUE(r.converged()) << "seed " << s << ": " << r.message;
@@ -66,7 +66,7 @@ TEST(IdentifyColouredNoise, NinetyFivePercentIntervalsCoverTheTruthUnderAr2Noise
 
 TEST(IdentifyColouredNoise, WhiteResidualsKeepTheCramerRaoStandardErrors) {
   // For white noise BIC picks no AR model, and the sandwich is sigma^2 (J^T J)^-1 exactly.
-  const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.001), 21);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.001), 21);
   const IdentificationResult coloured = identify_third_order(data);
   const IdentificationResult white = identify_third_order(data, {.standard_errors = StandardErrors::white});
   EXPECT_TRUE(coloured.noise_model.ar_coefficients.empty());

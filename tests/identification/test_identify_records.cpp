@@ -28,9 +28,9 @@ std::vector<double> uniform_times(std::size_t n, double h) {
 
 //! The record of `model` at the times t for the inputs u, with Gaussian noise of `fraction` of
 //! the peak |y|.
-IoData record_of(const ServoModel& model, std::vector<double> t, std::vector<double> u, double fraction,
-                 std::uint64_t seed, OutputKind output = OutputKind::angle,
-                 const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero()) {
+SampledRecord record_of(const ServoModel& model, std::vector<double> t, std::vector<double> u, double fraction,
+                        std::uint64_t seed, OutputKind output = OutputKind::angle,
+                        const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero()) {
   std::vector<double> y = simulate_servo(model, t, u, output, x0);
   add_noise(y, fraction * test::peak(y), seed);
   return {.t = std::move(t), .u = std::move(u), .y = std::move(y)};
@@ -49,7 +49,8 @@ bool any_warning_has(const IdentificationResult& r, const std::string& text) {
 TEST(IdentifyRecords, AStepAppliedAtTheFirstSampleIsAStepFromRest) {
   // 12 V from the very first sample, 1 kHz: what a logger started with the step records.
   const ThirdOrderPlant truth = test::paper_plant();
-  const IoData clean = record_of(servo_model_of(truth), uniform_times(1000, 1e-3), std::vector<double>(1000, 12.0), 0.0, 1);
+  const SampledRecord clean =
+      record_of(servo_model_of(truth), uniform_times(1000, 1e-3), std::vector<double>(1000, 12.0), 0.0, 1);
   const IdentificationResult r = identify_third_order(clean);
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_LT(relative_error(r.plant.a1, truth.a1), 1e-6) << r.brief_report();
@@ -57,7 +58,8 @@ TEST(IdentifyRecords, AStepAppliedAtTheFirstSampleIsAStepFromRest) {
   EXPECT_LT(relative_error(r.plant.b0, truth.b0), 1e-6);
   EXPECT_THAT(r.brief_report(), HasSubstr("initial state: at rest, u = 0 before the first sample"));
   // With 1 % noise the step determines the combinations only, and says so.
-  const IoData noisy = record_of(servo_model_of(truth), uniform_times(1000, 1e-3), std::vector<double>(1000, 12.0), 0.01, 2);
+  const SampledRecord noisy =
+      record_of(servo_model_of(truth), uniform_times(1000, 1e-3), std::vector<double>(1000, 12.0), 0.01, 2);
   const IdentificationResult n = identify_third_order(noisy);
   ASSERT_TRUE(n.converged()) << n.message;
   EXPECT_LT(relative_error(n.combinations[0].value, truth.b0 / truth.a1), 0.01) << n.brief_report();
@@ -74,7 +76,7 @@ TEST(IdentifyRecords, EventDrivenTimesAreFittedExactly) {
   while (t.size() < 1500) t.push_back(t.back() + gap(rng));
   std::vector<double> u(t.size());
   for (std::size_t k = 0; k < t.size(); ++k) u[k] = std::fmod(t[k], 0.02) < 0.01 ? 1.0 : -1.0;  // a 50 Hz square
-  const IoData data = record_of(servo_model_of(truth), t, u, 0.0, 1);
+  const SampledRecord data = record_of(servo_model_of(truth), t, u, 0.0, 1);
   ASSERT_FALSE(data.uniformly_sampled());
   const IdentificationResult r = identify_third_order(data);
   ASSERT_TRUE(r.converged()) << r.message;
@@ -89,7 +91,8 @@ TEST(IdentifyRecords, EventDrivenTimesAreFittedExactly) {
 TEST(IdentifyRecords, ASpeedRecordIsFittedAsTheAngleModelsDerivative) {
   // K/(s(tau s + 1)) seen by a tachometer: K/(tau s + 1), K = 2 rad/s per V, tau = 50 ms.
   const ServoModel truth{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0};
-  const IoData data = record_of(truth, uniform_times(2000, 2e-3), prbs(2000, 2e-3, 0.04), 0.005, 4, OutputKind::speed);
+  const SampledRecord data =
+      record_of(truth, uniform_times(2000, 2e-3), prbs(2000, 2e-3, 0.04), 0.005, 4, OutputKind::speed);
   const IdentificationResult r = identify(data, {.order = ModelOrder::first, .output = OutputKind::speed});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_LT(relative_error(r.model.a1, 20.0), 0.01) << r.brief_report();
@@ -106,8 +109,8 @@ TEST(IdentifyRecords, ASpeedRecordIsFittedAsTheAngleModelsDerivative) {
 
 TEST(IdentifyRecords, ThePaperServosSpeedRecordGivesItsCoefficients) {
   const ThirdOrderPlant truth = test::paper_plant();
-  const IoData data = record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 6,
-                                OutputKind::speed);
+  const SampledRecord data =
+      record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 6, OutputKind::speed);
   const IdentificationResult r = identify_third_order(data, {.output = OutputKind::speed});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_LT(relative_error(r.plant.a1, truth.a1), 0.01) << r.brief_report();
@@ -123,7 +126,7 @@ TEST(IdentifyRecords, ADeadZoneIsEstimatedAndLeftOutBiasesTheGain) {
   std::vector<double> u(n);
   const double levels[] = {0.5, -1.0, 1.5, -0.35, 2.0, -2.0, 0.8, -0.6, 1.2, 0.3};
   for (std::size_t k = 0; k < n; ++k) u[k] = levels[(k / 150) % 10];
-  const IoData data = record_of(truth, uniform_times(n, 2e-3), u, 0.002, 7);
+  const SampledRecord data = record_of(truth, uniform_times(n, 2e-3), u, 0.002, 7);
   const IdentificationResult r = identify(data, {.order = ModelOrder::first, .estimate_dead_zone = true});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_NEAR(r.model.dead_zone_v, 0.2, 0.01) << r.brief_report();
@@ -137,7 +140,7 @@ TEST(IdentifyRecords, AFractionalDelayIsFoundToAFewPercentOfASample) {
   const ThirdOrderPlant truth = test::paper_plant();
   ServoModel delayed = servo_model_of(truth);
   delayed.delay_s = 2.4e-3;  // 2.4 samples
-  const IoData data = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 8);
+  const SampledRecord data = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 8);
   const IdentificationResult r = identify_third_order(data, {.estimate_delay = true, .fractional_delay = true});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_NEAR(r.delay_s, 2.4e-3, 0.05e-3) << r.brief_report();
@@ -155,8 +158,8 @@ TEST(IdentifyRecords, AStartThatFailsIsRestartedFromOtherEstimates) {
   // stays at 0 %. The restart (ARX here) reaches the fit the truth itself has.
   const double w = 1000.0, zeta = 0.01;
   const ThirdOrderPlant truth{.a0 = 0.0, .a1 = w * w, .a2 = 2.0 * zeta * w, .b0 = 400.0 * w * w};
-  const IoData data = record_of(servo_model_of(truth), uniform_times(2001, 1e-3), planned_input(test::prbs_plan(0.0)),
-                                0.01, 1, OutputKind::speed);
+  const SampledRecord data = record_of(servo_model_of(truth), uniform_times(2001, 1e-3),
+                                       planned_input(test::prbs_plan(0.0)), 0.01, 1, OutputKind::speed);
   IdentificationOptions options{.output = OutputKind::speed};
   options.restart = false;
   const IdentificationResult once = identify_third_order(data, options);
@@ -179,8 +182,8 @@ TEST(IdentifyRecords, ACostTooFlatForTheTolerancesEndsAsConvergedNotAfterThousan
   const ThirdOrderPlant truth{.a0 = 0.0, .a1 = slow * fast, .a2 = slow + fast, .b0 = slow * fast};
   const ExperimentPlan plan{.input = {.kind = InputKind::prbs, .clock_period_s = 2e-3, .seed = 251},
                             .duration_s = 2.0, .sample_time_s = 1e-3, .rest_s = 0.01};
-  const IoData data = record_of(servo_model_of(truth), uniform_times(2001, 1e-3), planned_input(plan), 0.005, 251,
-                                OutputKind::angle, Eigen::Vector3d(0.05, 0.3, 0.0));
+  const SampledRecord data = record_of(servo_model_of(truth), uniform_times(2001, 1e-3), planned_input(plan), 0.005,
+                                       251, OutputKind::angle, Eigen::Vector3d(0.05, 0.3, 0.0));
   const IdentificationResult r = identify_third_order(data, {.estimate_initial_state = true, .max_iterations = 2000});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_LT(r.iterations, 500);
@@ -192,31 +195,32 @@ TEST(IdentifyRecords, WarnsAboutAPoorFitADelayAtItsLimitAndAStartNoPlantAtRestHa
   const ThirdOrderPlant truth = test::paper_plant();
   ServoModel delayed = servo_model_of(truth);
   delayed.delay_s = 6e-3;
-  const IoData late = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 9);
+  const SampledRecord late = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 9);
   const IdentificationResult limited = identify_third_order(late, {.estimate_delay = true, .max_delay_samples = 3});
   EXPECT_EQ(limited.delay_samples, 3u);
   EXPECT_TRUE(any_warning_has(limited, "at the search limit")) << limited.brief_report();
 
   // Noise four times the signal: a fit far below 80 %.
-  const IoData noisy = record_of(servo_model_of(truth), uniform_times(1000, 1e-3), prbs(1000, 1e-3, 5e-3), 4.0, 10);
+  const SampledRecord noisy =
+      record_of(servo_model_of(truth), uniform_times(1000, 1e-3), prbs(1000, 1e-3, 5e-3), 4.0, 10);
   const IdentificationResult poor = identify_third_order(noisy);
   EXPECT_LT(poor.fit_percent, 80.0);
   EXPECT_TRUE(any_warning_has(poor, "The fit is only")) << poor.brief_report();
 
   // A record that starts at 0.5 rad, fitted as if the plant rested at 0.
-  IoData offset = record_of(servo_model_of(truth), uniform_times(1000, 1e-3), prbs(1000, 1e-3, 5e-3), 0.001, 11);
+  SampledRecord offset = record_of(servo_model_of(truth), uniform_times(1000, 1e-3), prbs(1000, 1e-3, 5e-3), 0.001, 11);
   for (double& y : offset.y) y += 0.5;
   EXPECT_TRUE(any_warning_has(identify_third_order(offset), "starts at y = 0.5"));
 
   // Moving at 5 rad/s at the first sample, where +-1 V can drive it to 0.025 rad/s at most.
-  const IoData moving = record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 12,
-                                  OutputKind::angle, Eigen::Vector3d(0.0, 5.0, 0.0));
+  const SampledRecord moving = record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3),
+                                         0.001, 12, OutputKind::angle, Eigen::Vector3d(0.0, 5.0, 0.0));
   const IdentificationResult impossible = identify_third_order(moving, {.estimate_initial_state = true});
   EXPECT_NEAR(impossible.initial_state(1), 5.0, 0.1);
   EXPECT_TRUE(any_warning_has(impossible, "no plant at rest before the record can have it")) << impossible.brief_report();
   // A state the inputs can reach draws no such warning.
-  const IoData reachable = record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 12,
-                                     OutputKind::angle, Eigen::Vector3d(0.0, 0.01, 0.0));
+  const SampledRecord reachable = record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3),
+                                            0.001, 12, OutputKind::angle, Eigen::Vector3d(0.0, 0.01, 0.0));
   EXPECT_FALSE(any_warning_has(identify_third_order(reachable, {.estimate_initial_state = true}), "no plant at rest"));
 }
 

@@ -22,7 +22,7 @@ void expect_close(const ThirdOrderPlant& estimate, const ThirdOrderPlant& truth,
 }
 
 TEST(InitialEstimate, CleanStepOfThePaperServoLandsWithinTwoPercent) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.0), 1);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.0), 1);
   const InitialEstimate e = estimate_initial_plant(data, {});
   expect_close(e.plant, test::paper_plant(), 0.02);
   EXPECT_EQ(e.plant.a0, 0.0);
@@ -31,7 +31,7 @@ TEST(InitialEstimate, CleanStepOfThePaperServoLandsWithinTwoPercent) {
 }
 
 TEST(InitialEstimate, CleanPrbsLandsWithinAFractionOfAPercent) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.0), 1);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.0), 1);
   expect_close(estimate_initial_plant(data, {}).plant, test::paper_plant(), 0.002);
 }
 
@@ -41,7 +41,7 @@ TEST(InitialEstimate, FindsAFreeA0) {
                             .sample_time_s = 0.02,
                             .rest_s = 0.02,
                             .noise_fraction_of_peak = 0.0};
-  const IoData data = simulate_experiment(test::moderate_plant, plan, 1);
+  const SampledRecord data = simulate_experiment(test::moderate_plant, plan, 1);
   const InitialEstimate e = estimate_initial_plant(data, {.a0 = A0Mode::free});
   expect_close(e.plant, test::moderate_plant, 0.002);
   EXPECT_LT(relative_error(e.plant.a0, test::moderate_plant.a0), 0.002);
@@ -51,7 +51,7 @@ TEST(InitialEstimate, EstimatesTheInitialStateOfARecordNotAtRest) {
   const ExperimentPlan plan = test::prbs_plan(0.0);
   const std::vector<double> u = planned_input(plan);
   const Eigen::Vector3d x0(0.01, 0.5, -20.0);
-  const IoData data = make_io_data(1e-3, u, simulate_output(test::paper_plant(), 1e-3, u, x0));
+  const SampledRecord data = make_sampled_record(1e-3, u, simulate_output(test::paper_plant(), 1e-3, u, x0));
   const InitialEstimate e = estimate_initial_plant(data, {.estimate_initial_state = true});
   expect_close(e.plant, test::paper_plant(), 0.005);
   EXPECT_NEAR(e.initial_state(0), x0(0), 1e-3 * std::abs(x0(0)));
@@ -62,7 +62,7 @@ TEST(InitialEstimate, EstimatesTheInitialStateOfARecordNotAtRest) {
 }
 
 TEST(InitialEstimate, ReportsTheRmsErrorOfItsOwnSimulation) {
-  const IoData data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.01), 4);
+  const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.01), 4);
   const InitialEstimate e = estimate_initial_plant(data, {});
   const std::vector<double> y = simulate_output(e.plant, data.sample_time_s(), data.u);
   double sum = 0.0;
@@ -75,7 +75,7 @@ TEST(InitialEstimate, StaysInTheServoFamilyOnPureNoise) {
   std::vector<double> u(400), y(400, 0.0);
   for (std::size_t k = 0; k < u.size(); ++k) u[k] = (k / 7) % 2 ? 1.0 : -1.0;
   add_noise(y, 1e-3, 9);
-  const InitialEstimate e = estimate_initial_plant(make_io_data(1e-3, u, y), {});
+  const InitialEstimate e = estimate_initial_plant(make_sampled_record(1e-3, u, y), {});
   EXPECT_GT(e.plant.a1, 0.0);
   EXPECT_GT(e.plant.a2, 0.0);
   EXPECT_TRUE(std::isfinite(e.plant.b0));
@@ -85,7 +85,8 @@ TEST(InitialEstimate, StaysInTheServoFamilyOnPureNoise) {
 TEST(InitialEstimate, UsesTheGivenDelay) {
   const ExperimentPlan plan = test::prbs_plan(0.0);
   const std::vector<double> u = planned_input(plan);
-  const IoData data = make_io_data(1e-3, u, simulate_output(test::paper_plant(), 1e-3, u, Eigen::Vector3d::Zero(), 4));
+  const SampledRecord data =
+      make_sampled_record(1e-3, u, simulate_output(test::paper_plant(), 1e-3, u, Eigen::Vector3d::Zero(), 4));
   const InitialEstimate delayed = estimate_initial_plant(data, {}, 4);
   expect_close(delayed.plant, test::paper_plant(), 0.002);
   EXPECT_LT(delayed.output_error_rms, 0.1 * estimate_initial_plant(data, {}, 0).output_error_rms);

@@ -81,10 +81,10 @@ TEST(MotorIdentification, WithAVoltageLimitTheFitBeatsTheFormula) {
 TEST(MotorIdentification, RecordIsTheFullOrderModelsWithTheAskedNoise) {
   const FullOrderMotor motor(ServoMotorParameters{});
   const ExperimentPlan clean = test::unit_step_plan(0.0);
-  const IoData d = simulate_motor_experiment(motor, clean, 1);
+  const SampledRecord d = simulate_motor_experiment(motor, clean, 1);
   const std::vector<double> exact = simulate_output(test::paper_plant(), 1e-3, d.u);
   for (std::size_t k = 0; k < d.size(); ++k) EXPECT_NEAR(d.y[k], exact[k], 1e-9 * test::peak(exact));
-  const IoData noisy = simulate_motor_experiment(motor, test::unit_step_plan(0.01), 1);
+  const SampledRecord noisy = simulate_motor_experiment(motor, test::unit_step_plan(0.01), 1);
   double sum = 0.0;
   for (std::size_t k = 0; k < d.size(); ++k) sum += (noisy.y[k] - d.y[k]) * (noisy.y[k] - d.y[k]);
   const double sigma = std::sqrt(sum / static_cast<double>(d.size()));

@@ -23,8 +23,8 @@ std::vector<double> times(std::size_t n, double h) {
   return t;
 }
 
-IoData record_of(const ServoModel& model, std::size_t n, double h, std::uint64_t seed, double noise,
-                 const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero()) {
+SampledRecord record_of(const ServoModel& model, std::size_t n, double h, std::uint64_t seed, double noise,
+                        const Eigen::Vector3d& x0 = Eigen::Vector3d::Zero()) {
   std::vector<double> u = make_input({.kind = InputKind::prbs, .clock_period_s = 10 * h, .seed = seed}, n, h);
   for (std::size_t k = 0; k < n; ++k) u[k] *= 1.0 + 0.5 * static_cast<double>((k / 300) % 3);  // three levels
   std::vector<double> y = simulate_servo(model, times(n, h), u, OutputKind::angle, x0);
@@ -36,9 +36,9 @@ IoData record_of(const ServoModel& model, std::size_t n, double h, std::uint64_t
 
 TEST(Validation, AFitPredictsAnotherRecordFromItsOwnInitialState) {
   const ServoModel truth = servo_model_of(test::paper_plant());
-  const IoData estimation = record_of(truth, 2000, 1e-3, 1, 0.001);
+  const SampledRecord estimation = record_of(truth, 2000, 1e-3, 1, 0.001);
   // A record cut out of a longer run: moving at the first sample.
-  const IoData other = record_of(truth, 1500, 1e-3, 2, 0.001, Eigen::Vector3d(0.3, 0.01, -0.5));
+  const SampledRecord other = record_of(truth, 1500, 1e-3, 2, 0.001, Eigen::Vector3d(0.3, 0.01, -0.5));
   const IdentificationResult fit = identify_third_order(estimation);
   const ValidationResult v = validate_fit(fit, other, "other.csv");
   EXPECT_GT(v.fit_percent, 99.0);
@@ -65,7 +65,7 @@ TEST(StructureSelection, EachStructuresRecordPicksThatStructure) {
   };
   for (const Case& c : cases) {
     const double h = c.truth.order == ModelOrder::first ? 2e-3 : 1e-3;
-    const IoData data = record_of(c.truth, 2000, h, 3, 0.002);
+    const SampledRecord data = record_of(c.truth, 2000, h, 3, 0.002);
     const StructureSelection s = select_structure(data, {});
     EXPECT_EQ(s.candidates.size(), 12u);
     EXPECT_EQ(s.best().name, c.expected) << s.table();
@@ -75,8 +75,9 @@ TEST(StructureSelection, EachStructuresRecordPicksThatStructure) {
 
 TEST(StructureSelection, ValidationRecordsDecideAndTheTableListsEveryCandidate) {
   const ServoModel truth{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0};
-  const IoData data = record_of(truth, 2000, 2e-3, 4, 0.002);
-  const std::vector<IoData> validation = {record_of(truth, 1500, 2e-3, 5, 0.002), record_of(truth, 1500, 2e-3, 6, 0.002)};
+  const SampledRecord data = record_of(truth, 2000, 2e-3, 4, 0.002);
+  const std::vector<SampledRecord> validation = {record_of(truth, 1500, 2e-3, 5, 0.002),
+                                                 record_of(truth, 1500, 2e-3, 6, 0.002)};
   const std::vector<std::string> names = {"b.csv", "c.csv"};
   const StructureSelection s = select_structure(data, {}, validation, names);
   EXPECT_EQ(s.best().name, "first") << s.table();

@@ -92,6 +92,23 @@ TEST(ParetoFront, StopsAfterThePointTheStopFlagInterrupts) {
   EXPECT_EQ(r.points[0].evaluations, 1);
 }
 
+TEST(ParetoResult, BriefReportSaysTheSweepAndEveryPointOnItsOwnLine) {
+  ParetoResult r;
+  r.kind = ControllerKind::boundary;
+  r.points = {ParetoPoint{.chatter_weight = 10.0, .error_ratio = 2.0, .chatter_ratio = 0.25},
+              ParetoPoint{.chatter_weight = 0.1, .error_ratio = 0.5, .chatter_ratio = 0.75, .dominated = true}};
+  r.front.resize(3);
+  r.evaluations = 80;
+  r.time_s = 1.25;
+  r.stopped = true;
+  EXPECT_EQ(r.brief_report(),
+            "Pareto front of the boundary controller: 2 points, 3 non-dominated evaluations, 80 evaluations in 1.2 s"
+            " (stopped early)\n"
+            "   point    w_chatter      E/E_ref C/C_ref\n"
+            "       1           10            2         0.25\n"
+            "       2          0.1          0.5         0.75  (dominated)\n");
+}
+
 TEST(ParetoFront, NeedsAnErrorWeight) {
   const auto cases = test::short_case();
   TuningOptions options;

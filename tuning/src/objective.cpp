@@ -52,7 +52,7 @@ double pick(const ErrorMetrics& m, ErrorMeasure measure) {
 
 //! "<option> must be <expected>, got <got>" unless ok: core's wording (core/validation.hpp).
 void require(bool ok, const std::string& option, const std::string& expected, double got) {
-  if (!ok) fsmc::detail::fail(option, expected, got);
+  if (!ok) fsmc::reject(option, expected, got);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 
 namespace fsmc::tuning {
 
@@ -67,6 +68,7 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
   run.keep_history = true;
 
   ParetoResult r;
+  r.kind = kind;
   for (const Parameter& p : space.parameters()) r.parameter_names.push_back(p.name);
   r.error_reference = objective.error_reference();
   r.chatter_reference = objective.chatter_reference();
@@ -125,6 +127,18 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
   for (std::size_t i : non_dominated(usable)) r.front.push_back(std::move(candidates[i]));
   r.all_points = std::move(usable);
   return r;
+}
+
+std::string ParetoResult::brief_report() const {
+  std::string report =
+      printf_string("Pareto front of the %s controller: %zu points, %zu non-dominated evaluations, %d evaluations in %.1f s%s\n",
+                    std::string(to_string(kind)).c_str(), points.size(), front.size(), evaluations, time_s,
+                    stopped ? " (stopped early)" : "");
+  report += printf_string("%8s %12s %12s %s\n", "point", "w_chatter", "E/E_ref", "C/C_ref");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    report += printf_string("%8zu %12.4g %12.4g %12.4g%s\n", i + 1, points[i].chatter_weight, points[i].error_ratio,
+                            points[i].chatter_ratio, points[i].dominated ? "  (dominated)" : "");
+  return report;
 }
 
 }  // namespace fsmc::tuning

@@ -16,7 +16,7 @@ constexpr std::size_t identified_leg = 0;
 
 //! Drives leg 1 of the truth open-loop with u (one value a sample) from rest at the motion's
 //! start, the other legs free; returns what the encoder reads, relative to the start angle.
-IoData record(const Scenario& scenario, const std::vector<double>& u, std::uint64_t noise_seed) {
+SampledRecord record(const Scenario& scenario, const std::vector<double>& u, std::uint64_t noise_seed) {
   Scenario bench = scenario;
   const std::unique_ptr<Truth> truth = make_truth(bench);
   truth->set_powered({true, false, false});
@@ -40,7 +40,7 @@ IoData record(const Scenario& scenario, const std::vector<double>& u, std::uint6
       truth->advance(inputs);
     }
   }
-  return make_io_data(h, u, std::move(y));
+  return make_sampled_record(h, u, std::move(y));
 }
 
 std::string describe(const identification::ExperimentPlan& plan) {
@@ -63,7 +63,7 @@ std::string_view to_string(Experiment experiment) noexcept {
   return "unknown";
 }
 
-double fit_percent_on(const ThirdOrderPlant& plant, const IoData& data) {
+double fit_percent_on(const ThirdOrderPlant& plant, const SampledRecord& data) {
   if (data.size() < 2) throw InputError("fit: the record has fewer than two samples");
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   double mean = 0.0;
@@ -109,7 +109,7 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
     out.records.push_back({.experiment = plans[i].first,
                            .input = describe(*plans[i].second),
                            .data = record(scenario, planned_input(*plans[i].second), seed + 17 * (i + 1))});
-  const IoData& held_out = out.records[index_of(Experiment::validation)].data;
+  const SampledRecord& held_out = out.records[index_of(Experiment::validation)].data;
   out.formula_validation_fit_percent = fit_percent_on(out.formula, held_out);
 
   identification::IdentificationOptions options;  // the automatic start: no initial plant

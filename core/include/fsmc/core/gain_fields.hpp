@@ -1,13 +1,15 @@
 // Each controller's gains described once, field by field (as the study's summary_fields() describes
 // a run's summary): the name the YAML files and `tune --param` use, the unit, the values the law
 // accepts and the member that holds it. The scenario and gains YAML reader and writer (io) and
-// the tuner's parameter tables (tuning) are all driven by these tables, so a new gain is one row
-// here, and a gain without a row does not compile (the static_asserts below).
+// the tuner's parameter tables (tuning) and the laws' validate() are all driven by these tables,
+// so a new gain is one row here, and a gain without a row does not compile (the static_asserts
+// below).
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -17,6 +19,7 @@
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/sliding_surface.hpp"
 #include "fsmc/core/super_twisting.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 
@@ -31,6 +34,19 @@ struct GainField {
   GainRule rule;
   double Gains::*member;
 };
+
+//! Checks `fields` of `gains` in their order, each by its rule: InputError "<field>.<name> must
+//! be ..." for the first that breaks it.
+template <typename Gains, std::size_t N>
+void validate_fields(const Gains& gains, const std::array<GainField<Gains>, N>& fields, const std::string& field) {
+  for (const GainField<Gains>& f : fields) {
+    const std::string name = field + "." + std::string(f.name);
+    switch (f.rule) {
+      case GainRule::positive: require_positive(gains.*f.member, name); break;
+      case GainRule::non_negative: require_non_negative(gains.*f.member, name); break;
+    }
+  }
+}
 
 //! The sliding surface, `surface: {c0: ..., c1: ...}` in the gains of every sliding-mode law.
 inline constexpr std::array<GainField<SlidingSurface>, 2> surface_fields{{

@@ -49,10 +49,10 @@ struct OdeSampleOptions {
 //! Throws InputError naming `field`.<member> unless both tolerances are finite and > 0 and the
 //! first step fraction lies in (0, 1].
 inline void validate(const OdeSampleOptions& options, const std::string& field = "integration") {
-  detail::require_positive(options.absolute_tolerance, field + ".absolute_tolerance");
-  detail::require_positive(options.relative_tolerance, field + ".relative_tolerance");
+  require_positive(options.absolute_tolerance, field + ".absolute_tolerance");
+  require_positive(options.relative_tolerance, field + ".relative_tolerance");
   if (!(options.first_step_fraction > 0.0 && options.first_step_fraction <= 1.0)) {
-    detail::fail(field + ".first_step_fraction", "in (0, 1]", options.first_step_fraction);
+    reject(field + ".first_step_fraction", "in (0, 1]", options.first_step_fraction);
   }
 }
 

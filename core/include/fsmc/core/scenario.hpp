@@ -8,7 +8,7 @@
 
 #include <array>
 #include <memory>
-#include <ostream>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,10 +36,11 @@ inline constexpr std::array<ControllerKind, 5> all_controller_kinds{
     ControllerKind::pid};
 
 [[nodiscard]] std::string_view to_string(ControllerKind kind) noexcept;
-//! For test output.
-inline void PrintTo(ControllerKind kind, std::ostream* os) { *os << to_string(kind); }
-//! "classic", "boundary", "fuzzy", "super_twisting" or "pid"; empty for anything else.
-[[nodiscard]] std::optional<ControllerKind> parse_controller_kind(std::string_view name) noexcept;
+//! Writes to_string(kind) (messages, logs, and test names: GoogleTest prints with it).
+std::ostream& operator<<(std::ostream& os, ControllerKind kind);
+//! "classic", "boundary", "fuzzy", "super_twisting" or "pid"; InputError naming `field` and
+//! listing them otherwise.
+[[nodiscard]] ControllerKind parse_controller_kind(std::string_view text, const std::string& field = "controller");
 //! The names above joined by `separator` ("classic | boundary | ..."), for help and error texts.
 [[nodiscard]] std::string controller_kind_names(std::string_view separator);
 

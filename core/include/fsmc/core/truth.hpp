@@ -26,8 +26,8 @@ namespace fsmc {
 enum class TruthKind { reduced, motor, mechanism };
 
 [[nodiscard]] std::string_view to_string(TruthKind kind) noexcept;
-//! "reduced", "motor" or "mechanism"; empty for anything else.
-[[nodiscard]] std::optional<TruthKind> parse_truth_kind(std::string_view name) noexcept;
+//! "reduced", "motor" or "mechanism"; InputError naming `field` and listing them otherwise.
+[[nodiscard]] TruthKind parse_truth_kind(std::string_view text, const std::string& field = "truth.kind");
 
 using JointStates = std::array<Eigen::Vector3d, 3>;
 

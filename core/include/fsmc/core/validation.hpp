@@ -1,6 +1,7 @@
-// The checks every validator repeats, with one message format (core, identification and tuning
-// share it, so that every library words a bad value the same way):
+// The checks every validator repeats, with one message format:
 //   "<field> must be <what>, got <value>"
+// Public, not detail: core, identification, tuning and io all validate with them, so that every
+// library words a bad value the same way.
 #pragma once
 
 #include <cmath>
@@ -9,29 +10,30 @@
 
 #include "fsmc/core/errors.hpp"
 
-namespace fsmc::detail {
+namespace fsmc {
 
-[[noreturn]] inline void fail(const std::string& field, const std::string& expected, double got) {
+//! Throws InputError "<field> must be <expected>, got <got>".
+[[noreturn]] inline void reject(const std::string& field, const std::string& expected, double got) {
   std::ostringstream message;
   message << field << " must be " << expected << ", got " << got;
   throw InputError(message.str());
 }
 
 inline void require_finite(double value, const std::string& field) {
-  if (!std::isfinite(value)) fail(field, "a finite number", value);
+  if (!std::isfinite(value)) reject(field, "a finite number", value);
 }
 
 inline void require_positive(double value, const std::string& field) {
-  if (!std::isfinite(value) || value <= 0.0) fail(field, "finite and > 0", value);
+  if (!std::isfinite(value) || value <= 0.0) reject(field, "finite and > 0", value);
 }
 
 inline void require_non_negative(double value, const std::string& field) {
-  if (!std::isfinite(value) || value < 0.0) fail(field, "finite and >= 0", value);
+  if (!std::isfinite(value) || value < 0.0) reject(field, "finite and >= 0", value);
 }
 
 //! Positive, or +infinity for "no limit".
 inline void require_positive_or_infinite(double value, const std::string& field) {
-  if (std::isnan(value) || value <= 0.0) fail(field, "> 0 (or .inf for no limit)", value);
+  if (std::isnan(value) || value <= 0.0) reject(field, "> 0 (or .inf for no limit)", value);
 }
 
-}  // namespace fsmc::detail
+}  // namespace fsmc

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/excitation.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/model_structure.hpp"
@@ -55,8 +55,8 @@ void validate(const ExperimentPlan& plan, const std::string& field = "plan");
 
 //! The planned record of `plant` (exact ZOH simulation from rest) with Gaussian noise of the plan's
 //! level drawn from `noise_seed`: what an experiment like the plan would measure.
-[[nodiscard]] IoData simulate_experiment(const ThirdOrderPlant& plant, const ExperimentPlan& plan,
-                                         std::uint64_t noise_seed);
+[[nodiscard]] SampledRecord simulate_experiment(const ThirdOrderPlant& plant, const ExperimentPlan& plan,
+                                                std::uint64_t noise_seed);
 
 //! The plan's noise standard deviation for this plant, rad.
 [[nodiscard]] double planned_noise_std(const ThirdOrderPlant& plant, const ExperimentPlan& plan);

@@ -49,8 +49,8 @@
 #include <string_view>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/termination.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/residual_tests.hpp"
@@ -245,15 +245,16 @@ struct IdentificationResult {
 //! Fits the plant to a valid record (InputError naming "data.<column>[k]" otherwise, see
 //! fsmc::find_issue, or naming the option that is out of range). Does not throw when the solver
 //! fails: the result says so (termination, message).
-[[nodiscard]] IdentificationResult identify_third_order(const IoData& data, const IdentificationOptions& options = {});
+[[nodiscard]] IdentificationResult identify_third_order(const SampledRecord& data,
+                                                        const IdentificationOptions& options = {});
 
 //! Why the record's input cannot determine an input offset or a dead zone (empty: it can). A
 //! dead zone shrinks every level |u| by the same w, which a gain imitates when |u| takes one
 //! value (a step, a +-A PRBS); an offset shifts every level, which a gain imitates when u takes one.
-[[nodiscard]] std::string input_nonlinearity_issue(const IoData& data, bool offset, bool dead_zone);
+[[nodiscard]] std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, bool dead_zone);
 
 //! The same for the model the options name (order, output, delay, offset, dead zone); InputError
 //! when the input cannot determine the offset or the dead zone asked for.
-[[nodiscard]] IdentificationResult identify(const IoData& data, const IdentificationOptions& options = {});
+[[nodiscard]] IdentificationResult identify(const SampledRecord& data, const IdentificationOptions& options = {});
 
 }  // namespace fsmc::identification

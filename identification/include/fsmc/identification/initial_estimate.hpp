@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/servo_model.hpp"
 
@@ -50,16 +50,17 @@ struct InitialEstimate {
 //! `delay_samples`. The plant has a1, a2 > 0 (the ParameterMap's domain): a candidate outside it
 //! is dropped, and when every one is, the fallback is the plant with the candidates' median
 //! |a1|, |a2| and the b0 that fits best (candidates = 0 then).
-[[nodiscard]] InitialEstimate estimate_initial_plant(const IoData& data, const ModelStructure& structure,
+[[nodiscard]] InitialEstimate estimate_initial_plant(const SampledRecord& data, const ModelStructure& structure,
                                                      std::size_t delay_samples = 0);
 
 //! The starts to try when the fit from estimate_initial_plant fails, best first (at most
 //! `count`): the SVF candidates of a ladder three times as fine, then ARX. Each has a1 (and a2) > 0.
-[[nodiscard]] std::vector<InitialEstimate> alternative_starts(const IoData& data, const ModelStructure& structure,
+[[nodiscard]] std::vector<InitialEstimate> alternative_starts(const SampledRecord& data,
+                                                              const ModelStructure& structure,
                                                               std::size_t delay_samples, std::size_t count = 6);
 
 //! The record the estimates work on: uniform at the mean step (resampled when it is not: u held,
 //! y linear between samples), and the angle (a speed record integrated by trapezoids from 0).
-[[nodiscard]] IoData working_record(const IoData& data, OutputKind output);
+[[nodiscard]] SampledRecord working_record(const SampledRecord& data, OutputKind output);
 
 }  // namespace fsmc::identification

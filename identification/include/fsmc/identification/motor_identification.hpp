@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/identification/experiment_design.hpp"
 #include "fsmc/identification/identify.hpp"
@@ -43,12 +43,12 @@ struct MotorExperimentOptions {
 //! The record of the full-order motor for a plan: u as planned_input(), y = the output-shaft angle
 //! from rest, Gaussian noise of the plan's level (noise_fraction_of_peak of the noise-free peak |y|,
 //! or noise_std_rad) from `noise_seed`.
-[[nodiscard]] IoData simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan,
-                                               std::uint64_t noise_seed, int substeps = 50);
+[[nodiscard]] SampledRecord simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan,
+                                                      std::uint64_t noise_seed, int substeps = 50);
 
 struct MotorExperimentFit {
   std::string experiment;           //!< "step" or "prbs"
-  IoData data;                      //!< the record that was fitted
+  SampledRecord data;               //!< the record that was fitted
   IdentificationResult result;      //!< the fit
   double formula_fit_percent = 0.0; //!< how well reduced_plant() reproduces the same record
 };

@@ -23,8 +23,8 @@
 
 #include <Eigen/Core>
 
-#include "fsmc/core/io_data.hpp"  // OutputKind
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/sampled_record.hpp"  // OutputKind
 
 namespace fsmc::identification {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/validation.hpp"
 
@@ -52,8 +52,8 @@ struct StructureSelectionOptions {
 //! validates each on `validation` (names for the report, optional) and picks one. Throws what
 //! identify() throws; a candidate whose fit fails is listed, not chosen (InputError when none
 //! converges).
-[[nodiscard]] StructureSelection select_structure(const IoData& data, const IdentificationOptions& base,
-                                                  std::span<const IoData> validation = {},
+[[nodiscard]] StructureSelection select_structure(const SampledRecord& data, const IdentificationOptions& base,
+                                                  std::span<const SampledRecord> validation = {},
                                                   std::span<const std::string> validation_names = {},
                                                   const StructureSelectionOptions& selection = {});
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/residual_tests.hpp"
 
@@ -28,7 +28,7 @@ struct ValidationResult {
 };
 
 //! The fit's model on a valid record (InputError naming "`name`.<column>[k]" otherwise).
-[[nodiscard]] ValidationResult validate_fit(const IdentificationResult& fit, const IoData& record,
+[[nodiscard]] ValidationResult validate_fit(const IdentificationResult& fit, const SampledRecord& record,
                                             const std::string& name = "validation");
 
 }  // namespace fsmc::identification

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "fsmc/core/errors.hpp"
+
 namespace fsmc::io {
 
 //! Which numbers a key accepts.
@@ -33,6 +35,17 @@ public:
                                                       NumberRule rule = NumberRule::finite);
   [[nodiscard]] int integer(const std::string& key);
   [[nodiscard]] std::string text(const std::string& key);
+  //! The text at `key` read by a library's parse_X(text, field), whose InputError names the key's
+  //! path; it is given the key's file and line, like every other error of the reader.
+  template <class Parse>
+  [[nodiscard]] auto word(const std::string& key, Parse&& parse) {
+    const std::string value = text(key);
+    try {
+      return parse(value, key_path(key));
+    } catch (const InputError& error) {
+      rethrow_at(key, error);
+    }
+  }
   //! A sequence of exactly `size` finite numbers, e.g. `start_mm: [250, 250]`.
   [[nodiscard]] std::vector<double> numbers(const std::string& key, std::size_t size);
   [[nodiscard]] YamlSection section(const std::string& key);
@@ -56,6 +69,7 @@ private:
   YamlSection(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
   [[nodiscard]] YAML::Node require(const std::string& key);
   [[nodiscard]] std::string key_path(const std::string& key) const;
+  [[noreturn]] void rethrow_at(const std::string& key, const InputError& error) const;
   [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key, const std::string& what) const;
   //! The missing key of suspect_, as a typo of the near key (`typo`) or plainly missing.
   [[noreturn]] void throw_missing(bool typo) const;

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "fsmc/tuning/tuner.hpp"
@@ -58,6 +59,7 @@ struct FrontPoint {
 };
 
 struct ParetoResult {
+  ControllerKind kind = ControllerKind::fuzzy;
   std::vector<std::string> parameter_names;
   double error_reference = 0.0;
   double chatter_reference = 0.0;
@@ -70,6 +72,9 @@ struct ParetoResult {
   int evaluations = 0;
   double time_s = 0.0;
   bool stopped = false;  //!< the stop flag ended the sweep early
+
+  //! The sweep in a few lines: its size and time, then each point's weight and ratios.
+  [[nodiscard]] std::string brief_report() const;
 };
 
 //! Indices of the non-dominated pairs (x, y), both minimised, in ascending x (ties: ascending y);

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "fsmc/identification/identify.hpp"
 
@@ -35,7 +35,7 @@ enum class Experiment : std::size_t { step, prbs, validation };
 struct ExperimentRecord {
   Experiment experiment = Experiment::step;
   std::string input;  //!< "step of 1 V after 10 ms at rest", "PRBS +-1 V, 5 ms clock, seed 1"
-  IoData data;        //!< t (s), u (V), y (rad from the start angle, as the encoder reads it)
+  SampledRecord data;  //!< t (s), u (V), y (rad from the start angle, as the encoder reads it)
 };
 
 struct PlantFit {
@@ -62,6 +62,6 @@ struct PlantIdentification {
 
 //! 100 (1 - |y - y_hat| / |y - mean y|): how well `plant`, driven from rest by the record's
 //! input (zero-order hold, each interval exactly), reproduces the record's output.
-[[nodiscard]] double fit_percent_on(const ThirdOrderPlant& plant, const IoData& data);
+[[nodiscard]] double fit_percent_on(const ThirdOrderPlant& plant, const SampledRecord& data);
 
 }  // namespace fsmc::study

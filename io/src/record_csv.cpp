@@ -1,4 +1,4 @@
-#include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/record_csv.hpp"
 
 #include <array>
 #include <charconv>
@@ -79,7 +79,7 @@ bool parse_number(std::string_view field, char delimiter, double& value) {
 }
 
 struct Column {
-  IoColumn column;
+  RecordColumn column;
   std::array<std::string_view, 2> names;  //!< accepted header names
   std::size_t field = 0;                  //!< 0-based, once found
   std::string mapped;                     //!< the user's name for it (--columns), if any
@@ -121,10 +121,14 @@ double counts_per_revolution(std::string_view unit, bool speed) {
 
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
   for (const auto& [key, name] : key_values(text, field)) {
-    if (key == "t") format.t_column = name;
-    else if (key == "u") format.u_column = name;
-    else if (key == "y") format.y_column = name;
-    else throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
+    if (key == "t")
+      format.t_column = name;
+    else if (key == "u")
+      format.u_column = name;
+    else if (key == "y")
+      format.y_column = name;
+    else
+      throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
   }
 }
 
@@ -132,21 +136,29 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
   constexpr double pi = 3.14159265358979323846;
   for (const auto& [key, unit] : key_values(text, field)) {
     if (key == "t") {
-      if (unit == "s") format.seconds_per_t = 1.0;
-      else if (unit == "ms") format.seconds_per_t = 1e-3;
-      else if (unit == "us" || unit == "\xC2\xB5s") format.seconds_per_t = 1e-6;
-      else throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
+      if (unit == "s")
+        format.seconds_per_t = 1.0;
+      else if (unit == "ms")
+        format.seconds_per_t = 1e-3;
+      else if (unit == "us" || unit == "\xC2\xB5s")
+        format.seconds_per_t = 1e-6;
+      else
+        throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
       format.t_unit = unit;
     } else if (key == "u") {
-      if (unit == "V") format.volts_per_u = 1.0;
-      else if (unit == "mV") format.volts_per_u = 1e-3;
-      else throw InputError(field + ": u: expected V or mV, got '" + std::string(unit) + "'");
+      if (unit == "V")
+        format.volts_per_u = 1.0;
+      else if (unit == "mV")
+        format.volts_per_u = 1e-3;
+      else
+        throw InputError(field + ": u: expected V or mV, got '" + std::string(unit) + "'");
       format.u_unit = unit;
     } else if (key == "y") {
       const std::array<std::pair<std::string_view, double>, 4> angles = {
           std::pair{"rad", 1.0}, std::pair{"deg", pi / 180.0}, std::pair{"rev", 2.0 * pi}, std::pair{"", 0.0}};
       const std::array<std::pair<std::string_view, double>, 4> speeds = {
-          std::pair{"rad/s", 1.0}, std::pair{"deg/s", pi / 180.0}, std::pair{"rpm", pi / 30.0}, std::pair{"rev/s", 2.0 * pi}};
+          std::pair{"rad/s", 1.0}, std::pair{"deg/s", pi / 180.0}, std::pair{"rpm", pi / 30.0},
+          std::pair{"rev/s", 2.0 * pi}};
       double scale = 0.0;
       OutputKind kind = OutputKind::angle;
       for (const auto& [name, value] : angles)
@@ -156,8 +168,10 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
       if (const double n = counts_per_revolution(unit, false); n > 0.0) scale = 2.0 * pi / n;
       if (const double n = counts_per_revolution(unit, true); n > 0.0) scale = 2.0 * pi / n, kind = OutputKind::speed;
       if (scale == 0.0)
-        throw InputError(field + ": y: expected an angle (rad, deg, rev, counts:N) or a speed (rad/s, deg/s, rpm, "
-                                 "rev/s, counts:N/s), got '" + std::string(unit) + "'");
+        throw InputError(field +
+                         ": y: expected an angle (rad, deg, rev, counts:N) or a speed (rad/s, deg/s, rpm, "
+                         "rev/s, counts:N/s), got '" +
+                         std::string(unit) + "'");
       format.si_per_y = scale;
       format.output = kind;
       format.y_unit = unit;
@@ -168,16 +182,16 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
   }
 }
 
-IoData parse_io_data_csv(const std::string& text, const std::string& source, const RecordFormat& format) {
+SampledRecord parse_record_csv(const std::string& text, const std::string& source, const RecordFormat& format) {
   auto fail = [&source](std::size_t line, const std::string& what) -> void {
     throw InputError(source + ":" + std::to_string(line) + ": " + what);
   };
-  std::array<Column, 3> columns = {Column{IoColumn::t, {"t", "t_s"}, 0, format.t_column, format.seconds_per_t},
-                                   Column{IoColumn::u, {"u", "u_v"}, 0, format.u_column, format.volts_per_u},
-                                   Column{IoColumn::y, {"y", "y_rad"}, 0, format.y_column, format.si_per_y}};
+  std::array<Column, 3> columns = {Column{RecordColumn::t, {"t", "t_s"}, 0, format.t_column, format.seconds_per_t},
+                                   Column{RecordColumn::u, {"u", "u_v"}, 0, format.u_column, format.volts_per_u},
+                                   Column{RecordColumn::y, {"y", "y_rad"}, 0, format.y_column, format.si_per_y}};
   for (Column& c : columns)
     if (!c.mapped.empty()) c.names = {c.mapped, c.mapped};
-  IoData data;
+  SampledRecord data;
   std::vector<std::size_t> line_of_row;  // the file line of each sample, for the messages
   std::size_t header_fields = 0, header_line = 0, line_number = 0;
   bool have_header = false;
@@ -231,14 +245,15 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source, con
         fail(line_number, column_text(c) + ": expected a number, got '" + std::string(field) + "'");
       if (!std::isfinite(value) || !std::isfinite(value * c.scale))
         fail(line_number, column_text(c) + ": expected a finite number, got '" + std::string(field) + "'");
-      (c.column == IoColumn::t ? data.t : c.column == IoColumn::u ? data.u : data.y).push_back(value * c.scale);
+      (c.column == RecordColumn::t ? data.t : c.column == RecordColumn::u ? data.u : data.y).push_back(value * c.scale);
     }
     line_of_row.push_back(line_number);
   }
   if (!have_header) fail(line_number, "no header: expected a line naming the columns t, u and y");
 
   if (const auto issue = find_issue(data)) {
-    const std::size_t line = line_of_row.empty() ? header_line : line_of_row[std::min(issue->index, line_of_row.size() - 1)];
+    const std::size_t line =
+        line_of_row.empty() ? header_line : line_of_row[std::min(issue->index, line_of_row.size() - 1)];
     if (!issue->column) fail(line, issue->what);
     for (const Column& c : columns)
       if (c.column == *issue->column) fail(line, column_text(c) + ": " + issue->what);
@@ -246,11 +261,11 @@ IoData parse_io_data_csv(const std::string& text, const std::string& source, con
   return data;
 }
 
-IoData load_io_data_csv(const std::string& file, const RecordFormat& format) {
-  return parse_io_data_csv(read_text_file(file), file, format);
+SampledRecord load_record_csv(const std::string& file, const RecordFormat& format) {
+  return parse_record_csv(read_text_file(file), file, format);
 }
 
-std::string io_data_to_csv(const IoData& data, const std::string& comment) {
+std::string record_to_csv(const SampledRecord& data, const std::string& comment) {
   std::string csv;
   csv.reserve(64 * data.size() + comment.size() + 32);
   std::size_t start = 0;

@@ -34,7 +34,7 @@ enum class OutputKind {
 //! "angle" or "speed"; InputError naming `field` otherwise.
 [[nodiscard]] OutputKind parse_output_kind(std::string_view text, const std::string& field = "output");
 
-struct IoData {
+struct SampledRecord {
   std::vector<double> t;  //!< s, strictly increasing (not necessarily uniformly spaced)
   std::vector<double> u;  //!< V, held from t_k to t_k+1
   std::vector<double> y;  //!< rad (or rad/s for a speed record), measured at t_k
@@ -47,13 +47,13 @@ struct IoData {
 };
 
 //! t_k = t0 + k h for the given u and y (which must have one length; InputError otherwise).
-[[nodiscard]] IoData make_io_data(double sample_time_s, std::vector<double> u, std::vector<double> y,
-                                  double t0_s = 0.0);
+[[nodiscard]] SampledRecord make_sampled_record(double sample_time_s, std::vector<double> u, std::vector<double> y,
+                                                double t0_s = 0.0);
 
-enum class IoColumn { t, u, y };
-[[nodiscard]] std::string_view to_string(IoColumn column);
+enum class RecordColumn { t, u, y };
+[[nodiscard]] std::string_view to_string(RecordColumn column);
 
-struct IoDataRequirements {
+struct RecordRequirements {
   //! Fewer samples than this cannot pin a third-order model with its initial state and noise.
   std::size_t min_samples = 50;
   //! Largest accepted |t_k+1 - t_k - h| / h, for a consumer that needs one sample time; none (the
@@ -62,18 +62,20 @@ struct IoDataRequirements {
 };
 
 //! What is wrong with a record: the column and the sample it was found at, and why.
-struct IoDataIssue {
-  std::optional<IoColumn> column;     //!< none when the record as a whole is at fault (too short)
-  std::size_t index = 0;              //!< the offending sample (0-based); for "too short", the last
-  std::string what;                   //!< e.g. "expected a finite number, got nan"
+struct RecordIssue {
+  std::optional<RecordColumn> column;  //!< none when the record as a whole is at fault (too short)
+  std::size_t index = 0;               //!< the offending sample (0-based); for "too short", the last
+  std::string what;                    //!< e.g. "expected a finite number, got nan"
 };
 
 //! The first problem found, in the order: lengths, size, finiteness (row by row), time order,
 //! uniform sampling (when asked), an input zero on every sample; nullopt for a record fit to
 //! identify from.
-[[nodiscard]] std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequirements& requirements = {});
+[[nodiscard]] std::optional<RecordIssue> find_issue(const SampledRecord& data,
+                                                    const RecordRequirements& requirements = {});
 
 //! Throws InputError "`field`.<column>[<index>]: <what>" (or "`field`: <what>") on the first issue.
-void validate(const IoData& data, const std::string& field = "data", const IoDataRequirements& requirements = {});
+void validate(const SampledRecord& data, const std::string& field = "data",
+              const RecordRequirements& requirements = {});
 
 }  // namespace fsmc

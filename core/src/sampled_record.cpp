@@ -1,4 +1,4 @@
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@ std::string number_text(double value) {
   return out.str();
 }
 
-IoDataIssue issue(IoColumn column, std::size_t index, std::string what) {
+RecordIssue issue(RecordColumn column, std::size_t index, std::string what) {
   return {.column = column, .index = index, .what = std::move(what)};
 }
 
@@ -31,63 +31,64 @@ OutputKind parse_output_kind(std::string_view text, const std::string& field) {
   throw InputError(field + ": expected angle or speed, got '" + std::string(text) + "'");
 }
 
-double IoData::sample_time_s() const noexcept {
+double SampledRecord::sample_time_s() const noexcept {
   if (t.size() < 2) return 0.0;
   return (t.back() - t.front()) / static_cast<double>(t.size() - 1);
 }
 
-bool IoData::uniformly_sampled(double relative_tolerance) const noexcept {
+bool SampledRecord::uniformly_sampled(double relative_tolerance) const noexcept {
   const double h = sample_time_s();
   for (std::size_t k = 1; k < t.size(); ++k)
     if (!(std::abs(t[k] - t[k - 1] - h) <= relative_tolerance * h)) return false;
   return true;
 }
 
-IoData make_io_data(double sample_time_s, std::vector<double> u, std::vector<double> y, double t0_s) {
+SampledRecord make_sampled_record(double sample_time_s, std::vector<double> u, std::vector<double> y, double t0_s) {
   if (u.size() != y.size())
-    throw InputError("io data: u has " + std::to_string(u.size()) + " samples but y has " +
-                     std::to_string(y.size()));
+    throw InputError("record: u has " + std::to_string(u.size()) + " samples but y has " + std::to_string(y.size()));
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
-    throw InputError("io data: sample_time_s must be finite and > 0, got " + number_text(sample_time_s));
-  IoData data{.t = std::vector<double>(u.size()), .u = std::move(u), .y = std::move(y)};
+    throw InputError("record: sample_time_s must be finite and > 0, got " + number_text(sample_time_s));
+  SampledRecord data{.t = std::vector<double>(u.size()), .u = std::move(u), .y = std::move(y)};
   // t0 + k h rather than a running sum, so that rounding does not accumulate along the record.
   for (std::size_t k = 0; k < data.t.size(); ++k) data.t[k] = t0_s + static_cast<double>(k) * sample_time_s;
   return data;
 }
 
-std::string_view to_string(IoColumn column) {
+std::string_view to_string(RecordColumn column) {
   switch (column) {
-    case IoColumn::t: return "t";
-    case IoColumn::u: return "u";
-    case IoColumn::y: return "y";
+    case RecordColumn::t: return "t";
+    case RecordColumn::u: return "u";
+    case RecordColumn::y: return "y";
   }
   return "?";
 }
 
-std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequirements& requirements) {
+std::optional<RecordIssue> find_issue(const SampledRecord& data, const RecordRequirements& requirements) {
   const std::size_t n = data.t.size();
   if (data.u.size() != n)
-    return issue(IoColumn::u, std::min(n, data.u.size()),
+    return issue(RecordColumn::u, std::min(n, data.u.size()),
                  "has " + std::to_string(data.u.size()) + " samples but t has " + std::to_string(n));
   if (data.y.size() != n)
-    return issue(IoColumn::y, std::min(n, data.y.size()),
+    return issue(RecordColumn::y, std::min(n, data.y.size()),
                  "has " + std::to_string(data.y.size()) + " samples but t has " + std::to_string(n));
   if (n < requirements.min_samples)
-    return IoDataIssue{.column = std::nullopt,
+    return RecordIssue{.column = std::nullopt,
                        .index = n == 0 ? 0 : n - 1,
                        .what = "only " + std::to_string(n) + " samples, at least " +
-                               std::to_string(requirements.min_samples) + " are needed to identify a third-order plant"};
+                               std::to_string(requirements.min_samples) +
+                               " are needed to identify a third-order plant"};
   for (std::size_t k = 0; k < n; ++k) {
-    for (const auto& [column, values] :
-         {std::pair{IoColumn::t, &data.t}, std::pair{IoColumn::u, &data.u}, std::pair{IoColumn::y, &data.y}}) {
+    for (const auto& [column, values] : {std::pair{RecordColumn::t, &data.t}, std::pair{RecordColumn::u, &data.u},
+                                         std::pair{RecordColumn::y, &data.y}}) {
       const double value = (*values)[k];
       if (!std::isfinite(value)) return issue(column, k, "expected a finite number, got " + number_text(value));
     }
   }
   for (std::size_t k = 1; k < n; ++k)
     if (!(data.t[k] > data.t[k - 1]))
-      return issue(IoColumn::t, k,
-                   "time must increase strictly, got " + number_text(data.t[k]) + " after " + number_text(data.t[k - 1]));
+      return issue(
+          RecordColumn::t, k,
+          "time must increase strictly, got " + number_text(data.t[k]) + " after " + number_text(data.t[k - 1]));
   const double h = data.sample_time_s();
   for (std::size_t k = 1; requirements.sampling_tolerance && k < n; ++k) {
     const double step = data.t[k] - data.t[k - 1];
@@ -96,17 +97,17 @@ std::optional<IoDataIssue> find_issue(const IoData& data, const IoDataRequiremen
       what << "irregular sampling: step " << step << " s differs from the mean step " << h << " s by "
            << 100.0 * std::abs(step - h) / h << " % (at most " << 100.0 * *requirements.sampling_tolerance
            << " % is accepted)";
-      return issue(IoColumn::t, k, what.str());
+      return issue(RecordColumn::t, k, what.str());
     }
   }
   // A constant non-zero u is a step at t_0 from rest, and informative; u = 0 throughout is not.
   if (std::all_of(data.u.begin(), data.u.end(), [](double v) { return v == 0.0; }))
-    return issue(IoColumn::u, 0,
+    return issue(RecordColumn::u, 0,
                  "the input is zero on every sample: from rest nothing is excited, so there is nothing to identify");
   return std::nullopt;
 }
 
-void validate(const IoData& data, const std::string& field, const IoDataRequirements& requirements) {
+void validate(const SampledRecord& data, const std::string& field, const RecordRequirements& requirements) {
   const auto problem = find_issue(data, requirements);
   if (!problem) return;
   if (!problem->column) throw InputError(field + ": " + problem->what);

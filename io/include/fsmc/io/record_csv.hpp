@@ -22,7 +22,7 @@
 #include <string>
 #include <string_view>
 
-#include "fsmc/core/io_data.hpp"
+#include "fsmc/core/sampled_record.hpp"
 
 namespace fsmc::io {
 
@@ -46,13 +46,13 @@ void parse_record_columns(std::string_view text, RecordFormat& format, const std
 void parse_record_units(std::string_view text, RecordFormat& format, const std::string& field = "--units");
 
 //! Reads and validates `file`.
-[[nodiscard]] IoData load_io_data_csv(const std::string& file, const RecordFormat& format = {});
+[[nodiscard]] SampledRecord load_record_csv(const std::string& file, const RecordFormat& format = {});
 //! The same from text; `source_name` stands for the file in messages.
-[[nodiscard]] IoData parse_io_data_csv(const std::string& text, const std::string& source_name,
-                                       const RecordFormat& format = {});
+[[nodiscard]] SampledRecord parse_record_csv(const std::string& text, const std::string& source_name,
+                                             const RecordFormat& format = {});
 
 //! The CSV text of a record: `comment` as '#' lines (one per line; empty: none), the header
 //! `t_s,u_v,y_rad`, then one row per sample in the shortest text that reads back exactly.
-[[nodiscard]] std::string io_data_to_csv(const IoData& data, const std::string& comment = "");
+[[nodiscard]] std::string record_to_csv(const SampledRecord& data, const std::string& comment = "");
 
 }  // namespace fsmc::io

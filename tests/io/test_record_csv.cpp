@@ -1,6 +1,6 @@
 // The record's CSV: exact round trips, the header's freedoms (order, aliases, extra columns,
 // comments), and one message per problem that names the file, the line and the column.
-#include "fsmc/io/io_data_csv.hpp"
+#include "fsmc/io/record_csv.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 namespace fsmc::io {
 namespace {
 
+using test::input_error_of;
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
-using test::input_error_of;
 
 //! A valid record of n samples: u steps at sample 3, y a ramp.
 std::string csv(std::size_t n = 60, const std::string& header = "t,u,y") {
@@ -28,7 +28,7 @@ std::string csv(std::size_t n = 60, const std::string& header = "t,u,y") {
   return text;
 }
 
-void expect_same_record(const IoData& read, const IoData& expected) {
+void expect_same_record(const SampledRecord& read, const SampledRecord& expected) {
   EXPECT_EQ(read.t, expected.t);
   EXPECT_EQ(read.u, expected.u);
   EXPECT_EQ(read.y, expected.y);
@@ -42,26 +42,26 @@ std::string with_line(std::string text, std::size_t line, const std::string& rep
   return text.replace(start, end - start, replacement);
 }
 
-TEST(IoDataCsv, RoundTripsEveryNumberExactly) {
-  IoData data = make_io_data(1e-3, std::vector<double>(80, 0.0), std::vector<double>(80, 0.0), 0.5);
+TEST(RecordCsv, RoundTripsEveryNumberExactly) {
+  SampledRecord data = make_sampled_record(1e-3, std::vector<double>(80, 0.0), std::vector<double>(80, 0.0), 0.5);
   for (std::size_t k = 0; k < data.size(); ++k) {
     data.u[k] = k < 10 ? 0.0 : std::sin(0.37 * static_cast<double>(k));
     data.y[k] = 1.0 / 3.0 * std::exp(-0.01 * static_cast<double>(k)) - 1e-17 * static_cast<double>(k);
   }
-  const std::string text = io_data_to_csv(data, "made by a test\nsecond line");
+  const std::string text = record_to_csv(data, "made by a test\nsecond line");
   EXPECT_THAT(text, testing::StartsWith("# made by a test\n# second line\nt_s,u_v,y_rad\n"));
-  const IoData back = parse_io_data_csv(text, "round.csv");
+  const SampledRecord back = parse_record_csv(text, "round.csv");
   EXPECT_EQ(back.t, data.t);
   EXPECT_EQ(back.u, data.u);
   EXPECT_EQ(back.y, data.y);
 }
 
-TEST(IoDataCsv, HeaderMayReorderAliasAndAddColumnsAndCommentsAreSkipped) {
+TEST(RecordCsv, HeaderMayReorderAliasAndAddColumnsAndCommentsAreSkipped) {
   std::string text = "# a comment line\n\n  y_rad , current_a, t_s,u_v   # trailing comment\r\n";
   for (int k = 0; k < 50; ++k)
     text += std::to_string(2e-3 * k) + ",99," + std::to_string(0.01 * k) + "," + (k < 2 ? "0" : "1.5") + "\r\n";
   text += "\n# the end\n";
-  const IoData d = parse_io_data_csv(text, "any.csv");
+  const SampledRecord d = parse_record_csv(text, "any.csv");
   ASSERT_EQ(d.size(), 50u);
   EXPECT_DOUBLE_EQ(d.t[3], 0.03);
   EXPECT_EQ(d.u[3], 1.5);
@@ -76,72 +76,80 @@ struct BadCsv {
 
 void PrintTo(const BadCsv& bad, std::ostream* os) { *os << bad.name; }
 
-class IoDataCsvBad : public ::testing::TestWithParam<BadCsv> {};
+class RecordCsvBad : public ::testing::TestWithParam<BadCsv> {};
 
-TEST_P(IoDataCsvBad, NamesTheFileTheLineAndTheColumn) {
-  const std::string message = input_error_of([&] { (void)parse_io_data_csv(GetParam().text, "bad.csv"); });
+TEST_P(RecordCsvBad, NamesTheFileTheLineAndTheColumn) {
+  const std::string message = input_error_of([&] { (void)parse_record_csv(GetParam().text, "bad.csv"); });
   EXPECT_THAT(message, ContainsRegex(std::string("^bad\\.csv:") + GetParam().message)) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << "one line";
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Files, IoDataCsvBad,
-    ::testing::Values(
-        BadCsv{"not_a_number", with_line(csv(), 18, "0.016,1,abc"), R"(18: column 'y' \(field 3\): expected a number, got 'abc')"},
-        BadCsv{"nan", with_line(csv(), 7, "0.005,nan,0"), R"(7: column 'u' \(field 2\): expected a finite number, got 'nan')"},
-        BadCsv{"inf", with_line(csv(), 9, "0.007,1,-inf"), R"(9: column 'y' \(field 3\): expected a finite number, got '-inf')"},
-        BadCsv{"time_not_increasing", with_line(csv(), 21, "0.018,1,0.0019"),
-               R"(21: column 't' \(field 1\): time must increase strictly)"},
-        BadCsv{"too_few_samples", csv(49), R"(50: only 49 samples, at least 50)"},
-        BadCsv{"missing_column", csv(60, "t,u,position"), R"(1: header: missing column 'y' \(or 'y_rad'\); the header names: t, u, position)"},
-        BadCsv{"duplicate_column", csv(60, "t,u,y,y_rad"), R"(1: header: column 'y' appears twice \(fields 3 and 4\))"},
-        BadCsv{"short_row", with_line(csv(), 12, "0.010,1"), R"(12: expected 3 fields as in the header \(line 1\), got 2)"},
-        BadCsv{"empty_field", with_line(csv(), 5, "0.003,,1"), R"(5: column 'u' \(field 2\): expected a number, got '')"},
-        BadCsv{"trailing_garbage", with_line(csv(), 6, "0.004,1,2x"), R"(6: column 'y' \(field 3\): expected a number, got '2x')"},
-        BadCsv{"no_header", "# only comments\n\n", R"(3: no header)"}),
+    Files, RecordCsvBad,
+    ::testing::Values(BadCsv{"not_a_number", with_line(csv(), 18, "0.016,1,abc"),
+                             R"(18: column 'y' \(field 3\): expected a number, got 'abc')"},
+                      BadCsv{"nan", with_line(csv(), 7, "0.005,nan,0"),
+                             R"(7: column 'u' \(field 2\): expected a finite number, got 'nan')"},
+                      BadCsv{"inf", with_line(csv(), 9, "0.007,1,-inf"),
+                             R"(9: column 'y' \(field 3\): expected a finite number, got '-inf')"},
+                      BadCsv{"time_not_increasing", with_line(csv(), 21, "0.018,1,0.0019"),
+                             R"(21: column 't' \(field 1\): time must increase strictly)"},
+                      BadCsv{"too_few_samples", csv(49), R"(50: only 49 samples, at least 50)"},
+                      BadCsv{"missing_column", csv(60, "t,u,position"),
+                             R"(1: header: missing column 'y' \(or 'y_rad'\); the header names: t, u, position)"},
+                      BadCsv{"duplicate_column", csv(60, "t,u,y,y_rad"),
+                             R"(1: header: column 'y' appears twice \(fields 3 and 4\))"},
+                      BadCsv{"short_row", with_line(csv(), 12, "0.010,1"),
+                             R"(12: expected 3 fields as in the header \(line 1\), got 2)"},
+                      BadCsv{"empty_field", with_line(csv(), 5, "0.003,,1"),
+                             R"(5: column 'u' \(field 2\): expected a number, got '')"},
+                      BadCsv{"trailing_garbage", with_line(csv(), 6, "0.004,1,2x"),
+                             R"(6: column 'y' \(field 3\): expected a number, got '2x')"},
+                      BadCsv{"no_header", "# only comments\n\n", R"(3: no header)"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 // Issue 11, finding 8: a UTF-8 byte order mark or a quoted header (as spreadsheets save CSV)
 // was refused.
-TEST(IoDataCsv, AByteOrderMarkAndQuotedFieldsAreRead) {
-  const IoData plain = parse_io_data_csv(csv(), "plain.csv");
+TEST(RecordCsv, AByteOrderMarkAndQuotedFieldsAreRead) {
+  const SampledRecord plain = parse_record_csv(csv(), "plain.csv");
   for (const std::string& text : {"\xEF\xBB\xBF" + csv(), csv(60, "\"t\",\"u\",\"y\""), csv(60, "\"t\", \"u\" , \"y\""),
                                   with_line(csv(), 2, "\"0\",\"0\",\"0\"")}) {
-    expect_same_record(parse_io_data_csv(text, "quoted.csv"), plain);
+    expect_same_record(parse_record_csv(text, "quoted.csv"), plain);
   }
   std::string with_note = "\"note, with a comma\",t,u,y\n";
   for (int k = 0; k < 60; ++k) with_note += "\"a, b\"," + std::to_string(1e-3 * k) + ",1,0\n";
-  EXPECT_EQ(parse_io_data_csv(with_note, "note.csv").size(), 60u);
-  EXPECT_THAT(input_error_of([] { (void)parse_io_data_csv(with_line(csv(), 4, "0.002,\"1\"x,0"), "q.csv"); }),
+  EXPECT_EQ(parse_record_csv(with_note, "note.csv").size(), 60u);
+  EXPECT_THAT(input_error_of([] { (void)parse_record_csv(with_line(csv(), 4, "0.002,\"1\"x,0"), "q.csv"); }),
               HasSubstr("q.csv:4: column 'u' (field 2): expected a number, got '\"1\"x'"));
 }
 
 // Issue 10: records as people have them: other delimiters, comment styles, names and units.
-TEST(IoDataCsv, AnyCommonDelimiterAndCommentStyleReadsTheSameRecord) {
-  const IoData plain = parse_io_data_csv(csv(), "plain.csv");
+TEST(RecordCsv, AnyCommonDelimiterAndCommentStyleReadsTheSameRecord) {
+  const SampledRecord plain = parse_record_csv(csv(), "plain.csv");
   auto with_delimiter = [](std::string text, const std::string& d) {
     for (std::size_t at = 0; (at = text.find(',', at)) != std::string::npos; at += d.size()) text.replace(at, 1, d);
     return text;
   };
   std::string european = with_delimiter(csv(), ";");  // the decimal point becomes a comma too
   for (std::size_t at = 0; (at = european.find('.', at)) != std::string::npos;) european[at] = ',';
-  for (const std::string& text : {with_delimiter(csv(), ";"), with_delimiter(csv(), "\t"), with_delimiter(csv(), "   "),
-                                  with_delimiter(csv(), " \t "), european,
-                                  "% MATLAB comment\n// C comment\n# shell comment\n" + csv()}) {
-    expect_same_record(parse_io_data_csv(text, "any.csv"), plain);
+  for (const std::string& text :
+       {with_delimiter(csv(), ";"), with_delimiter(csv(), "\t"), with_delimiter(csv(), "   "),
+        with_delimiter(csv(), " \t "), european, "% MATLAB comment\n// C comment\n# shell comment\n" + csv()}) {
+    expect_same_record(parse_record_csv(text, "any.csv"), plain);
   }
 }
 
-TEST(IoDataCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
+TEST(RecordCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
   // time in microseconds at irregular instants, voltage, position in encoder counts of 4096 per turn.
   std::string text = "time,voltage,position,temperature\n";
   for (int k = 0; k < 60; ++k)
-    text += std::to_string(1000 * k + (k % 3) * 137) + "," + (k < 3 ? "0" : "12") + "," + std::to_string(2 * k) + ",25\n";
+    text +=
+        std::to_string(1000 * k + (k % 3) * 137) + "," + (k < 3 ? "0" : "12") + "," + std::to_string(2 * k) + ",25\n";
   RecordFormat format;
   parse_record_columns("t=time, u=voltage, y=position", format);
   parse_record_units("t=us,y=counts:4096", format);
   EXPECT_EQ(format.output, OutputKind::angle);
-  const IoData d = parse_io_data_csv(text, "encoder.csv", format);
+  const SampledRecord d = parse_record_csv(text, "encoder.csv", format);
   ASSERT_EQ(d.size(), 60u);
   EXPECT_DOUBLE_EQ(d.t[4], 4137e-6);
   EXPECT_EQ(d.u[4], 12.0);
@@ -152,24 +160,24 @@ TEST(IoDataCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
   parse_record_units("y=rpm", rpm);
   EXPECT_EQ(rpm.output, OutputKind::speed);
   EXPECT_TRUE(rpm.y_unit_given);
-  EXPECT_DOUBLE_EQ(parse_io_data_csv(csv(), "rpm.csv", rpm).y[30], 30e-4 * 3.14159265358979323846 / 30.0);
+  EXPECT_DOUBLE_EQ(parse_record_csv(csv(), "rpm.csv", rpm).y[30], 30e-4 * 3.14159265358979323846 / 30.0);
   RecordFormat degrees;
   parse_record_units("y=deg/s, t=ms, u=mV", degrees);
   EXPECT_EQ(degrees.output, OutputKind::speed);
-  const IoData g = parse_io_data_csv(csv(), "deg.csv", degrees);
+  const SampledRecord g = parse_record_csv(csv(), "deg.csv", degrees);
   EXPECT_DOUBLE_EQ(g.t[10], 0.01 * 1e-3);
   EXPECT_DOUBLE_EQ(g.u[10], 1e-3);
   EXPECT_DOUBLE_EQ(g.y[10], 1e-3 * 3.14159265358979323846 / 180.0);
 }
 
-TEST(IoDataCsv, MappedColumnsAndUnitsSayWhatIsWrongInOneLine) {
+TEST(RecordCsv, MappedColumnsAndUnitsSayWhatIsWrongInOneLine) {
   RecordFormat format;
   parse_record_columns("t=time,u=voltage,y=position", format);
   std::string text = "time,voltage,angle\n";
-  EXPECT_THAT(input_error_of([&] { (void)parse_io_data_csv(text, "m.csv", format); }),
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(text, "m.csv", format); }),
               HasSubstr("m.csv:1: header: missing column 'position'; the header names: time, voltage, angle"));
   std::string good = csv(60, "time,voltage,position");
-  EXPECT_THAT(input_error_of([&] { (void)parse_io_data_csv(with_line(good, 9, "0.007,1,x"), "m.csv", format); }),
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(with_line(good, 9, "0.007,1,x"), "m.csv", format); }),
               HasSubstr("m.csv:9: column 'y' (field 3, 'position'): expected a number, got 'x'"));
   RecordFormat f;
   EXPECT_THAT(input_error_of([&] { parse_record_units("y=furlongs", f); }), HasSubstr("--units: y: expected an angle"));
@@ -179,12 +187,12 @@ TEST(IoDataCsv, MappedColumnsAndUnitsSayWhatIsWrongInOneLine) {
   EXPECT_THAT(input_error_of([&] { parse_record_columns("t", f); }), HasSubstr("--columns: expected key=value"));
 }
 
-TEST(IoDataCsv, LoadsAFileAndNamesAMissingOne) {
+TEST(RecordCsv, LoadsAFileAndNamesAMissingOne) {
   const auto path = std::filesystem::temp_directory_path() / ("fsmc-io-data-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << csv();
-  EXPECT_EQ(load_io_data_csv(path.string()).size(), 60u);
+  EXPECT_EQ(load_record_csv(path.string()).size(), 60u);
   std::filesystem::remove(path);
-  EXPECT_THAT(input_error_of([&] { (void)load_io_data_csv(path.string()); }), HasSubstr("cannot open"));
+  EXPECT_THAT(input_error_of([&] { (void)load_record_csv(path.string()); }), HasSubstr("cannot open"));
 }
 
 }  // namespace
