@@ -77,6 +77,11 @@ TEST(ParetoFront, TradesTrackingForChatteringAlongTheSweep) {
     });
     EXPECT_TRUE(on_or_behind);
   }
+  // Each front point carries the absolutes its ratios were made of (one case: E / E_ref exactly).
+  for (const FrontPoint& f : r.front) {
+    EXPECT_EQ(f.error / r.error_reference, f.error_ratio);
+    EXPECT_EQ(f.chattering / r.chatter_reference, f.chatter_ratio);
+  }
 }
 
 TEST(ParetoFront, StopsAfterThePointTheStopFlagInterrupts) {

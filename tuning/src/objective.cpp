@@ -357,6 +357,8 @@ Evaluation Objective::evaluate(const ControllerGains& gains) {
     ev.cost = worst_case->cost;
     ev.error_ratio = worst_case->error_ratio;
     ev.chatter_ratio = worst_case->chatter_ratio;
+    ev.error = worst_case->error;
+    ev.chattering = worst_case->chattering;
     ev.error_term = worst_case->error_term;
     ev.chatter_term = worst_case->chatter_term;
     ev.penalty = worst_case->penalty;
@@ -365,6 +367,8 @@ Evaluation Objective::evaluate(const ControllerGains& gains) {
       ev.cost += cc.cost / static_cast<double>(n);
       ev.error_ratio += cc.error_ratio / static_cast<double>(n);
       ev.chatter_ratio += cc.chatter_ratio / static_cast<double>(n);
+      ev.error += cc.error / static_cast<double>(n);
+      ev.chattering += cc.chattering / static_cast<double>(n);
       ev.error_term += cc.error_term / static_cast<double>(n);
       ev.chatter_term += cc.chatter_term / static_cast<double>(n);
       ev.penalty += cc.penalty / static_cast<double>(n);

@@ -105,6 +105,8 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
       usable.push_back({e.error_ratio, e.chatter_ratio});
       candidates.push_back({.error_ratio = e.error_ratio,
                             .chatter_ratio = e.chatter_ratio,
+                            .error = e.error,
+                            .chattering = e.chattering,
                             .sweep_point = i,
                             .evaluation = h.index,
                             .values = std::move(h.values)});

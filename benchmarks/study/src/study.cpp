@@ -332,8 +332,8 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
         {.points = budget.pareto_points, .min_chatter_weight = 1e-2, .max_chatter_weight = 10.0});
     ParetoFront points{.controller = study.name};
     for (const tuning::FrontPoint& p : front.front) {
-      points.error.push_back(p.error_ratio * front.error_reference);
-      points.chattering.push_back(p.chatter_ratio * front.chatter_reference);
+      points.error.push_back(p.error);
+      points.chattering.push_back(p.chattering);
     }
     study.pareto = std::move(points);
     for (const tuning::ParetoPoint& p : front.points) fronts[i].push_back(p.gains);

@@ -120,6 +120,8 @@ struct Evaluation {
   double cost = 0.0;  //!< aggregated J; always finite
   double error_ratio = 0.0;    //!< aggregated E_c / E_ref (unweighted: the Pareto front's axes)
   double chatter_ratio = 0.0;  //!< aggregated C_c / C_ref
+  double error = 0.0;          //!< aggregated E_c, in the measure's units (the ratio's numerator)
+  double chattering = 0.0;     //!< aggregated C_c, V/s
   double error_term = 0.0;
   double chatter_term = 0.0;
   double penalty = 0.0;

@@ -53,6 +53,8 @@ struct ParetoPoint {
 struct FrontPoint {
   double error_ratio = 0.0;
   double chatter_ratio = 0.0;
+  double error = 0.0;       //!< the evaluation's aggregated E, whose ratio is error_ratio
+  double chattering = 0.0;  //!< its aggregated C, V/s
   std::size_t sweep_point = 0;  //!< which sweep point's search made it
   int evaluation = 0;           //!< its index within that search
   std::vector<double> values;
