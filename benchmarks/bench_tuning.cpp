@@ -1,6 +1,6 @@
 // What tuning costs and what it buys, on the paper scenario (11.5 s at 1 kHz, 11 501 samples a leg).
 //   build/bench_tuning --benchmark_filter=Evaluation   one evaluation: cases x threads x duration
-//   build/bench_tuning --benchmark_filter=Default      the speed figure (must be < 20 s on 2 cores)
+//   build/bench_tuning --benchmark_filter=Default      tune's default job, against its 20 s goal on 2 cores
 //   build/bench_tuning --benchmark_filter=Stages       global/local pairs at the default budget
 // (Default and Stages take minutes: they run only when a filter is given.)
 // Counters: ms per evaluation; start_cost and best_cost (the hand-picked gains of paper.yaml and the

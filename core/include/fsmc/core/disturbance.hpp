@@ -71,9 +71,8 @@ public:
   //! The continuous part of d(t): everything but the steps, smooth in t. Allocation-free.
   [[nodiscard]] double continuous(double t) const noexcept;
   //! values[j] = continuous(j step_s), j = 0..values.size()-1, without a sine per term per value
-  //! (the paper's 33 terms: ~13 ns a value on AVX2, ~25 ns on the baseline, against ~340 ns for
-  //! continuous()): each term's phasor is rotated by exp(i omega step_s) from one
-  //! sample to the next (sample_lanes interleaved phasors, so that the rotations do not wait on
+  //! (a complex multiplication instead; bench_simulation's BM_DisturbanceOfARun measures the
+  //! ratio): each term's phasor is rotated by exp(i omega step_s) from one sample to the next (sample_lanes interleaved phasors, so that the rotations do not wait on
   //! each other) and re-anchored on sin and cos of continuous()'s own argument every
   //! sample_anchor_period samples, which bounds the rounding drift. At an anchor (j a multiple of
   //! the period) the value is continuous()'s to the bit; elsewhere, with n sinusoids of angular
