@@ -20,7 +20,6 @@ std::string IdentificationResult::structure_name() const {
 
 std::string IdentificationResult::brief_report() const {
   using detail::percent;
-  using detail::printf_string;
   std::ostringstream out;
   const bool speed = options.output == OutputKind::speed;
   out << (model.order == ModelOrder::third ? "third-order plant y''' + a2 y'' + a1 y' + a0 y = b0 u"

@@ -19,8 +19,6 @@
 
 namespace fsmc::identification::detail {
 
-using fsmc::printf_string;
-
 inline std::string percent(double fraction) {
   if (!std::isfinite(fraction)) return "inf %";
   return printf_string(fraction < 0.01 ? "%.2g %%" : "%.3g %%", 100.0 * fraction);

@@ -138,7 +138,7 @@ std::vector<Start> other_starts(const SampledRecord& data, const IdentificationO
     starts.push_back({.model = e.model,
                       .x0 = e.initial_state,
                       .name = e.method == "ARX" ? std::string("ARX estimate")
-                                                : detail::printf_string("state-variable filter candidate (lambda = %.4g rad/s)",
+                                                : printf_string("state-variable filter candidate (lambda = %.4g rad/s)",
                                                                         e.filter_bandwidth_rad_s)});
   if (structure.order == ModelOrder::third) {
     IdentificationOptions low = options;
@@ -157,7 +157,7 @@ std::vector<Start> other_starts(const SampledRecord& data, const IdentificationO
         if (structure.estimates_a0()) lifted.a0 = 0.0;
         starts.push_back({.model = lifted,
                           .x0 = first.initial_state,
-                          .name = detail::printf_string("first-order fit lifted by a pole at %.4g rad/s", pole)});
+                          .name = printf_string("first-order fit lifted by a pole at %.4g rad/s", pole)});
       }
     }
   }
@@ -178,7 +178,7 @@ std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, boo
   };
   if (dead_zone && distinct(magnitudes) < 2)
     return "a dead zone cannot be told from the gain: the input takes one magnitude only (|u| = " +
-           detail::printf_string("%.6g", magnitudes.empty() ? 0.0 : magnitudes.front()) +
+           printf_string("%.6g", magnitudes.empty() ? 0.0 : magnitudes.front()) +
            " V); a record with several input levels determines it";
   if (offset && distinct(levels) < 2)
     return "an input offset cannot be told from the gain: the input takes one value only; a record with several "
@@ -337,7 +337,7 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
     try {
       const IdentificationResult speed = identify(data, as_speed);
       if (speed.converged() && speed.fit_percent > result.fit_percent + 20.0)
-        result.warnings.push_back(detail::printf_string(
+        result.warnings.push_back(printf_string(
             "y looks like a speed, not an angle: fitted as the derivative of the angle model (--output speed) the "
             "fit is %.1f %% instead of %.1f %%. An angle model cannot follow a speed: it integrates what it sees.",
             speed.fit_percent, result.fit_percent));

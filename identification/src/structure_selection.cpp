@@ -90,9 +90,9 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
   if (!found) throw InputError("structure auto: no candidate structure converged on this record");
   const StructureCandidate& chosen = out.best();
   out.reason = validation.empty()
-                   ? detail::printf_string("lowest BIC (%.6g) of the %zu candidates", chosen.result.bic,
+                   ? printf_string("lowest BIC (%.6g) of the %zu candidates", chosen.result.bic,
                                            out.candidates.size())
-                   : detail::printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
+                   : printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
                                            "%.2g points broken by the lowest BIC, %.6g)",
                                            chosen.mean_validation_fit_percent, best_validation, selection.tie_percent,
                                            chosen.result.bic);
@@ -103,14 +103,14 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
 std::string StructureSelection::table() const {
   std::ostringstream out;
   const bool validated = !candidates.empty() && !candidates.front().validation.empty();
-  out << detail::printf_string("  %-26s %3s %10s %12s %12s %10s  %s\n", "structure", "k", "fit %", "AIC", "BIC",
+  out << printf_string("  %-26s %3s %10s %12s %12s %10s  %s\n", "structure", "k", "fit %", "AIC", "BIC",
                                validated ? "valid. %" : "", "solver");
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const StructureCandidate& c = candidates[i];
-    out << detail::printf_string("%s %-26s %3zu %10.4f %12.6g %12.6g %10s  %s\n", i == chosen ? "*" : " ",
+    out << printf_string("%s %-26s %3zu %10.4f %12.6g %12.6g %10s  %s\n", i == chosen ? "*" : " ",
                                  c.name.c_str(), c.result.estimated_parameters, c.result.fit_percent, c.result.aic,
                                  c.result.bic,
-                                 validated ? detail::printf_string("%.3f", c.mean_validation_fit_percent).c_str() : "",
+                                 validated ? printf_string("%.3f", c.mean_validation_fit_percent).c_str() : "",
                                  std::string(to_string(c.result.termination)).c_str());
   }
   if (!skipped.empty()) out << "  " << skipped << "\n";

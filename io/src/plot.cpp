@@ -6,12 +6,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
@@ -252,6 +255,32 @@ std::string render_figure(const Figure& figure, const std::string& named) {
 }  // namespace
 
 std::string render_png_bytes(const Figure& figure) { return render_figure(figure, "plot"); }
+
+std::vector<std::string> render_png_bytes(std::span<const Figure> figures, unsigned threads) {
+  std::vector<std::string> pngs(figures.size());
+  std::vector<std::exception_ptr> failures(figures.size());
+  std::atomic<std::size_t> next{0};
+  auto draw = [&] {
+    for (std::size_t i = next++; i < figures.size(); i = next++) {
+      try {
+        pngs[i] = render_png_bytes(figures[i]);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t helpers = std::min<std::size_t>(threads, figures.size()) - (figures.empty() ? 0 : 1);
+  {
+    std::vector<std::jthread> workers;
+    workers.reserve(helpers);
+    for (std::size_t w = 0; w < helpers; ++w) workers.emplace_back(draw);
+    draw();
+  }  // joined
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  return pngs;
+}
 
 void render_png(const Figure& figure, const fs::path& png) { replace_files({{png, render_figure(figure, png.string())}}); }
 

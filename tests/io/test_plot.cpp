@@ -62,6 +62,24 @@ TEST(RenderPng, AGnuplotErrorIsReportedAndLeavesNoFile) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(RenderPngBytes, ManyFiguresDrawnTogetherAreEachDrawnAlone) {
+  ASSERT_TRUE(gnuplot_available()) << "scripts/setup.sh installs gnuplot-nox";
+  std::vector<Figure> figures(5, two_panels());
+  for (std::size_t i = 0; i < figures.size(); ++i) figures[i].title = "figure " + std::to_string(i);
+  const std::vector<std::string> together = render_png_bytes(figures, 3);
+  ASSERT_EQ(together.size(), figures.size());
+  for (std::size_t i = 0; i < figures.size(); ++i) EXPECT_EQ(together[i], render_png_bytes(figures[i])) << i;
+  EXPECT_TRUE(render_png_bytes(std::span<const Figure>{}).empty());
+}
+
+TEST(RenderPngBytes, TheFirstFailingFigureIsThrownOnceAllHaveEnded) {
+  std::vector<Figure> figures(4, two_panels());
+  figures[1].panels[0].legend_position = "nowhere at all";  // gnuplot fails
+  figures[2].panels.clear();                                 // refused before gnuplot
+  EXPECT_THAT([&] { (void)render_png_bytes(figures, 2); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr("gnuplot failed")));
+}
+
 TEST(RenderPng, AnEmptyPanelStillRenders) {
   const test::ScratchFolder dir("plot-empty");
   Figure figure{.title = "nothing yet", .panels = {PlotPanel{.title = "empty", .x_label = "x", .y_label = "y"}}};

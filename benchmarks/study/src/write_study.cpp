@@ -64,16 +64,21 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
                        pareto_figure(fronts, "iae, mean over the robust set (rad s)")});
 
   std::vector<detail::FigureEntry> entries;
+  std::vector<io::Figure> drawn;
   if (!draw_figures) figures.clear();
-  for (const Planned& planned : figures) {
+  for (Planned& planned : figures) {
     // A figure of runs that all diverged has nothing to draw; the report's tables say why.
     const bool has_data = std::any_of(planned.figure.panels.begin(), planned.figure.panels.end(), [](const io::PlotPanel& p) {
       return std::any_of(p.series.begin(), p.series.end(), [](const io::PlotSeries& s) { return !s.x.empty(); });
     });
     if (!has_data) continue;
-    out.write(planned.entry.file, io::render_png_bytes(planned.figure));
     entries.push_back(planned.entry);
-    files.push_back(planned.entry.file);
+    drawn.push_back(std::move(planned.figure));
+  }
+  const std::vector<std::string> pngs = io::render_png_bytes(drawn);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    out.write(entries[i].file, pngs[i]);
+    files.push_back(entries[i].file);
   }
 
   const std::vector<ClaimCheck> claims = check_claims(r);

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -66,6 +67,10 @@ inline constexpr std::size_t max_plotted_points = 20'000;
 void render_png(const Figure& figure, const std::filesystem::path& png);
 //! The PNG's bytes, for outputs that are written together with others.
 [[nodiscard]] std::string render_png_bytes(const Figure& figure);
+//! The PNGs' bytes of several figures, in their order. gnuplot is a process of its own, so they
+//! are drawn `threads` at a time (0: one per core). When drawings fail, the first failing figure's
+//! error is thrown, after every drawing has ended.
+[[nodiscard]] std::vector<std::string> render_png_bytes(std::span<const Figure> figures, unsigned threads = 0);
 
 //! True when a gnuplot executable is on the PATH.
 [[nodiscard]] bool gnuplot_available();
