@@ -162,9 +162,8 @@ void straight_fuzzy_loop(benchmark::State& state) {
         t.surface[k] = s;
         t.u[k] = u;
         if (k + 1 < n) {
-          const double level = d.level[k];
-          x[leg] = plant.step(x[leg], u, d.continuous[2 * k] + level, d.continuous[2 * k + 1] + level,
-                              d.continuous[2 * k + 2] + level);
+          const DisturbanceSample& ds = d.samples[k];
+          x[leg] = plant.step(x[leg], u, ds.start, ds.mid, ds.end);
         }
       }
     }

@@ -1,9 +1,11 @@
 // sample_disturbance takes the continuous part from Disturbance::sample_continuous (rotating
 // phasors) instead of a sine per term per value. Checked here against the definition, evaluated
 // independently of the fast path: the direct sine sum continuous(t) at every half sample and the
-// steps counted from d(t) itself, over whole runs of the paper's disturbance.
+// steps counted from d(t) itself, over whole runs of the paper's disturbance. (sample_continuous
+// itself, value by value against continuous(), is tested in test_disturbance.cpp.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -18,26 +20,25 @@ void expect_direct(const Disturbance& d, double h, std::size_t samples, double t
   ASSERT_EQ(s.intervals(), samples - 1);
   const double limit = tolerance * d.bound();
   double worst = 0.0;
-  for (std::size_t j = 0; j < s.continuous.size(); ++j) {
-    const double direct = d.continuous(0.5 * h * static_cast<double>(j));
-    worst = std::max(worst, std::abs(s.continuous[j] - direct));
-    // At the anchors (every 1024th value) the fast path is the direct sum to the bit.
-    if (j % Disturbance::sample_anchor_period == 0) {
-      ASSERT_EQ(s.continuous[j], direct) << "j = " << j;
-    }
-  }
-  EXPECT_LE(worst, limit) << "largest difference " << worst << " over " << s.continuous.size() << " values";
   for (std::size_t k = 0; k < s.intervals(); ++k) {
     const double t = h * static_cast<double>(k);
     const SampleInput in = s.input(k, 0.0);
     // The level is the steps acting at t_k (none of the paper's falls inside a sample): d(t_k)
     // minus its continuous part, as d(t) itself counts them.
+    const double level = d(t) - d.continuous(t);
     ASSERT_FALSE(in.has_inner_step());
-    EXPECT_NEAR(in.d_start, d(t), limit + 1e-12 * std::abs(d(t))) << "k = " << k;
-    EXPECT_NEAR(in.d_mid, d.continuous(0.5 * h * static_cast<double>(2 * k + 1)) + (d(t) - d.continuous(t)),
-                limit + 1e-12 * d.bound())
-        << "k = " << k;
+    const double start = d.continuous(t) + level;
+    const double mid = d.continuous(0.5 * h * static_cast<double>(2 * k + 1)) + level;
+    const double end = d.continuous(h * static_cast<double>(k + 1)) + level;
+    worst = std::max({worst, std::abs(in.d_start - start), std::abs(in.d_mid - mid), std::abs(in.d_end - end)});
+    // At an anchor (every 1024th half-sample value), before any step, the fast path is the
+    // direct sum to the bit.
+    if ((2 * k) % Disturbance::sample_anchor_period == 0 && level == 0.0) {
+      ASSERT_EQ(in.d_start, start) << "k = " << k;
+    }
   }
+  EXPECT_LE(worst, limit + 1e-12 * d.bound()) << "largest difference " << worst << " over " << s.intervals()
+                                              << " samples";
 }
 
 TEST(DisturbanceSamples, FastPathEqualsTheSineSumOverThePapersRun) {
@@ -53,11 +54,12 @@ TEST(DisturbanceSamples, FastPathEqualsTheSineSumOverALongFineRun) {
 
 TEST(DisturbanceSamples, EmptyAndSingleSampleRuns) {
   const Disturbance d = Disturbance::paper_default();
-  EXPECT_TRUE(sample_disturbance(d, 1e-3, 0).continuous.empty());
-  const DisturbanceSamples one = sample_disturbance(d, 1e-3, 1);
-  ASSERT_EQ(one.continuous.size(), 1u);
-  EXPECT_EQ(one.continuous[0], d.continuous(0.0));
-  EXPECT_EQ(one.intervals(), 0u);
+  EXPECT_EQ(sample_disturbance(d, 1e-3, 0).intervals(), 0u);
+  EXPECT_EQ(sample_disturbance(d, 1e-3, 1).intervals(), 0u);  // one sample: no interval to hold u over
+  const DisturbanceSamples two = sample_disturbance(d, 1e-3, 2);
+  ASSERT_EQ(two.intervals(), 1u);
+  EXPECT_EQ(two.samples[0].start, d(0.0));  // an anchor: the direct sum to the bit
+
 }
 
 }  // namespace
