@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -202,8 +203,8 @@ BENCHMARK(BM_RunPaperScenario)->ArgsProduct({{0, 1, 2}, {1, 10}})->Unit(benchmar
 void BM_RunPaperScenarioSharedReferences(benchmark::State& state) {
   Scenario scenario = Scenario::paper();
   scenario.truth.kind = state.range(0) == 0 ? TruthKind::reduced : TruthKind::mechanism;
-  const ReferenceTable references =
-      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s);
+  const auto references = std::make_shared<const ReferenceTable>(
+      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s));
   for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.task_mm.iae);
   state.SetLabel(std::string(to_string(scenario.truth.kind)) + ", references shared");
 }

@@ -75,7 +75,7 @@ void run_simulate(const SimulateArguments& args) {
   metrics["controller"] = std::string(to_string(*kind));
   if (!args.flc.empty()) metrics["flc"] = args.flc;
   metrics["sample_time_s"] = scenario.simulation.sample_time_s;
-  metrics["duration_s"] = result.trace.time_s.back();
+  metrics["duration_s"] = result.trace.time_s().back();
 
   if (long_run) std::fprintf(stderr, "simulate: writing trace.csv...\n");
   output.write("trace.csv", io::trace_to_csv(result.trace, args.trace_every));

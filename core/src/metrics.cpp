@@ -23,10 +23,12 @@ LegMetrics leg_metrics(const LegTrace& trace, double sample_time_s, double u_max
 Metrics compute_metrics(const Trace& trace, double u_max_v) {
   Metrics m;
   for (int leg = 0; leg < 3; ++leg) m.legs[leg] = leg_metrics(trace.legs[leg], trace.sample_time_s, u_max_v);
-  std::vector<double> task_error_mm(trace.size());
-  for (std::size_t k = 0; k < trace.size(); ++k)
-    task_error_mm[k] = 1e3 * (trace.task_actual_m[k] - trace.task_desired_m[k]).norm();
-  m.task_mm = error_metrics(task_error_mm, trace.sample_time_s);
+  // The task error is fed to the accumulator as it is computed (error_metrics' operations in its
+  // order), not stored first.
+  const std::vector<Vec2>& desired = trace.task_desired_m();
+  detail::ErrorAccumulator task(trace.sample_time_s);
+  for (std::size_t k = 0; k < trace.size(); ++k) task.add(k, 1e3 * (trace.task_actual_m[k] - desired[k]).norm());
+  m.task_mm = task.finish(trace.size());
   for (double r : trace.leg_mismatch_m) m.max_leg_mismatch_mm = std::max(m.max_leg_mismatch_mm, 1e3 * r);
   m.unconverged_end_points = trace.unconverged_end_points;
   if (!trace.internal_torque_nm.empty()) {

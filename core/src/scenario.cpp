@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace fsmc {
 
@@ -122,12 +123,14 @@ std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
 RunResult run(const Scenario& scenario, ControllerKind kind) {
   validate(scenario);
   return run(scenario, kind,
-             sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s));
+             std::make_shared<const ReferenceTable>(sample_references(
+                 ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s)));
 }
 
-RunResult run(const Scenario& scenario, ControllerKind kind, const ReferenceTable& references) {
+RunResult run(const Scenario& scenario, ControllerKind kind, std::shared_ptr<const ReferenceTable> references) {
   validate(scenario);
-  if (std::abs(references.sample_time_s - scenario.simulation.sample_time_s) > 1e-12 * references.sample_time_s)
+  if (!references) throw InputError("run: no references");
+  if (std::abs(references->sample_time_s - scenario.simulation.sample_time_s) > 1e-12 * references->sample_time_s)
     throw InputError("run: the references are sampled at another period than simulation.sample_time_s");
   const ParallelRobot robot(scenario.geometry);
   const auto controller = make_controller(kind, scenario);
@@ -136,7 +139,7 @@ RunResult run(const Scenario& scenario, ControllerKind kind, const ReferenceTabl
   if (options.sensing && !options.sensing->model) options.sensing->model = scenario.model();
   RunResult result;
   const std::unique_ptr<Truth> truth = make_truth(scenario);
-  result.trace = simulate_robot(robot, references, *truth, scenario.disturbance, *controller, options);
+  result.trace = simulate_robot(robot, std::move(references), *truth, scenario.disturbance, *controller, options);
   result.metrics = compute_metrics(result.trace, scenario.simulation.u_max_v);
   return result;
 }

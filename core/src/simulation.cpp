@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/leg_metrics_run.hpp"
@@ -26,34 +27,51 @@ void validate(const SimulationOptions& options, const std::string& field) {
 
 namespace {
 
+const std::vector<double> no_times;
+const std::vector<Vec2> no_points;
+
+}  // namespace
+
+const std::vector<double>& Trace::time_s() const noexcept { return references ? references->time_s : no_times; }
+const std::vector<Vec2>& Trace::task_desired_m() const noexcept {
+  return references ? references->task_position_m : no_points;
+}
+const std::vector<Vec2>& Trace::task_desired_velocity_m_s() const noexcept {
+  return references ? references->task_velocity_m_s : no_points;
+}
+
+namespace {
+
 //! C and C' from the three joint angles and speeds, and how well the legs meet.
 void recover_end_points(const ParallelRobot& robot, Trace& trace) {
   const std::size_t n = trace.size();
-  trace.task_actual_m.resize(n);
-  trace.task_actual_velocity_m_s.resize(n);
-  trace.leg_mismatch_m.resize(n);
+  trace.task_actual_m.reserve(n);
+  trace.task_actual_velocity_m_s.reserve(n);
+  trace.leg_mismatch_m.reserve(n);
   trace.unconverged_end_points = 0;
+  const std::vector<Vec2>& desired = trace.task_desired_m();
+  const std::vector<double>& time = trace.time_s();
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k], trace.legs[2].position[k]);
     // The desired point is within micrometres of the actual one: the best starting guess.
     ForwardSolution c;
     Eigen::Matrix<double, 3, 2> j;
     try {
-      c = robot.forward(theta, trace.task_desired_m[k]);
+      c = robot.forward(theta, desired[k]);
       j = robot.joint_jacobian(c.point_m);
     } catch (const InputError& error) {
       // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
       std::ostringstream message;
-      message << "at t = " << trace.time_s[k] << " s the legs' angles have no common end point (" << error.what()
+      message << "at t = " << time[k] << " s the legs' angles have no common end point (" << error.what()
               << "): the run diverged";
-      throw SimulationDiverged(message.str(), trace.time_s[k], 0);
+      throw SimulationDiverged(message.str(), time[k], 0);
     }
-    trace.task_actual_m[k] = c.point_m;
-    trace.leg_mismatch_m[k] = c.residual_m;
+    trace.task_actual_m.push_back(c.point_m);
+    trace.leg_mismatch_m.push_back(c.residual_m);
     if (!c.converged) ++trace.unconverged_end_points;
     const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
                                     trace.legs[2].velocity[k]);
-    trace.task_actual_velocity_m_s[k] = (j.transpose() * j).inverse() * (j.transpose() * theta_dot);
+    trace.task_actual_velocity_m_s.push_back((j.transpose() * j).inverse() * (j.transpose() * theta_dot));
   }
 }
 
@@ -148,8 +166,8 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
     const double t = static_cast<double>(k) * h;
     const JointStates x = truth.joint_states();
     if (coupled) {
-      trace.internal_torque_nm[k] = truth.internal_torque_nm();
-      trace.internal_joule_power_w[k] = truth.internal_joule_power_w();
+      trace.internal_torque_nm.push_back(truth.internal_torque_nm());
+      trace.internal_joule_power_w.push_back(truth.internal_joule_power_w());
     }
     for (std::size_t leg = 0; leg < 3; ++leg) {
       const double u = legs[leg].sample(k, t, x[leg], references.legs[leg][k]);
@@ -161,9 +179,11 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
 
 }  // namespace
 
-Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
+Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> shared, Truth& truth,
                      const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
   validate(options);
+  if (!shared) throw InputError("simulation: no references");
+  const ReferenceTable& references = *shared;
   const double h = options.sample_time_s;
   if (std::abs(references.sample_time_s - h) > 1e-12 * h || std::abs(truth.sample_time_s() - h) > 1e-12 * h)
     throw InputError("simulation: the references or the truth are sampled at a different period than sample_time_s");
@@ -175,30 +195,29 @@ Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& reference
 
   Trace trace;
   trace.sample_time_s = h;
-  trace.time_s = references.time_s;
+  trace.references = std::move(shared);
   trace.truth = truth.kind();
   if (truth.kind() == TruthKind::mechanism) {
-    trace.internal_torque_nm.resize(n);
-    trace.internal_joule_power_w.resize(n);
+    trace.internal_torque_nm.reserve(n);
+    trace.internal_joule_power_w.reserve(n);
   }
   std::array<std::unique_ptr<Controller>, 3> own;
   for (auto& copy : own) copy = controller.clone();
   // The law's kind is found once; the three copies are clones of one law, so of one class.
   detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, trace); });
 
-  trace.task_desired_m = references.task_position_m;
-  trace.task_desired_velocity_m_s = references.task_velocity_m_s;
   recover_end_points(robot, trace);
   return trace;
 }
 
-Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, const ThirdOrderPlant& plant,
-                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
+Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
+                     const ThirdOrderPlant& plant, const Disturbance& disturbance, const Controller& controller,
+                     const SimulationOptions& options) {
   ReducedTruth truth(plant, options.sample_time_s);
   SimulationOptions own = options;
   // The observer of a reduced truth believes the truth itself unless told otherwise.
   if (own.sensing && !own.sensing->model) own.sensing->model = plant;
-  return simulate_robot(robot, references, truth, disturbance, controller, own);
+  return simulate_robot(robot, std::move(references), truth, disturbance, controller, own);
 }
 
 }  // namespace fsmc

@@ -16,7 +16,7 @@ std::string trace_to_csv(const Trace& trace, std::size_t every) {
     if (k % every != 0 && k + 1 != trace.size()) continue;
     for (int leg = 0; leg < 3; ++leg) {
       const LegTrace& l = trace.legs[leg];
-      csv += format_number(trace.time_s[k]);
+      csv += format_number(trace.time_s()[k]);
       csv += ',';
       csv += std::to_string(leg + 1);
       field(l.reference[k]);
@@ -24,8 +24,8 @@ std::string trace_to_csv(const Trace& trace, std::size_t every) {
       field(l.error[k]);
       field(l.surface[k]);
       field(l.u[k]);
-      field(1e3 * trace.task_desired_m[k].x());
-      field(1e3 * trace.task_desired_m[k].y());
+      field(1e3 * trace.task_desired_m()[k].x());
+      field(1e3 * trace.task_desired_m()[k].y());
       field(1e3 * trace.task_actual_m[k].x());
       field(1e3 * trace.task_actual_m[k].y());
       csv += '\n';

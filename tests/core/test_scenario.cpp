@@ -40,9 +40,9 @@ TEST_P(PaperScenario, EveryControllerTracksTheMotionStably) {
   EXPECT_LT((r.trace.task_actual_m.back() - s.motion.end_m).norm(), 1e-3);
   double peak_speed = 0.0, worst_speed_error = 0.0;
   for (std::size_t k = 0; k < r.trace.size(); ++k) {
-    peak_speed = std::max(peak_speed, r.trace.task_desired_velocity_m_s[k].norm());
+    peak_speed = std::max(peak_speed, r.trace.task_desired_velocity_m_s()[k].norm());
     worst_speed_error = std::max(worst_speed_error,
-                                 (r.trace.task_actual_velocity_m_s[k] - r.trace.task_desired_velocity_m_s[k]).norm());
+                                 (r.trace.task_actual_velocity_m_s[k] - r.trace.task_desired_velocity_m_s()[k]).norm());
   }
   EXPECT_NEAR(peak_speed, 1.875 * std::sqrt(2.0) * 0.05 / 10.0, 1e-9);  // minimum jerk: 15/8 of the mean
   EXPECT_LT(worst_speed_error, 0.5 * peak_speed);

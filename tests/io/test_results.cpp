@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "fsmc/io/results.hpp"
 
@@ -14,7 +16,9 @@ namespace {
 Trace small_trace() {
   Trace t;
   t.sample_time_s = 0.5;
-  t.time_s = {0.0, 0.5};
+  ReferenceTable references{.sample_time_s = 0.5, .time_s = {0.0, 0.5}};
+  references.task_position_m = {Vec2(0.25, 0.25), Vec2(0.26, 0.27)};
+  t.references = std::make_shared<const ReferenceTable>(std::move(references));
   for (int leg = 0; leg < 3; ++leg) {
     t.legs[leg].reference = {0.1 * leg, 0.2};
     t.legs[leg].position = {0.1 * leg, 0.25};
@@ -22,7 +26,6 @@ Trace small_trace() {
     t.legs[leg].surface = {0.0, 1.5};
     t.legs[leg].u = {0.0, -2.0};
   }
-  t.task_desired_m = {Vec2(0.25, 0.25), Vec2(0.26, 0.27)};
   t.task_actual_m = {Vec2(0.25, 0.25), Vec2(0.261, 0.27)};
   return t;
 }

@@ -61,19 +61,19 @@ Figure task_velocity_figure(const std::vector<ControllerRun>& runs) {
   PlotPanel y{.title = "Y velocity of the end point C", .x_label = "t (s)", .y_label = "dY/dt (mm/s)"};
   if (!runs.empty()) {
     const Trace& t = runs.front().trace;
-    x.series.push_back(series("desired", t.time_s,
-                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_velocity_m_s[k].x(); }),
+    x.series.push_back(series("desired", t.time_s(),
+                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_velocity_m_s()[k].x(); }),
                               desired_colour, true));
-    y.series.push_back(series("desired", t.time_s,
-                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_velocity_m_s[k].y(); }),
+    y.series.push_back(series("desired", t.time_s(),
+                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_velocity_m_s()[k].y(); }),
                               desired_colour, true));
   }
   for (const ControllerRun& run : runs) {
     const Trace& t = run.trace;
-    x.series.push_back(series(run.controller, t.time_s,
+    x.series.push_back(series(run.controller, t.time_s(),
                               map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_actual_velocity_m_s[k].x(); }),
                               colour_of(run.controller)));
-    y.series.push_back(series(run.controller, t.time_s,
+    y.series.push_back(series(run.controller, t.time_s(),
                               map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_actual_velocity_m_s[k].y(); }),
                               colour_of(run.controller)));
   }
@@ -91,11 +91,11 @@ Figure limb_tracking_figure(const std::vector<ControllerRun>& runs, int leg) {
     const LegTrace& l = run.trace.legs[static_cast<std::size_t>(leg)];
     PlotPanel angle{.title = run.controller + " SMC: desired and actual angle", .x_label = "t (s)",
                     .y_label = "theta (rad)", .legend_position = "bottom right"};
-    angle.series.push_back(series("desired theta_d", run.trace.time_s, l.reference, desired_colour, true));
-    angle.series.push_back(series("actual theta", run.trace.time_s, l.position, colour_of(run.controller)));
+    angle.series.push_back(series("desired theta_d", run.trace.time_s(), l.reference, desired_colour, true));
+    angle.series.push_back(series("actual theta", run.trace.time_s(), l.position, colour_of(run.controller)));
     PlotPanel error{.title = run.controller + " SMC: error e = theta - theta_d", .x_label = "t (s)",
                     .y_label = "e (mrad)"};
-    error.series.push_back(series("", run.trace.time_s,  // the panel title names it
+    error.series.push_back(series("", run.trace.time_s(),  // the panel title names it
                                   map_samples(l.error.size(), [&](std::size_t k) { return 1e3 * l.error[k]; }),
                                   colour_of(run.controller)));
     angles.push_back(std::move(angle));
@@ -119,7 +119,7 @@ Figure tracking_error_figure(const std::vector<ControllerRun>& runs) {
                     .x_label = "t (s)", .y_label = "e (mrad)", .legend_position = "outside right top"};
     for (const ControllerRun& run : runs) {
       const LegTrace& l = run.trace.legs[static_cast<std::size_t>(leg)];
-      panel.series.push_back(series(run.controller, run.trace.time_s,
+      panel.series.push_back(series(run.controller, run.trace.time_s(),
                                     map_samples(l.error.size(), [&](std::size_t k) { return 1e3 * l.error[k]; }),
                                     colour_of(run.controller)));
     }
@@ -140,7 +140,7 @@ Figure whole_and_zoom(const std::vector<ControllerRun>& runs, const std::string&
   PlotPanel smooth_zoom = zoom;
   smooth_zoom.title += ", without classic SMC";
   for (const ControllerRun& run : runs) {
-    const PlotSeries s = series(run.controller, run.trace.time_s, run.trace.legs[0].*member, colour_of(run.controller));
+    const PlotSeries s = series(run.controller, run.trace.time_s(), run.trace.legs[0].*member, colour_of(run.controller));
     whole.series.push_back(s);
     zoom.series.push_back(window(s, zoom_from_s, zoom_s));
     if (run.controller != "classic") smooth_zoom.series.push_back(zoom.series.back());
@@ -183,15 +183,15 @@ Figure path_figure(const std::vector<ControllerRun>& runs, const RobotGeometry& 
   PlotPanel deviation{.title = "distance of C from its desired position", .x_label = "t (s)", .y_label = "|C - C_d| (mm)"};
   if (!runs.empty()) {
     const Trace& t = runs.front().trace;
-    plane.series.push_back(series("desired path", map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_m[k].x(); }),
-                                  map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_m[k].y(); }),
+    plane.series.push_back(series("desired path", map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_m()[k].x(); }),
+                                  map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_desired_m()[k].y(); }),
                                   desired_colour));
   }
   for (const ControllerRun& run : runs) {
     const Trace& t = run.trace;
-    deviation.series.push_back(series(run.controller, t.time_s,
+    deviation.series.push_back(series(run.controller, t.time_s(),
                                       map_samples(t.size(), [&](std::size_t k) {
-                                        return 1e3 * (t.task_actual_m[k] - t.task_desired_m[k]).norm();
+                                        return 1e3 * (t.task_actual_m[k] - t.task_desired_m()[k]).norm();
                                       }),
                                       colour_of(run.controller)));
   }

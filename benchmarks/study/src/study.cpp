@@ -9,6 +9,7 @@
 #include <exception>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
@@ -108,7 +109,7 @@ std::string tuning_case_description(tuning::RobustCase c) {
 
 //! A run that diverges is a result of the study (the law fails that case), not an error of it.
 ControllerRun run_case(const StudyCase& c, const ControllerStudy& controller, const ControllerGains& gains,
-                       const ReferenceTable& references, bool keep_trace) {
+                       const std::shared_ptr<const ReferenceTable>& references, bool keep_trace) {
   const ControllerKind kind = controller.kind;
   Scenario s = c.scenario;
   s.gains = gains;
@@ -250,17 +251,21 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
 
   // Every case runs the scenario's motion: its references are sampled once per sample time,
   // before anything runs, and shared by every run.
-  std::map<double, ReferenceTable> references;
-  auto references_of = [&](const StudyCase& c) -> const ReferenceTable& {
+  // The runs' traces share the table (the study keeps the nominal case's).
+  std::map<double, std::shared_ptr<const ReferenceTable>> references;
+  auto references_of = [&](const StudyCase& c) {
     const double h = c.scenario.simulation.sample_time_s;
     auto found = references.find(h);
     if (found == references.end())
-      found = references.emplace(h, sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)).first;
+      found = references
+                  .emplace(h, std::make_shared<const ReferenceTable>(
+                                  sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)))
+                  .first;
     return found->second;
   };
-  std::vector<const ReferenceTable*> case_references, monte_carlo_references;
-  for (const StudyCase& c : result.cases) case_references.push_back(&references_of(c));
-  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(&references_of(c));
+  std::vector<std::shared_ptr<const ReferenceTable>> case_references, monte_carlo_references;
+  for (const StudyCase& c : result.cases) case_references.push_back(references_of(c));
+  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(references_of(c));
   const std::size_t doubled = case_index(result, JudgingCase::disturbance_x2);
 
   // One queue for the whole study: each controller's tuning is a job (its objective on one
@@ -284,17 +289,17 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     study->held_out_front.resize(fronts[i].size());
     for (std::size_t c = 0; c < result.cases.size(); ++c)
       queue.add([study, r, c, refs = case_references[c]] {
-        study->runs[c] = run_case(r->cases[c], *study, study->gains, *refs, c == 0);
+        study->runs[c] = run_case(r->cases[c], *study, study->gains, refs, c == 0);
       });
     for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
       queue.add([study, r, m, refs = monte_carlo_references[m]] {
-        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, *refs, false));
+        study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, refs, false));
       });
     for (std::size_t p = 0; p < fronts[i].size(); ++p)
       queue.add([study, r, gains = fronts[i][p], p, doubled, nominal_refs = case_references[0],
                  doubled_refs = case_references[doubled]] {
-        const auto nominal = summarise(run_case(r->cases[0], *study, gains, *nominal_refs, false));
-        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, *doubled_refs, false));
+        const auto nominal = summarise(run_case(r->cases[0], *study, gains, nominal_refs, false));
+        const auto twice = summarise(run_case(r->cases[doubled], *study, gains, doubled_refs, false));
         HeldOutPoint& out = study->held_out_front[p];
         out.diverged = !nominal || !twice;
         if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;

@@ -112,7 +112,9 @@ struct RunResult {
 //! References, simulation and metrics of the scenario under one controller.
 [[nodiscard]] RunResult run(const Scenario& scenario, ControllerKind kind);
 //! The same with the scenario's references sampled already (sample_references of its geometry,
-//! motion and sample time): many runs of one motion sample it once.
-[[nodiscard]] RunResult run(const Scenario& scenario, ControllerKind kind, const ReferenceTable& references);
+//! motion and sample time): many runs of one motion sample it once, and every run's trace shares
+//! the table instead of copying it.
+[[nodiscard]] RunResult run(const Scenario& scenario, ControllerKind kind,
+                            std::shared_ptr<const ReferenceTable> references);
 
 }  // namespace fsmc

@@ -9,11 +9,13 @@
 // and the end point C is recovered from the three actual joint angles by forward kinematics, with
 // the residual that says how well the legs meet (exactly, for a mechanism; not at all, for
 // independent legs whose errors differ). simulate_leg runs one leg of the reduced plant alone
-// (the tuner's inner loop). Traces are allocated before the loop, so the loop allocates nothing.
+// (the tuner's inner loop). Traces are allocated before the loop, so the loop allocates nothing;
+// their series are reserved, not value-initialised, and written once, sample by sample.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -59,13 +61,15 @@ struct LegTrace {
   std::vector<double> u;          //!< applied command (after the limit), V
 };
 
+//! A robot run's samples k = 0..n. The references it followed are shared with whoever sampled
+//! them (the study runs every law of a case on one table), not copied: the times, the desired end
+//! point and its velocity are read through them.
 struct Trace {
   double sample_time_s = 0.0;
-  std::vector<double> time_s;
+  //! What the run followed; null for a trace built by hand without references (size() is then 0).
+  std::shared_ptr<const ReferenceTable> references;
   std::array<LegTrace, 3> legs;
-  std::vector<Vec2> task_desired_m;
   std::vector<Vec2> task_actual_m;
-  std::vector<Vec2> task_desired_velocity_m_s;
   //! C' from the three joint speeds, least squares through the joint Jacobian (theta' = J C').
   std::vector<Vec2> task_actual_velocity_m_s;
   //! How well the three actual angles meet at one end point: forward kinematics' rms residual
@@ -77,7 +81,14 @@ struct Trace {
   //! at every sample; empty for independent legs.
   std::vector<double> internal_torque_nm;
   std::vector<double> internal_joule_power_w;
-  [[nodiscard]] std::size_t size() const noexcept { return time_s.size(); }
+
+  //! t_k = k h, s (the references' times).
+  [[nodiscard]] const std::vector<double>& time_s() const noexcept;
+  //! C_d at every sample (the references' task positions).
+  [[nodiscard]] const std::vector<Vec2>& task_desired_m() const noexcept;
+  //! C_d' at every sample (the references' task velocities).
+  [[nodiscard]] const std::vector<Vec2>& task_desired_velocity_m_s() const noexcept;
+  [[nodiscard]] std::size_t size() const noexcept { return time_s().size(); }
 };
 
 //! Runs one leg over the whole reference. Throws SimulationDiverged naming `leg_number` (1..3, or
@@ -99,15 +110,16 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
                   int leg_number, LegTrace& trace);
 
 //! The whole robot on `truth` (reset at the references' start), every leg driven by its own copy
-//! of `controller`. Desired and actual end points are filled from the references and by forward
-//! kinematics. Throws SimulationDiverged for a leg that diverges (or a mechanism that reaches a
-//! singular pose), and (leg 0) when the legs' angles no longer meet at any reachable end point.
-[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references, Truth& truth,
-                                   const Disturbance& disturbance, const Controller& controller,
+//! of `controller`. The trace keeps `references` (shared, not copied); the actual end points are
+//! found by forward kinematics. Throws SimulationDiverged for a leg that diverges (or a mechanism
+//! that reaches a singular pose), and (leg 0) when the legs' angles no longer meet at any
+//! reachable end point.
+[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
+                                   Truth& truth, const Disturbance& disturbance, const Controller& controller,
                                    const SimulationOptions& options);
 
 //! The same on the reduced truth of `plant` on every leg.
-[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, const ReferenceTable& references,
+[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
                                    const ThirdOrderPlant& plant, const Disturbance& disturbance,
                                    const Controller& controller, const SimulationOptions& options);
 
