@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -148,14 +149,48 @@ ForwardSolution ParallelRobot::forward(const Eigen::Vector3d& theta, const Vec2&
     throw InputError("forward kinematics: theta and guess must be finite");
   }
   std::array<Vec2, 3> elbows;
-  std::array<double, 3> distal{};
-  for (int i = 0; i < leg_count; ++i) {
-    elbows[static_cast<std::size_t>(i)] = elbow_point(i, theta[i]);
-    distal[static_cast<std::size_t>(i)] = geometry_.legs[static_cast<std::size_t>(i)].distal_m;
+  for (int i = 0; i < leg_count; ++i) elbows[static_cast<std::size_t>(i)] = elbow_point(i, theta[i]);
+  return fit_end_point(elbows, guess);
+}
+
+ElbowPoints ParallelRobot::elbows(const Eigen::Vector3d& theta) const {
+  if (!theta.allFinite()) throw InputError("forward kinematics: theta must be finite");
+  ElbowPoints e;
+  for (std::size_t i = 0; i < e.point_m.size(); ++i) {
+    const LegGeometry& g = geometry_.legs[i];
+    e.direction[i] = Vec2{std::cos(theta[static_cast<Eigen::Index>(i)]), std::sin(theta[static_cast<Eigen::Index>(i)])};
+    e.point_m[i] = g.base_m + g.proximal_m * e.direction[i];
   }
+  return e;
+}
+
+ForwardSolution ParallelRobot::end_point(const ElbowPoints& elbows) const {
+  const std::array<Vec2, 3>& b = elbows.point_m;
+  const double l1 = geometry_.legs[0].distal_m;
+  const double l2 = geometry_.legs[1].distal_m;
+  const double l3 = geometry_.legs[2].distal_m;
+  // Relative to B_1, so that the right-hand sides are differences of small numbers, not of |B_i|^2.
+  const Vec2 d2 = b[1] - b[0];
+  const Vec2 d3 = b[2] - b[0];
+  const double r2 = 0.5 * (d2.squaredNorm() + l1 * l1 - l2 * l2);
+  const double r3 = 0.5 * (d3.squaredNorm() + l1 * l1 - l3 * l3);
+  const double det = d2.x() * d3.y() - d2.y() * d3.x();
+  // Collinear elbows leave the two lines parallel: no unique point (and no Jacobian either).
+  if (!(std::abs(det) > 1e-12 * d2.squaredNorm() + 1e-12 * d3.squaredNorm())) {
+    ForwardSolution none;
+    none.point_m = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    none.residual_m = std::numeric_limits<double>::quiet_NaN();
+    return none;
+  }
+  const Vec2 x{(r2 * d3.y() - r3 * d2.y()) / det, (d2.x() * r3 - d3.x() * r2) / det};
+  return fit_end_point(b, b[0] + x);
+}
+
+ForwardSolution ParallelRobot::fit_end_point(const std::array<Vec2, 3>& elbows, Vec2 c) const {
+  std::array<double, 3> distal{};
+  for (std::size_t i = 0; i < distal.size(); ++i) distal[i] = geometry_.legs[i].distal_m;
 
   ForwardSolution solution;
-  Vec2 c = guess;
   while (solution.iterations < forward_max_iterations) {
     // Residual f_i = |C - B_i| - l_i, gradient row n_i = (C - B_i)^T / |C - B_i|;
     // step = -(sum n_i n_i^T)^-1 sum n_i f_i.
@@ -195,6 +230,21 @@ ForwardSolution ParallelRobot::forward(const Eigen::Vector3d& theta, const Vec2&
   solution.point_m = c;
   solution.residual_m = std::sqrt(sum_squares / leg_count);
   return solution;
+}
+
+int ParallelRobot::joint_jacobian(const ElbowPoints& elbows, const Vec2& c,
+                                  Eigen::Matrix<double, 3, 2>& jacobian) const {
+  for (std::size_t i = 0; i < elbows.point_m.size(); ++i) {
+    const Vec2 e = c - elbows.point_m[i];
+    const Vec2& u = elbows.direction[i];
+    // The same differentiation as below, at the actual angle: 2 e^T dC - 2 p (u x e) dtheta = 0.
+    const double u_cross_e = u.x() * e.y() - u.y() * e.x();
+    // |u x e| / |e| is |sin| of the angle at B_i between the links; compared squared, no root.
+    if (!(u_cross_e * u_cross_e >= singularity_tolerance_ * singularity_tolerance_ * e.squaredNorm()))
+      return static_cast<int>(i);
+    jacobian.row(static_cast<Eigen::Index>(i)) = e.transpose() / (geometry_.legs[i].proximal_m * u_cross_e);
+  }
+  return -1;
 }
 
 Eigen::Matrix<double, 3, 2> ParallelRobot::joint_jacobian(const Vec2& c) const {

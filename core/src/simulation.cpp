@@ -5,10 +5,12 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/leg_metrics_run.hpp"
+#include "fsmc/core/printf_string.hpp"
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
 #include "leg_loop.hpp"
@@ -42,29 +44,35 @@ const std::vector<Vec2>& Trace::task_desired_velocity_m_s() const noexcept {
 
 namespace {
 
-//! C and C' from the three joint angles and speeds, and how well the legs meet.
+[[noreturn]] void no_common_end_point(double t, const std::string& why) {
+  // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
+  std::ostringstream message;
+  message << "at t = " << t << " s the legs' angles have no common end point (" << why << "): the run diverged";
+  throw SimulationDiverged(message.str(), t, 0);
+}
+
+//! C and C' from the three joint angles and speeds, and how well the legs meet. The end point
+//! comes in closed form from the elbows (no guess, no iteration from afar) and the Jacobian from
+//! the same sines and cosines: one sincos per leg and sample, no inverse kinematics re-solved.
 void recover_end_points(const ParallelRobot& robot, Trace& trace) {
   const std::size_t n = trace.size();
   trace.task_actual_m.reserve(n);
   trace.task_actual_velocity_m_s.reserve(n);
   trace.leg_mismatch_m.reserve(n);
   trace.unconverged_end_points = 0;
-  const std::vector<Vec2>& desired = trace.task_desired_m();
   const std::vector<double>& time = trace.time_s();
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k], trace.legs[2].position[k]);
-    // The desired point is within micrometres of the actual one: the best starting guess.
-    ForwardSolution c;
+    if (!theta.allFinite()) no_common_end_point(time[k], "an angle is not finite");
+    const ElbowPoints elbows = robot.elbows(theta);
+    const ForwardSolution c = robot.end_point(elbows);
+    if (!c.point_m.allFinite()) no_common_end_point(time[k], "the three elbows are collinear");
     Eigen::Matrix<double, 3, 2> j;
-    try {
-      c = robot.forward(theta, desired[k]);
-      j = robot.joint_jacobian(c.point_m);
-    } catch (const InputError& error) {
-      // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
-      std::ostringstream message;
-      message << "at t = " << time[k] << " s the legs' angles have no common end point (" << error.what()
-              << "): the run diverged";
-      throw SimulationDiverged(message.str(), time[k], 0);
+    const int aligned = robot.joint_jacobian(elbows, c.point_m, j);
+    if (aligned >= 0) {
+      no_common_end_point(time[k], "leg " + std::to_string(aligned + 1) + ": its links are aligned at (" +
+                                       printf_string("%.1f", 1e3 * c.point_m.x()) + ", " +
+                                       printf_string("%.1f", 1e3 * c.point_m.y()) + ") mm");
     }
     trace.task_actual_m.push_back(c.point_m);
     trace.leg_mismatch_m.push_back(c.residual_m);

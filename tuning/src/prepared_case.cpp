@@ -122,7 +122,8 @@ void PreparedCase::task_error_mm(const std::array<LegTrace, 3>& legs, std::vecto
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d theta(legs[0].position[k], legs[1].position[k], legs[2].position[k]);
     const Vec2& desired = references_.task_position_m[k];
-    const Vec2 actual = robot_.forward(theta, desired).point_m;
+    // The end point as core's simulate_robot finds it, so that the two task errors agree to the bit.
+    const Vec2 actual = robot_.end_point(robot_.elbows(theta)).point_m;
     out[k] = 1e3 * (actual - desired).norm();
   }
 }

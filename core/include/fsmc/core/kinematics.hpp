@@ -7,9 +7,12 @@
 // (law of cosines in the triangle A_i B_i C; elbow = +1 puts B_i counter-clockwise of the line
 // A_i C). theta is not wrapped, so it is continuous in C except across the ray from A_i towards -x;
 // for the paper's bases that ray lies outside the region all three legs reach.
-// Forward kinematics: C is the point at distance l from the three elbows B_i(theta_i), found by
-// Gauss-Newton on the three circle equations (two would do; the third makes it a least-squares
-// fit whose residual says how consistent the three angles are).
+// Forward kinematics: C is the point at distance l from the three elbows B_i(theta_i), the
+// least-squares fit of the three circle equations (two would do; the third makes it a fit whose
+// residual says how consistent the three angles are). end_point() needs no guess: subtracting
+// leg 1's circle from the others' leaves two linear equations in C, exact where the legs meet,
+// and Gauss-Newton from there reaches the least-squares point in a step or two. forward() runs the
+// same Gauss-Newton from a caller's guess.
 // A leg is singular where its links align (the elbow angle at B_i is 0 or pi): there theta is not
 // a smooth function of C, and the derivatives the controller needs blow up.
 //
@@ -62,6 +65,14 @@ struct LegReach {
   double sin_elbow = 0.0;    //!< |sin| of the angle at B_i between the links (0: aligned)
 };
 
+//! What three joint angles fix before any end point is sought: the elbows B_i and the proximal
+//! links' directions u_i = (cos theta_i, sin theta_i). One sine and cosine per leg, shared by the
+//! end point and the joint Jacobian at these angles.
+struct ElbowPoints {
+  std::array<Vec2, 3> point_m;
+  std::array<Vec2, 3> direction;
+};
+
 struct ForwardSolution {
   Vec2 point_m{0.0, 0.0};
   double residual_m = 0.0;  //!< rms over the legs of |B_i C| - l_i
@@ -102,6 +113,22 @@ public:
   //! within millimetres). The three circles meet exactly when theta is consistent. Allocation-free.
   [[nodiscard]] ForwardSolution forward(const Eigen::Vector3d& theta, const Vec2& guess) const;
 
+  //! B_i and u_i of the three joint angles (finite, else InputError). Allocation-free.
+  [[nodiscard]] ElbowPoints elbows(const Eigen::Vector3d& theta) const;
+
+  //! The least-squares end point of `elbows`, the point forward() converges to, without a guess:
+  //! with D_i = B_i - B_1 and X = C - B_1, |X|^2 = l_1^2 and |X - D_i|^2 = l_i^2 give
+  //! 2 D_i^T X = |D_i|^2 + l_1^2 - l_i^2 (i = 2, 3), then Gauss-Newton from that X. Not converged
+  //! (and not finite) when the three elbows are collinear. Allocation-free.
+  [[nodiscard]] ForwardSolution end_point(const ElbowPoints& elbows) const;
+
+  //! d theta / d C at the angles of `elbows` and their end point c: row i = e_i^T / (p_i (u_i x e_i)),
+  //! e_i = C - B_i, with no inverse kinematics re-solved. Returns the first leg (0-based) whose
+  //! links are aligned at c within the singularity tolerance (|u_i x e_i| / |e_i|), where no
+  //! Jacobian exists, or -1 when every row was filled. Allocation-free.
+  [[nodiscard]] int joint_jacobian(const ElbowPoints& elbows, const Vec2& c,
+                                   Eigen::Matrix<double, 3, 2>& jacobian) const;
+
   //! d theta / d C (3x2) at c: row i = (C - B_i)^T / (p_i (u_i x (C - B_i))),
   //! u_i = (cos theta_i, sin theta_i), from differentiating |C - B_i(theta_i)|^2 = l_i^2.
   [[nodiscard]] Eigen::Matrix<double, 3, 2> joint_jacobian(const Vec2& c) const;
@@ -110,6 +137,8 @@ private:
   //! Throws InputError for a bad leg index or an unreachable point (message with "leg n: ").
   void require_reachable(int leg, const Vec2& c) const;
   [[nodiscard]] const LegGeometry& leg_geometry(int leg) const;
+  //! Gauss-Newton on the circles of `elbows` from c (the loop forward() and end_point() share).
+  [[nodiscard]] ForwardSolution fit_end_point(const std::array<Vec2, 3>& elbows, Vec2 c) const;
 
   RobotGeometry geometry_;
   double singularity_tolerance_;
