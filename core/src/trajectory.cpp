@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
@@ -159,24 +160,50 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   for (auto& leg : table.legs) leg.reserve(n + 1);
   table.task_position_m.reserve(n + 1);
   table.task_velocity_m_s.reserve(n + 1);
+  // A sample of the references at t, from the series of C(t).
+  struct Sample {
+    Vec2 position;
+    Vec2 velocity;
+    std::array<JointReference, 3> joints;
+  };
+  const auto sample_at = [&](double t) {
+    const auto [x, y] = task_series<3>(motion, t);
+    Sample sample{.position = {x.c[0], y.c[0]}, .velocity = {x.c[1], y.c[1]}, .joints = {}};
+    for (int i = 0; i < 3; ++i) {
+      Taylor<3> theta;
+      try {
+        theta = robot.inverse_leg(i, x, y);
+      } catch (const InputError&) {
+        // validate_path covered the segment; this guards the rounding at a limit, with the time.
+        throw_unreachable(robot, i, t, sample.position, robot.leg_reach(i, sample.position));
+      }
+      sample.joints[static_cast<std::size_t>(i)] = {.position = theta.c[0],
+                                                    .velocity = theta.c[1],
+                                                    .acceleration = 2.0 * theta.c[2],
+                                                    .jerk = 6.0 * theta.c[3]};
+    }
+    return sample;
+  };
+  // While the robot rests (before the move and after it) every sample is the same constant series,
+  // so it is evaluated once per rest, not once per sample: the same values, bit for bit.
+  const double move_start = motion.rest_before_s;
+  const double move_end = motion.rest_before_s + motion.duration_s;
+  std::optional<Sample> rest;
+  bool resting_before = true;
   for (std::size_t k = 0; k <= n; ++k) {
     // k h, not a running sum, so that rounding does not accumulate over 600 000 samples.
     const double t = static_cast<double>(k) * h;
-    const auto [x, y] = task_series<3>(motion, t);
-    const Vec2 c{x.c[0], y.c[0]};
-    table.time_s.push_back(t);
-    table.task_position_m.push_back(c);
-    table.task_velocity_m_s.emplace_back(x.c[1], y.c[1]);
-    for (int i = 0; i < 3; ++i) {
-      // validate_path covered the segment; this guards the rounding at a limit.
-      const LegReach reach = robot.leg_reach(i, c);
-      if (reach.status != LegStatus::reachable) throw_unreachable(robot, i, t, c, reach);
-      const Taylor<3> theta = robot.inverse_leg(i, x, y);
-      table.legs[static_cast<std::size_t>(i)].push_back({.position = theta.c[0],
-                                                         .velocity = theta.c[1],
-                                                         .acceleration = 2.0 * theta.c[2],
-                                                         .jerk = 6.0 * theta.c[3]});
+    const bool at_rest = t < move_start || t > move_end;
+    if (at_rest && (!rest || resting_before != (t < move_start))) {
+      rest = sample_at(t);
+      resting_before = t < move_start;
     }
+    const Sample moving = at_rest ? Sample{} : sample_at(t);
+    const Sample& sample = at_rest ? *rest : moving;
+    table.time_s.push_back(t);
+    table.task_position_m.push_back(sample.position);
+    table.task_velocity_m_s.push_back(sample.velocity);
+    for (std::size_t i = 0; i < 3; ++i) table.legs[i].push_back(sample.joints[i]);
   }
   return table;
 }

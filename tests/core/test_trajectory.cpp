@@ -308,8 +308,9 @@ TEST(ReferenceTable, SamplesEveryLegAtMultiplesOfTheSampleTime) {
   for (const auto& leg : table.legs) ASSERT_EQ(leg.size(), n + 1);
   EXPECT_EQ(table.time_s.front(), 0.0);
   EXPECT_DOUBLE_EQ(table.time_s.back(), motion.total_time_s());
-  for (const std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{777}, std::size_t{5000},
-                              std::size_t{10499}, n}) {
+  // Every sample, the rests before and after the move included (sample_references evaluates each
+  // rest once; joint_references evaluates every instant on its own).
+  for (std::size_t k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * h;
     EXPECT_EQ(table.time_s[k], t);
     const TaskSample s = task_sample(motion, t);
