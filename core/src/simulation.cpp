@@ -51,13 +51,12 @@ namespace {
   throw SimulationDiverged(message.str(), t, 0);
 }
 
-//! C and C' from the three joint angles and speeds, and how well the legs meet. The end point
-//! comes in closed form from the elbows (no guess, no iteration from afar) and the Jacobian from
-//! the same sines and cosines: one sincos per leg and sample, no inverse kinematics re-solved.
+//! C from the three joint angles, and how well the legs meet. The end point comes in closed form
+//! from the elbows (no guess, no iteration from afar); the Jacobian from the same sines and cosines
+//! says whether C' exists (no leg's links aligned), which Trace::task_actual_velocity_m_s relies on.
 void recover_end_points(const ParallelRobot& robot, Trace& trace) {
   const std::size_t n = trace.size();
   trace.task_actual_m.reserve(n);
-  trace.task_actual_velocity_m_s.reserve(n);
   trace.leg_mismatch_m.reserve(n);
   trace.unconverged_end_points = 0;
   const std::vector<double>& time = trace.time_s();
@@ -77,13 +76,25 @@ void recover_end_points(const ParallelRobot& robot, Trace& trace) {
     trace.task_actual_m.push_back(c.point_m);
     trace.leg_mismatch_m.push_back(c.residual_m);
     if (!c.converged) ++trace.unconverged_end_points;
-    const Eigen::Vector3d theta_dot(trace.legs[0].velocity[k], trace.legs[1].velocity[k],
-                                    trace.legs[2].velocity[k]);
-    trace.task_actual_velocity_m_s.push_back((j.transpose() * j).inverse() * (j.transpose() * theta_dot));
   }
 }
 
 }  // namespace
+
+std::vector<Vec2> Trace::task_actual_velocity_m_s() const {
+  std::vector<Vec2> velocity;
+  if (!robot) return velocity;
+  velocity.reserve(task_actual_m.size());
+  for (std::size_t k = 0; k < task_actual_m.size(); ++k) {
+    const Eigen::Vector3d theta(legs[0].position[k], legs[1].position[k], legs[2].position[k]);
+    Eigen::Matrix<double, 3, 2> j;
+    // The run checked that every leg has its row here (no links aligned).
+    (void)robot->joint_jacobian(robot->elbows(theta), task_actual_m[k], j);
+    const Eigen::Vector3d theta_dot(legs[0].velocity[k], legs[1].velocity[k], legs[2].velocity[k]);
+    velocity.push_back((j.transpose() * j).inverse() * (j.transpose() * theta_dot));
+  }
+  return velocity;
+}
 
 namespace {
 
@@ -204,6 +215,7 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
   Trace trace;
   trace.sample_time_s = h;
   trace.references = std::move(shared);
+  trace.robot = robot;
   trace.truth = truth.kind();
   if (truth.kind() == TruthKind::mechanism) {
     trace.internal_torque_nm.reserve(n);

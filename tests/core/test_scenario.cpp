@@ -38,14 +38,23 @@ TEST_P(PaperScenario, EveryControllerTracksTheMotionStably) {
   EXPECT_LT(r.metrics.task_mm.max_abs_error, 1.0);
   // The recovered end point ends where the motion ends, and its speed follows the desired one.
   EXPECT_LT((r.trace.task_actual_m.back() - s.motion.end_m).norm(), 1e-3);
+  const std::vector<Vec2> actual_velocity = r.trace.task_actual_velocity_m_s();
+  ASSERT_EQ(actual_velocity.size(), n);
   double peak_speed = 0.0, worst_speed_error = 0.0;
   for (std::size_t k = 0; k < r.trace.size(); ++k) {
     peak_speed = std::max(peak_speed, r.trace.task_desired_velocity_m_s()[k].norm());
-    worst_speed_error = std::max(worst_speed_error,
-                                 (r.trace.task_actual_velocity_m_s[k] - r.trace.task_desired_velocity_m_s()[k]).norm());
+    worst_speed_error = std::max(worst_speed_error, (actual_velocity[k] - r.trace.task_desired_velocity_m_s()[k]).norm());
   }
   EXPECT_NEAR(peak_speed, 1.875 * std::sqrt(2.0) * 0.05 / 10.0, 1e-9);  // minimum jerk: 15/8 of the mean
   EXPECT_LT(worst_speed_error, 0.5 * peak_speed);
+  // C' is the derivative of C: central differences of the stored end points, an independent route
+  // (positions only, no Jacobian), agree to the trapezoid's error over 2 ms.
+  double worst_derivative_error = 0.0;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const Vec2 difference = (r.trace.task_actual_m[k + 1] - r.trace.task_actual_m[k - 1]) / (2.0 * s.simulation.sample_time_s);
+    worst_derivative_error = std::max(worst_derivative_error, (difference - actual_velocity[k]).norm());
+  }
+  EXPECT_LT(worst_derivative_error, 0.05 * peak_speed);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllControllers, PaperScenario, ::testing::ValuesIn(all_controller_kinds),

@@ -70,11 +70,12 @@ Figure task_velocity_figure(const std::vector<ControllerRun>& runs) {
   }
   for (const ControllerRun& run : runs) {
     const Trace& t = run.trace;
+    const std::vector<Vec2> velocity = t.task_actual_velocity_m_s();
     x.series.push_back(series(run.controller, t.time_s(),
-                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_actual_velocity_m_s[k].x(); }),
+                              map_samples(velocity.size(), [&](std::size_t k) { return 1e3 * velocity[k].x(); }),
                               colour_of(run.controller)));
     y.series.push_back(series(run.controller, t.time_s(),
-                              map_samples(t.size(), [&](std::size_t k) { return 1e3 * t.task_actual_velocity_m_s[k].y(); }),
+                              map_samples(velocity.size(), [&](std::size_t k) { return 1e3 * velocity[k].y(); }),
                               colour_of(run.controller)));
   }
   return Figure{.title = "Fig. 6: velocity of the end point in X and Y", .panels = {x, y}, .columns = 2,

@@ -69,9 +69,9 @@ struct Trace {
   //! What the run followed; null for a trace built by hand without references (size() is then 0).
   std::shared_ptr<const ReferenceTable> references;
   std::array<LegTrace, 3> legs;
+  //! The robot whose end points these are; empty for a trace built by hand.
+  std::optional<ParallelRobot> robot;
   std::vector<Vec2> task_actual_m;
-  //! C' from the three joint speeds, least squares through the joint Jacobian (theta' = J C').
-  std::vector<Vec2> task_actual_velocity_m_s;
   //! How well the three actual angles meet at one end point: forward kinematics' rms residual
   //! |B_i C| - l_i, m, at every sample; and the samples where it did not converge.
   std::vector<double> leg_mismatch_m;
@@ -89,6 +89,11 @@ struct Trace {
   //! C_d' at every sample (the references' task velocities).
   [[nodiscard]] const std::vector<Vec2>& task_desired_velocity_m_s() const noexcept;
   [[nodiscard]] std::size_t size() const noexcept { return time_s().size(); }
+  //! C' at every sample from the three joint speeds, least squares through the joint Jacobian at
+  //! the actual angles (theta' = J C'). No metric needs it, so the run does not store it: it is
+  //! computed when asked for (a figure, a test), from the stored angles, speeds and end points.
+  //! Empty without a robot.
+  [[nodiscard]] std::vector<Vec2> task_actual_velocity_m_s() const;
 };
 
 //! Runs one leg over the whole reference. Throws SimulationDiverged naming `leg_number` (1..3, or
