@@ -66,26 +66,24 @@ decltype(auto) with_law(Controller& controller, F&& f) {
   return f(controller);
 }
 
-//! Records every sample into a LegTrace reserved once for n samples. The loop hands the samples
-//! over in order k = 0, 1, ..., so each is appended: the series are written once, never zeroed
-//! first (a run's trace is megabytes of fresh memory, and zeroing it cost more than the loop).
+//! Records every sample into a LegTrace sized once for n samples: written by index, so that the
+//! loop pays no capacity check per sample (a repeated run reuses its trace without zeroing it;
+//! a fresh trace's zeroing costs little beside the page faults its first touch costs anyway).
 class TraceRecord {
 public:
   TraceRecord(LegTrace& trace, std::size_t n) : trace_(&trace) {
-    for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u}) {
-      series->clear();
-      series->reserve(n);
-    }
+    for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u})
+      series->resize(n);
   }
-  void operator()(std::size_t /*k*/, double reference, const Eigen::Vector3d& x, double e, double surface,
+  void operator()(std::size_t k, double reference, const Eigen::Vector3d& x, double e, double surface,
                   double applied) noexcept {
     LegTrace& trace = *trace_;
-    trace.reference.push_back(reference);
-    trace.position.push_back(x[0]);
-    trace.velocity.push_back(x[1]);
-    trace.error.push_back(e);
-    trace.surface.push_back(surface);
-    trace.u.push_back(applied);
+    trace.reference[k] = reference;
+    trace.position[k] = x[0];
+    trace.velocity[k] = x[1];
+    trace.error[k] = e;
+    trace.surface[k] = surface;
+    trace.u[k] = applied;
   }
 
 private:
