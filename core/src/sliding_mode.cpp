@@ -25,28 +25,12 @@ ClassicSmc::ClassicSmc(ThirdOrderPlant model, ClassicSmcGains gains) : model_(mo
   validate(gains_);
 }
 
-ControlOutput ClassicSmc::compute(const ControlInput& input) noexcept {
-  const double s = gains_.surface(tracking_error(input));
-  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
-  // eq. (4)
-  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s - switching * sign(s),
-          .surface = s};
-}
-
 std::unique_ptr<Controller> ClassicSmc::clone() const { return std::make_unique<ClassicSmc>(*this); }
 
 BoundaryLayerSmc::BoundaryLayerSmc(ThirdOrderPlant model, BoundaryLayerSmcGains gains)
     : model_(model), gains_(gains) {
   validate(model_, "model");
   validate(gains_);
-}
-
-ControlOutput BoundaryLayerSmc::compute(const ControlInput& input) noexcept {
-  const double s = gains_.surface(tracking_error(input));
-  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
-  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s -
-               switching * saturate_unit(s / gains_.phi),
-          .surface = s};
 }
 
 std::unique_ptr<Controller> BoundaryLayerSmc::clone() const {

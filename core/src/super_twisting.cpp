@@ -23,15 +23,6 @@ SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains 
   require_positive_or_infinite(u_max_, "super_twisting.u_max");
 }
 
-ControlOutput SuperTwistingSmc::compute(const ControlInput& input) noexcept {
-  const double s = gains_.surface(tracking_error(input));
-  const double u = equivalent_control(model_, gains_.surface, input) -
-                   gains_.k1 * std::sqrt(std::abs(s)) * sign(s) + integral_;
-  // v' = -k2 sgn(S), held over the coming sample like the command itself
-  integral_ = std::clamp(integral_ - gains_.k2 * sign(s) * sample_time_s_, -u_max_, u_max_);
-  return {.u = u, .surface = s};
-}
-
 std::unique_ptr<Controller> SuperTwistingSmc::clone() const { return std::make_unique<SuperTwistingSmc>(*this); }
 
 }  // namespace fsmc

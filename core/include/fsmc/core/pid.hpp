@@ -39,4 +39,16 @@ private:
   double integral_ = 0.0;  //!< \int e dt up to the current sample, rad s
 };
 
+//! Inline, as every law's (sliding_mode.hpp).
+inline ControlOutput Pid::compute(const ControlInput& input) noexcept {
+  const TrackingError e = tracking_error(input);
+  const double u = -(gains_.kp * e.position + gains_.ki * integral_ + gains_.kd * e.velocity);
+  // Conditional integration: while the command is beyond the limit, stop integrating the error
+  // that pushes it further out (an error e > 0 drives u negative).
+  const bool saturated_low = u <= -u_max_ && e.position > 0.0;
+  const bool saturated_high = u >= u_max_ && e.position < 0.0;
+  if (!saturated_low && !saturated_high) integral_ += e.position * sample_time_s_;
+  return {.u = u, .surface = reported_surface_(e)};
+}
+
 }  // namespace fsmc

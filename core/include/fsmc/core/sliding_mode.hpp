@@ -97,4 +97,23 @@ private:
 //! The boundary layer's saturation: x clipped to [-1, 1].
 [[nodiscard]] constexpr double saturate_unit(double x) noexcept { return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x); }
 
+// Every law's compute() is inline, so that the leg loop, which knows the law's class, compiles it
+// into its sample (and interleaves batched legs through it) instead of calling it.
+
+inline ControlOutput ClassicSmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
+  // eq. (4)
+  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s - switching * sign(s),
+          .surface = s};
+}
+
+inline ControlOutput BoundaryLayerSmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  const double switching = gains_.epsilon + gains_.disturbance_bound / model_.b0;
+  return {.u = equivalent_control(model_, gains_.surface, input) - gains_.k * s -
+               switching * saturate_unit(s / gains_.phi),
+          .surface = s};
+}
+
 }  // namespace fsmc

@@ -11,9 +11,12 @@
 // super-twisting law; with an unlimited actuator it is free).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "fsmc/core/controller.hpp"
+#include "fsmc/core/sliding_mode.hpp"  // sign
 
 namespace fsmc {
 
@@ -43,5 +46,15 @@ private:
   double u_max_;
   double integral_ = 0.0;  //!< v, V
 };
+
+//! Inline, as every law's (sliding_mode.hpp).
+inline ControlOutput SuperTwistingSmc::compute(const ControlInput& input) noexcept {
+  const double s = gains_.surface(tracking_error(input));
+  const double u = equivalent_control(model_, gains_.surface, input) -
+                   gains_.k1 * std::sqrt(std::abs(s)) * sign(s) + integral_;
+  // v' = -k2 sgn(S), held over the coming sample like the command itself
+  integral_ = std::clamp(integral_ - gains_.k2 * sign(s) * sample_time_s_, -u_max_, u_max_);
+  return {.u = u, .surface = s};
+}
 
 }  // namespace fsmc
