@@ -9,8 +9,9 @@
 // and the end point C is recovered from the three actual joint angles by forward kinematics, with
 // the residual that says how well the legs meet (exactly, for a mechanism; not at all, for
 // independent legs whose errors differ). simulate_leg runs one leg of the reduced plant alone
-// (the tuner's inner loop). Traces are allocated before the loop, so the loop allocates nothing;
-// their series are reserved, not value-initialised, and written once, sample by sample.
+// (the tuner's inner loop). Traces are allocated before the loop, so the loop allocates nothing:
+// the legs' series are sized once and written by index (no capacity check per leg step), the end
+// points and the mechanism's torques reserved once and appended.
 #pragma once
 
 #include <Eigen/Core>
