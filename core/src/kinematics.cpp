@@ -148,9 +148,7 @@ ForwardSolution ParallelRobot::forward(const Eigen::Vector3d& theta, const Vec2&
   if (!theta.allFinite() || !guess.allFinite()) {
     throw InputError("forward kinematics: theta and guess must be finite");
   }
-  std::array<Vec2, 3> elbows;
-  for (int i = 0; i < leg_count; ++i) elbows[static_cast<std::size_t>(i)] = elbow_point(i, theta[i]);
-  return fit_end_point(elbows, guess);
+  return fit_end_point(elbows(theta).point_m, guess);
 }
 
 ElbowPoints ParallelRobot::elbows(const Eigen::Vector3d& theta) const {
