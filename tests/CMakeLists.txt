@@ -38,6 +38,8 @@ target_link_libraries(fsmc_identification_tests PRIVATE fsmc::identification fsm
 
 fsmc_add_test_suite(fsmc_tuning_tests tuning "*.cpp" support/allocation_counter.cpp)
 target_link_libraries(fsmc_tuning_tests PRIVATE fsmc::tuning fsmc::io)
+# test_worker_pool.cpp tests the objective's internal worker pool directly.
+target_include_directories(fsmc_tuning_tests PRIVATE ${PROJECT_SOURCE_DIR}/tuning/src)
 
 fsmc_add_test_suite(fsmc_study_tests study "*.cpp")
 target_link_libraries(fsmc_study_tests PRIVATE fsmc::study)

@@ -1,7 +1,6 @@
 #include "fsmc/tuning/objective.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <span>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
 #include "messages.hpp"
+#include "worker_pool.hpp"
 
 namespace fsmc::tuning {
 
@@ -18,26 +18,6 @@ namespace {
 
 constexpr std::array<ErrorMeasure, 5> all_measures{ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae,
                                                    ErrorMeasure::rms, ErrorMeasure::max_abs_error};
-
-//! Runs task(0, w) ... task(count - 1, w) on up to `threads` threads, the calling one included;
-//! w (0 .. threads - 1) names the thread, for its scratch. Tasks must not throw. Which thread runs
-//! which task varies; the tasks write disjoint slots, so the outcome does not.
-template <class Task>
-void parallel_for(std::size_t count, int threads, Task&& task) {
-  const std::size_t workers = std::min(count, static_cast<std::size_t>(std::max(threads, 1)));
-  if (workers <= 1) {
-    for (std::size_t i = 0; i < count; ++i) task(i, 0);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  auto work = [&](std::size_t worker) {
-    for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i, worker);
-  };
-  std::vector<std::jthread> pool;
-  pool.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
-}  // the jthreads join here
 
 double pick(const ErrorMetrics& m, ErrorMeasure measure) {
   switch (measure) {
@@ -155,6 +135,7 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads_ = std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size()));
+  pool_ = std::make_shared<detail::WorkerPool>(threads_);
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.
   const Evaluation reference = evaluate(reference_gains);
@@ -188,7 +169,7 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
     run_cases(controllers);
     return;
   }
-  parallel_for(3 * cases_.size(), threads_, [&](std::size_t i, std::size_t) {
+  pool_->run(3 * cases_.size(), [&](std::size_t i, std::size_t) {
     const std::size_t c = i / 3;
     const int leg = static_cast<int>(i % 3);
     LegOutcome& out = outcomes_[c][static_cast<std::size_t>(leg)];
@@ -240,7 +221,7 @@ void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& contro
   }
   std::vector<LegRunOutcome> ran(legs.size());
   const std::size_t shares = std::min(legs.size(), static_cast<std::size_t>(threads_));
-  parallel_for(shares, threads_, [&](std::size_t share, std::size_t) {
+  pool_->run(shares, [&](std::size_t share, std::size_t) {
     const std::size_t first = share * legs.size() / shares, last = (share + 1) * legs.size() / shares;
     simulate_legs_metrics(std::span<const LegRun>(legs).subspan(first, last - first),
                           std::span<LegRunOutcome>(ran).subspan(first, last - first));
@@ -257,7 +238,7 @@ void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& contro
 }
 
 void Objective::run_task_space(const std::vector<std::unique_ptr<Controller>>& controllers) {
-  parallel_for(cases_.size(), threads_, [&](std::size_t c, std::size_t) {
+  pool_->run(cases_.size(), [&](std::size_t c, std::size_t) {
     const auto& legs = outcomes_[c];
     if (!controllers[c] || std::any_of(legs.begin(), legs.end(), [](const LegOutcome& l) { return l.diverged; }))
       return;

@@ -17,7 +17,8 @@
 // Hard goals (max |e| <= max_error, peak |u| <= max_u) are returned as constraint values
 // g = measured / goal - 1 (<= 0 when met), for NLopt's constrained algorithms.
 //
-// The legs run in parallel (std::jthread, one evaluation at a time): in joint space the set's
+// The legs run in parallel on workers started once with the objective (one evaluation at a
+// time; a copy of the objective shares them): in joint space the set's
 // legs are cut into one contiguous share per thread, each share run in batches of up to four
 // legs interleaved (their chains overlap in the processor; simulate_legs_metrics), so the
 // threads' loads differ by one leg, not by one case; in task space every leg runs on its own.
@@ -27,6 +28,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,6 +39,10 @@
 #include "fsmc/tuning/prepared_case.hpp"
 
 namespace fsmc::tuning {
+
+namespace detail {
+class WorkerPool;
+}
 
 enum class ErrorMeasure { iae, ise, itae, rms, max_abs_error };
 enum class ErrorSpace { joint, task };
@@ -175,6 +181,7 @@ private:
   ObjectiveOptions options_;
   std::vector<PreparedCase> cases_;
   int threads_ = 1;
+  std::shared_ptr<detail::WorkerPool> pool_;
   double error_reference_ = 1.0;
   double chatter_reference_ = 1.0;
   // Scratch, sized once: every case's three leg traces (task space only; joint space keeps no
