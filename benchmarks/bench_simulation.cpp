@@ -6,11 +6,13 @@
 // (no virtual call, no options, the trace the metrics need), alone and with the three legs
 // interleaved: what the sampled loop could cost; and the disturbance evaluated term by term.
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -222,7 +224,43 @@ void BM_SampleReferences(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
 
+//! What a run's memory costs before any arithmetic: writing Arg MB (a paper run touches about 4)
+//! into pages the process has just been given (mmap, then munmap: every page faults in, as a
+//! run's freshly allocated references and trace do once glibc has returned the last run's memory
+//! to the kernel), and the same bytes rewritten in pages already mapped.
+void BM_TouchFreshPages(benchmark::State& state) {
+  const auto bytes = static_cast<std::size_t>(state.range(0)) << 20;
+  for (auto _ : state) {
+    void* pages = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (pages == MAP_FAILED) {
+      state.SkipWithError("mmap failed");
+      break;
+    }
+    std::memset(pages, 1, bytes);
+    benchmark::ClobberMemory();
+    munmap(pages, bytes);
+  }
+  state.SetLabel(std::to_string(state.range(0)) + " MB, every page new");
+}
+BENCHMARK(BM_TouchFreshPages)->Arg(4)->Unit(benchmark::kMillisecond);
+
+void BM_TouchMappedPages(benchmark::State& state) {
+  const auto bytes = static_cast<std::size_t>(state.range(0)) << 20;
+  std::vector<unsigned char> pages(bytes, 0);
+  unsigned char value = 0;
+  for (auto _ : state) {
+    std::memset(pages.data(), ++value, bytes);
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(std::to_string(state.range(0)) + " MB, pages mapped");
+}
+BENCHMARK(BM_TouchMappedPages)->Arg(4)->Unit(benchmark::kMillisecond);
+
 [[maybe_unused]] const int ratios = bench::report_ratios({
+    {.item = "BM_TouchFreshPages/4", .reference = "BM_TouchMappedPages/4",
+     .what = "writing 4 MB: into new pages / into mapped pages (the page faults a fresh run pays)"},
+    {.item = "BM_RunPaperScenario/0/1", .reference = "BM_TouchFreshPages/4",
+     .what = "paper scenario / writing the 4 MB it touches into new pages"},
     {.item = "BM_DisturbanceOfARun/0", .reference = "BM_DisturbanceOfARun/1",
      .what = "a run's disturbance: term by term / rotating phasors"},
     {.item = "BM_SimulateLeg/2", .reference = "BM_PlantStep", .what = "fuzzy-SMC leg step (simulate_leg) / ZOH plant step"},
