@@ -15,6 +15,8 @@ endfunction()
 # replaces the global operator new) to prove that the hot paths allocate nothing.
 fsmc_add_test_suite(fsmc_core_tests core "${FSMC_CORE_TESTS}" support/allocation_counter.cpp)
 target_link_libraries(fsmc_core_tests PRIVATE fsmc::core)
+# test_prefault.cpp tests core's internal page prefault directly.
+target_include_directories(fsmc_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 
 if(FSMC_CORE_ONLY)
   return()

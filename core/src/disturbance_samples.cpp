@@ -7,6 +7,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
+#include "prefault.hpp"
 
 namespace fsmc {
 
@@ -17,10 +18,10 @@ DisturbanceSamples sample_disturbance(const Disturbance& disturbance, double sam
   // continuous(j h / 2) for every j by rotating phasors, once per run, instead of a sine per term
   // per value: the same bits at every 1024th value and within Disturbance::sample_continuous's
   // drift bound between.
-  std::vector<double> continuous(samples == 0 ? 0 : 2 * intervals + 1);
+  std::vector<double> continuous = detail::mapped_series<double>(samples == 0 ? 0 : 2 * intervals + 1);
   disturbance.sample_continuous(0.5 * h, continuous);
-  std::vector<double> level(intervals, 0.0);
-  DisturbanceSamples result{.sample_time_s = h, .samples = std::vector<DisturbanceSample>(intervals)};
+  std::vector<double> level = detail::mapped_series<double>(intervals, 0.0);
+  DisturbanceSamples result{.sample_time_s = h, .samples = detail::mapped_series<DisturbanceSample>(intervals)};
 
   for (const Disturbance::Step& step : disturbance.steps()) {
     // Where the step falls, in samples: at an instant t_k (to rounding) it is a level from sample

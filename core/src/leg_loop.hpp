@@ -26,6 +26,7 @@
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/super_twisting.hpp"
 #include "metrics_accumulator.hpp"
+#include "prefault.hpp"
 
 namespace fsmc::detail {
 
@@ -67,13 +68,15 @@ decltype(auto) with_law(Controller& controller, F&& f) {
 }
 
 //! Records every sample into a LegTrace sized once for n samples: written by index, so that the
-//! loop pays no capacity check per sample (a repeated run reuses its trace without zeroing it;
-//! a fresh trace's zeroing costs little beside the page faults its first touch costs anyway).
+//! loop pays no capacity check per sample. A fresh trace's pages are mapped in one call before
+//! they are zeroed (prefault.hpp), instead of one page fault per page.
 class TraceRecord {
 public:
   TraceRecord(LegTrace& trace, std::size_t n) : trace_(&trace) {
-    for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u})
+    for (auto* series : {&trace.reference, &trace.position, &trace.velocity, &trace.error, &trace.surface, &trace.u}) {
+      reserve_mapped(*series, n);
       series->resize(n);
+    }
   }
   void operator()(std::size_t k, double reference, const Eigen::Vector3d& x, double e, double surface,
                   double applied) noexcept {

@@ -14,6 +14,7 @@
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
 #include "leg_loop.hpp"
+#include "prefault.hpp"
 
 namespace fsmc {
 
@@ -56,8 +57,8 @@ namespace {
 //! says whether C' exists (no leg's links aligned), which Trace::task_actual_velocity_m_s relies on.
 void recover_end_points(const ParallelRobot& robot, Trace& trace) {
   const std::size_t n = trace.size();
-  trace.task_actual_m.reserve(n);
-  trace.leg_mismatch_m.reserve(n);
+  detail::reserve_mapped(trace.task_actual_m, n);
+  detail::reserve_mapped(trace.leg_mismatch_m, n);
   trace.unconverged_end_points = 0;
   const std::vector<double>& time = trace.time_s();
   for (std::size_t k = 0; k < n; ++k) {
@@ -218,8 +219,8 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
   trace.robot = robot;
   trace.truth = truth.kind();
   if (truth.kind() == TruthKind::mechanism) {
-    trace.internal_torque_nm.reserve(n);
-    trace.internal_joule_power_w.reserve(n);
+    detail::reserve_mapped(trace.internal_torque_nm, n);
+    detail::reserve_mapped(trace.internal_joule_power_w, n);
   }
   std::array<std::unique_ptr<Controller>, 3> own;
   for (auto& copy : own) copy = controller.clone();

@@ -7,6 +7,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/printf_string.hpp"
+#include "prefault.hpp"
 
 namespace fsmc {
 namespace {
@@ -156,10 +157,10 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   const auto n = static_cast<std::size_t>(std::llround(total / h));
   ReferenceTable table;
   table.sample_time_s = h;
-  table.time_s.reserve(n + 1);
-  for (auto& leg : table.legs) leg.reserve(n + 1);
-  table.task_position_m.reserve(n + 1);
-  table.task_velocity_m_s.reserve(n + 1);
+  detail::reserve_mapped(table.time_s, n + 1);
+  for (auto& leg : table.legs) detail::reserve_mapped(leg, n + 1);
+  detail::reserve_mapped(table.task_position_m, n + 1);
+  detail::reserve_mapped(table.task_velocity_m_s, n + 1);
   // A sample of the references at t, from the series of C(t).
   struct Sample {
     Vec2 position;
