@@ -39,8 +39,11 @@ inline void prefault(const void* data, std::size_t bytes) noexcept {
 }
 
 //! Room for `n` elements in `series`, its pages mapped (prefault above), before it is written.
+//! A series that has the room already (a trace reused from run to run) is left alone: its pages
+//! were mapped when it was first sized, and asking again would walk them for nothing.
 template <class T>
 void reserve_mapped(std::vector<T>& series, std::size_t n) {
+  if (series.capacity() >= n) return;
   series.reserve(n);
   prefault(series.data(), series.capacity() * sizeof(T));
 }
