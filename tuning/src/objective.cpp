@@ -134,8 +134,8 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   task_error_mm_.resize(cases_.size());
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads_ = std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size()));
-  pool_ = std::make_shared<detail::WorkerPool>(threads_);
+  pool_ = std::make_shared<detail::WorkerPool>(
+      std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size())));
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.
   const Evaluation reference = evaluate(reference_gains);
@@ -148,6 +148,8 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   chatter_reference_ = options_.chatter_reference.value_or(first.chattering);
   set_weights(options_.error_weight, options_.chatter_weight);
 }
+
+int Objective::threads() const noexcept { return pool_->threads(); }
 
 void Objective::set_weights(double error_weight, double chatter_weight) {
   ObjectiveOptions changed = options_;
@@ -220,7 +222,7 @@ void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& contro
     }
   }
   std::vector<LegRunOutcome> ran(legs.size());
-  const std::size_t shares = std::min(legs.size(), static_cast<std::size_t>(threads_));
+  const std::size_t shares = std::min(legs.size(), static_cast<std::size_t>(threads()));
   pool_->run(shares, [&](std::size_t share, std::size_t) {
     const std::size_t first = share * legs.size() / shares, last = (share + 1) * legs.size() / shares;
     simulate_legs_metrics(std::span<const LegRun>(legs).subspan(first, last - first),

@@ -162,7 +162,7 @@ public:
   [[nodiscard]] double chatter_reference() const noexcept { return chatter_reference_; }
   [[nodiscard]] const std::vector<PreparedCase>& cases() const noexcept { return cases_; }
   //! Threads one evaluation uses: options.threads (or the cores) capped at the number of legs.
-  [[nodiscard]] int threads() const noexcept { return threads_; }
+  [[nodiscard]] int threads() const noexcept;
 
 private:
   struct LegOutcome {
@@ -180,7 +180,7 @@ private:
   ControllerKind kind_;
   ObjectiveOptions options_;
   std::vector<PreparedCase> cases_;
-  int threads_ = 1;
+  //! The evaluations' threads; their number is threads().
   std::shared_ptr<detail::WorkerPool> pool_;
   double error_reference_ = 1.0;
   double chatter_reference_ = 1.0;
