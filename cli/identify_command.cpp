@@ -449,9 +449,12 @@ void add_identify_command(CLI::App& app) {
              << (option->get_expected_min() > 0 ? " " + option->as<std::string>() : "");
     a->command_line = line.str();
     // The outputs are checked before the work: a refused name costs nothing.
-    const fs::path inputs[] = {a->data, a->motor, a->guess, a->plant};
+    std::vector<fs::path> inputs = {a->data, a->motor, a->guess, a->plant};
+    inputs.insert(inputs.end(), a->record.validate.begin(), a->record.validate.end());
+    std::vector<io::NamedOutput> outputs;
     for (const auto& [file, option] : {std::pair{&a->out, "--out"}, {&a->plot, "--plot"}, {&a->make_sample, "--make-sample"}})
-      if (c->count(option) > 0) io::check_output_file(*file, inputs, option);
+      if (c->count(option) > 0) outputs.push_back({*file, option});
+    io::check_output_files(outputs, inputs);
     if (!a->plot.empty()) io::require_gnuplot("the --plot figure", "leave out --plot");
     if (!a->data.empty()) run_fit(*a);
     else if (a->design) run_design(*a);

@@ -25,6 +25,8 @@ endif()
 fsmc_add_test_suite(fsmc_io_tests io "*.cpp")
 target_link_libraries(fsmc_io_tests PRIVATE fsmc::io)
 target_compile_definitions(fsmc_io_tests PRIVATE FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# test_output_folder.cpp tests the output folder's internal manifest (what a run may remove) directly.
+target_include_directories(fsmc_io_tests PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 # fuzzylite (libfuzzylite-dev), when installed: test_fuzzylite_agreement.cpp loads our FLL and FIS in it.
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)

@@ -11,10 +11,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
 #include "fsmc/core/errors.hpp"
+#include "result_manifest.hpp"
 #include "whole_file_writer.hpp"
 
 namespace fsmc::io {
@@ -79,8 +82,8 @@ void check_target_folder(const fs::path& target, std::span<const fs::path> input
   };
   const fs::path where = resolved(target);
   if (where == where.root_path()) refuse("is the root folder");
-  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0' && where == resolved(home))
-    refuse("is the home folder");
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0' && contains_path(where, resolved(home)))
+    refuse(where == resolved(home) ? "is the home folder" : "holds the home folder");
   std::error_code error;
   const fs::path cwd = fs::current_path(error);
   if (!error && contains_path(where, resolved(cwd)))
@@ -98,31 +101,60 @@ void check_target_folder(const fs::path& target, std::span<const fs::path> input
   struct stat self {}, parent {};
   if (::stat(target.c_str(), &self) == 0 && ::stat(folder_of(target).c_str(), &parent) == 0 && self.st_dev != parent.st_dev)
     refuse("is a mount point");
-  if (fs::exists(target / output_marker, error)) return;
-  const bool empty = fs::is_empty(target, error);
-  if (error) refuse("cannot be read: " + error.message());
-  if (!empty)
-    refuse("exists and was not written by fuzzysmc (it has no " + std::string(output_marker) +
-           " file); choose a new folder, or empty this one");
+  const std::optional<detail::Manifest> manifest = detail::read_manifest(target);
+  if (!manifest) {
+    const bool empty = fs::is_empty(target, error);
+    if (error) refuse("cannot be read: " + error.message());
+    if (!empty)
+      refuse("exists and was not written by fuzzysmc (it has no " + std::string(output_marker) +
+             " file); choose a new folder, or empty this one");
+    return;
+  }
+  if (!manifest->lists_files)
+    refuse("was written by an older fuzzysmc whose " + std::string(output_marker) +
+           " does not list its files, so they cannot be told from yours; remove the folder yourself or choose another");
+  if (const std::vector<std::string> unlisted = detail::unlisted_entries(target); !unlisted.empty())
+    refuse("holds " + detail::some_names(unlisted) + ", which fuzzysmc did not write (its " + std::string(output_marker) +
+           " does not list " + (unlisted.size() == 1 ? "it" : "them") + "); move " +
+           (unlisted.size() == 1 ? "it" : "them") + " away or choose another folder");
+}
+
+//! `<target>.fuzzysmc-<what>-<PID>`, with `-2`, `-3`, ... when that name is taken: a visible name
+//! beside the target that no clean-up of fuzzysmc's ever removes.
+fs::path kept_name(const fs::path& target, std::string_view what) {
+  const std::string base = target.filename().string() + ".fuzzysmc-" + std::string(what) + "-" + std::to_string(::getpid());
+  fs::path name = folder_of(target) / base;
+  std::error_code ignored;
+  for (int n = 2; fs::exists(fs::symlink_status(name, ignored)); ++n) name = folder_of(target) / (base + "-" + std::to_string(n));
+  return name;
 }
 
 std::string staging_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-staging-"; }
 std::string old_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-old-"; }
 std::string temporary_prefix(const fs::path& file) { return "." + file.filename().string() + ".fuzzysmc-tmp-"; }
 
-//! The old set a killed fallback publish left (target renamed away, staging not yet in place)
-//! goes back to the target; otherwise it is removed. Called under the lock.
-void restore_or_remove_old(const fs::path& target) {
+//! What a killed run left beside the target, cleared under the lock: the old set a killed
+//! two-rename publish had moved aside goes back to the target when the target is missing;
+//! otherwise what its marker lists is removed (a staging folder, or an old set after the
+//! exchange). Whatever it does not list (a file a user put at the target while that run wrote)
+//! is moved to a visible name, and the run says where.
+void clear_left_behind(const fs::path& target) {
   std::error_code error;
+  std::vector<fs::path> left;
   for (const auto& entry : fs::directory_iterator(folder_of(target), error)) {
-    const std::string entry_name = entry.path().filename().string();
-    if (pid_in_name(entry_name, old_prefix(target)) != 0) {
-      std::error_code ignored;
-      if (!fs::exists(fs::symlink_status(target, ignored)))
-        fs::rename(entry.path(), target, ignored);
-      else
-        fs::remove_all(entry.path(), ignored);
-    }
+    const std::string name = entry.path().filename().string();
+    if (pid_in_name(name, staging_prefix(target)) != 0 || pid_in_name(name, old_prefix(target)) != 0)
+      left.push_back(entry.path());
+  }
+  for (const fs::path& folder : left) {
+    std::error_code ignored;
+    const bool old_set = pid_in_name(folder.filename().string(), old_prefix(target)) != 0;
+    if (old_set && !fs::exists(fs::symlink_status(target, ignored)) && ::rename(folder.c_str(), target.c_str()) == 0) continue;
+    if (detail::remove_listed(folder)) continue;
+    const fs::path kept = kept_name(target, "kept");
+    if (::rename(folder.c_str(), kept.c_str()) == 0)
+      std::cerr << "fuzzysmc: note: " << quoted_path(kept) << " holds files that a killed run into " << quoted_path(target)
+                << " found there and fuzzysmc did not write; they were kept\n";
   }
 }
 
@@ -218,19 +250,21 @@ void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
 
   // Every run into this target holds the lock while its staging folder exists, so under the lock
   // each one there is what a killed run left, whatever its PID (which may have been reused).
-  restore_or_remove_old(target_);
-  for (const auto& entry : fs::directory_iterator(parent, error))
-    if (pid_in_name(entry.path().filename().string(), staging_prefix(target_)) != 0) fs::remove_all(entry.path(), error);
+  clear_left_behind(target_);
   staging_ = parent / (staging_prefix(target_) + std::to_string(::getpid()));
   fs::create_directory(staging_, error);
   if (error) throw std::runtime_error(staging_.string() + ": cannot create the folder: " + error.message());
+  // The marker comes first and lists each file before it is written, so that whatever a kill
+  // leaves in the staging folder is listed for the next run's clean-up.
+  detail::write_whole_file(staging_ / output_marker, detail::manifest_header(), target_ / output_marker,
+                           detail::FileSync::scratch);
 }
 
 OutputFolder::~OutputFolder() { release(); }
 
 void OutputFolder::release() noexcept {
   std::error_code ignored;
-  if (!staging_.empty()) fs::remove_all(staging_, ignored);
+  if (!staging_.empty()) detail::remove_listed(staging_);
   if (lock_fd_ >= 0) {
     ::unlink(lock_file_.c_str());
     ::close(lock_fd_);
@@ -241,7 +275,11 @@ void OutputFolder::release() noexcept {
   lock_fd_ = -1;
 }
 
-void OutputFolder::write(const fs::path& relative, std::string_view content) const {
+void OutputFolder::write(const fs::path& relative, std::string_view content) {
+  const std::string name = relative.lexically_normal().generic_string();
+  if (!detail::is_clean_relative(name) || name == output_marker)
+    throw std::logic_error("OutputFolder::write: '" + relative.string() + "' is not a file inside the folder");
+  if (written_.insert(name).second) detail::append_to_manifest(staging_, name, target_ / relative);
   const fs::path file = staging_ / relative;
   std::error_code error;
   fs::create_directories(file.parent_path(), error);
@@ -249,30 +287,67 @@ void OutputFolder::write(const fs::path& relative, std::string_view content) con
 }
 
 void OutputFolder::publish() {
-  write(fs::path(output_marker),
-        "This folder was written by fuzzysmc. A later run with the same output folder replaces it whole.\n");
-  std::error_code error;
-  if (!fs::exists(fs::symlink_status(target_, error))) {
-    if (::rename(staging_.c_str(), target_.c_str()) != 0)
-      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + std::strerror(errno));
-  } else if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
-    if (errno != EINVAL && errno != ENOSYS)
-      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + std::strerror(errno));
-    // A file system without the exchange: two renames. A kill between them leaves the old set
-    // under `.NAME.fuzzysmc-old-PID`, which the next run puts back (restore_or_remove_old).
-    const fs::path old = folder_of(target_) / (old_prefix(target_) + std::to_string(::getpid()));
-    if (::rename(target_.c_str(), old.c_str()) != 0 || ::rename(staging_.c_str(), target_.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      std::error_code ignored;
-      if (!fs::exists(fs::symlink_status(target_, ignored))) fs::rename(old, target_, ignored);
-      throw std::runtime_error(target_.string() + ": cannot move the output into place: " + why);
-    }
-    staging_ = old;
+  // The marker's lines were appended unsynced; the files themselves were fsynced when written.
+  if (const int fd = ::open((staging_ / output_marker).c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
   }
-  // After the exchange the staging name holds the old set.
+  const auto cannot = [&](int error) {
+    return std::runtime_error(target_.string() + ": cannot move the output into place: " + std::strerror(error));
+  };
+  std::error_code ignored;
+  if (!fs::exists(fs::symlink_status(target_, ignored))) {
+    // RENAME_NOREPLACE: a folder made at the target since the start is not replaced, even empty;
+    // it is exchanged below and judged like any old set.
+    int moved = ::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_NOREPLACE);
+    if (moved != 0 && (errno == EINVAL || errno == ENOSYS) && !fs::exists(fs::symlink_status(target_, ignored)))
+      moved = ::rename(staging_.c_str(), target_.c_str());  // a file system without the flag
+    if (moved == 0) {
+      published_ = true;
+      staging_.clear();
+      return;
+    }
+    if (errno != EEXIST && errno != ENOTEMPTY) throw cannot(errno);
+  }
+  bool exchanged = true;
+  fs::path old = staging_;  // after the exchange the staging name holds what was at the target
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (errno != EINVAL && errno != ENOSYS) throw cannot(errno);
+    // A file system without the exchange: two renames. A kill between them leaves the old set
+    // under `.NAME.fuzzysmc-old-PID`, which the next run puts back (clear_left_behind).
+    exchanged = false;
+    old = folder_of(target_) / (old_prefix(target_) + std::to_string(::getpid()));
+    if (::rename(target_.c_str(), old.c_str()) != 0 || ::rename(staging_.c_str(), target_.c_str()) != 0) {
+      const int error = errno;
+      if (!fs::exists(fs::symlink_status(target_, ignored))) fs::rename(old, target_, ignored);
+      throw cannot(error);
+    }
+  }
   published_ = true;
-  fs::remove_all(staging_, error);
   staging_.clear();
+  retire(old, exchanged);
+}
+
+void OutputFolder::retire(const fs::path& old, bool exchanged) {
+  // Nothing reaches `old` through the target's name any more, so what it holds now is all it
+  // will hold: a run that finds there what no marker lists gives the target back untouched.
+  if (const std::vector<std::string> unlisted = detail::unlisted_entries(old); !unlisted.empty()) {
+    const fs::path kept = kept_name(target_, "unpublished");
+    const bool restored = exchanged ? ::renameat2(AT_FDCWD, old.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0 &&
+                                          ::rename(old.c_str(), kept.c_str()) == 0
+                                    : ::rename(target_.c_str(), kept.c_str()) == 0 && ::rename(old.c_str(), target_.c_str()) == 0;
+    const std::string found = quoted_path(target_) + ": " + detail::some_names(unlisted) +
+                              " appeared there while this run wrote it, and a run removes only what fuzzysmc wrote: ";
+    if (restored)
+      throw std::runtime_error(found + quoted_path(target_) + " is as it was; the new result is in " + quoted_path(kept));
+    throw std::runtime_error(found + "the new result is in " + quoted_path(target_) + ", what was there in " + quoted_path(old));
+  }
+  if (!detail::remove_listed(old)) {  // something arrived through a descriptor held open inside it
+    const fs::path kept = kept_name(target_, "kept");
+    if (::rename(old.c_str(), kept.c_str()) == 0)
+      std::cerr << "fuzzysmc: note: " << quoted_path(kept) << " holds files that arrived in the old "
+                << quoted_path(target_) << " while it was replaced; they were kept\n";
+  }
 }
 
 void check_output_file(const fs::path& file, std::span<const fs::path> inputs, std::string_view option) {
@@ -288,6 +363,18 @@ void check_output_file(const fs::path& file, std::span<const fs::path> inputs, s
   for (const fs::path& input : inputs)
     if (!input.empty() && fs::exists(status) && fs::equivalent(file, input, error))
       throw InputError(name + ": is an input of this run; choose another file");
+}
+
+void check_output_files(std::span<const NamedOutput> outputs, std::span<const fs::path> inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    check_output_file(outputs[i].file, inputs, outputs[i].option);
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code error;
+      if (resolved(outputs[i].file) == resolved(outputs[j].file) || fs::equivalent(outputs[i].file, outputs[j].file, error))
+        throw InputError(std::string(outputs[i].option) + " " + quoted_path(outputs[i].file) + ": is also the " +
+                         std::string(outputs[j].option) + " file; give each its own name");
+    }
+  }
 }
 
 void replace_files(const std::vector<std::pair<fs::path, std::string>>& files) {

@@ -226,5 +226,93 @@ INSTANTIATE_TEST_SUITE_P(
                       KillPlan{"benchmark", {"benchmark", "--quick", "--quiet", "--tuning-evals", "2"}, 1, 7.0, 13, false}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
+//! The paper's case on its reduced truth over a 2 s motion, written to `folder/fast.yaml`.
+fs::path fast_scenario(const fs::path& folder) {
+  return test::variant_of_paper(folder, "fast.yaml",
+                                {{"  kind: mechanism", "  kind: reduced"}, {"  duration_s: 10", "  duration_s: 2"}});
+}
+
+//! Waits (30 s at most) until a staging folder of `target` exists: the run has passed its checks.
+bool wait_for_staging(const fs::path& target) {
+  const std::string prefix = "." + target.filename().string() + ".fuzzysmc-staging-";
+  for (int i = 0; i < 30'000; ++i) {
+    for (const auto& entry : fs::directory_iterator(target.parent_path()))
+      if (entry.path().filename().string().starts_with(prefix)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+//! The entries beside `target` whose names start with `<target name>.fuzzysmc-<what>-`.
+std::vector<fs::path> kept_beside(const fs::path& target, const std::string& what) {
+  std::vector<fs::path> kept;
+  for (const auto& entry : fs::directory_iterator(target.parent_path()))
+    if (entry.path().filename().string().starts_with(target.filename().string() + ".fuzzysmc-" + what + "-"))
+      kept.push_back(entry.path());
+  return kept;
+}
+
+// Issue 20: `mkdir R; fuzzysmc simulate ... --out R & sleep 0.6; echo precious > R/notes.txt; wait`
+// deleted notes.txt (exit 0). The run is held for a second at each rename (strace), so that the
+// folder surely appears while it runs; without strace the test races the run's own work.
+TEST(OutputDuringARun, AFolderMadeAtTheTargetWhileARunWritesIsGivenBackWithItsFile) {
+  const test::ScratchFolder scratch("appears-during-run");
+  const fs::path scenario = fast_scenario(scratch), target = scratch / "R";
+  std::vector<std::string> command = {FSMC_EXECUTABLE, "simulate", "--quiet", "--controller", "fuzzy",
+                                      "--scenario", scenario.string(), "--out", target.string()};
+  if (strace_works())
+    command.insert(command.begin(), {"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
+                                     "inject=renameat2:delay_enter=1000000"});
+  const pid_t run = start(command, scratch);
+  ASSERT_TRUE(wait_for_staging(target));
+  fs::create_directory(target);
+  std::ofstream(target / "notes.txt") << "precious\n";
+  const int status = wait_for(run);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "a publish given back is not a success";
+  EXPECT_EQ(test::tree_of(target), (std::map<std::string, std::string>{{"notes.txt", "precious\n"}}));
+  const std::vector<fs::path> kept = kept_beside(target, "unpublished");
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_TRUE(fs::exists(kept[0] / "metrics.json")) << "the new result is kept whole beside";
+  EXPECT_TRUE(fs::exists(kept[0] / "trace.csv"));
+}
+
+// The same folder, and the run killed right after its exchange took the folder out of the target:
+// the next run clears only what a marker lists, so the user's file survives at a visible name.
+TEST(OutputDuringARun, AUsersFileTakenOutByAKilledExchangeIsKeptByTheNextRun) {
+  if (!strace_works()) GTEST_SKIP() << "strace is missing or ptrace is not allowed";
+  const test::ScratchFolder scratch("appears-then-killed");
+  const fs::path scenario = fast_scenario(scratch), target = scratch / "R";
+  auto command = [&](std::vector<std::string> prefix) {
+    for (const std::string& word : {std::string(FSMC_EXECUTABLE), std::string("simulate"), std::string("--quiet"),
+                                    std::string("--controller"), std::string("fuzzy"), std::string("--scenario"),
+                                    scenario.string(), std::string("--out"), target.string()})
+      prefix.push_back(word);
+    return prefix;
+  };
+  // The first rename (RENAME_NOREPLACE) finds the folder; the second, the exchange, is held at its exit.
+  const pid_t held = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
+                                    "inject=renameat2:delay_exit=20000000:when=2"}),
+                           scratch);
+  ASSERT_TRUE(wait_for_staging(target));
+  fs::create_directory(target);
+  std::ofstream(target / "notes.txt") << "precious\n";
+  const ino_t users = inode_of(target);
+  int status = 0;
+  while (inode_of(target) == users && ::waitpid(held, &status, WNOHANG) == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const std::string lock = test::slurp(scratch / ".R.fuzzysmc-lock");
+  ASSERT_FALSE(lock.empty());
+  ::kill(static_cast<pid_t>(std::stol(lock)), SIGKILL);
+  ::kill(held, SIGKILL);
+  wait_for(held);
+
+  ASSERT_EQ(wait_for(start(command({}), scratch)), 0) << "the next run";
+  EXPECT_TRUE(fs::exists(target / "metrics.json"));
+  const std::vector<fs::path> kept = kept_beside(target, "kept");
+  ASSERT_EQ(kept.size(), 1u) << "the user's folder, moved out of the staging name";
+  EXPECT_EQ(test::tree_of(kept[0]), (std::map<std::string, std::string>{{"notes.txt", "precious\n"}}));
+}
+
 }  // namespace
 }  // namespace fsmc

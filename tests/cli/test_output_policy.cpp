@@ -104,14 +104,56 @@ TEST(OutputPolicy, ARunReplacesAFolderFuzzysmcWroteWholeAndLeavesNothingBeside) 
   const test::ScratchFolder scratch("policy-replace");
   const fs::path out = scratch / "result";
   ASSERT_EQ(test::run_fuzzysmc("simulate --quiet --controller classic --out " + out.string()).exit_code, 0);
-  std::ofstream(out / "stale-extra.txt") << "left by hand\n";
   const auto r = test::run_fuzzysmc("simulate --quiet --controller fuzzy --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_FALSE(fs::exists(out / "stale-extra.txt")) << "the folder is replaced whole";
   EXPECT_THAT(test::slurp(out / "metrics.json"), HasSubstr("\"controller\": \"fuzzy\""));
   std::vector<std::string> beside;
   for (const auto& entry : fs::directory_iterator(scratch)) beside.push_back(entry.path().filename().string());
   EXPECT_EQ(beside, std::vector<std::string>{"result"}) << "no staging folder, no lock file";
+}
+
+// Issue 20: a run removes only what its marker lists; a file a user added to a result is theirs.
+TEST(OutputPolicy, AFolderFuzzysmcWroteThatAUserAddedToIsRefusedAndKept) {
+  const test::ScratchFolder scratch("policy-added");
+  const fs::path out = scratch / "result";
+  ASSERT_EQ(test::run_fuzzysmc("simulate --quiet --controller classic --out " + out.string()).exit_code, 0);
+  std::ofstream(out / "notes.txt") << "mine\n";
+  const auto before = tree_of(scratch);
+  const auto r = test::run_fuzzysmc("simulate --quiet --controller fuzzy --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("holds notes.txt, which fuzzysmc did not write"));
+  EXPECT_EQ(tree_of(scratch), before);
+}
+
+// Issue 20: `identify --data run1.csv --validate run2.csv --out run2.csv` replaced the measured
+// validation record with the plant YAML (exit 0), and `--plot run2.csv` turned it into a PNG.
+TEST(OutputPolicy, IdentifyNeverWritesOverAnyOfItsInputsNorOneOutputOverAnother) {
+  const test::ScratchFolder scratch("policy-identify-inputs");
+  const std::string data = FSMC_SOURCE_DIR "/scenarios/servo-step.csv";
+  fs::copy_file(data, scratch / "run2.csv");
+  fs::copy_file(FSMC_SOURCE_DIR "/scenarios/paper.yaml", scratch / "motor.yaml");
+  fs::create_symlink(scratch / "run2.csv", scratch / "link.csv");
+  fs::create_hard_link(scratch / "run2.csv", scratch / "hard.csv");
+  std::ofstream(scratch / "plant.yaml") << "old\n";
+  const std::string run2 = (scratch / "run2.csv").string(), plant = (scratch / "plant.yaml").string();
+  const auto before = tree_of(scratch);
+  for (const auto& [arguments, why] : std::vector<std::pair<std::string, std::string>>{
+           {"--data " + data + " --validate " + run2 + " --out " + run2, "--out '" + run2 + "': is an input of this run"},
+           {"--data " + data + " --validate " + run2 + " --plot " + run2, "--plot '" + run2 + "': is an input"},
+           {"--data " + data + " --validate " + run2 + " --out " + (scratch / "link.csv").string(), "is an input"},
+           {"--data " + data + " --validate " + run2 + " --out " + (scratch / "hard.csv").string(), "is an input"},
+           {"--data " + data + " --out " + plant + " --plot " + plant, "--plot '" + plant + "': is also the --out file"},
+           {"--data " + data + " --out " + plant + " --plot " + (scratch / "." / "plant.yaml").string(),
+            "is also the --out file"},
+           {"--motor " + (scratch / "motor.yaml").string() + " --out " + (scratch / "motor.yaml").string(), "is an input"},
+           {"--data " + data + " --guess " + plant + " --out " + plant, "is an input"}}) {
+    const auto r = test::run_fuzzysmc("identify " + arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.err;
+    EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(why)) << arguments;
+  }
+  EXPECT_EQ(tree_of(scratch), before) << "every input as it was, and nothing written";
 }
 
 TEST(OutputPolicy, IdentifyReplacesItsFilesButRefusesAFolderADeviceAndItsInput) {

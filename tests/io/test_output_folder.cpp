@@ -17,6 +17,7 @@
 
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/text_file.hpp"
+#include "result_manifest.hpp"
 #include "support/input_error.hpp"
 #include "support/scratch_folder.hpp"
 
@@ -128,15 +129,33 @@ std::pair<fs::path, std::vector<fs::path>> refusal_case(const std::string& name,
   if (name == "a_parent_of_the_current_folder") return {"..", {}};
   if (name == "the_root") return {"/", {}};
   if (name == "empty_text") return {"", {}};
+  if (name == "a_parent_of_the_home_folder") return {scratch / "home" / "..", {}};
+  if (name == "a_user_s_file_in_a_result") {
+    fs::create_directories(scratch / "result" / "sub");
+    std::ofstream(scratch / "result" / output_marker) << detail::manifest_header() << "x.txt\nsub/y.csv\n";
+    std::ofstream(scratch / "result" / "x.txt") << "x\n";
+    std::ofstream(scratch / "result" / "sub" / "y.csv") << "1\n";
+    std::ofstream(scratch / "result" / "sub" / "mine.txt") << "precious\n";
+    return {scratch / "result", {}};
+  }
+  if (name == "a_result_of_an_older_fuzzysmc") {
+    fs::create_directories(scratch / "result");
+    std::ofstream(scratch / "result" / output_marker) << "This folder was written by fuzzysmc.\n";
+    std::ofstream(scratch / "result" / "x.txt") << "x\n";
+    return {scratch / "result", {}};
+  }
   return {scratch / "home", {}};
 }
+
+//! The home folder of a refusal case: the cases about it get one inside the scratch folder.
+bool needs_home(const std::string& name) { return name.find("home") != std::string::npos; }
 
 TEST_P(OutputFolderRefuses, WithAnInputErrorAndTouchesNothing) {
   const test::ScratchFolder scratch(std::string("output-refuse-") + GetParam().name);
   const auto [target, inputs] = refusal_case(GetParam().name, scratch);
   fs::create_directories(scratch / "home" / "me");
   const std::optional<std::string> home = std::getenv("HOME") ? std::optional<std::string>(std::getenv("HOME")) : std::nullopt;
-  ::setenv("HOME", (scratch / "home").c_str(), 1);
+  ::setenv("HOME", needs_home(GetParam().name) ? (scratch / "home").c_str() : "/nonexistent-home-of-the-test", 1);
   const auto before = tree_of(scratch);
   const std::string message = input_error_of([&] { OutputFolder out(target, inputs); });
   if (home) ::setenv("HOME", home->c_str(), 1);
@@ -152,7 +171,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Refusal{"a_symbolic_link", "symbolic link"}, Refusal{"the_current_folder", "is the current folder"},
                       Refusal{"a_parent_of_the_current_folder", "contains the current folder"},
                       Refusal{"the_root", "root folder"}, Refusal{"empty_text", "expected a folder name"},
-                      Refusal{"the_home_folder", "home folder"}),
+                      Refusal{"the_home_folder", "is the home folder"},
+                      Refusal{"a_parent_of_the_home_folder", "holds the home folder"},
+                      Refusal{"a_user_s_file_in_a_result", "holds sub/mine.txt, which fuzzysmc did not write"},
+                      Refusal{"a_result_of_an_older_fuzzysmc", "does not list its files"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(OutputFolder, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstHoldsTheLock) {
@@ -169,20 +191,140 @@ TEST(OutputFolder, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstHoldsTheLock
   EXPECT_EQ(read_text_file((target / "x.txt").string()), "third\n");
 }
 
-TEST(OutputFolder, RemovesEveryStagingFolderOfItsTargetThatKilledRunsLeft) {
+TEST(OutputFolder, ClearsWhatKilledRunsLeftInTheirStagingFoldersAndNothingElse) {
   const test::ScratchFolder scratch("output-stale");
   // Under the lock every staging folder of the target is stale: a dead PID, or one reused since.
   const fs::path dead = scratch / (".result.fuzzysmc-staging-" + std::to_string(dead_pid()));
   const fs::path reused = scratch / ".result.fuzzysmc-staging-1";
   const fs::path other = scratch / (".other.fuzzysmc-staging-" + std::to_string(dead_pid()));
-  for (const fs::path& p : {dead, reused, other}) {
-    fs::create_directories(p);
+  const fs::path holding = scratch / (".result.fuzzysmc-staging-" + std::to_string(dead_pid()));
+  for (const fs::path& p : {dead, reused, other, holding}) {
+    fs::create_directories(p / "sub");
+    std::ofstream(p / output_marker) << detail::manifest_header() << "half.csv\nsub/part.csv\n";
     std::ofstream(p / "half.csv") << "1,";
+    std::ofstream(p / "sub" / "part.csv") << "1,";
   }
+  // A killed run's exchange had taken out a folder a user made at the target: their file stays.
+  std::ofstream(holding / "sub" / "notes.txt") << "precious\n";
   publish_set(scratch / "result", {{"x.txt", "x\n"}});
   EXPECT_FALSE(fs::exists(dead));
   EXPECT_FALSE(fs::exists(reused));
   EXPECT_TRUE(fs::exists(other)) << "another target's staging is not this run's business";
+  EXPECT_FALSE(fs::exists(holding));
+  const fs::path kept = scratch / ("result.fuzzysmc-kept-" + std::to_string(::getpid()));
+  EXPECT_EQ(tree_of(kept), (std::map<std::string, std::string>{{"sub", "<folder>"}, {"sub/notes.txt", "precious\n"}}))
+      << "only the listed files went; the user's file is kept at a visible name";
+}
+
+// Issue 20: a folder made at the target while a run wrote, or files a user put into an empty
+// target meanwhile, were swapped out and deleted at publish (exit 0).
+TEST(OutputFolder, AFolderThatAppearsAtTheTargetDuringTheRunIsGivenBackAndTheResultKeptBeside) {
+  const test::ScratchFolder scratch("output-appears");
+  const fs::path target = scratch / "result";
+  OutputFolder out(target, {});
+  out.write("x.txt", "new\n");
+  fs::create_directories(target);  // after the check, before the publish
+  std::ofstream(target / "notes.txt") << "precious\n";
+  const auto before = tree_of(target);
+  std::string message;
+  try {
+    out.publish();
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  const fs::path kept = scratch / ("result.fuzzysmc-unpublished-" + std::to_string(::getpid()));
+  EXPECT_THAT(message, HasSubstr("notes.txt appeared there while this run wrote it"));
+  EXPECT_THAT(message, HasSubstr("the new result is in '" + kept.string() + "'"));
+  EXPECT_EQ(tree_of(target), before) << "the user's folder is as it was";
+  EXPECT_EQ(read_text_file((kept / "x.txt").string()), "new\n");
+  publish_set(scratch / "other", {{"y.txt", "y\n"}});
+  EXPECT_THAT(input_error_of([&] { OutputFolder again(target, {}); }), HasSubstr("was not written by fuzzysmc"));
+  EXPECT_TRUE(fs::exists(kept / "x.txt")) << "a later run's clean-up leaves the kept result alone";
+}
+
+TEST(OutputFolder, AFileAddedToTheOldResultDuringTheRunKeepsTheOldResultWhole) {
+  const test::ScratchFolder scratch("output-filled");
+  const fs::path target = scratch / "result";
+  publish_set(target, {{"x.txt", "old\n"}});
+  OutputFolder out(target, {});
+  out.write("x.txt", "new\n");
+  std::ofstream(target / "notes.txt") << "precious\n";
+  const auto before = tree_of(target);
+  EXPECT_THROW(out.publish(), std::runtime_error);
+  EXPECT_EQ(tree_of(target), before);
+  EXPECT_EQ(read_text_file((scratch / ("result.fuzzysmc-unpublished-" + std::to_string(::getpid())) / "x.txt").string()),
+            "new\n");
+}
+
+TEST(OutputFolder, AFileThatAppearsAtTheTargetNameIsGivenBack) {
+  const test::ScratchFolder scratch("output-file-appears");
+  const fs::path target = scratch / "result";
+  OutputFolder out(target, {});
+  out.write("x.txt", "new\n");
+  std::ofstream(target) << "precious\n";
+  EXPECT_THROW(out.publish(), std::runtime_error);
+  EXPECT_EQ(read_text_file(target.string()), "precious\n");
+}
+
+TEST(OutputFolder, AnEmptyFolderThatAppearsAtTheTargetIsReplaced) {
+  const test::ScratchFolder scratch("output-empty-appears");
+  const fs::path target = scratch / "result";
+  {
+    OutputFolder out(target, {});
+    out.write("x.txt", "new\n");
+    fs::create_directories(target);
+    out.publish();
+  }
+  EXPECT_EQ(read_text_file((target / "x.txt").string()), "new\n");
+  EXPECT_EQ(tree_of(scratch).size(), 3u) << "result/, its marker and x.txt: nothing kept beside";
+}
+
+TEST(OutputFolder, TheMarkerListsEveryFileWrittenOnce) {
+  const test::ScratchFolder scratch("output-marker");
+  const fs::path target = scratch / "result";
+  {
+    OutputFolder out(target, {});
+    out.write("b.txt", "1\n");
+    out.write("sub/./a.csv", "2\n");
+    out.write("b.txt", "3\n");
+    out.publish();
+  }
+  const std::optional<detail::Manifest> manifest = detail::read_manifest(target);
+  ASSERT_TRUE(manifest.has_value());
+  EXPECT_TRUE(manifest->lists_files);
+  EXPECT_EQ(manifest->files, (std::vector<std::string>{"b.txt", "sub/a.csv"}));
+  EXPECT_TRUE(detail::unlisted_entries(target).empty());
+  OutputFolder out(scratch / "other", {});
+  EXPECT_THROW(out.write("../escape.txt", "x"), std::logic_error);
+  EXPECT_THROW(out.write(fs::path(output_marker), "x"), std::logic_error);
+}
+
+TEST(RemoveListed, RemovesTheListedFilesOnlyAndNeverThroughALink) {
+  const test::ScratchFolder scratch("remove-listed");
+  const fs::path folder = scratch / "result", elsewhere = scratch / "elsewhere";
+  fs::create_directories(folder / "deep" / "er");
+  fs::create_directories(elsewhere);
+  std::ofstream(folder / output_marker) << detail::manifest_header() << "a.txt\ndeep/er/b.txt\nsub/c.txt\nlink.txt\n"
+                                        << "../outside.txt\n/etc/passwd\n";
+  std::ofstream(folder / "a.txt") << "a";
+  std::ofstream(folder / "deep" / "er" / "b.txt") << "b";
+  std::ofstream(elsewhere / "c.txt") << "not ours";
+  std::ofstream(scratch / "outside.txt") << "not ours";
+  fs::create_directory_symlink(elsewhere, folder / "sub");           // a link where a listed folder was
+  fs::create_symlink(elsewhere / "c.txt", folder / "link.txt");     // a link at a listed file's name
+  EXPECT_FALSE(detail::remove_listed(folder)) << "the links are not listed files: the folder stays";
+  EXPECT_FALSE(fs::exists(folder / "a.txt"));
+  EXPECT_FALSE(fs::exists(folder / "deep")) << "a listed file's folders go once empty";
+  EXPECT_TRUE(fs::is_symlink(folder / "sub"));
+  EXPECT_TRUE(fs::is_symlink(folder / "link.txt"));
+  EXPECT_FALSE(fs::exists(folder / output_marker));
+  EXPECT_EQ(read_text_file((elsewhere / "c.txt").string()), "not ours");
+  EXPECT_EQ(read_text_file((scratch / "outside.txt").string()), "not ours");
+  EXPECT_EQ(detail::unlisted_entries(folder), (std::vector<std::string>{"link.txt", "sub"}));
+  fs::remove(folder / "sub");
+  fs::remove(folder / "link.txt");
+  EXPECT_TRUE(detail::remove_listed(folder));
+  EXPECT_FALSE(fs::exists(folder));
 }
 
 TEST(RemoveStaleEntries, RemovesThoseOfEndedProcessesZombiesIncludedAndKeepsTheLiving) {

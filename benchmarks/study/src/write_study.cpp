@@ -14,9 +14,6 @@
 namespace fsmc::study {
 
 std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out, bool draw_figures) {
-  namespace fs = std::filesystem;
-  if (draw_figures) fs::create_directories(out.staging() / "figures");
-  fs::create_directories(out.staging() / "traces");
   std::vector<std::string> files;
   // The figures and traces show the paper case of every controller that completed it.
   std::vector<ControllerRun> nominal;
