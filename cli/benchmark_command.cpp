@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "flag_checks.hpp"
 #include "run_limits.hpp"
+#include "fsmc/core/errors.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plot.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
@@ -33,24 +34,43 @@ struct BenchmarkArguments {
 
 //! <dir>/<controller>.yaml of every controller of the study that has one, the scenario's gains
 //! updated from it, read here, before the study, at once. Each must hold its controller's gains
-//! (the study would label the scenario's gains "file" otherwise).
+//! (the study would label the scenario's gains "file" otherwise); a folder that holds none is
+//! refused, since the study would otherwise quietly tune everything as if it had not been given.
 std::map<std::string, study::GivenGains> gains_files_in(const std::filesystem::path& dir, const Scenario& scenario) {
   std::map<std::string, study::GivenGains> given;
+  std::string expected;
   for (const auto& [kind, name] : study::study_controllers()) {
     const std::filesystem::path file = dir / (name + ".yaml");
+    expected += (expected.empty() ? "" : ", ") + name + ".yaml";
     if (!std::filesystem::exists(file)) continue;
     study::GivenGains read{.gains = scenario.gains, .source = "file " + file.string()};
     io::load_gains(file.string(), read.gains, kind);
     given.emplace(name, std::move(read));
   }
+  if (given.empty())
+    throw InputError("--gains-dir '" + dir.string() + "': holds none of " + expected +
+                     " (the gains of a controller to read instead of tuning it)");
   return given;
+}
+
+//! "read classic, fuzzy from DIR; tuning boundary, ...": what a partial gains folder means.
+std::string gains_notice(const std::map<std::string, study::GivenGains>& given, const std::string& dir) {
+  std::string read, tuned;
+  for (const auto& [kind, name] : study::study_controllers()) {
+    std::string& list = given.contains(name) ? read : tuned;
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return "benchmark: gains read from " + dir + " for " + read + (tuned.empty() ? "" : "; tuning " + tuned);
 }
 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
   check_run_size(scenario, args.scenario, 1);  // per run; the nominal runs' traces are written
   study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
-  if (!args.gains_dir.empty()) options.given_gains = gains_files_in(args.gains_dir, scenario);
+  if (!args.gains_dir.empty()) {
+    options.given_gains = gains_files_in(args.gains_dir, scenario);
+    if (!args.quiet) std::fprintf(stderr, "%s\n", gains_notice(*options.given_gains, args.gains_dir).c_str());
+  }
   if (!args.no_figures) io::require_gnuplot("the study's figures", "add --no-figures");
   // Checked and locked before the study, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains_dir};
@@ -79,7 +99,7 @@ void add_benchmark_command(CLI::App& app) {
       "benchmark", "The classic-vs-fuzzy SMC study: identify, tune every controller alike, test robustness, report");
   command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
   command->add_option("--out", args->out, "Output folder (replaced whole when the study succeeds; only a folder fuzzysmc wrote, or an empty one)")->capture_default_str();
-  command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning")
+  command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning that controller (the others are tuned)")
       ->check(CLI::ExistingDirectory);
   command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");
   command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str()->check(seed_value());

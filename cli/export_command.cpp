@@ -158,7 +158,12 @@ void add_export_command(CLI::App& app) {
                 "Which controller of the gains file (" + controller_kind_names(" | ") + "); default: its only one");
   c->add_option("--precision", a->precision, "C arithmetic: double | float")->capture_default_str();
   c->add_option("--name", a->name, "Name of the engine (fll, fis) or prefix of the C files and symbols");
-  c->callback([a] { run_export(*a); });
+  c->callback([a, c] {
+    // An empty --name would quietly become the default; the user meant some name.
+    if (c->count("--name") > 0 && a->name.empty())
+      throw InputError("--name: expected a name, got '' (leave out --name for the default)");
+    run_export(*a);
+  });
 }
 
 }  // namespace fsmc::cli

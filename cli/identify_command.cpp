@@ -239,9 +239,9 @@ json result_json(const IdentificationResult& r) {
 // ---- the modes ----------------------------------------------------------------------------------
 
 //! A fit is a success only when it converged to numbers: a non-finite coefficient, fit or
-//! residual (an output of 1e300 overflows the squares), a NaN standard error or b0 = 0 is a
-//! failed fit (exit 3), and nothing is written. (An infinite standard error is the library's
-//! word for an undetermined coefficient, which the report warns about.)
+//! residual, an estimated coefficient whose standard error is not finite (the library's word for
+//! one the record does not determine), b0 = 0, or a plant still at the automatic start is a
+//! failed fit (exit 3), and nothing is written.
 void require_converged(const IdentificationResult& r, const std::string& source) {
   if (!r.converged())
     throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + " after " +
@@ -252,9 +252,17 @@ void require_converged(const IdentificationResult& r, const std::string& source)
   };
   for (const CoefficientEstimate& c : r.coefficients) {
     if (!std::isfinite(c.value)) fail(c.name + " is " + format_number(c.value));
-    if (std::isnan(c.standard_error)) fail("the standard error of " + c.name + " is not a number");
+    if (c.estimated && !std::isfinite(c.standard_error))
+      fail("the record does not determine " + c.name + " (its standard error is " + format_number(c.standard_error) +
+           "); a record that excites the plant more, or a simpler --structure, may");
   }
   if (r.plant.b0 == 0.0) fail("b0 = 0 (the input has no effect on the output)");
+  // A solver that stops where it started from its own estimate has found nothing; a user's
+  // --guess that is already the optimum is a result.
+  const bool automatic_start = !r.options.initial_plant && !r.options.initial_model;
+  if (automatic_start && r.plant.a0 == r.initial_plant.a0 && r.plant.a1 == r.initial_plant.a1 &&
+      r.plant.a2 == r.initial_plant.a2 && r.plant.b0 == r.initial_plant.b0)
+    fail("the fit never left its automatic start (" + r.start + ")");
   for (const auto& [name, value] : {std::pair{"fit_percent", r.fit_percent}, {"residual_rms_rad", r.residual_rms_rad},
                                     {"noise_std_rad", r.noise_std_rad}})
     if (!std::isfinite(value)) fail(std::string(name) + " is " + format_number(value) + " (check the units of y)");
@@ -437,6 +445,8 @@ void add_identify_command(CLI::App& app) {
   c->callback([a, c] {
     const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
     if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");
+    if (c->count("--noise-percent") > 0 && c->count("--noise-rad") > 0)
+      throw InputError("--noise-percent and --noise-rad exclude one another (give the noise one way)");
     if (!a->data.empty() && !a->motor.empty())
       throw InputError("--motor and --data exclude one another (to start a fit from a plant, use --guess)");
     if (!a->plant.empty() && !a->design) throw InputError("--plant is the nominal plant of --design (to start a fit, use --guess)");

@@ -178,6 +178,13 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
     }
     s.pareto.points = a.pareto_points;
     validate(s.pareto);
+    ObjectiveOptions heaviest = o;  // the sweep's last point, checked before any work
+    heaviest.chatter_weight = s.pareto.max_chatter_weight;
+    try {
+      validate(heaviest);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--pareto-weights: at its largest chatter weight, ") + e.what());
+    }
   }
 
   s.scenario = io::load_scenario(a.scenario);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
@@ -17,8 +18,41 @@ std::string number_text(double value) {
   return out.str();
 }
 
+//! Three digits: enough to show a magnitude, short enough for a one-line message.
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
 RecordIssue issue(RecordColumn column, std::size_t index, std::string what) {
   return {.column = column, .index = index, .what = std::move(what)};
+}
+
+//! A record whose magnitudes would make its fit's statistics meaningless. A third-order plant's
+//! coefficients scale as a_k ~ h^-k and b0 ~ |y| / (|u| h^3). With the mean step h within
+//! [1e-9, 1e6] s and the peaks of |u| and |y| within [1e-30, 1e30], every coefficient lies within
+//! 1e-78 .. 1e87, so that its square (the unit of a variance) is a normal double; outside, the
+//! squares overflow or underflow and a fit reports infinite errors or a residual of 0.
+std::optional<RecordIssue> magnitude_issue(const SampledRecord& data) {
+  constexpr double least_peak = 1e-30, largest_peak = 1e30, least_step_s = 1e-9, largest_step_s = 1e6;
+  const std::size_t n = data.t.size();
+  const double h = data.sample_time_s();
+  if (n >= 2 && !(h >= least_step_s && h <= largest_step_s))
+    return issue(RecordColumn::t, n - 1,
+                 "the mean sample step is " + short_number(h) + " s, outside [1e-09, 1e+06] s: is t in seconds?");
+  for (const auto& [column, values] : {std::pair{RecordColumn::u, &data.u}, std::pair{RecordColumn::y, &data.y}}) {
+    const auto peak = std::max_element(values->begin(), values->end(),
+                                       [](double a, double b) { return std::abs(a) < std::abs(b); });
+    if (peak == values->end() || *peak == 0.0) continue;  // (a zero output is the fit's to refuse)
+    const double magnitude = std::abs(*peak);
+    if (magnitude < least_peak || magnitude > largest_peak)
+      return issue(column, static_cast<std::size_t>(peak - values->begin()),
+                   "the largest magnitude is " + short_number(magnitude) +
+                       ", outside [1e-30, 1e+30]: a fit's statistics would overflow or underflow; give the column "
+                       "in other units");
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -104,7 +138,7 @@ std::optional<RecordIssue> find_issue(const SampledRecord& data, const RecordReq
   if (std::all_of(data.u.begin(), data.u.end(), [](double v) { return v == 0.0; }))
     return issue(RecordColumn::u, 0,
                  "the input is zero on every sample: from rest nothing is excited, so there is nothing to identify");
-  return std::nullopt;
+  return magnitude_issue(data);
 }
 
 void validate(const SampledRecord& data, const std::string& field, const RecordRequirements& requirements) {

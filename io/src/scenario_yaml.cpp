@@ -1,6 +1,5 @@
 #include "fsmc/io/scenario_yaml.hpp"
 
-#include <cmath>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
@@ -277,6 +276,21 @@ ThirdOrderPlant load_plant(const std::string& file) {
     YamlSection root = YamlSection::load_file(file);
     // Other top-level keys carry what produced the plant (fit, uncertainty) and are not needed here.
     plant = read_plant(root.section("plant"));
+    // A plant whose fit left a coefficient undetermined (a standard error that is not a finite
+    // number) is no model to control: identify refuses to write one, and a plant file edited or
+    // written elsewhere is held to the same rule.
+    if (std::optional<YamlSection> errors = root.optional_section("standard_errors")) {
+      for (const char* coefficient : {"a0", "a1", "a2", "b0"}) {
+        if (!errors->has(coefficient)) continue;
+        try {
+          (void)errors->number(coefficient, NumberRule::finite);
+        } catch (const InputError&) {
+          errors->fail(coefficient, "the fit did not determine this coefficient (its standard error is not a finite "
+                                    "number); identify the plant from a record that excites it");
+        }
+      }
+      errors->finish_ignoring_the_rest();
+    }
     root.finish_ignoring_the_rest();
   });
   return plant;

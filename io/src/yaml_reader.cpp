@@ -10,6 +10,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/printf_string.hpp"
 #include "fsmc/io/text_file.hpp"
 
 namespace fsmc::io {
@@ -42,25 +43,6 @@ public:
   YAML::Mark second;
 };
 
-YamlSection parse_root(const std::string& text, const std::string& source, auto make) {
-  YAML::Node root;
-  DocumentCounter counter;
-  try {
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
-    while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
-    }
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    throw InputError(location(source, error.mark) + ": malformed YAML: " + error.msg);
-  }
-  // A second document would be ignored by every reader: an error, as an unknown key is.
-  if (counter.documents > 1)
-    throw InputError(location(source, counter.second) + ": a second YAML document ('---'); a file holds one");
-  if (!root.IsMap()) throw InputError(source + ": expected a YAML mapping at the top level");
-  return make(root);
-}
-
 //! The byte offset of the first invalid UTF-8 sequence (overlong forms, surrogates and code
 //! points above U+10FFFF included), or npos when the text is valid.
 std::size_t invalid_utf8_at(std::string_view text) {
@@ -80,6 +62,58 @@ std::size_t invalid_utf8_at(std::string_view text) {
     i += length;
   }
   return std::string_view::npos;
+}
+
+//! The 1-based line of a byte offset.
+std::size_t line_of(std::string_view text, std::size_t offset) {
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+//! What the reader refuses in the text itself, before YAML sees it: bytes that are not UTF-8
+//! (anywhere, comments included: a file in another encoding would be misread elsewhere too),
+//! and anything but blank and comment lines after a document end marker `...` (yaml-cpp takes a
+//! directive there silently, as the start of a document no reader would see).
+void check_text(std::string_view text, const std::string& source) {
+  if (const auto at = invalid_utf8_at(text); at != std::string_view::npos)
+    throw InputError(source + ":" + std::to_string(line_of(text, at)) + ": expected UTF-8 text, got the byte 0x" +
+                     printf_string("%02X", static_cast<unsigned>(static_cast<unsigned char>(text[at]))) +
+                     " (save the file as UTF-8)");
+  std::size_t end_line = 0, line = 0;
+  for (std::size_t start = 0; start < text.size(); ++line) {
+    const std::size_t stop = std::min(text.find('\n', start), text.size());
+    std::string_view content = text.substr(start, stop - start);
+    start = stop + 1;
+    if (const auto hash = content.find('#'); hash != std::string_view::npos && end_line == 0 && content.substr(0, 3) == "...")
+      content = content.substr(0, hash);
+    while (!content.empty() && (content.back() == ' ' || content.back() == '\t' || content.back() == '\r')) content.remove_suffix(1);
+    if (end_line == 0) {
+      if (content == "...") end_line = line + 1;
+      continue;
+    }
+    if (!content.empty() && content.front() != '#')
+      throw InputError(source + ":" + std::to_string(line + 1) + ": text after the document's end ('...' at line " +
+                       std::to_string(end_line) + "); a file holds one document");
+  }
+}
+
+YamlSection parse_root(const std::string& text, const std::string& source, auto make) {
+  check_text(text, source);
+  YAML::Node root;
+  DocumentCounter counter;
+  try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
+    }
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw InputError(location(source, error.mark) + ": malformed YAML: " + error.msg);
+  }
+  // A second document would be ignored by every reader: an error, as an unknown key is.
+  if (counter.documents > 1)
+    throw InputError(location(source, counter.second) + ": a second YAML document ('---'); a file holds one");
+  if (!root.IsMap()) throw InputError(source + ": expected a YAML mapping at the top level");
+  return make(root);
 }
 
 const char* rule_text(NumberRule rule) {
@@ -224,8 +258,6 @@ int YamlSection::integer(const std::string& key) {
 std::string YamlSection::text(const std::string& key) {
   const YAML::Node value = require(key);
   if (!value.IsScalar()) fail_at(value, key, "expected text, got " + scalar_text(value));
-  if (const auto at = invalid_utf8_at(value.Scalar()); at != std::string_view::npos)
-    fail_at(value, key, "expected UTF-8 text, got an invalid byte sequence at byte " + std::to_string(at + 1));
   return value.Scalar();
 }
 

@@ -100,9 +100,18 @@ TEST(BenchmarkCommand, AGainsDirFileMustHoldItsControllerAndIsCheckedAtOnce) {
   EXPECT_FALSE(fs::exists(folder / "study"));
 }
 
-TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) {
+//! The scenario's own `controllers:` section: a gains file that holds every law's hand-picked gains.
+std::string scenario_gains() {
+  const std::string paper = test::paper_yaml();
+  return paper.substr(paper.find("\ncontrollers:") + 1);
+}
+
+const char* const study_names[] = {"classic", "boundary", "fuzzy", "fuzzy_paper", "super_twisting", "pid"};
+
+TEST(BenchmarkCommand, AFullGainsDirReplacesEveryTuning) {
   const test::ScratchFolder folder("benchmark-gains");
   fs::create_directories(folder / "gains");
+  for (const char* name : study_names) std::ofstream(folder / "gains" / (std::string(name) + ".yaml")) << scenario_gains();
   std::ofstream(folder / "gains" / "boundary.yaml") << "controllers:\n  boundary:\n    surface: {c0: 20000, c1: 250}\n"
                                                        "    k: 0.1\n    epsilon: 0.1\n    disturbance_bound: 2000\n"
                                                        "    phi: 4\n";
@@ -117,7 +126,7 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto results = nlohmann::json::parse(test::slurp(folder / "study" / "results.json"));
   EXPECT_THAT(results["controllers"]["boundary"]["gains_source"].get<std::string>(), ::testing::StartsWith("file "));
-  EXPECT_EQ(results["controllers"]["fuzzy"]["gains_source"], "hand-picked (scenario)");
+  EXPECT_THAT(results["controllers"]["fuzzy"]["gains_source"].get<std::string>(), ::testing::EndsWith("fuzzy.yaml"));
   std::string lost_name;
   for (const auto& [name, run] : results["controllers"]["fuzzy"]["cases"].items())
     if (run.contains("diverged") && lost_name.empty()) {
@@ -144,6 +153,41 @@ TEST(BenchmarkCommand, GainsDirReplacesTheTuningForTheControllersItHasAFileFor) 
   EXPECT_THAT(bad.err, ::testing::HasSubstr("pid.yaml:3"));
   EXPECT_EQ(test::line_count(bad.err), 1u) << bad.err;
   EXPECT_FALSE(fs::exists(folder / "bad"));
+}
+
+// Issue 20: `--gains-dir` with no <controller>.yaml in it ran the whole study on the scenario's
+// hand-picked gains (exit 0); a partial folder left the others hand-picked as if they were tuned.
+TEST(BenchmarkCommand, AGainsDirIsReadWhereItHasFilesTheRestTunedAndOneWithoutAnyIsRefused) {
+  const test::ScratchFolder folder("benchmark-gains-partial");
+  fs::create_directories(folder / "empty");
+  for (const std::string& dir : {(folder / "empty").string(), std::string("/dev")}) {
+    const auto r = test::run_fuzzysmc("benchmark --quick --quiet --gains-dir " + dir + " --out " + (folder / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << dir;
+    EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+    EXPECT_THAT(r.err, ::testing::HasSubstr("--gains-dir '" + dir + "': holds none of classic.yaml, boundary.yaml"));
+    EXPECT_FALSE(fs::exists(folder / "out"));
+  }
+  fs::create_directories(folder / "gains");
+  std::ofstream(folder / "gains" / "pid.yaml") << scenario_gains();
+  const auto r = test::run_fuzzysmc("benchmark --quick --tuning-evals 20 --no-figures --gains-dir " +
+                                    (folder / "gains").string() + " --out " + (folder / "study").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, ::testing::HasSubstr("benchmark: gains read from " + (folder / "gains").string() +
+                                          " for pid; tuning classic, boundary, fuzzy, fuzzy_paper, super_twisting\n"));
+  const auto results = nlohmann::json::parse(test::slurp(folder / "study" / "results.json"));
+  for (const char* name : study_names) {
+    const auto& controller = results["controllers"][name];
+    if (std::string(name) == "pid") {
+      EXPECT_THAT(controller["gains_source"].get<std::string>(), ::testing::EndsWith("pid.yaml"));
+      EXPECT_FALSE(controller.contains("tuning"));
+    } else {
+      EXPECT_EQ(controller["gains_source"], "tuned") << name;
+      EXPECT_TRUE(controller.contains("tuning")) << name;
+    }
+  }
+  EXPECT_TRUE(results.contains("yardstick")) << "the tuned ones share the one yardstick";
+  EXPECT_THAT(test::slurp(folder / "study" / "report.md"),
+              ::testing::HasSubstr("Read from `--gains-dir` and not tuned: `pid` (the table names each file)"));
 }
 
 TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {

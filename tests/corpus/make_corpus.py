@@ -75,12 +75,16 @@ for name, edits, expect in S:
         write('scenario', name + '.yaml', 'deep: ' + '[' * 2000 + ']' * 2000 + '\n', r'[0-9]*:? ?(malformed YAML|name: missing key)'); continue
     write('scenario', name + '.yaml', variant(edits), expect)
 write('scenario', 'invalid_utf8_name.yaml', variant([('name: paper', 'name: "pa\udcffper"')]).encode('utf-8', 'surrogateescape'),
-      r'[0-9]+: name: expected UTF-8 text, got an invalid byte sequence at byte 3', binary=True)
+      r'[0-9]+: expected UTF-8 text, got the byte 0xFF', binary=True)
 # Found by scripts/fuzz.sh (yaml, 60 s): a text starting with ',' made yaml-cpp's LoadAll build
 # documents without end (bad_alloc at 4 GB, 90 s).
 write('scenario', 'fuzz_leading_comma.yaml', ', #`simulation.initial_error`\n' + paper, r'[0-9]+: a second YAML document')
 write('scenario', 'overlong_utf8_name.yaml', variant([('name: paper', 'name: "\udcc0\udcafetc"')]).encode('utf-8', 'surrogateescape'),
-      r'[0-9]+: name: expected UTF-8 text', binary=True)
+      r'[0-9]+: expected UTF-8 text', binary=True)
+# Issue 20: a latin-1 byte in a comment, and a directive after the document's end, were accepted.
+write('scenario', 'latin1_comment.yaml', variant([('# Friction is on the motor side', '# Friction (caf\udce9) is on the motor side')]).encode('utf-8', 'surrogateescape'),
+      r'[0-9]+: expected UTF-8 text, got the byte 0xE9', binary=True)
+write('scenario', 'directive_after_end.yaml', paper + '...\n%YAML 1.2\n', r'[0-9]+: text after the document.s end \(.\.\.\.. at line [0-9]+\)')
 
 G = [  # gains files, given to simulate --controller fuzzy
  ('empty_controllers', 'controllers: {}\n', r'[0-9]+: controllers: holds no gains for the fuzzy controller'),
@@ -108,6 +112,8 @@ P = [  # plant files, given to simulate --plant
  ('repeated_coefficient', 'plant: {a0: 0, a1: 121076, a1: 5, a2: 476.7, b0: 3007}\n', r'[0-9]+: plant\.a1: the key appears twice'),
  ('plant_is_a_list', 'plant: [0, 121076, 476.7, 3007]\n', r'[0-9]+: plant: expected a mapping'),
  ('second_document', 'plant: {a0: 0, a1: 121076, a2: 476.7, b0: 3007}\n---\nplant: {}\n', r'[0-9]+: a second YAML document'),
+ # Issue 20: a plant whose fit left a coefficient undetermined was simulated and tuned.
+ ('undetermined_coefficient', 'plant: {a0: 0, a1: 121076, a2: 476.7, b0: 3007}\nstandard_errors: {a0: 0, a1: .inf, a2: 3, b0: 4}\n', r'[0-9]+: standard_errors\.a1: the fit did not determine this coefficient'),
 ]
 for name, text, expect in P: write('plant', name + '.yaml', text, expect)
 
@@ -148,6 +154,18 @@ C = [
  ('hex_number', csv_with({10: '0.009,0x1,0'}), rf'{line_of(9)}: column .u. \(field 2\): expected a number'),
 ]
 for name, text, expect in C: write('csv', name + '.csv', text, expect)
+# Issue 20: records scaled past what a fit's statistics carry gave "fit 100 %" or infinite errors.
+def scaled(column, factor):
+    out = [rows[0]]
+    for r in rows[1:]:
+        if not r: continue
+        v = [float(x) for x in r.split(',')]
+        v[column] *= factor
+        out.append(','.join(repr(x) for x in v))
+    return '\n'.join(out) + '\n'
+write('csv', 'y_times_1e-300.csv', scaled(2, 1e-300), r'[0-9]+: column .y. \(field 3\): the largest magnitude is [-+.e0-9]+, outside \[1e-30, 1e\+30\]')
+write('csv', 'u_times_1e-300.csv', scaled(1, 1e-300), r'[0-9]+: column .u. \(field 2\): the largest magnitude is 1e-300')
+write('csv', 't_times_1e300.csv', scaled(0, 1e300), r'[0-9]+: column .t. \(field 1\): the mean sample step is 1e\+297 s')
 constant = '\n'.join([rows[0]] + [','.join(r.split(',')[:2] + ['0.5']) for r in rows[1:] if r])
 write('csv', 'constant_output.csv', constant + '\n', r' column .y.: the output does not vary')
 # flc: rule bases (`simulate --flc`) fuzzysmc cannot run, from the golden export (tests/cli/golden).

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/core/validation.hpp"
 #include "messages.hpp"
 #include "worker_pool.hpp"
@@ -89,10 +90,23 @@ void validate(const ObjectiveOptions& o) {
   require(o.threads >= 0, "the thread count", ">= 0", o.threads);
   if (o.error_weight == 0.0 && o.chatter_weight == 0.0 && !o.max_error && !o.max_u_v)
     throw InputError("the error and chatter weights are both 0 and no hard goal is set: nothing to minimise");
+  // At the yardstick's own performance a stable case costs up to the weights' sum (both ratios 1,
+  // every sample saturated). A stable case ten times worse must still cost less than any
+  // divergent one, or the optimiser cannot tell them apart (and weights near 1e308 overflow the
+  // cost to infinity, which reads as a divergence). Only the weights' ratios shape the optimum.
+  const double heaviest = o.error_weight + o.chatter_weight + o.saturation_weight;
+  if (!(10.0 * heaviest <= o.divergence_cost))
+    throw InputError("the weights error=" + format_number(o.error_weight) + ", chatter=" + format_number(o.chatter_weight) +
+                     ", saturation=" + format_number(o.saturation_weight) + " sum to more than " +
+                     format_number(o.divergence_cost / 10.0) +
+                     ", a tenth of the divergence cost, so a stable run could cost as much as a divergent one; only "
+                     "their ratios matter: scale them down");
 }
 
 void parse_weights(std::string_view text_view, ObjectiveOptions& o, const std::string& what) {
   const std::string text(text_view);
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw InputError(what + " '" + text + "': expected NAME=NUMBER items (error, chatter, saturation), got nothing");
   std::istringstream items(text);
   for (std::string item; std::getline(items, item, ',');) {
     const auto equals = item.find('=');

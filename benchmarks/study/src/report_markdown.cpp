@@ -61,6 +61,12 @@ void gains_section(std::ostringstream& md, const StudyResult& r) {
        << "The cases the tuner saw (none of them judges a claim):\n\n";
     for (const auto& [name, description] : r.tuning_cases) md << "- `" << name << "`: " << description << "\n";
     md << "\n";
+    std::string read;
+    for (const ControllerStudy& c : r.controllers)
+      if (!c.tuning) read += (read.empty() ? "`" : ", `") + c.name + "`";
+    if (!read.empty())
+      md << "Read from `--gains-dir` and not tuned: " << read << " (the table names each file); the others were tuned "
+            "as above.\n\n";
   } else {
     md << "The gains were read, not tuned (`--gains-dir`); the source of each is below.\n\n";
   }

@@ -236,7 +236,10 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   const std::size_t truths = options.monte_carlo_truths > 0 ? static_cast<std::size_t>(options.monte_carlo_truths)
                                                             : (options.quick ? 8 : 50);
   result.monte_carlo_cases = monte_carlo_cases(scenario, result.model, truths, options.seed, result.monte_carlo_ranges);
-  if (!options.given_gains) result.yardstick = yardstick_of(tuning_set.at(tuning::index_of(tuning::RobustCase::nominal)));
+  const auto given = [&](const std::string& name) { return options.given_gains && options.given_gains->contains(name); };
+  const auto controllers = study_controllers();
+  if (std::any_of(controllers.begin(), controllers.end(), [&](const auto& c) { return !given(c.second); }))
+    result.yardstick = yardstick_of(tuning_set.at(tuning::index_of(tuning::RobustCase::nominal)));
   result.paper_fuzzy_reach_v = scenario.disturbance.bound() / result.model.b0 + scenario.gains.classic.epsilon;
 
   for (const auto& [kind, name] : study_controllers()) {
@@ -346,7 +349,7 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     queue_runs(i);  // this controller's slots only: no other job touches them
   };
   for (std::size_t i = 0; i < result.controllers.size(); ++i) {
-    if (options.given_gains)
+    if (given(result.controllers[i].name))
       queue_runs(i);
     else
       queue.add([&tune, i] { tune(i); });

@@ -69,8 +69,9 @@ struct RecordIssue {
 };
 
 //! The first problem found, in the order: lengths, size, finiteness (row by row), time order,
-//! uniform sampling (when asked), an input zero on every sample; nullopt for a record fit to
-//! identify from.
+//! uniform sampling (when asked), an input zero on every sample, magnitudes that a fit's
+//! statistics cannot carry (a mean step outside [1e-9, 1e6] s, a peak |u| or |y| outside
+//! [1e-30, 1e30]); nullopt for a record fit to identify from.
 [[nodiscard]] std::optional<RecordIssue> find_issue(const SampledRecord& data,
                                                     const RecordRequirements& requirements = {});
 

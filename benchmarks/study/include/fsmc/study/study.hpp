@@ -53,9 +53,9 @@ struct StudyOptions {
   //! and sensor noise (study.cpp, tuning_set_of), the Monte Carlo truths (robustness.hpp). The
   //! judging cases' own noise is fixed (RobustnessOptions::sensing_seed).
   std::uint64_t seed = 1;
-  //! When set, nothing is tuned (`benchmark --gains-dir`, whose files the command reads): the
-  //! controllers it holds, by their study_controllers() name, run its gains; the others keep the
-  //! scenario's hand-picked gains. A name that is no controller of the study is a logic_error.
+  //! When set (`benchmark --gains-dir`, whose files the command reads), the controllers it holds,
+  //! by their study_controllers() name, run its gains untuned; the others are tuned as usual. A
+  //! name that is no controller of the study is a logic_error.
   std::optional<std::map<std::string, GivenGains>> given_gains;
   //! Evaluations per controller for the tuning, and per Pareto point; 0: the default of the mode.
   int tuning_evaluations = 0;
