@@ -243,10 +243,16 @@ json result_json(const IdentificationResult& r) {
 //! one the record does not determine), b0 = 0, or a plant still at the automatic start is a
 //! failed fit (exit 3), and nothing is written.
 void require_converged(const IdentificationResult& r, const std::string& source) {
-  if (!r.converged())
-    throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + " after " +
-                       std::to_string(r.iterations) + " iterations): " + r.message +
-                       "; nothing was written (try --max-iterations or a --guess plant)");
+  if (!r.converged()) {
+    // Ceres counts the iterations of its last solve; r.iterations counts every solve's (the
+    // starts, the delays tried): one count, said once, with what it counts.
+    std::string why = r.message;
+    if (const auto at = why.find(" Number of iterations:"); at != std::string::npos) why.erase(at);
+    while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
+    throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + ": " + why +
+                       " after " + std::to_string(r.iterations) + " iterations in " + std::to_string(r.fits) +
+                       " solves); nothing was written (try --max-iterations or a --guess plant)");
+  }
   auto fail = [&](const std::string& what) {
     throw SolverFailed(source + ": the fit failed: " + what + "; nothing was written");
   };
@@ -397,7 +403,7 @@ void add_identify_command(CLI::App& app) {
               "a sample)");
   c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")
       ->capture_default_str()
-      ->check(whole_in(0, 100'000));
+      ->check(whole_in(0, 1000));
   // No default_str: CLI11 would print "[huber]" as if it were the default (the loss saved with the
   // plant said none); --robust alone leaves the string empty, which fit_options reads as huber.
   c->add_option("--robust", a->robust, "Loss against outliers: none (the default) | huber (also --robust alone) | cauchy")

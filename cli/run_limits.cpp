@@ -41,10 +41,16 @@ void check_run_size(const Scenario& scenario, const std::string& source, std::si
                            format_number(scenario.simulation.sample_time_s) + " s)";
   if (!(samples <= max_samples_per_run))
     throw InputError(what + ", above the limit of 10 million samples per run; nothing was run");
+  // The run keeps every sample in memory whatever --trace-every says; only trace.csv shrinks
+  // with it. The advice names what would bring this run under the limit.
+  const bool memory_alone = samples * trace_bytes_per_sample > max_run_bytes;
   if (bytes > max_run_bytes)
     throw InputError(what + " need about " + bytes_text(bytes) + " of memory, above the limit of " + bytes_text(max_run_bytes) +
-                     " per run" + (trace_every > 0 ? " (a larger --trace-every writes fewer samples)" : "") +
-                     "; nothing was run");
+                     " per run (" +
+                     (memory_alone ? "about 400 bytes a sample are kept in memory: a shorter motion or a longer "
+                                     "simulation.sample_time_s reduces them"
+                                   : "a larger --trace-every writes fewer samples to trace.csv") +
+                     "); nothing was run");
 }
 
 void check_experiment_size(double duration_s, double sample_time_s, const std::string& flags) {

@@ -65,7 +65,11 @@ void run_simulate(const SimulateArguments& args) {
     try {
       return run(scenario, kind);
     } catch (const SimulationDiverged& error) {
-      throw SimulationDiverged(args.scenario + ": " + error.what(), error.time_s(), error.leg());
+      // The run is the scenario with what replaced parts of it: the message names them all.
+      std::string source = args.scenario;
+      for (const auto& [file, what] : {std::pair{&args.plant, "plant"}, {&args.gains, "gains"}, {&args.flc, "rule base"}})
+        if (!file->empty()) source += ", the " + std::string(what) + " of " + *file;
+      throw SimulationDiverged(source + ": " + error.what(), error.time_s(), error.leg());
     }
   }();
 

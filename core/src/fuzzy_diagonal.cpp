@@ -32,10 +32,9 @@ LinguisticVariable seven_terms(std::string name, std::vector<std::string> term_n
 
 }  // namespace
 
-std::array<double, 7> diagonal_term_centres(double spread_alpha) {
+std::array<double, 7> diagonal_term_centres(double spread_alpha, const std::string& field) {
   if (!(std::isfinite(spread_alpha) && spread_alpha > 0.0))
-    throw InputError("diagonal_rule_base: spread_alpha expected finite and > 0, got " +
-                     format_number(spread_alpha));
+    throw InputError(field + ": expected a finite number > 0, got " + format_number(spread_alpha));
   std::array<double, 7> centres{};
   for (int k = 1; k <= 3; ++k) {
     // Computed once for |k| and mirrored, so that the terms, and hence the map, are exactly odd;
@@ -47,8 +46,8 @@ std::array<double, 7> diagonal_term_centres(double spread_alpha) {
   }
   for (std::size_t i = 0; i + 1 < centres.size(); ++i)
     if (!(centres[i] < centres[i + 1]))
-      throw InputError("diagonal_rule_base: spread_alpha = " + format_number(spread_alpha) +
-                       " makes neighbouring term centres coincide, expected a smaller value");
+      throw InputError(field + ": " + format_number(spread_alpha) +
+                       " makes neighbouring term centres coincide in double precision; expected a smaller value");
   return centres;
 }
 

@@ -30,13 +30,20 @@
 
 namespace fsmc::detail {
 
-[[noreturn]] inline void report_divergence(int leg_number, double t, const Eigen::Vector3d& x, double error,
-                                           double limit) {
+//! Why the loop stopped, in the order it checks: the state, the command, the error; each
+//! message says the one that failed (a command that is not a number is not an error past the
+//! limit, whatever |e| is then).
+[[noreturn]] inline void report_divergence(int leg_number, double t, const Eigen::Vector3d& x, double u,
+                                           double error, double limit) {
   std::ostringstream message;
   message << (leg_number > 0 ? "leg " + std::to_string(leg_number) : std::string("the leg"))
           << " diverged at t = " << t << " s: ";
   if (!x.allFinite())
     message << "the state is no longer finite";
+  else if (!std::isfinite(u))
+    message << "the controller's command is " << u << " (|e| = " << std::abs(error) << " rad)";
+  else if (!std::isfinite(error))
+    message << "the tracking error is " << error << " (the reference is not a number)";
   else
     message << "|e| = " << std::abs(error) << " rad exceeds simulation.divergence_limit_rad = " << limit;
   throw SimulationDiverged(message.str(), t, leg_number);
@@ -144,8 +151,8 @@ public:
     const ControlOutput out = controller_->compute({.time_s = t, .state = measured, .reference = r});
     const double u = std::clamp(out.u, -options_->u_max_v, options_->u_max_v);
     const double e = x[0] - r.position;
-    if (!std::isfinite(u) || !x.allFinite() || std::abs(e) > options_->divergence_limit_rad)
-      report_divergence(leg_number_, t, x, e, options_->divergence_limit_rad);
+    if (!std::isfinite(u) || !x.allFinite() || !(std::abs(e) <= options_->divergence_limit_rad))
+      report_divergence(leg_number_, t, x, u, e, options_->divergence_limit_rad);
     // The observer predicts with the command as the controller computed it: an unmodelled
     // delay is unknown to it, as on a bench.
     if (observer_) observer_->predict(u);

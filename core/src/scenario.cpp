@@ -1,6 +1,7 @@
 #include "fsmc/core/scenario.hpp"
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/motor_truth.hpp"
 #include "fsmc/core/reduced_truth.hpp"
@@ -50,12 +51,26 @@ Scenario Scenario::paper() {
   return s;
 }
 
+void validate(const ControllerGains& gains, const std::string& field) {
+  validate(gains.classic, field + ".classic");
+  validate(gains.boundary, field + ".boundary");
+  validate(gains.fuzzy, field + ".fuzzy");
+  validate(gains.super_twisting, field + ".super_twisting");
+  validate(gains.pid, field + ".pid");
+}
+
 void validate(const Scenario& scenario) {
   validate(scenario.geometry);
   validate(scenario.motion);
   validate(scenario.plant, "plant");
   if (scenario.controller_model) validate(*scenario.controller_model, "controller_model");
   validate(scenario.simulation);
+  // A move shorter than one sample is a jump of the reference between two samples, with
+  // derivatives (up to d / T^3) that no sampled controller follows and that overflow for a tiny T.
+  if (scenario.motion.duration_s < scenario.simulation.sample_time_s)
+    throw InputError("motion.duration_s: " + format_number(scenario.motion.duration_s) +
+                     " s is shorter than one sample (simulation.sample_time_s = " +
+                     format_number(scenario.simulation.sample_time_s) + " s)");
   if (scenario.truth.motors)
     for (std::size_t leg = 0; leg < 3; ++leg)
       validate((*scenario.truth.motors)[leg], "truth.motors[" + std::to_string(leg) + "]");
@@ -67,11 +82,7 @@ void validate(const Scenario& scenario) {
   if (scenario.truth.kind == TruthKind::mechanism && !scenario.simulation.initial_error.isZero())
     throw InputError("simulation.initial_error: must be zero with the mechanism truth (its three legs cannot be "
                      "displaced independently)");
-  validate(scenario.gains.classic, "controllers.classic");
-  validate(scenario.gains.boundary, "controllers.boundary");
-  validate(scenario.gains.fuzzy, "controllers.fuzzy");
-  validate(scenario.gains.super_twisting, "controllers.super_twisting");
-  validate(scenario.gains.pid, "controllers.pid");
+  validate(scenario.gains);
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
     validate_path(ParallelRobot(scenario.geometry), scenario.motion);

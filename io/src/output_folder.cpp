@@ -123,9 +123,10 @@ void check_target_folder(const fs::path& target, std::span<const fs::path> input
 //! beside the target that no clean-up of fuzzysmc's ever removes.
 fs::path kept_name(const fs::path& target, std::string_view what) {
   const std::string base = target.filename().string() + ".fuzzysmc-" + std::string(what) + "-" + std::to_string(::getpid());
-  fs::path name = folder_of(target) / base;
+  const fs::path beside = target.parent_path();  // empty for a name in the current folder
+  fs::path name = beside / base;
   std::error_code ignored;
-  for (int n = 2; fs::exists(fs::symlink_status(name, ignored)); ++n) name = folder_of(target) / (base + "-" + std::to_string(n));
+  for (int n = 2; fs::exists(fs::symlink_status(name, ignored)); ++n) name = beside / (base + "-" + std::to_string(n));
   return name;
 }
 

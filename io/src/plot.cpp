@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fsmc/core/errors.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
@@ -50,12 +51,28 @@ const char* style_words(SeriesStyle style) {
   return "lines";
 }
 
+//! The folder for the plots' scratch files: $TMPDIR, else /tmp. InputError naming TMPDIR when it
+//! is not a folder this process can write (the raw filesystem error said neither).
+fs::path scratch_parent() {
+  std::error_code error;
+  const fs::path temporary = fs::temp_directory_path(error);
+  const char* variable = std::getenv("TMPDIR");
+  const std::string named = variable != nullptr && *variable != '\0' ? "TMPDIR '" + std::string(variable) + "'" : "'/tmp'";
+  if (error)
+    throw InputError(named + ": " + error.message() + "; gnuplot's scratch files go there: set TMPDIR to a folder you can "
+                                                      "write, or unset it; nothing was written");
+  if (::access(temporary.c_str(), W_OK | X_OK) != 0)
+    throw InputError(named + ": cannot be written (" + std::strerror(errno) +
+                     "); gnuplot's scratch files go there: set TMPDIR to a folder you can write; nothing was written");
+  return temporary;
+}
+
 //! A private folder for the data files, the script and the image, removed when the plot is done;
 //! its name carries the PID, so that what a killed run left is removed by the next plot.
 class PlotScratch {
 public:
   PlotScratch() {
-    const fs::path temporary = fs::temp_directory_path();
+    const fs::path temporary = scratch_parent();
     remove_stale_entries(temporary, "fsmc-plot-");
     std::string pattern = (temporary / ("fsmc-plot-" + std::to_string(::getpid()) + "-XXXXXX")).string();
     if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("plot: cannot create a temporary folder");
@@ -212,6 +229,7 @@ bool gnuplot_available() {
 }
 
 void require_gnuplot(std::string_view figures, std::string_view without) {
+  (void)scratch_parent();  // before the work, as gnuplot itself
   if (gnuplot_available()) return;
   throw std::runtime_error("gnuplot is not on the PATH, and it draws " + std::string(figures) +
                            "; install gnuplot (Debian: gnuplot-nox) or " + std::string(without) +

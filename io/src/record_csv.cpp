@@ -15,6 +15,13 @@ namespace fsmc::io {
 
 namespace {
 
+//! A cell of the user's, as a message quotes it: cut to a readable length (a CSV with one
+//! endless line, or a cell of a megabyte, must not make a megabyte of message).
+std::string echoed(std::string_view text) {
+  constexpr std::size_t longest = 40;
+  return text.size() <= longest ? std::string(text) : std::string(text.substr(0, longest - 3)) + "...";
+}
+
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
   if (first == std::string_view::npos) return {};
@@ -200,9 +207,10 @@ SampledRecord parse_record_csv(const std::string& text, const std::string& sourc
   // A UTF-8 byte order mark, as some spreadsheets write, is not part of the first column's name.
   std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
   while (start <= text.size()) {
-    const auto end = text.find('\n', start);
+    // A line ends at \n, \r\n or a lone \r (the old Macintosh convention some loggers keep).
+    const auto end = text.find_first_of("\r\n", start);
     std::string_view line(text.data() + start, (end == std::string::npos ? text.size() : end) - start);
-    start = end == std::string::npos ? text.size() + 1 : end + 1;
+    start = end == std::string::npos ? text.size() + 1 : end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     ++line_number;
     if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     if (trim(line).empty() || trim(line).front() == '%' || trim(line).substr(0, 2) == "//") continue;
@@ -224,7 +232,9 @@ SampledRecord parse_record_csv(const std::string& text, const std::string& sourc
         }
         if (!found) {
           std::string present;
-          for (const auto f : fields) present += (present.empty() ? "" : ", ") + std::string(f);
+          for (std::size_t i = 0; i < std::min<std::size_t>(fields.size(), 8); ++i)
+            present += (present.empty() ? "" : ", ") + echoed(fields[i]);
+          if (fields.size() > 8) present += " and " + std::to_string(fields.size() - 8) + " more";
           fail(line_number, "header: missing column '" + std::string(c.names[0]) +
                                 (c.mapped.empty() ? "' (or '" + std::string(c.names[1]) + "')" : "'") +
                                 "; the header names: " + present +
@@ -242,9 +252,9 @@ SampledRecord parse_record_csv(const std::string& text, const std::string& sourc
       const std::string_view field = fields[c.field];
       double value = 0.0;
       if (!parse_number(field, delimiter, value))
-        fail(line_number, column_text(c) + ": expected a number, got '" + std::string(field) + "'");
+        fail(line_number, column_text(c) + ": expected a number, got '" + echoed(field) + "'");
       if (!std::isfinite(value) || !std::isfinite(value * c.scale))
-        fail(line_number, column_text(c) + ": expected a finite number, got '" + std::string(field) + "'");
+        fail(line_number, column_text(c) + ": expected a finite number, got '" + echoed(field) + "'");
       (c.column == RecordColumn::t ? data.t : c.column == RecordColumn::u ? data.u : data.y).push_back(value * c.scale);
     }
     line_of_row.push_back(line_number);

@@ -246,7 +246,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     scenario.simulation = read_simulation(root.section("simulation"));
     read_controllers(root.section("controllers"), scenario.gains, true);
     root.finish();
-    validate(scenario);
+    try {
+      validate(scenario);
+    } catch (const InputError& error) {
+      root.rethrow_at_path(error);  // a check across keys, or one the reader left to the library
+    }
   });
   return scenario;
 }
@@ -266,6 +270,11 @@ void load_gains(const std::string& file, ControllerGains& gains, std::optional<C
       root.fail("controllers", "holds no gains for the " + std::string(to_string(*used_for)) + " controller");
     if (read_controllers(controllers, updated, false) == 0) root.fail("controllers", "holds no controller's gains");
     root.finish();
+    try {
+      validate(updated);  // the checks across a law's gains, at the key they name
+    } catch (const InputError& error) {
+      root.rethrow_at_path(error);
+    }
     gains = updated;
   });
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -193,6 +194,33 @@ void YamlSection::fail_at(const YAML::Node& node, const std::string& key, const 
 void YamlSection::rethrow_at(const std::string& key, const InputError& error) const {
   const YAML::Node value = node_[key];
   throw InputError(location(*source_, (value.IsDefined() ? value : node_).Mark()) + ": " + error.what());
+}
+
+void YamlSection::rethrow_at_path(const InputError& error) const {
+  const std::string message = error.what();
+  const std::string path = message.substr(0, message.find(": "));
+  const bool is_path = path.size() < message.size() && !path.empty() &&
+                       path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") ==
+                           std::string::npos;
+  YAML::Node at;  // the deepest node of the path found (reset, never assigned: assignment writes into the tree)
+  if (is_path) {
+    YAML::Node here = node_;
+    std::istringstream parts(path);
+    for (std::string part; std::getline(parts, part, '.');) {
+      const auto bracket = part.find('[');
+      const std::string key = part.substr(0, bracket);
+      if (!here.IsMap() || !here[key].IsDefined()) break;
+      here.reset(here[key]);
+      at.reset(here);
+      if (bracket == std::string::npos) continue;
+      const std::size_t index = std::strtoul(part.c_str() + bracket + 1, nullptr, 10);
+      if (!here.IsSequence() || index >= here.size()) break;
+      here.reset(here[index]);
+      at.reset(here);
+    }
+  }
+  if (!at.IsDefined()) throw InputError(*source_ + ": " + message);
+  throw InputError(location(*source_, at.Mark()) + ": " + message);
 }
 
 void YamlSection::fail(const std::string& key, const std::string& what) const {

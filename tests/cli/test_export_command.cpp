@@ -76,6 +76,9 @@ TEST(ExportRefusals, NameTheFileLineAndKeyAndWriteNothing) {
   const auto folder = scratch / "c";
   expect_refused("export --gains " + gains_file + " --controller pid --format c --name 9lives --out " + folder.string(),
                  folder, "--name: expected a C identifier");
+  // Issue 20: an empty --name quietly became the default.
+  expect_refused("export --gains " + gains_file + " --controller fuzzy --format fll --name '' --out " + out.string(), out,
+                 "--name: expected a name, got ''");
   expect_refused("export --gains " + bad.string() + " --controller fuzzy --format c --out " + folder.string(), folder,
                  bad.string() + ":18: controllers.fuzzy.input_scale:");
 }

@@ -59,7 +59,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadFlag{"threads_negative", "tune --threads -1", "--threads: expected a whole number from 0 to 4096, got '-1'"},
         BadFlag{"max_evals_fraction", "tune --max-evals 2.5", "--max-evals: expected a whole number from 1 to 1000000000"},
         BadFlag{"max_time_nan", "tune --max-time nan", "--max-time: expected a number > 0 and <= 1000000000, got 'nan'"},
-        BadFlag{"max_delay_negative", "identify --max-delay -2", "--max-delay: expected a whole number from 0 to 100000"}),
+        BadFlag{"max_delay_negative", "identify --max-delay -2", "--max-delay: expected a whole number from 0 to 1000"},
+        // Issue 20: the flag said 100000 while the fit refused more than 1000 as options.max_delay_samples.
+        BadFlag{"max_delay_above_the_fit_s_limit", "identify --data scenarios/servo-step.csv --delay --max-delay 5000",
+                "--max-delay: expected a whole number from 0 to 1000, got '5000'"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(FlagRange, ALargestSeedIsASeed) {

@@ -17,6 +17,7 @@ namespace {
 
 using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 namespace fs = std::filesystem;
 
@@ -133,7 +134,10 @@ TEST(IdentifyCommand, ASolverThatDoesNotConvergeExitsThreeAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, HasSubstr("did not converge"));
-  EXPECT_THAT(r.err, HasSubstr("Maximum number of iterations"));
+  EXPECT_THAT(r.err, HasSubstr("Maximum number of iterations reached after "));
+  // Issue 20: the line gave two iteration counts (ours over every solve, Ceres' of the last).
+  EXPECT_THAT(r.err, Not(HasSubstr("Number of iterations")));
+  EXPECT_THAT(r.err, ::testing::MatchesRegex(".* after [0-9]+ iterations in [0-9]+ solves\\).*"));
   EXPECT_FALSE(fs::exists(model));
 }
 
@@ -155,15 +159,16 @@ std::string scaled_output(const std::string& text, double factor) {
 }
 
 // Issue 11, finding 3: an output scaled by 1e300 printed "fit -nan %", wrote `fit_percent: -nan`
-// and exited 0.
-TEST(IdentifyCommand, AFitThatOverflowsExitsThreeAndWritesNothing) {
+// and exited 0. Since issue 20 the record itself is refused (exit 2): its magnitude is named
+// before any fit, which would only overflow.
+TEST(IdentifyCommand, ARecordWhoseFitWouldOverflowIsRefusedAndNothingWritten) {
   const test::ScratchFolder folder("identify-overflow");
   const fs::path csv = folder / "big.csv", model = folder / "model.yaml", png = folder / "fit.png";
   std::ofstream(csv) << scaled_output(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"), 1e300);
   const auto r = test::run_fuzzysmc("identify --data " + csv.string() + " --out " + model.string() + " --plot " + png.string());
-  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
-  EXPECT_THAT(r.err, HasSubstr(csv.string() + ": the fit failed: "));
+  EXPECT_THAT(r.err, HasSubstr(csv.string() + ":1005: column 'y' (field 3): the largest magnitude is 2.42e+298"));
   EXPECT_FALSE(fs::exists(model));
   EXPECT_FALSE(fs::exists(png));
   // The same record in sensible units fits: the failure is the magnitude, not the shape.
@@ -175,9 +180,9 @@ TEST(IdentifyCommand, AFitThatOverflowsExitsThreeAndWritesNothing) {
 TEST(IdentifyCommand, AFailedFitIsOneLineWithoutTheSolverSLog) {
   const test::ScratchFolder folder("identify-glog");
   const fs::path csv = folder / "big.csv";
-  std::ofstream(csv) << scaled_output(test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv"), 1e300);
+  std::ofstream(csv) << test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv");
   const auto r = test::run_fuzzysmc("identify --data " + csv.string() +
-                                    " --max-iterations 1000 --covariance ceres --a0 free --initial-state --robust cauchy");
+                                    " --max-iterations 1 --covariance ceres --a0 free --initial-state --robust cauchy");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + csv.string() + ": "));
@@ -254,6 +259,10 @@ TEST(IdentifyCommand, RejectsBadOptions) {
   r = test::run_fuzzysmc("identify --data no-such.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("no-such.csv"));
+  // Issue 20: both were accepted without a word, one of them silently ignored.
+  r = test::run_fuzzysmc("identify --design --noise-percent 1 --noise-rad 0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--noise-percent and --noise-rad exclude one another"));
 }
 
 }  // namespace

@@ -290,9 +290,11 @@ TEST(OutputDuringARun, AUsersFileTakenOutByAKilledExchangeIsKeptByTheNextRun) {
       prefix.push_back(word);
     return prefix;
   };
-  // The first rename (RENAME_NOREPLACE) finds the folder; the second, the exchange, is held at its exit.
-  const pid_t held = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=renameat2", "-e",
-                                    "inject=renameat2:delay_exit=20000000:when=2"}),
+  // Each file's fsync is held a while, so that the folder surely appears before the publish,
+  // which then exchanges at once; that first rename is held at its exit.
+  const pid_t held = start(command({"strace", "-qq", "-o", "/dev/null", "-e", "trace=fsync,renameat2", "-e",
+                                    "inject=fsync:delay_enter=300000", "-e",
+                                    "inject=renameat2:delay_exit=20000000:when=1"}),
                            scratch);
   ASSERT_TRUE(wait_for_staging(target));
   fs::create_directory(target);

@@ -189,5 +189,21 @@ TEST(OutputPolicy, APlotRunsNothingThatTheTemporaryFolderSNameSays) {
   EXPECT_TRUE(fs::is_empty(tmpdir)) << "the plot's scratch folder is gone";
 }
 
+// Issue 20: a TMPDIR that is no folder gave the raw "filesystem error: temp_directory_path", after the fit.
+TEST(OutputPolicy, ATemporaryFolderThatCannotBeUsedIsNamedBeforeAnyWork) {
+  const test::ScratchFolder scratch("policy-bad-tmpdir");
+  std::ofstream(scratch / "afile") << "x\n";
+  for (const std::string& tmpdir : {(scratch / "missing").string(), (scratch / "afile").string()}) {
+    const auto r = test::run_fuzzysmc_in(scratch, "TMPDIR='" + tmpdir + "'",
+                                         "identify --data " FSMC_SOURCE_DIR "/scenarios/servo-step.csv --plot p.png");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+    EXPECT_THAT(r.err, StartsWith("fuzzysmc: TMPDIR '" + tmpdir + "': "));
+    EXPECT_THAT(r.err, HasSubstr("set TMPDIR to a folder you can write"));
+    EXPECT_TRUE(r.out.empty()) << "refused before the fit";
+    EXPECT_FALSE(fs::exists(scratch / "p.png"));
+  }
+}
+
 }  // namespace
 }  // namespace fsmc

@@ -36,10 +36,18 @@ TEST(RunLimits, ASimulationBeyondTheSampleLimitIsRefusedWithItsEstimate) {
 
 TEST(RunLimits, ASimulationBeyondTheMemoryLimitIsRefusedAndSaysWhatHelps) {
   const test::ScratchFolder scratch("limit-memory");
-  // 3000 s at 1 kHz: 3 million samples, about 3.5 GB with every sample in trace.csv.
+  // 3000 s at 1 kHz: 3 million samples, about 3.5 GB with every sample in trace.csv (1.2 GB of
+  // them in memory): fewer written samples bring it under the limit.
   const std::string file = test::variant_of_paper(scratch, "long.yaml", {{"duration_s: 10", "duration_s: 3000"}});
   expect_refused(test::run_fuzzysmc("simulate --scenario " + file + " --out " + (scratch / "out").string()),
-                 "need about 3.54 GB of memory, above the limit of 2 GB per run (a larger --trace-every writes fewer samples)");
+                 "need about 3.54 GB of memory, above the limit of 2 GB per run (a larger --trace-every writes fewer "
+                 "samples to trace.csv)");
+  // Issue 20: 9000 s keeps 3.6 GB in memory however few samples are written; the advice was
+  // --trace-every, which cannot help.
+  const std::string longer = test::variant_of_paper(scratch, "longer.yaml", {{"duration_s: 10", "duration_s: 9000"}});
+  expect_refused(test::run_fuzzysmc("simulate --trace-every 1000 --scenario " + longer + " --out " + (scratch / "out").string()),
+                 "above the limit of 2 GB per run (about 400 bytes a sample are kept in memory: a shorter motion or a "
+                 "longer simulation.sample_time_s reduces them)");
 }
 
 TEST(RunLimits, AnExperimentBeyondTheSampleLimitIsRefused) {

@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"second_document", {{"name: paper\n", "name: paper\n---\nname: other\n"}},
                  R"(bad\.yaml:[0-9]+: a second YAML document)"},
         BadInput{"invalid_utf8_name", {{"name: paper", "name: \"pa\xffper\""}},
-                 R"(name: expected UTF-8 text, got an invalid byte sequence at byte 3)"},
+                 R"(:[0-9]+: expected UTF-8 text, got the byte 0xFF \(save the file as UTF-8\))"},
         // Issue 11, finding 8: a 1e308 motor value blamed plant.a1, a key not in the file, and a
         // missing k_i was "is 'k_a' a typo?" though k_a is spelt right.
         BadInput{"huge_motor_value", {{"k_pre: 88", "k_pre: 1e308"}}, R"(bad\.yaml:[0-9]+: motor: its values give no finite plant)"},
@@ -126,6 +126,18 @@ TEST(SimulateCommand, RejectsAnUnknownControllerAndAMissingFile) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("nonexistent.yaml"));
   EXPECT_FALSE(fs::exists("/tmp/never"));
+}
+
+// Issue 20: a run that failed with the plant of --plant blamed scenarios/paper.yaml alone.
+TEST(SimulateCommand, ARunThatFailsNamesTheFilesThatMadeItsModel) {
+  const test::ScratchFolder scratch("simulate-blame");
+  std::ofstream(scratch / "tiny.yaml") << "plant: {a0: 0, a1: 121076, a2: 476.7, b0: 1e-296}\n";
+  const auto r = test::run_fuzzysmc("simulate --quiet --controller classic --plant " + (scratch / "tiny.yaml").string() +
+                                    " --out " + (scratch / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("scenarios/paper.yaml, the plant of " + (scratch / "tiny.yaml").string() + ": "));
+  EXPECT_FALSE(fs::exists(scratch / "out"));
 }
 
 TEST(SimulateCommand, AZeroTraceStrideIsRefusedInOneLine) {

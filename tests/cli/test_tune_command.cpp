@@ -166,6 +166,13 @@ INSTANTIATE_TEST_SUITE_P(
                  R"(parameter c0: the lower bound 50000 is above the upper bound 1000)"},
         BadInput{"negative_weight", "--weights error=1,chatter=-0.1", R"(--weights .*the chatter weight must be finite and >= 0)"},
         BadInput{"unknown_weight", "--weights error=1,chatty=1", R"(unknown weight 'chatty')"},
+        // Issue 20: an empty --weights was accepted, and weights near 1e308 overflowed the cost,
+        // which called the paper's stable gains divergent and wrote the start as the result.
+        BadInput{"empty_weights", "--weights ''", R"(--weights '': expected NAME=NUMBER items .*got nothing)"},
+        BadInput{"overflowing_weights", "--weights error=1e308,chatter=1e308",
+                 R"(--weights: the weights error=1e\+308, chatter=1e\+308, saturation=10 sum to more than 100)"},
+        BadInput{"heavy_pareto_sweep", "--pareto --pareto-weights 0.001:1000",
+                 R"(--pareto-weights: at its largest chatter weight, the weights .* sum to more than 100)"},
         BadInput{"unknown_parameter", "--controller classic --param phi=1:2",
                  R"('phi' is not a parameter of the classic controller \(expected one of c0, c1, k, epsilon\))"},
         BadInput{"unknown_fixed", "--fix alpha=1", R"('alpha' is not a parameter of the fuzzy controller)"},

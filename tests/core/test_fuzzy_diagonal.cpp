@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/sliding_mode.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace fsmc::fuzzy {
@@ -186,7 +187,14 @@ TEST(DiagonalRuleBase, RejectsANonPositiveOrUnusableSpread) {
   }
   // So large that 3 (1/3)^alpha underflows: SZ and SPS would share a centre.
   EXPECT_THAT(input_error_of([] { (void)diagonal_rule_base(1e4); }),
-              AllOf(HasSubstr("spread_alpha = 10000"), HasSubstr("coincide")));
+              AllOf(HasSubstr("spread_alpha: 10000"), HasSubstr("coincide")));
+  // The field a message names is the caller's (issue 20: the gains file's key, not a function).
+  EXPECT_THAT(input_error_of([] { (void)diagonal_term_centres(1e4, "controllers.fuzzy.spread_alpha"); }),
+              ::testing::StartsWith("controllers.fuzzy.spread_alpha: 10000 makes neighbouring term centres coincide"));
+  fsmc::FuzzySmcGains gains;
+  gains.spread_alpha = 1e4;
+  EXPECT_THAT(input_error_of([&] { validate(gains, "controllers.fuzzy"); }),
+              ::testing::StartsWith("controllers.fuzzy.spread_alpha: 10000 makes"));
 }
 
 // The closed form (DiagonalMap) against the generic exact centroid, an independent

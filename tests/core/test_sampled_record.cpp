@@ -109,6 +109,42 @@ TEST(SampledRecord, AConstantNonZeroInputIsAStepFromRest) {
   EXPECT_FALSE(find_issue(d).has_value());
 }
 
+// Issue 20: records scaled by 1e-300 or 1e300 fitted to "fit 100 %, residual 0" or to infinite
+// errors. The bounds keep every coefficient's square a normal double (the header derives them):
+// the edges are accepted and a factor of ten beyond is refused, at the column and sample of the peak.
+TEST(SampledRecord, MagnitudesAFitCannotCarryAreFoundAtTheColumnsPeak) {
+  const auto scaled = [](RecordColumn column, double factor) {
+    SampledRecord d = good();
+    std::vector<double>& values = column == RecordColumn::t ? d.t : column == RecordColumn::u ? d.u : d.y;
+    for (double& v : values) v *= factor;
+    return d;
+  };
+  const double peak_y = 1e-3 * 59;  // good()'s ramp ends there
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::y, 1e-30 / peak_y)).has_value());
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::y, 1e30 / peak_y)).has_value());
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::u, 1e-30)).has_value());
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::u, 1e30)).has_value());
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::t, 1e-6)).has_value());  // h = 1e-9 s
+  EXPECT_FALSE(find_issue(scaled(RecordColumn::t, 1e9 / 3.0)).has_value());  // t0 = 2 s: h stays below 1e6 s
+  for (const auto& [column, factor] : {std::pair{RecordColumn::y, 1e-31 / peak_y}, {RecordColumn::y, 1e31 / peak_y},
+                                       {RecordColumn::u, 1e-31}, {RecordColumn::u, 1e31}, {RecordColumn::y, 1e-300}}) {
+    const auto issue = find_issue(scaled(column, factor));
+    ASSERT_TRUE(issue.has_value()) << to_string(column) << " x " << factor;
+    EXPECT_EQ(issue->column, column);
+    EXPECT_EQ(issue->index, column == RecordColumn::y ? 59u : 5u) << "the first sample of the peak";
+    EXPECT_THAT(issue->what, HasSubstr("the largest magnitude is"));
+    EXPECT_THAT(issue->what, HasSubstr("outside [1e-30, 1e+30]"));
+  }
+  for (const double factor : {1e-7, 1e300}) {
+    const auto issue = find_issue(scaled(RecordColumn::t, factor));
+    ASSERT_TRUE(issue.has_value()) << factor;
+    EXPECT_EQ(issue->column, RecordColumn::t);
+    EXPECT_THAT(issue->what, HasSubstr("the mean sample step is"));
+  }
+  EXPECT_THAT(input_error_of([&] { validate(scaled(RecordColumn::u, 1e300), "record"); }),
+              HasSubstr("record.u[5]: the largest magnitude is 1e+300"));
+}
+
 TEST(SampledRecord, ColumnsHaveTheirNames) {
   EXPECT_EQ(to_string(RecordColumn::t), "t");
   EXPECT_EQ(to_string(RecordColumn::u), "u");

@@ -48,6 +48,9 @@ S = [  # scenario: (name, edits, regex after "file:")
  ('repeated_section', [('simulation:\n', 'simulation: {sample_time_s: 0.001, u_max_v: 10, divergence_limit_rad: 10}\nsimulation:\n')], r'[0-9]+: simulation: the key appears twice'),
  ('repeated_controller', [('controllers:\n', 'controllers:\n  pid: {kp: 1, ki: 0, kd: 0}\n')], r'[0-9]+: controllers\.pid: the key appears twice'),
  ('second_document', [('name: paper\n', 'name: paper\n---\nname: other\n')], r'[0-9]+: a second YAML document'),
+ # Issue 20: checks across keys, and the library's own, named no file or line.
+ ('move_shorter_than_a_sample', [('  duration_s: 10', '  duration_s: 1e-300')], r'[0-9]+: motion\.duration_s: 1e-300 s is shorter than one sample'),
+ ('spread_too_large', [('spread_alpha: 1', 'spread_alpha: 1000')], r'[0-9]+: controllers\.fuzzy\.spread_alpha: 1000 makes neighbouring term centres coincide'),
  ('malformed', [('motion:\n', 'motion: [\n')], r'[0-9]+: malformed YAML'),
  ('tab_indent', [('  k_pre: 88', '\tk_pre: 88')], r'[0-9]+: malformed YAML'),
  ('list_at_top', None, r' expected a YAML mapping at the top level'),
@@ -99,6 +102,7 @@ G = [  # gains files, given to simulate --controller fuzzy
  ('extra_top_key', 'controllers:\n  fuzzy: {surface: {c0: 900, c1: 60}, k: 0.1, input_scale: 2, output_scale: 0.5, spread_alpha: 1}\nnotes: tuned by hand\n', r'[0-9]+: notes: unknown key'),
  ('surface_mistyped', 'controllers:\n  fuzzy: {surfce: {c0: 900, c1: 60}, k: 0.1, input_scale: 2, output_scale: 0.5, spread_alpha: 1}\n', r'[0-9]+: controllers\.fuzzy\.surface: missing key \(is .surfce. a typo\?\)'),
  ('malformed', 'controllers:\n  fuzzy: {surface: {c0: 900\n', r'[0-9]+: malformed YAML'),
+ ('spread_too_large', 'controllers:\n  fuzzy: {surface: {c0: 900, c1: 60}, k: 0.1, input_scale: 2, output_scale: 0.5, spread_alpha: 1000}\n', r'[0-9]+: controllers\.fuzzy\.spread_alpha: 1000 makes neighbouring term centres coincide'),
 ]
 for name, text, expect in G: write('gains', name + '.yaml', text, expect)
 
@@ -152,6 +156,10 @@ C = [
  ('mixed_delimiters', csv_with(header='t_s;u_v;y_rad'), rf'{line_of(0)}: expected 3 fields as in the header \(line 2\), got 1'),
  ('no_header', '# only comments\n\n', r'[0-9]+: no header'),
  ('hex_number', csv_with({10: '0.009,0x1,0'}), rf'{line_of(9)}: column .u. \(field 2\): expected a number'),
+]
+C += [
+ # Issue 20: a cell of a megabyte was echoed whole in the message.
+ ('long_cell', csv_with({30: '0.029,1,' + '9' * 100000}), rf'{line_of(29)}: column .y. \(field 3\): expected a number, got .9{{37}}\.\.\..'),
 ]
 for name, text, expect in C: write('csv', name + '.csv', text, expect)
 # Issue 20: records scaled past what a fit's statistics carry gave "fit 100 %" or infinite errors.

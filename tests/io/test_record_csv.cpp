@@ -139,6 +139,32 @@ TEST(RecordCsv, AnyCommonDelimiterAndCommentStyleReadsTheSameRecord) {
   }
 }
 
+// Issue 20: a CR-only CSV read as one line of 43 KB, echoed whole in the message.
+TEST(RecordCsv, EveryLineEndingReadsTheSameRecord) {
+  const SampledRecord plain = parse_record_csv(csv(), "plain.csv");
+  auto with_endings = [](std::string text, const std::string& ending) {
+    for (std::size_t at = 0; (at = text.find('\n', at)) != std::string::npos; at += ending.size()) text.replace(at, 1, ending);
+    return text;
+  };
+  for (const std::string ending : {"\r", "\r\n"}) expect_same_record(parse_record_csv(with_endings(csv(), ending), "e.csv"), plain);
+  // Line numbers count CR-only lines as lines.
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(with_endings(with_line(csv(), 5, "0.003,1,x"), "\r"), "cr.csv"); }),
+              HasSubstr("cr.csv:5: column 'y'"));
+}
+
+TEST(RecordCsv, AMessageQuotesAtMostAShortPieceOfALongCellOrHeader) {
+  const std::string cell(100'000, '9');
+  const std::string long_cell = input_error_of([&] { (void)parse_record_csv(with_line(csv(), 4, "0.002,1," + cell + "x"), "l.csv"); });
+  EXPECT_THAT(long_cell, HasSubstr("l.csv:4: column 'y' (field 3): expected a number, got '" + cell.substr(0, 37) + "...'"));
+  EXPECT_LT(long_cell.size(), 300u);
+  std::string header = "t,u";
+  for (int i = 0; i < 5000; ++i) header += ",c" + std::to_string(i);
+  const std::string wide = input_error_of([&] { (void)parse_record_csv(csv(60, header), "w.csv"); });
+  EXPECT_THAT(wide, HasSubstr("w.csv:1: header: missing column 'y'"));
+  EXPECT_THAT(wide, HasSubstr("the header names: t, u, c0, c1, c2, c3, c4, c5 and 4994 more"));
+  EXPECT_LT(wide.size(), 300u);
+}
+
 TEST(RecordCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
   // time in microseconds at irregular instants, voltage, position in encoder counts of 4096 per turn.
   std::string text = "time,voltage,position,temperature\n";

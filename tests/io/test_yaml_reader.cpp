@@ -102,14 +102,27 @@ TEST(YamlSection, ASecondDocumentIsAnError) {
   EXPECT_NO_THROW((void)YamlSection::parse("---\na: 1\n", "one.yaml"));
 }
 
-TEST(YamlSection, TextMustBeValidUtf8) {
-  YamlSection root = YamlSection::parse("name: \"caf\xc3\xa9 \xe2\x82\xac\"\nbad: \"x\xc3\x28\"\nlong: \"\xc0\xaf\"\n"
-                                        "surrogate: \"\xed\xa0\x80\"\n", "u.yaml");
+// Issue 20: a latin-1 byte in a comment was accepted, though non-UTF-8 text is refused.
+TEST(YamlSection, TheWholeTextMustBeValidUtf8CommentsIncluded) {
+  YamlSection root = YamlSection::parse("name: \"caf\xc3\xa9 \xe2\x82\xac\"  # \xc3\xa9t\xc3\xa9\n", "u.yaml");
   EXPECT_EQ(root.text("name"), "caf\xc3\xa9 \xe2\x82\xac");
-  EXPECT_EQ(input_error_of([&] { (void)root.text("bad"); }),
-            "u.yaml:2: bad: expected UTF-8 text, got an invalid byte sequence at byte 2");
-  EXPECT_THAT(input_error_of([&] { (void)root.text("long"); }), HasSubstr("long: expected UTF-8 text"));  // overlong '/'
-  EXPECT_THAT(input_error_of([&] { (void)root.text("surrogate"); }), HasSubstr("surrogate: expected UTF-8 text"));
+  const auto refused = [](const std::string& text) { return input_error_of([&] { (void)YamlSection::parse(text, "u.yaml"); }); };
+  EXPECT_EQ(refused("a: 1\nbad: \"x\xc3\x28\"\n"), "u.yaml:2: expected UTF-8 text, got the byte 0xC3 (save the file as UTF-8)");
+  EXPECT_EQ(refused("a: 1  # caf\xe9\n"), "u.yaml:1: expected UTF-8 text, got the byte 0xE9 (save the file as UTF-8)");
+  EXPECT_THAT(refused("long: \"\xc0\xaf\"\n"), HasSubstr("u.yaml:1: expected UTF-8 text"));           // overlong '/'
+  EXPECT_THAT(refused("a: 1\nsurrogate: \"\xed\xa0\x80\"\n"), HasSubstr("u.yaml:2: expected UTF-8 text"));
+  EXPECT_THAT(refused("a: 1\nhigh: \"\xf4\x90\x80\x80\"\n"), HasSubstr("u.yaml:2: expected UTF-8 text"));  // > U+10FFFF
+}
+
+// Issue 20: a `%` directive after `...` was accepted (yaml-cpp takes it as the start of a
+// document no reader sees); other text there was refused with a message about a `---`.
+TEST(YamlSection, NothingButCommentsMayFollowTheDocumentsEnd) {
+  EXPECT_NO_THROW((void)YamlSection::parse("a: 1\n...\n# notes\n\n  \n", "end.yaml"));
+  EXPECT_NO_THROW((void)YamlSection::parse("a: 1\n... # the end\n", "end.yaml"));
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("a: 1\n...\n\n%YAML 1.2\n", "end.yaml"); }),
+            "end.yaml:4: text after the document's end ('...' at line 2); a file holds one document");
+  EXPECT_EQ(input_error_of([] { (void)YamlSection::parse("a: 1\n...\nb: 2\n", "end.yaml"); }),
+            "end.yaml:3: text after the document's end ('...' at line 2); a file holds one document");
 }
 
 TEST(YamlSection, MalformedYamlNamesTheLine) {

@@ -1,4 +1,6 @@
 #include <gmock/gmock.h>
+
+#include <limits>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -281,6 +283,27 @@ TEST(ParseWeights, SetsTheNamedWeightsAndRejectsTheRestInOneLine) {
   EXPECT_THAT(test::input_error_of([&] { parse_weights("error", o, "-w"); }), HasSubstr("-w error: expected NAME=NUMBER"));
   EXPECT_THAT(test::input_error_of([&] { parse_weights("error=1x", o, "-w"); }), HasSubstr("got 'error=1x'"));
   EXPECT_THAT(test::input_error_of([&] { parse_weights("error=inf", o, "-w"); }), HasSubstr("finite and >= 0"));
+  EXPECT_THAT(test::input_error_of([&] { parse_weights("", o, "--weights"); }), HasSubstr("got nothing"));
+}
+
+// Issue 20: error=1e308,chatter=1e308 overflowed every cost to infinity, read as a divergence.
+// The rule: a stable case ten times worse than the yardstick (ratios 10) costs less than the
+// cheapest divergent one, so the weights' sum may be at most a tenth of the divergence cost.
+TEST(Objective, WeightsWhoseStableCostCouldReachADivergencesAreRefused) {
+  ObjectiveOptions o;
+  o.error_weight = 50.0;
+  o.chatter_weight = 40.0;
+  o.saturation_weight = 10.0;  // sum 100 = divergence_cost / 10: the edge, accepted
+  EXPECT_NO_THROW(validate(o));
+  o.chatter_weight = 40.5;
+  EXPECT_THAT(test::input_error_of([&] { validate(o); }), HasSubstr("sum to more than 100, a tenth of the divergence cost"));
+  o.divergence_cost = 1e4;  // the rule follows the divergence cost
+  EXPECT_NO_THROW(validate(o));
+  o.error_weight = o.chatter_weight = 1e308;
+  EXPECT_THAT(test::input_error_of([&] { validate(o); }), HasSubstr("error=1e+308, chatter=1e+308"));
+  o.error_weight = std::numeric_limits<double>::max();
+  o.chatter_weight = std::numeric_limits<double>::max();  // the sum overflows to inf: refused, not passed
+  EXPECT_THROW(validate(o), InputError);
 }
 
 TEST(Objective, RejectsWhatCannotBeTuned) {

@@ -46,6 +46,9 @@ motor:                            # the paper's servo; k_v and k_e are our assum
 #   mechanism  the three legs as one rigid mechanism on the end point C (2 degrees of freedom),
 #              the motors' electrical dynamics per leg
 # Friction is on the motor side; the masses are assumptions (the paper gives none).
+# Only `kind` is required. Left out, friction is none (0, 0), voltage_limit_v is .inf (no
+# limit), the masses are the ones below (0.5, 0.5, 1.0 kg) and the encoder is the one below
+# (131072 counts per revolution, 1e-6 rad of noise).
 truth:
   kind: mechanism
   friction: {viscous: 0.01, coulomb: 0.1, coulomb_smoothing: 0.001}   # N m s/rad, N m, rad/s

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include "fsmc/core/fuzzy_rule_base.hpp"
 
@@ -21,7 +22,8 @@ namespace fsmc::fuzzy {
 //! alpha = 1 spaces them evenly; alpha > 1 packs them near 0 (finer control near S = 0),
 //! alpha < 1 spreads them out. Throws InputError unless alpha is finite and > 0 and the seven
 //! centres come out strictly increasing (a huge alpha underflows the inner ones to 0).
-[[nodiscard]] std::array<double, 7> diagonal_term_centres(double spread_alpha = 1.0);
+[[nodiscard]] std::array<double, 7> diagonal_term_centres(double spread_alpha = 1.0,
+                                                         const std::string& field = "spread_alpha");
 
 //! Seven terms SMB, SMM, SMS, SZ, SPS, SPM, SPB on [-3, 3] (output UMB ... UPB), triangles
 //! centred at 3 sign(k) (|k|/3)^spread_alpha for k = -3..3 (alpha = 1: centres -3..3, neighbours

@@ -98,6 +98,9 @@ struct Scenario {
 //! scaled by the b0 of reduced_plant(motor), the scenario's nominal servo.
 [[nodiscard]] std::unique_ptr<Truth> make_truth(const Scenario& scenario);
 
+//! Every law's gains, each under `field`.<law> (controllers.fuzzy.spread_alpha: ...).
+void validate(const ControllerGains& gains, const std::string& field = "controllers");
+
 //! Every part of the scenario; InputError names the field.
 void validate(const Scenario& scenario);
 
