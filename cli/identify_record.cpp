@@ -84,6 +84,21 @@ void apply_record_options(const RecordArguments& a, const io::RecordFormat& form
   o.estimate_input_offset = a.offset;
 }
 
+//! Each validation record fitted as the record was (the same structure and options), and the
+//! quantities compared across all of them: whether the stated errors survive a second record.
+void compare_across_records(RecordFit& fit, const std::string& file, const std::vector<std::string>& names) {
+  if (fit.validation_data.empty() || !fit.result.converged()) return;
+  std::vector<IdentificationResult> fits{fit.result};
+  std::vector<std::string> records{file};
+  for (std::size_t i = 0; i < fit.validation_data.size(); ++i) {
+    IdentificationResult r = of_record(names[i], [&] { return identify(fit.validation_data[i], fit.result.options); });
+    if (!r.converged()) continue;  // (its prediction is still judged above)
+    fits.push_back(std::move(r));
+    records.push_back(names[i]);
+  }
+  if (fits.size() >= 2) fit.agreement = compare_records(fits, records);
+}
+
 RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& options) {
   const io::RecordFormat format = record_format(a);
   RecordFit fit;
@@ -93,11 +108,13 @@ RecordFit fit_record(const std::string& file, const RecordArguments& a, const Id
     fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate); });
     fit.result = fit.selection->best().result;
     fit.validation = fit.selection->best().validation;
-    return fit;
+  } else {
+    fit.result = of_record(file, [&] { return identify(fit.data, options); });
+    for (std::size_t i = 0; i < fit.validation_data.size(); ++i)
+      fit.validation.push_back(
+          of_record(a.validate[i], [&] { return validate_fit(fit.result, fit.validation_data[i], a.validate[i]); }));
   }
-  fit.result = of_record(file, [&] { return identify(fit.data, options); });
-  for (std::size_t i = 0; i < fit.validation_data.size(); ++i)
-    fit.validation.push_back(of_record(a.validate[i], [&] { return validate_fit(fit.result, fit.validation_data[i], a.validate[i]); }));
+  compare_across_records(fit, file, a.validate);
   return fit;
 }
 
@@ -115,6 +132,10 @@ std::string record_report(const RecordFit& fit, const io::RecordFormat& format) 
       out << printf_string("warning: the model predicts %s at only %.1f %% (below %.0f %%): it does not carry over to this "
                      "record\n",
                      v.name.c_str(), v.fit_percent, fit.result.options.warn_fit_percent);
+  }
+  if (fit.agreement) {
+    out << fit.agreement->brief_report();
+    for (const std::string& w : fit.agreement->warnings) out << "warning: " << w << "\n";
   }
   if (fit.selection) out << "structures tried (--structure auto):\n" << fit.selection->table();
   return out.str();
@@ -147,6 +168,15 @@ nlohmann::json record_json(const RecordFit& fit) {
                           {"initial_state", {v.initial_state(0), v.initial_state(1), v.initial_state(2)}},
                           {"residual_tests", residual_json(v.residual_tests)}});
   j["validation"] = validation;
+  if (fit.agreement) {
+    nlohmann::json quantities = nlohmann::json::array();
+    for (const QuantityAcrossRecords& q : fit.agreement->quantities)
+      quantities.push_back({{"name", q.name}, {"values", q.values}, {"standard_errors", q.standard_errors},
+                            {"weighted_mean", q.weighted_mean}, {"spread", q.spread}, {"chi_square", q.chi_square},
+                            {"chi_square_99", q.chi_square_99}, {"birge_ratio", q.birge_ratio}, {"agrees", q.agrees}});
+    j["across_records"] = {{"records", fit.agreement->records}, {"quantities", quantities},
+                           {"all_agree", fit.agreement->all_agree()}, {"warnings", fit.agreement->warnings}};
+  }
   if (fit.selection) {
     nlohmann::json candidates = nlohmann::json::array();
     for (std::size_t i = 0; i < fit.selection->candidates.size(); ++i) {

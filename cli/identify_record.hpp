@@ -14,6 +14,7 @@
 
 #include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
+#include "fsmc/identification/record_agreement.hpp"
 #include "fsmc/identification/structure_selection.hpp"
 #include "fsmc/identification/validation.hpp"
 #include "fsmc/io/record_csv.hpp"
@@ -44,6 +45,8 @@ struct RecordFit {
   std::optional<identification::StructureSelection> selection;
   std::vector<SampledRecord> validation_data;
   std::vector<identification::ValidationResult> validation;
+  //! With --validate: the record and each validation record fitted alike, compared.
+  std::optional<identification::RecordAgreement> agreement;
 };
 
 //! Reads the record and the validation records, fits (every candidate for --structure auto) and

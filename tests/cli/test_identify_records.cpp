@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -149,6 +150,57 @@ TEST(IdentifyRecordsCommand, ABadCellOfAMappedColumnIsOneLineWithFileLineAndColu
     EXPECT_EQ(refused.exit_code, 2) << option;
     EXPECT_EQ(test::line_count(refused.err), 1u) << option << ": " << refused.err;
   }
+}
+
+// Issue 20: three PRBS runs of one motor gave b0 8 to 39 stated errors apart while each fit said
+// it determined b0. With --validate each record is fitted alike and the spread is reported:
+// here runs of the paper's motor whose inertia grows 15 % a run, beside runs that differ only in
+// their noise. The velocity gain does not depend on the inertia, and is named as what repeats.
+TEST(IdentifyRecordsCommand, ValidationRecordsAreFittedAlikeAndTheirSpreadIsReportedAndFlagged) {
+  const test::ScratchFolder scratch("identify-across-records");
+  const std::string paper = test::paper_yaml();
+  const auto from = paper.find("motor:");
+  const std::string motor = paper.substr(from, paper.find("\n\n", from) - from) + "\n";
+  std::string same = "identify --json --data ", drifting = same;
+  for (int run = 1; run <= 3; ++run) {
+    std::string drifted = motor;
+    drifted.replace(drifted.find("j_motor: 0.39"), 13, "j_motor: " + std::to_string(0.39 * (1.0 + 0.15 * (run - 1))));
+    const fs::path m = scratch / ("m" + std::to_string(run) + ".yaml");
+    std::ofstream(m) << drifted;
+    const std::string s = (scratch / ("s" + std::to_string(run) + ".csv")).string();
+    const std::string d = (scratch / ("d" + std::to_string(run) + ".csv")).string();
+    const std::string seed = " --input prbs --noise-seed " + std::to_string(run);
+    ASSERT_EQ(test::run_fuzzysmc("identify --make-sample " + s + seed).exit_code, 0);
+    ASSERT_EQ(test::run_fuzzysmc("identify --make-sample " + d + seed + " --motor " + m.string()).exit_code, 0);
+    same += (run == 1 ? "" : " --validate ") + s;
+    drifting += (run == 1 ? "" : " --validate ") + d;
+  }
+  const auto quiet = test::run_fuzzysmc(same), moved = test::run_fuzzysmc(drifting);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  ASSERT_EQ(moved.exit_code, 0) << moved.err;
+  const auto q = nlohmann::json::parse(quiet.out)["across_records"], m = nlohmann::json::parse(moved.out)["across_records"];
+  EXPECT_EQ(q["records"].size(), 3u);
+  EXPECT_TRUE(q["all_agree"].get<bool>()) << q.dump(1);
+  EXPECT_TRUE(q["warnings"].empty());
+  EXPECT_FALSE(m["all_agree"].get<bool>()) << m.dump(1);
+  for (const auto& quantity : m["quantities"]) {
+    const std::string name = quantity["name"];
+    EXPECT_EQ(quantity["values"].size(), 3u);
+    if (name == "a1" || name == "b0") {
+      EXPECT_FALSE(quantity["agrees"].get<bool>()) << name;
+    }
+    if (name.starts_with("velocity_gain")) {
+      EXPECT_TRUE(quantity["agrees"].get<bool>()) << "independent of the inertia";
+    }
+  }
+  ASSERT_EQ(m["warnings"].size(), 1u);
+  EXPECT_THAT(m["warnings"][0].get<std::string>(), HasSubstr("those errors cover each record's noise only"));
+  EXPECT_THAT(m["warnings"][0].get<std::string>(), HasSubstr("What repeats within its errors: "));
+  // The text report shows the table and the warning.
+  const auto text = test::run_fuzzysmc("identify " + drifting.substr(std::string("identify --json ").size()));
+  EXPECT_THAT(text.out, HasSubstr("across 3 records fitted alike"));
+  EXPECT_THAT(text.out, HasSubstr("DISAGREES"));
+  EXPECT_THAT(text.out, HasSubstr("warning: Across the records"));
 }
 
 TEST(IdentifyRecordsCommand, RobustHelpNamesNoneAsTheDefaultAsTheSavedPlantDoes) {
