@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "identification_report.hpp"
@@ -112,6 +114,20 @@ std::vector<std::string> fit_warnings(const SampledRecord& data, const Identific
             names[j], value, units[j], peak_input, bound, units[j]));
     }
   }
+
+  // A pole faster than the record's Nyquist frequency is not something the record showed: its
+  // samples cannot resolve it, and the coefficients that place it follow the structure.
+  const double nyquist_rad_s = std::numbers::pi / data.sample_time_s();
+  for (const std::complex<double>& pole : r.plant.poles())
+    if (std::abs(pole) > nyquist_rad_s) {
+      w.push_back(printf_string(
+          "The fitted pole at %.4g rad/s lies beyond the record's Nyquist frequency (pi / h = %.4g rad/s for its "
+          "mean step h = %.4g s): the samples cannot resolve it, so what places it (and its errors) comes from the "
+          "structure, not the record; a faster sample rate, or a lower order (--structure first or second), says "
+          "what the record can.",
+          std::abs(pole), nyquist_rad_s, data.sample_time_s()));
+      break;
+    }
 
   if (!tests.whiteness.passed() && tests.samples > 0) {
     std::string noise = "an AR(" + std::to_string(r.noise_model.ar_coefficients.size()) + ") model of the residuals";

@@ -182,13 +182,17 @@ std::string identifiability_sentence(const std::array<CoefficientEstimate, 4>& c
     names.push_back(c.name);
     (c.relative_standard_error() <= threshold ? apart : not_apart).push_back(c.name + " (" + percent(c.relative_standard_error()) + ")");
   }
-  const std::string subject = planned ? "This experiment would determine " : "The record determines ";
+  // Given the structure: the errors behind the sentence are those of this model on this record's
+  // noise, and say nothing of what the structure leaves out (--validate tests that).
+  const std::string subject =
+      planned ? "Given the structure, this experiment would determine " : "Given the structure, the record determines ";
   if (not_apart.empty()) return subject + join_words(names) + " each apart: " + join_words(apart) + ".";
   std::vector<std::string> determined;
   for (const DerivedQuantity& d : combos)
     if (d.value != 0.0 && d.standard_error / std::abs(d.value) <= threshold)
       determined.push_back(d.name + " " + d.formula + " (" + percent(d.standard_error / std::abs(d.value)) + ")");
-  std::string s = (planned ? "This experiment would not determine " : "The record does not determine ") +
+  std::string s = (planned ? "Given the structure, this experiment would not determine "
+                           : "Given the structure, the record does not determine ") +
                   join_words(names) + " apart (" + join_words(not_apart) + " above " + percent(threshold) + ")";
   if (determined.empty()) return s + ", nor any of their combinations.";
   return s + "; it determines only the combination" + (determined.size() > 1 ? "s " : " ") + join_words(determined) +

@@ -79,19 +79,28 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
   double best_validation = -std::numeric_limits<double>::infinity();
   for (const StructureCandidate& c : out.candidates)
     if (c.result.converged() && !validation.empty()) best_validation = std::max(best_validation, c.mean_validation_fit_percent);
+  // A validation that every candidate predicts worse than its mean (a negative fit) cannot choose
+  // between them: the choice falls back to BIC, and the chosen fit says why.
+  const bool validation_chooses = !validation.empty() && best_validation >= 0.0;
   bool found = false;
   for (std::size_t i = 0; i < out.candidates.size(); ++i) {
     const StructureCandidate& c = out.candidates[i];
     if (!c.result.converged()) continue;
-    if (!validation.empty() && c.mean_validation_fit_percent < best_validation - selection.tie_percent) continue;
+    if (validation_chooses && c.mean_validation_fit_percent < best_validation - selection.tie_percent) continue;
     if (!found || c.result.bic < out.candidates[out.chosen].result.bic) out.chosen = i;
     found = true;
   }
   if (!found) throw InputError("structure auto: no candidate structure converged on this record");
-  const StructureCandidate& chosen = out.best();
-  out.reason = validation.empty()
-                   ? printf_string("lowest BIC (%.6g) of the %zu candidates", chosen.result.bic,
-                                           out.candidates.size())
+  StructureCandidate& chosen = out.candidates[out.chosen];
+  if (!validation.empty() && !validation_chooses)
+    chosen.result.warnings.push_back(printf_string(
+        "Every candidate structure predicts the validation records worse than their own mean (the best validation "
+        "fit is %.1f %%): none carries over to them, so they cannot choose one; the structure is the lowest BIC's, and "
+        "no model here should be trusted beyond the fitted record.",
+        best_validation));
+  out.reason = !validation_chooses
+                   ? printf_string("lowest BIC (%.6g) of the %zu candidates%s", chosen.result.bic, out.candidates.size(),
+                                   validation.empty() ? "" : " (every validation fit is negative: no choice by them)")
                    : printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
                                            "%.2g points broken by the lowest BIC, %.6g)",
                                            chosen.mean_validation_fit_percent, best_validation, selection.tie_percent,

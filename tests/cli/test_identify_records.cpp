@@ -96,7 +96,7 @@ TEST(IdentifyRecordsCommand, AnEventDrivenEncoderLogThatStartsAtTheStepIsFittedA
                                        " --structure first --validate " + r.check.string());
   ASSERT_EQ(text.exit_code, 0) << text.err;
   for (const char* s : {"irregular", "initial state: at rest, u = 0 before the first sample", "units read: t in us",
-                        "validation on " , "The record determines"})
+                        "validation on " , "Given the structure, the record determines"})
     EXPECT_THAT(text.out, HasSubstr(s));
 }
 

@@ -90,5 +90,44 @@ TEST(StructureSelection, ValidationRecordsDecideAndTheTableListsEveryCandidate) 
     EXPECT_THAT(table, HasSubstr(name));
 }
 
+// Issue 20: with every candidate's validation fit negative, the best of them was "chosen".
+TEST(StructureSelection, ValidationRecordsThatNoCandidatePredictsCannotChoose) {
+  const ServoModel truth{.order = ModelOrder::first, .a1 = 20.0, .b0 = 40.0};
+  const SampledRecord data = record_of(truth, 2000, 2e-3, 4, 0.002);
+  SampledRecord mirrored = record_of(truth, 1500, 2e-3, 5, 0.002);
+  for (double& y : mirrored.y) y = -y;  // the same plant wired the other way: no model here predicts it
+  const std::vector<SampledRecord> validation = {mirrored};
+  const std::vector<std::string> names = {"wired-backwards.csv"};
+  const StructureSelection s = select_structure(data, {}, validation, names);
+  double lowest_bic = INFINITY;
+  for (const StructureCandidate& c : s.candidates) {
+    EXPECT_LT(c.mean_validation_fit_percent, 0.0) << c.name;
+    if (c.result.converged()) lowest_bic = std::min(lowest_bic, c.result.bic);
+  }
+  EXPECT_EQ(s.best().result.bic, lowest_bic) << "the choice falls back to BIC";
+  EXPECT_THAT(s.reason, HasSubstr("every validation fit is negative: no choice by them"));
+  bool warned = false;
+  for (const std::string& w : s.best().result.warnings) warned = warned || w.find("cannot choose one") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+// Issue 20: a fast pole fitted from a record sampled too slowly to show it was reported as determined.
+TEST(FitWarnings, APoleBeyondTheRecordsNyquistFrequencyIsWarnedOf) {
+  // The paper's plant: |poles| = sqrt(a1) = 348 rad/s for its complex pair. At 10 ms the
+  // Nyquist frequency is pi / 0.01 = 314 rad/s, below it; at 1 ms, 3142 rad/s, above.
+  const auto warned = [](double h) {
+    ExperimentPlan plan = test::prbs_plan(0.002);
+    plan.sample_time_s = h;
+    plan.duration_s = 2000 * h;
+    plan.input.clock_period_s = 5 * h;
+    const IdentificationResult r = identify_third_order(simulate_experiment(test::paper_plant(), plan, 3));
+    for (const std::string& w : r.warnings)
+      if (w.find("beyond the record's Nyquist frequency") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(warned(0.01));
+  EXPECT_FALSE(warned(0.001));
+}
+
 }  // namespace
 }  // namespace fsmc::identification
