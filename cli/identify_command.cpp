@@ -228,7 +228,10 @@ json result_json(const IdentificationResult& r) {
             {"delay_samples", r.delay_samples},
             {"solver", {{"termination", to_string(r.termination)}, {"message", r.message},
                         {"iterations", r.iterations}, {"fits", r.fits}, {"time_s", r.time_s}, {"start", r.start}}},
-            {"warnings", r.warnings}};
+            {"warnings", r.warnings},
+            {"feedback_test", {{"applicable", r.feedback.applicable}, {"lags", r.feedback.lags},
+                               {"statistic", r.feedback.statistic}, {"threshold", r.feedback.threshold},
+                               {"feedback", r.feedback.feedback()}}}};
   if (r.options.estimate_initial_state)
     j["initial_state"] = {{"value", {r.initial_state(0), r.initial_state(1), r.initial_state(2)}},
                           {"standard_error", {r.initial_state_standard_errors(0), r.initial_state_standard_errors(1),

@@ -37,10 +37,16 @@ auto of_record(const std::string& file, F&& fit) {
 }  // namespace
 
 void add_record_options(CLI::App& c, RecordArguments& a) {
-  c.add_option("--columns", a.columns, "Header names of the record's columns, e.g. t=time,u=voltage,y=position");
+  c.add_option("--columns", a.columns,
+               "The record's columns by header name, e.g. t=time,u=voltage,y=position, or by field number, e.g. "
+               "1=t,3=y (a record without a header)");
   c.add_option("--units", a.units,
-               "Units of the record's columns, e.g. t=ms,y=deg: t s|ms|us, u V|mV, y rad|deg|rev|counts:N (an angle) "
-               "or rad/s|deg/s|rpm|rev/s|counts:N/s (a speed)");
+               "Units of the record's columns, e.g. t=ms,y=deg: t s|ms|us, u V|mV|counts:N@V (N counts are V volts, a "
+               "PWM duty), y rad|deg|rev|counts:N (an angle) or rad/s|deg/s|rpm|rev/s|counts:N/s (a speed)");
+  c.add_option("--input-constant", a.input_constant_v,
+               "The record has no input column: u is this on every sample, V (a step log that records only the "
+               "encoder)")
+      ->check(finite_in(-1e6, 1e6));
   c.add_option("--output", a.output, "What y is: angle | speed (default: what --units y says, else angle)");
   c.add_option("--structure", a.structure,
                "Model: first (K/(s(tau s + 1))) | second (b0/(s^2 + a1 s + a0)) | third | auto (every structure, "
@@ -60,6 +66,11 @@ io::RecordFormat record_format(const RecordArguments& a) {
   io::RecordFormat format;
   if (!a.columns.empty()) io::parse_record_columns(a.columns, format, "--columns");
   if (!a.units.empty()) io::parse_record_units(a.units, format, "--units");
+  if (a.input_constant_v) {
+    if (!format.u_column.empty() || format.u_field)
+      throw InputError("--input-constant: the record has no input column, so --columns names none (u=...)");
+    format.input_constant_v = a.input_constant_v;
+  }
   return format;
 }
 

@@ -25,6 +25,7 @@ struct RecordArguments {
   std::string columns, units, output, structure = "third";
   std::vector<std::string> validate;
   double delay_ms = -1.0;  // < 0: not given
+  std::optional<double> input_constant_v;
   bool dead_zone = false, offset = false;
 };
 

@@ -39,6 +39,8 @@ endif()
 
 fsmc_add_test_suite(fsmc_identification_tests identification "*.cpp")
 target_link_libraries(fsmc_identification_tests PRIVATE fsmc::identification fsmc::io)
+# test_timestamp_tick.cpp tests the identification's internal timestamp resolution directly.
+target_include_directories(fsmc_identification_tests PRIVATE ${PROJECT_SOURCE_DIR}/identification/src)
 
 fsmc_add_test_suite(fsmc_tuning_tests tuning "*.cpp" support/allocation_counter.cpp)
 target_link_libraries(fsmc_tuning_tests PRIVATE fsmc::tuning fsmc::io)

@@ -95,6 +95,16 @@ std::vector<std::string> fit_warnings(const SampledRecord& data, const Identific
                                         "subtract the starting angle, or estimate the initial state (--initial-state).",
                                         first));
   } else {
+    // The estimated starting angle against the record's own first sample.
+    const double y0 = r.initial_state(0), se0 = r.initial_state_standard_errors(0);
+    if (!speed && std::isfinite(se0) &&
+        std::abs(y0 - data.y.front()) > std::max(5.0 * r.noise_std_rad, 3.0 * se0) &&
+        std::abs(y0 - data.y.front()) > 5.0 * measurement_noise(data.y))
+      w.push_back(printf_string(
+          "The estimated initial angle y(0) = %.4g rad is %.3g rad from the record's first sample (%.4g rad), far "
+          "beyond its noise: the fit starts where the record is not, so its coefficients describe another start; "
+          "check the structure, the delay and the output's offset.",
+          y0, std::abs(y0 - data.y.front()), data.y.front()));
     double peak_input = 0.0;
     for (const double u : data.u) peak_input = std::max(peak_input, std::abs(r.model.effective_input(u)));
     const std::array<double, 3> l1 = impulse_l1(r.model);
@@ -140,6 +150,18 @@ std::vector<std::string> fit_warnings(const SampledRecord& data, const Identific
                      ? "The standard errors account for the colour (" + noise + ")."
                      : std::string("The standard errors assume white residuals and are too small.")));
   }
+  // Residuals that the later inputs follow: the noise reached u through a controller. A misfit
+  // correlates them with the earlier inputs, and only through the input's own colour, more
+  // weakly, with later ones: when both show, feedback is said only when the later inputs
+  // follow the residuals at least half as strongly as the earlier ones explain them.
+  if (r.feedback.feedback() &&
+      (tests.independence.passed() || r.feedback.statistic >= 0.5 * tests.independence.statistic))
+    w.push_back(printf_string(
+        "The input follows the residuals: they correlate with the inputs after them (Q = %.4g over %zu lags, 99 %% "
+        "limit %.4g), not with those before. The record was probably taken in closed loop, where the noise reaches u "
+        "through the controller: an open-loop fit of it is biased, and the noise is not to blame. Identify from a "
+        "record with the loop open (a step or a PRBS on the amplifier), or treat these coefficients as biased.",
+        r.feedback.statistic, r.feedback.lags, r.feedback.threshold));
   if (!tests.independence.passed() && tests.samples > 0)
     w.push_back(printf_string(
         "The residuals correlate with past inputs (Q = %.4g over %zu lags, 99 %% limit %.4g; largest "

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <boost/math/distributions/fisher_f.hpp>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
@@ -13,6 +14,7 @@
 
 #include "coloured_noise.hpp"
 #include "fit_engine.hpp"
+#include "timestamp_tick.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
 #include "fsmc/identification/initial_estimate.hpp"
@@ -162,6 +164,36 @@ std::vector<Start> other_starts(const SampledRecord& data, const IdentificationO
     }
   }
   return starts;
+}
+
+//! A fit from rest of a record that starts moving: the same fit with its initial state
+//! estimated (one more fit), when its three more parameters fit significantly better (an F-test
+//! at 99 %) and the state is not zero within its errors, says what the start is and what the
+//! assumption of rest did to the coefficients.
+std::string moving_start_warning(const SampledRecord& data, const IdentificationOptions& options,
+                                 const IdentificationResult& from_rest) {
+  if (options.estimate_initial_state || !from_rest.converged() || data.size() > 1'000'000) return {};
+  IdentificationOptions estimated = options;
+  estimated.estimate_initial_state = true;
+  estimated.initial_model = from_rest.model;
+  const IdentificationResult started = identify(data, estimated);
+  if (!started.converged()) return {};
+  const double n = static_cast<double>(data.size()), k = static_cast<double>(started.estimated_parameters);
+  const double ssr_rest = std::pow(from_rest.residual_rms_rad, 2) * n, ssr_started = std::pow(started.residual_rms_rad, 2) * n;
+  if (!(ssr_started > 0.0) || n <= k + 1.0) return {};
+  const double f = ((ssr_rest - ssr_started) / 3.0) / (ssr_started / (n - k));
+  const double f_99 = boost::math::quantile(boost::math::fisher_f(3.0, n - k), 0.99);
+  bool nonzero = false;
+  for (Eigen::Index i = 0; i < 3; ++i)
+    nonzero = nonzero || std::abs(started.initial_state(i)) > 3.0 * started.initial_state_standard_errors(i);
+  if (!(f > f_99) || !nonzero) return {};
+  return printf_string(
+      "The record does not start at rest: fitted with its initial state estimated it starts at y = %.4g rad, y' = "
+      "%.4g rad/s, y'' = %.4g rad/s^2 and fits %.2f %% instead of %.2f %% (F = %.3g, 99 %% limit %.3g), with b0 = "
+      "%.6g instead of %.6g. The assumption of rest bends every coefficient: use --initial-state, or cut the record "
+      "where the plant rests.",
+      started.initial_state(0), started.initial_state(1), started.initial_state(2), started.fit_percent,
+      from_rest.fit_percent, f, f_99, started.plant.b0, from_rest.plant.b0);
 }
 
 }  // namespace
@@ -320,6 +352,7 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
     ssr += residuals[k] * residuals[k];
   }
   result.residual_tests = test_residuals(residuals, data.u, options.residual_lags);
+  result.feedback = test_feedback(residuals, data.u, options.residual_lags);
   result.estimated_parameters = map.size() + (options.estimate_delay ? 1 : 0);
   const double dn = static_cast<double>(data.size());
   const double log_likelihood_term = dn * std::log(std::max(ssr / dn, std::numeric_limits<double>::min()));
@@ -345,6 +378,10 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
       // the speed interpretation is not fittable either: nothing to say
     }
   }
+  if (const std::string moving = moving_start_warning(data, options, result); !moving.empty())
+    result.warnings.push_back(moving);
+  if (const std::string lag = detail::timestamp_lag_warning(data, result, fitter, best); !lag.empty())
+    result.warnings.push_back(lag);
   result.time_s = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }

@@ -1,9 +1,12 @@
 #include "fsmc/io/record_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -73,8 +76,10 @@ std::vector<std::string_view> split(std::string_view line, char delimiter) {
   }
 }
 
-//! A number in C syntax; with a semicolon delimiter also with a decimal comma ("0,25").
+//! A number in C syntax, a leading '+' allowed ("+0.5", as spreadsheets export signed columns);
+//! with a semicolon delimiter also with a decimal comma ("0,25").
 bool parse_number(std::string_view field, char delimiter, double& value) {
+  if (field.size() > 1 && field.front() == '+' && field[1] != '-' && field[1] != '+') field.remove_prefix(1);
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
   if (!field.empty() && error == std::errc() && end == field.data() + field.size()) return true;
   if (delimiter != ';' || field.find(',') == std::string_view::npos || field.find('.') != std::string_view::npos)
@@ -91,6 +96,7 @@ struct Column {
   std::size_t field = 0;                  //!< 0-based, once found
   std::string mapped;                     //!< the user's name for it (--columns), if any
   double scale = 1.0;                     //!< SI per unit
+  std::optional<std::size_t> number;      //!< 1-based field number given by --columns (no header needed)
 };
 
 std::string column_text(const Column& c) {
@@ -124,18 +130,47 @@ double counts_per_revolution(std::string_view unit, bool speed) {
   return error == std::errc() && end == number.data() + number.size() && n > 0.0 && std::isfinite(n) ? n : 0.0;
 }
 
+//! Volts per count of "counts:N@V" (N counts are V volts, e.g. a PWM duty of 255 at 12 V); 0
+//! when `unit` is not of that form.
+double volts_per_count(std::string_view unit) {
+  constexpr std::string_view prefix = "counts:";
+  const auto at = unit.find('@');
+  if (unit.substr(0, prefix.size()) != prefix || at == std::string_view::npos) return 0.0;
+  double counts = 0.0, volts = 0.0;
+  const std::string_view n = unit.substr(prefix.size(), at - prefix.size()), v = unit.substr(at + 1);
+  const auto [n_end, n_error] = std::from_chars(n.data(), n.data() + n.size(), counts);
+  const auto [v_end, v_error] = std::from_chars(v.data(), v.data() + v.size(), volts);
+  if (n_error != std::errc() || n_end != n.data() + n.size() || v_error != std::errc() || v_end != v.data() + v.size())
+    return 0.0;
+  return counts > 0.0 && volts > 0.0 && std::isfinite(counts) && std::isfinite(volts) ? volts / counts : 0.0;
+}
+
 }  // namespace
 
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
-  for (const auto& [key, name] : key_values(text, field)) {
+  for (auto [key, name] : key_values(text, field)) {
+    // "1=t": a field number for a column, instead of "t=NAME".
+    std::optional<std::size_t> number;
+    if (key.find_first_not_of("0123456789") == std::string_view::npos) {
+      std::size_t n = 0;
+      const auto [end, error] = std::from_chars(key.data(), key.data() + key.size(), n);
+      if (error != std::errc() || end != key.data() + key.size() || n == 0 || n > 10'000)
+        throw InputError(field + ": field number '" + echoed(key) + "': expected 1 to 10000");
+      number = n;
+      std::swap(key, name);
+    }
+    auto set = [&](std::string& column, std::optional<std::size_t>& column_field) {
+      if (number) column_field = number;
+      else column = name;
+    };
     if (key == "t")
-      format.t_column = name;
+      set(format.t_column, format.t_field);
     else if (key == "u")
-      format.u_column = name;
+      set(format.u_column, format.u_field);
     else if (key == "y")
-      format.y_column = name;
+      set(format.y_column, format.y_field);
     else
-      throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
+      throw InputError(field + ": unknown column '" + echoed(key) + "' (expected t, u or y)");
   }
 }
 
@@ -157,8 +192,10 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
         format.volts_per_u = 1.0;
       else if (unit == "mV")
         format.volts_per_u = 1e-3;
+      else if (const double per_count = volts_per_count(unit); per_count > 0.0)
+        format.volts_per_u = per_count;
       else
-        throw InputError(field + ": u: expected V or mV, got '" + std::string(unit) + "'");
+        throw InputError(field + ": u: expected V, mV or counts:N@V (N counts are V volts), got '" + echoed(unit) + "'");
       format.u_unit = unit;
     } else if (key == "y") {
       const std::array<std::pair<std::string_view, double>, 4> angles = {
@@ -189,84 +226,171 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
   }
 }
 
-SampledRecord parse_record_csv(const std::string& text, const std::string& source, const RecordFormat& format) {
-  auto fail = [&source](std::size_t line, const std::string& what) -> void {
-    throw InputError(source + ":" + std::to_string(line) + ": " + what);
-  };
-  std::array<Column, 3> columns = {Column{RecordColumn::t, {"t", "t_s"}, 0, format.t_column, format.seconds_per_t},
-                                   Column{RecordColumn::u, {"u", "u_v"}, 0, format.u_column, format.volts_per_u},
-                                   Column{RecordColumn::y, {"y", "y_rad"}, 0, format.y_column, format.si_per_y}};
+namespace {
+
+//! One line of the text: its number, what precedes a '#' comment, and the text of a line that is
+//! nothing but a comment (after its '#', '%' or '//').
+struct TextLine {
+  std::size_t number = 0;
+  std::string_view content;
+  std::string_view comment;
+};
+
+//! The lines of `text`, which end at \n, \r\n or a lone \r (the old Macintosh convention some
+//! loggers keep); a UTF-8 byte order mark, as some spreadsheets write, is not part of the first.
+std::vector<TextLine> lines_of(std::string_view text) {
+  std::vector<TextLine> lines;
+  std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  for (std::size_t number = 1; start <= text.size(); ++number) {
+    const auto end = text.find_first_of("\r\n", start);
+    const std::string_view line = text.substr(start, (end == std::string_view::npos ? text.size() : end) - start);
+    start = end == std::string_view::npos ? text.size() + 1 : end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
+    TextLine l{.number = number, .content = line.substr(0, line.find('#'))};
+    const std::string_view bare = trim(line);
+    if (bare.substr(0, 1) == "%" || bare.substr(0, 2) == "//") {
+      l.content = {};
+      l.comment = trim(bare.substr(bare.front() == '%' ? 1 : 2));
+    } else if (trim(l.content).empty() && bare.substr(0, 1) == "#") {
+      l.comment = trim(bare.substr(1));
+    }
+    lines.push_back(l);
+  }
+  return lines;
+}
+
+//! The columns a record needs: t and y, and u unless it is a constant.
+std::vector<Column> columns_of(const RecordFormat& format) {
+  std::vector<Column> columns = {Column{RecordColumn::t, {"t", "t_s"}, 0, format.t_column, format.seconds_per_t, format.t_field}};
+  if (!format.input_constant_v)
+    columns.push_back(Column{RecordColumn::u, {"u", "u_v"}, 0, format.u_column, format.volts_per_u, format.u_field});
+  columns.push_back(Column{RecordColumn::y, {"y", "y_rad"}, 0, format.y_column, format.si_per_y, format.y_field});
   for (Column& c : columns)
     if (!c.mapped.empty()) c.names = {c.mapped, c.mapped};
+  return columns;
+}
+
+//! Finds each named column's field in `header`; what is wrong otherwise (empty: nothing).
+std::string match_columns(std::span<const std::string_view> header, std::vector<Column>& columns) {
+  for (Column& c : columns) {
+    if (c.number) continue;
+    std::optional<std::size_t> found;
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] != c.names[0] && header[i] != c.names[1]) continue;
+      if (found)
+        return "header: column '" + std::string(c.names[0]) + "' appears twice (fields " + std::to_string(*found + 1) +
+               " and " + std::to_string(i + 1) + ")";
+      found = i;
+    }
+    if (!found) {
+      std::string present;
+      for (std::size_t i = 0; i < std::min<std::size_t>(header.size(), 8); ++i)
+        present += (present.empty() ? "" : ", ") + echoed(header[i]);
+      if (header.size() > 8) present += " and " + std::to_string(header.size() - 8) + " more";
+      return "header: missing column '" + std::string(c.names[0]) +
+             (c.mapped.empty() ? "' (or '" + std::string(c.names[1]) + "')" : "'") + "; the header names: " + present +
+             (c.mapped.empty() ? " (--columns t=NAME,u=NAME,y=NAME maps other names, 1=t,2=u,3=y numbers them)" : "");
+    }
+    c.field = *found;
+  }
+  return {};
+}
+
+bool all_numbers(std::span<const std::string_view> fields, char delimiter) {
+  double ignored = 0.0;
+  return std::all_of(fields.begin(), fields.end(), [&](std::string_view f) { return parse_number(f, delimiter, ignored); });
+}
+
+//! Where the columns stand, from the first line that is not a comment.
+struct Header {
+  std::size_t fields = 0;
+  std::size_t line = 0;            //!< the header's line (a comment line, for a header written as one)
+  char delimiter = ',';
+  bool first_line_is_data = false;  //!< no header line: the first line is the first sample
+};
+
+using Fail = std::function<void(std::size_t, const std::string&)>;
+
+//! The header: the first line naming the columns; or, when that line holds only numbers, the
+//! comment line just above it (as loggers write "# t u y"), or none when every column is given by
+//! its number.
+Header read_header(const TextLine& line, const std::optional<TextLine>& comment, std::vector<Column>& columns,
+                   const Fail& fail) {
+  Header h{.line = line.number, .delimiter = delimiter_of(line.content)};
+  const std::vector<std::string_view> fields = split(line.content, h.delimiter);
+  h.fields = fields.size();
+  h.first_line_is_data = all_numbers(fields, h.delimiter);
+  for (Column& c : columns)
+    if (c.number) {
+      if (*c.number > fields.size())
+        fail(line.number, "--columns " + std::to_string(*c.number) + "=" + std::string(to_string(c.column)) +
+                              ": the line has " + std::to_string(fields.size()) + " fields");
+      c.field = *c.number - 1;
+    }
+  const bool by_number = std::all_of(columns.begin(), columns.end(), [](const Column& c) { return c.number.has_value(); });
+  if (by_number) return h;
+  if (!h.first_line_is_data) {
+    if (const std::string wrong = match_columns(fields, columns); !wrong.empty()) fail(line.number, wrong);
+    return h;
+  }
+  if (comment) {
+    const std::vector<std::string_view> names = split(comment->comment, delimiter_of(comment->comment));
+    if (names.size() == fields.size() && match_columns(names, columns).empty()) {
+      h.line = comment->number;
+      return h;
+    }
+  }
+  fail(line.number, "no header: this first line holds numbers only; name the columns in a header line (or the "
+                    "comment line above the numbers), or by number (--columns 1=t,2=u,3=y)");
+  return h;
+}
+
+}  // namespace
+
+SampledRecord parse_record_csv(const std::string& text, const std::string& source, const RecordFormat& format) {
+  const Fail fail = [&source](std::size_t line, const std::string& what) {
+    throw InputError(source + ":" + std::to_string(line) + ": " + what);
+  };
+  std::vector<Column> columns = columns_of(format);
   SampledRecord data;
   std::vector<std::size_t> line_of_row;  // the file line of each sample, for the messages
-  std::size_t header_fields = 0, header_line = 0, line_number = 0;
-  bool have_header = false;
-  char delimiter = ',';
-
-  // A UTF-8 byte order mark, as some spreadsheets write, is not part of the first column's name.
-  std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-  while (start <= text.size()) {
-    // A line ends at \n, \r\n or a lone \r (the old Macintosh convention some loggers keep).
-    const auto end = text.find_first_of("\r\n", start);
-    std::string_view line(text.data() + start, (end == std::string::npos ? text.size() : end) - start);
-    start = end == std::string::npos ? text.size() + 1 : end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
-    ++line_number;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    if (trim(line).empty() || trim(line).front() == '%' || trim(line).substr(0, 2) == "//") continue;
-    if (!have_header) delimiter = delimiter_of(line);
-    const std::vector<std::string_view> fields = split(line, delimiter);
-
-    if (!have_header) {
-      have_header = true;
-      header_line = line_number;
-      header_fields = fields.size();
-      for (Column& c : columns) {
-        std::optional<std::size_t> found;
-        for (std::size_t i = 0; i < fields.size(); ++i) {
-          if (fields[i] != c.names[0] && fields[i] != c.names[1]) continue;
-          if (found)
-            fail(line_number, "header: column '" + std::string(c.names[0]) + "' appears twice (fields " +
-                                  std::to_string(*found + 1) + " and " + std::to_string(i + 1) + ")");
-          found = i;
-        }
-        if (!found) {
-          std::string present;
-          for (std::size_t i = 0; i < std::min<std::size_t>(fields.size(), 8); ++i)
-            present += (present.empty() ? "" : ", ") + echoed(fields[i]);
-          if (fields.size() > 8) present += " and " + std::to_string(fields.size() - 8) + " more";
-          fail(line_number, "header: missing column '" + std::string(c.names[0]) +
-                                (c.mapped.empty() ? "' (or '" + std::string(c.names[1]) + "')" : "'") +
-                                "; the header names: " + present +
-                                (c.mapped.empty() ? " (--columns t=NAME,u=NAME,y=NAME maps other names)" : ""));
-        }
-        c.field = *found;
-      }
+  std::optional<Header> header;
+  std::optional<TextLine> last_comment;
+  std::size_t last_line = 0;
+  for (const TextLine& line : lines_of(text)) {
+    last_line = line.number;
+    if (trim(line.content).empty()) {
+      if (!line.comment.empty()) last_comment = line;
       continue;
     }
-
-    if (fields.size() != header_fields)
-      fail(line_number, "expected " + std::to_string(header_fields) + " fields as in the header (line " +
-                            std::to_string(header_line) + "), got " + std::to_string(fields.size()));
+    if (!header) {
+      header = read_header(line, last_comment, columns, fail);
+      if (!header->first_line_is_data) continue;
+    }
+    const std::vector<std::string_view> fields = split(line.content, header->delimiter);
+    if (fields.size() != header->fields)
+      fail(line.number, "expected " + std::to_string(header->fields) + " fields as in the header (line " +
+                            std::to_string(header->line) + "), got " + std::to_string(fields.size()));
     for (const Column& c : columns) {
       const std::string_view field = fields[c.field];
       double value = 0.0;
-      if (!parse_number(field, delimiter, value))
-        fail(line_number, column_text(c) + ": expected a number, got '" + echoed(field) + "'");
+      if (!parse_number(field, header->delimiter, value))
+        fail(line.number, column_text(c) + ": expected a number, got '" + echoed(field) + "'");
       if (!std::isfinite(value) || !std::isfinite(value * c.scale))
-        fail(line_number, column_text(c) + ": expected a finite number, got '" + echoed(field) + "'");
+        fail(line.number, column_text(c) + ": expected a finite number, got '" + echoed(field) + "'");
       (c.column == RecordColumn::t ? data.t : c.column == RecordColumn::u ? data.u : data.y).push_back(value * c.scale);
     }
-    line_of_row.push_back(line_number);
+    line_of_row.push_back(line.number);
   }
-  if (!have_header) fail(line_number, "no header: expected a line naming the columns t, u and y");
+  if (!header) fail(last_line, "no header: expected a line naming the columns t, u and y");
+  if (format.input_constant_v) data.u.assign(data.t.size(), *format.input_constant_v);
 
   if (const auto issue = find_issue(data)) {
     const std::size_t line =
-        line_of_row.empty() ? header_line : line_of_row[std::min(issue->index, line_of_row.size() - 1)];
+        line_of_row.empty() ? header->line : line_of_row[std::min(issue->index, line_of_row.size() - 1)];
     if (!issue->column) fail(line, issue->what);
     for (const Column& c : columns)
       if (c.column == *issue->column) fail(line, column_text(c) + ": " + issue->what);
+    fail(line, "--input-constant: " + issue->what);  // the input the user gave as a constant
   }
   return data;
 }

@@ -165,6 +165,68 @@ TEST(RecordCsv, AMessageQuotesAtMostAShortPieceOfALongCellOrHeader) {
   EXPECT_LT(wide.size(), 300u);
 }
 
+// Issue 20, records as they come: none of three public lab record sets read on the first try.
+TEST(RecordCsv, ARecordWithoutAHeaderReadsByFieldNumbersAndAHeaderMayStandInAComment) {
+  const SampledRecord plain = parse_record_csv(csv(), "plain.csv");
+  const std::string numbers = csv().substr(csv().find('\n') + 1);  // no header line
+  RecordFormat by_number;
+  parse_record_columns("1=t,2=u,3=y", by_number);
+  EXPECT_EQ(by_number.t_field, 1u);
+  EXPECT_EQ(by_number.y_field, 3u);
+  expect_same_record(parse_record_csv(numbers, "n.csv", by_number), plain);
+  expect_same_record(parse_record_csv(csv(), "h.csv", by_number), plain);  // a header line is then skipped
+  RecordFormat mixed;  // numbers and names together
+  parse_record_columns("1=t,u=u,3=y", mixed);
+  expect_same_record(parse_record_csv(csv(), "m.csv", mixed), plain);
+  // The header as a comment line above the numbers (as loggers and Octave's save write it).
+  expect_same_record(parse_record_csv("# made by a logger\n# t u y\n" + numbers, "c.csv"), plain);
+  expect_same_record(parse_record_csv("% t, u, y\n" + numbers, "c.csv"), plain);
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv("# no names here\n" + numbers, "x.csv"); }),
+              HasSubstr("x.csv:2: no header: this first line holds numbers only"));
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(numbers, "x.csv", [] {
+                RecordFormat f;
+                parse_record_columns("1=t,2=u,5=y", f);
+                return f;
+              }()); }),
+              HasSubstr("x.csv:1: --columns 5=y: the line has 3 fields"));
+  EXPECT_THAT(input_error_of([] { RecordFormat f; parse_record_columns("0=t", f); }), HasSubstr("expected 1 to 10000"));
+}
+
+TEST(RecordCsv, ASignedNumberWithAPlusReads) {
+  const SampledRecord plain = parse_record_csv(csv(), "plain.csv");
+  std::string plus = "t,u,y\n";
+  for (std::size_t k = 0; k < plain.size(); ++k)
+    plus += "+" + std::to_string(plain.t[k]) + ",+" + std::to_string(plain.u[k]) + "," + std::to_string(plain.y[k]) + "\n";
+  const SampledRecord read = parse_record_csv(plus, "plus.csv");
+  EXPECT_EQ(read.u, plain.u);
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(with_line(csv(), 4, "0.002,+-1,0"), "p.csv"); }),
+              HasSubstr("p.csv:4: column 'u' (field 2): expected a number, got '+-1'"));
+}
+
+TEST(RecordCsv, ARecordWithoutAnInputColumnTakesAConstantInput) {
+  std::string encoder_only = "t,y\n";
+  for (std::size_t k = 0; k < 60; ++k)
+    encoder_only += std::to_string(0.001 * static_cast<double>(k)) + "," + std::to_string(1e-4 * static_cast<double>(k * k)) + "\n";
+  RecordFormat format;
+  format.input_constant_v = 12.0;
+  const SampledRecord read = parse_record_csv(encoder_only, "step.csv", format);
+  EXPECT_EQ(read.u, std::vector<double>(60, 12.0));
+  format.input_constant_v = 0.0;
+  EXPECT_THAT(input_error_of([&] { (void)parse_record_csv(encoder_only, "zero.csv", format); }),
+              HasSubstr("zero.csv:2: --input-constant: the input is zero on every sample"));
+}
+
+TEST(RecordCsv, ACountedInputIsReadInVolts) {
+  RecordFormat format;
+  parse_record_units("u=counts:255@12", format);
+  EXPECT_DOUBLE_EQ(format.volts_per_u, 12.0 / 255.0);
+  const SampledRecord read = parse_record_csv(with_line(csv(), 5, "0.003,255,0.0003"), "pwm.csv", format);
+  EXPECT_DOUBLE_EQ(read.u[3], 12.0);
+  EXPECT_DOUBLE_EQ(read.u[4], 12.0 / 255.0);  // a count of 1
+  for (const char* bad : {"u=counts:255", "u=counts:0@12", "u=counts:255@-1", "u=counts:x@12"})
+    EXPECT_THAT(input_error_of([&] { RecordFormat f; parse_record_units(bad, f); }), HasSubstr("counts:N@V"));
+}
+
 TEST(RecordCsv, ColumnsAreMappedAndUnitsConvertedToSi) {
   // time in microseconds at irregular instants, voltage, position in encoder counts of 4096 per turn.
   std::string text = "time,voltage,position,temperature\n";

@@ -52,6 +52,7 @@
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/termination.hpp"
+#include "fsmc/identification/feedback_test.hpp"
 #include "fsmc/identification/model_structure.hpp"
 #include "fsmc/identification/residual_tests.hpp"
 #include "fsmc/identification/servo_model.hpp"
@@ -226,6 +227,7 @@ struct IdentificationResult {
   int restarts = 0;                    //!< starts tried after the first fit failed
   ResidualNoiseModel noise_model;      //!< what the standard errors assume
   ResidualTests residual_tests;
+  FeedbackTest feedback;               //!< whether u follows y (a closed-loop record: feedback_test.hpp)
   //! 2 log-likelihood terms for Gaussian residuals: N ln(SSR/N) + 2 k and + k ln N, k the
   //! estimated quantities (the delay counted when estimated).
   std::size_t estimated_parameters = 0;

@@ -19,6 +19,7 @@
 // strictly increasing, an input zero throughout), placed at the row it concerns.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,12 @@ namespace fsmc::io {
 struct RecordFormat {
   //! Header names of t, u and y; empty: the defaults (t or t_s, u or u_v, y or y_rad).
   std::string t_column, u_column, y_column;
+  //! 1-based field numbers of t, u and y (--columns 1=t,3=y), which need no header; a record
+  //! whose needed columns all have one may have no header at all.
+  std::optional<std::size_t> t_field, u_field, y_field;
+  //! A record without an input column (a step log that records only the encoder): u is this, V,
+  //! on every sample.
+  std::optional<double> input_constant_v;
   double seconds_per_t = 1.0;
   double volts_per_u = 1.0;
   double si_per_y = 1.0;  //!< rad (angle) or rad/s (speed) per unit of y
@@ -39,10 +46,11 @@ struct RecordFormat {
   bool y_unit_given = false;  //!< the unit of y was set (so `output` is the user's word)
 };
 
-//! "t=NAME,u=NAME,y=NAME" (any of the three, in any order) into `format`; InputError naming
-//! `field` for anything else.
+//! "t=NAME,u=NAME,y=NAME" or by field number "1=t,3=y" (any of the three, in any order, the two
+//! forms mixed) into `format`; InputError naming `field` for anything else.
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field = "--columns");
-//! "t=s|ms|us,u=V|mV,y=UNIT" (any of the three) into `format`; InputError naming `field`.
+//! "t=s|ms|us,u=V|mV|counts:N@V,y=UNIT" (any of the three) into `format`; InputError naming
+//! `field`. `counts:255@12` reads a counted input (a PWM duty) whose 255 counts are 12 V.
 void parse_record_units(std::string_view text, RecordFormat& format, const std::string& field = "--units");
 
 //! Reads and validates `file`.
