@@ -144,6 +144,12 @@ std::string fit_png(const SampledRecord& data, const IdentificationResult& r, co
   return io::render_png_bytes(figure);
 }
 
+//! `name` with the unit of the fitted output: "_rad" for an angle record, "_rad_s" for a speed
+//! record (whose residual and noise are speeds).
+std::string output_key(const std::string& name, const IdentificationResult& r) {
+  return name + (r.options.output == OutputKind::speed ? "_rad_s" : "_rad");
+}
+
 io::PlantRecord plant_record(const IdentificationResult& r, const std::string& source, const std::string& command) {
   io::PlantRecord record{.comment = "fuzzysmc identify: " + command + "\n" +
                                     "Read by `fuzzysmc simulate --plant` and `tune --plant` (only `plant:`).",
@@ -157,8 +163,8 @@ io::PlantRecord plant_record(const IdentificationResult& r, const std::string& s
   record.sections = {errors, combinations,
                      io::NumberSection{.key = "fit",
                                        .values = {{"fit_percent", r.fit_percent},
-                                                  {"residual_rms_rad", r.residual_rms_rad},
-                                                  {"noise_std_rad", r.noise_std_rad},
+                                                  {output_key("residual_rms", r), r.residual_rms_rad},
+                                                  {output_key("noise_std", r), r.noise_std_rad},
                                                   {"samples", static_cast<double>(r.samples)},
                                                   {"sample_time_s", r.sample_time_s},
                                                   {"delay_samples", static_cast<double>(r.delay_samples)}}}};
@@ -221,8 +227,8 @@ json result_json(const IdentificationResult& r) {
             {"correlation", correlation_json(r.parameter_names, r.correlation)},
             {"poles_rad_s", poles},
             {"fit_percent", r.fit_percent},
-            {"residual_rms_rad", r.residual_rms_rad},
-            {"noise_std_rad", r.noise_std_rad},
+            {output_key("residual_rms", r), r.residual_rms_rad},
+            {output_key("noise_std", r), r.noise_std_rad},
             {"samples", r.samples},
             {"sample_time_s", r.sample_time_s},
             {"delay_samples", r.delay_samples},

@@ -166,16 +166,15 @@ std::vector<Start> other_starts(const SampledRecord& data, const IdentificationO
   return starts;
 }
 
-//! A fit from rest of a record that starts moving: the same fit with its initial state
-//! estimated (one more fit), when its three more parameters fit significantly better (an F-test
-//! at 99 %) and the state is not zero within its errors, says what the start is and what the
-//! assumption of rest did to the coefficients.
+}  // namespace
+
 std::string moving_start_warning(const SampledRecord& data, const IdentificationOptions& options,
                                  const IdentificationResult& from_rest) {
   if (options.estimate_initial_state || !from_rest.converged() || data.size() > 1'000'000) return {};
   IdentificationOptions estimated = options;
   estimated.estimate_initial_state = true;
   estimated.initial_model = from_rest.model;
+  estimated.check_rest = false;
   const IdentificationResult started = identify(data, estimated);
   if (!started.converged()) return {};
   const double n = static_cast<double>(data.size()), k = static_cast<double>(started.estimated_parameters);
@@ -195,8 +194,6 @@ std::string moving_start_warning(const SampledRecord& data, const Identification
       started.initial_state(0), started.initial_state(1), started.initial_state(2), started.fit_percent,
       from_rest.fit_percent, f, f_99, started.plant.b0, from_rest.plant.b0);
 }
-
-}  // namespace
 
 std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, bool dead_zone) {
   std::vector<double> levels, magnitudes;
@@ -378,8 +375,9 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
       // the speed interpretation is not fittable either: nothing to say
     }
   }
-  if (const std::string moving = moving_start_warning(data, options, result); !moving.empty())
-    result.warnings.push_back(moving);
+  if (options.check_rest)
+    if (const std::string moving = moving_start_warning(data, options, result); !moving.empty())
+      result.warnings.push_back(moving);
   if (const std::string lag = detail::timestamp_lag_warning(data, result, fitter, best); !lag.empty())
     result.warnings.push_back(lag);
   result.time_s = std::chrono::duration<double>(Clock::now() - started).count();

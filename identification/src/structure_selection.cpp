@@ -35,6 +35,7 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
     c.options.order = order;
     c.options.estimate_delay = delay;
     c.options.estimate_dead_zone = zone;
+    c.options.check_rest = false;  // checked once, for the chosen structure
     c.name = std::string(to_string(order)) + (delay ? " + delay" : "") + (zone ? " + dead zone" : "");
     if (from != nullptr && from->result.converged()) c.options.initial_model = from->result.model;
     if (delay_from != nullptr && delay_from->result.converged()) {
@@ -92,6 +93,9 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
   }
   if (!found) throw InputError("structure auto: no candidate structure converged on this record");
   StructureCandidate& chosen = out.candidates[out.chosen];
+  if (base.check_rest)
+    if (const std::string moving = moving_start_warning(data, chosen.options, chosen.result); !moving.empty())
+      chosen.result.warnings.push_back(moving);
   if (!validation.empty() && !validation_chooses)
     chosen.result.warnings.push_back(printf_string(
         "Every candidate structure predicts the validation records worse than their own mean (the best validation "

@@ -123,6 +123,9 @@ TEST(IdentifyRecordsCommand, ASpeedInRpmIsASpeedAndSaidOtherwiseIsRefused) {
   EXPECT_EQ(j["output"], "speed");
   EXPECT_NEAR(j["model"]["a1"].get<double>(), 1.0 / tau, 1e-3 / tau);
   EXPECT_NEAR(j["combinations"][0]["value"].get<double>(), k_gain, 1e-3 * k_gain);
+  // Issue 20: the keys carry the unit of what was fitted; a speed's residual is in rad/s.
+  EXPECT_TRUE(j.contains("residual_rms_rad_s") && j.contains("noise_std_rad_s")) << j.dump(1).substr(0, 2000);
+  EXPECT_FALSE(j.contains("residual_rms_rad"));
   const auto contradiction = test::run_fuzzysmc("identify --data " + r.speed.string() + " --units y=rpm --output angle");
   EXPECT_EQ(contradiction.exit_code, 2);
   EXPECT_EQ(test::line_count(contradiction.err), 1u) << contradiction.err;

@@ -141,6 +141,9 @@ struct IdentificationOptions {
   //! structure fitted (structure selection's warm starts). Its delay, offset and dead zone are
   //! ignored; the fit starts with no offset and no dead zone.
   std::optional<ServoModel> initial_model;
+  //! Without estimate_initial_state: fit again with it (one more fit) to tell whether the record
+  //! starts at rest, and warn when it does not (moving_start_warning).
+  bool check_rest = true;
 
   //! The structure these options fit.
   [[nodiscard]] ModelStructure structure() const;
@@ -254,6 +257,13 @@ struct IdentificationResult {
 //! dead zone shrinks every level |u| by the same w, which a gain imitates when |u| takes one
 //! value (a step, a +-A PRBS); an offset shifts every level, which a gain imitates when u takes one.
 [[nodiscard]] std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, bool dead_zone);
+
+//! For a fit from rest (`result`, of `data` with `options`): the same fit with its initial state
+//! estimated, when its three more parameters fit significantly better (an F-test at 99 %) and
+//! the state is not zero within its errors, in words (the start found, both fits, both b0);
+//! empty otherwise, or when the options estimate the state already.
+[[nodiscard]] std::string moving_start_warning(const SampledRecord& data, const IdentificationOptions& options,
+                                               const IdentificationResult& result);
 
 //! The same for the model the options name (order, output, delay, offset, dead zone); InputError
 //! when the input cannot determine the offset or the dead zone asked for.
