@@ -460,6 +460,8 @@ void add_identify_command(CLI::App& app) {
   c->callback([a, c] {
     const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
     if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");
+    if (c->count("--max-delay") > 0 && c->count("--max-delay-ms") > 0)
+      throw InputError("--max-delay and --max-delay-ms exclude one another (samples, or milliseconds)");
     if (c->count("--noise-percent") > 0 && c->count("--noise-rad") > 0)
       throw InputError("--noise-percent and --noise-rad exclude one another (give the noise one way)");
     if (!a->data.empty() && !a->motor.empty())

@@ -1,5 +1,6 @@
 #include "identify_record.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -58,6 +59,10 @@ void add_record_options(CLI::App& c, RecordArguments& a) {
       ->expected(1, -1);
   c.add_option("--delay-ms", a.delay_ms, "A known input delay, ms (fractions of a sample allowed)")
       ->check(finite_in(0.0, 1e6));
+  c.add_option("--max-delay-ms", a.max_delay_ms,
+               "Largest delay tried by --delay, ms (instead of --max-delay in samples: for an irregular record, in "
+               "its mean step)")
+      ->check(finite_in(0.0, 1e6));
   c.add_flag("--dead-zone", a.dead_zone, "Estimate a symmetric dead zone of the input, V");
   c.add_flag("--offset", a.offset, "Estimate an offset of the input, V");
 }
@@ -110,10 +115,22 @@ void compare_across_records(RecordFit& fit, const std::string& file, const std::
   if (fits.size() >= 2) fit.agreement = compare_records(fits, records);
 }
 
-RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& options) {
+//! --max-delay-ms as whole samples of the record's mean step (rounded up), within the fit's limit.
+std::size_t max_delay_samples(double max_delay_ms, const SampledRecord& data) {
+  const double samples = std::ceil(1e-3 * max_delay_ms / data.sample_time_s() - 1e-9);
+  if (!(samples <= 1000.0))
+    throw InputError(printf_string("--max-delay-ms %g: %.0f samples of this record's mean step (%.4g ms), above the "
+                                   "fit's limit of 1000",
+                                   max_delay_ms, samples, 1e3 * data.sample_time_s()));
+  return static_cast<std::size_t>(samples);
+}
+
+RecordFit fit_record(const std::string& file, const RecordArguments& a, const IdentificationOptions& given) {
   const io::RecordFormat format = record_format(a);
   RecordFit fit;
   fit.data = io::load_record_csv(file, format);
+  IdentificationOptions options = given;
+  if (a.max_delay_ms) options.max_delay_samples = max_delay_samples(*a.max_delay_ms, fit.data);
   for (const std::string& v : a.validate) fit.validation_data.push_back(io::load_record_csv(v, format));
   if (a.structure == "auto") {
     fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate); });

@@ -26,6 +26,7 @@ struct RecordArguments {
   std::vector<std::string> validate;
   double delay_ms = -1.0;  // < 0: not given
   std::optional<double> input_constant_v;
+  std::optional<double> max_delay_ms;  // --max-delay-ms, converted with the record's mean step
   bool dead_zone = false, offset = false;
 };
 

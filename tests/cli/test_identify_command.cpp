@@ -263,6 +263,16 @@ TEST(IdentifyCommand, RejectsBadOptions) {
   r = test::run_fuzzysmc("identify --design --noise-percent 1 --noise-rad 0.1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--noise-percent and --noise-rad exclude one another"));
+  // Issue 20: --max-delay in milliseconds as well as samples (an irregular record's samples vary).
+  r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --delay --max-delay-ms 5000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--max-delay-ms 5000: 5000 samples of this record's mean step (1 ms), above the fit's "
+                               "limit of 1000"));
+  r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --delay --max-delay 3 --max-delay-ms 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--max-delay and --max-delay-ms exclude one another"));
+  r = test::run_fuzzysmc("identify --json --data scenarios/servo-step.csv --delay --max-delay-ms 3.5");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 }  // namespace
