@@ -148,7 +148,8 @@ double volts_per_count(std::string_view unit) {
 }  // namespace
 
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
-  for (auto [key, name] : key_values(text, field)) {
+  for (const auto& item : key_values(text, field)) {
+    std::string_view key = item.first, name = item.second;  // (not a structured binding: a lambda reads them)
     // "1=t": a field number for a column, instead of "t=NAME".
     std::optional<std::size_t> number;
     if (key.find_first_not_of("0123456789") == std::string_view::npos) {
