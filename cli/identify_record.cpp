@@ -1,7 +1,9 @@
 #include "identify_record.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 #include "flag_checks.hpp"
@@ -59,6 +61,8 @@ void add_record_options(CLI::App& c, RecordArguments& a) {
       ->expected(1, -1);
   c.add_option("--delay-ms", a.delay_ms, "A known input delay, ms (fractions of a sample allowed)")
       ->check(finite_in(0.0, 1e6));
+  c.add_flag("--progress", a.progress,
+             "Say on stderr what the fit is doing (always for records above 200000 samples)");
   c.add_option("--max-delay-ms", a.max_delay_ms,
                "Largest delay tried by --delay, ms (instead of --max-delay in samples: for an irregular record, in "
                "its mean step)")
@@ -115,6 +119,25 @@ void compare_across_records(RecordFit& fit, const std::string& file, const std::
   if (fits.size() >= 2) fit.agreement = compare_records(fits, records);
 }
 
+//! Above this many samples a fit says on stderr what it is doing (a fit costs about a
+//! microsecond per sample and iteration: seconds from here on, minutes for --structure auto).
+constexpr std::size_t progress_samples = 200'000;
+
+//! A line on stderr before each candidate of --structure auto, with the time spent and, from the
+//! second on, the time left at the pace so far.
+std::function<void(const std::string&, std::size_t, std::size_t)> progress_printer(const std::string& file,
+                                                                                   std::size_t samples) {
+  const auto started = std::chrono::steady_clock::now();
+  std::fprintf(stderr, "identify: fitting every structure to %zu samples of %s\n", samples, file.c_str());
+  return [started](const std::string& name, std::size_t index, std::size_t count) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::string left;
+    if (index > 1)
+      left = printf_string(", about %.0f s left", spent / static_cast<double>(index - 1) * static_cast<double>(count - index + 1));
+    std::fprintf(stderr, "[%6.1f s] identify: %s (%zu of %zu)%s\n", spent, name.c_str(), index, count, left.c_str());
+  };
+}
+
 //! --max-delay-ms as whole samples of the record's mean step (rounded up), within the fit's limit.
 std::size_t max_delay_samples(double max_delay_ms, const SampledRecord& data) {
   const double samples = std::ceil(1e-3 * max_delay_ms / data.sample_time_s() - 1e-9);
@@ -133,10 +156,14 @@ RecordFit fit_record(const std::string& file, const RecordArguments& a, const Id
   if (a.max_delay_ms) options.max_delay_samples = max_delay_samples(*a.max_delay_ms, fit.data);
   for (const std::string& v : a.validate) fit.validation_data.push_back(io::load_record_csv(v, format));
   if (a.structure == "auto") {
-    fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate); });
+    StructureSelectionOptions selection;
+    if (a.progress || fit.data.size() > progress_samples) selection.progress = progress_printer(file, fit.data.size());
+    fit.selection = of_record(file, [&] { return select_structure(fit.data, options, fit.validation_data, a.validate, selection); });
     fit.result = fit.selection->best().result;
     fit.validation = fit.selection->best().validation;
   } else {
+    if (a.progress || fit.data.size() > progress_samples)
+      std::fprintf(stderr, "identify: fitting %zu samples of %s (%s)...\n", fit.data.size(), file.c_str(), a.structure.c_str());
     fit.result = of_record(file, [&] { return identify(fit.data, options); });
     for (std::size_t i = 0; i < fit.validation_data.size(); ++i)
       fit.validation.push_back(

@@ -28,6 +28,7 @@ struct RecordArguments {
   std::optional<double> input_constant_v;
   std::optional<double> max_delay_ms;  // --max-delay-ms, converted with the record's mean step
   bool dead_zone = false, offset = false;
+  bool progress = false;  // --progress: lines on stderr whatever the record's size
 };
 
 //! Registers the record and structure options on `command`.

@@ -129,7 +129,9 @@ std::vector<std::string> fit_warnings(const SampledRecord& data, const Identific
   // samples cannot resolve it, and the coefficients that place it follow the structure.
   const double nyquist_rad_s = std::numbers::pi / data.sample_time_s();
   for (const std::complex<double>& pole : r.plant.poles())
-    if (std::abs(pole) > nyquist_rad_s) {
+    // (The pole that lifts a lower order to third is the lift's, placed far out on purpose.)
+    if (std::abs(pole) > nyquist_rad_s &&
+        !(r.lift_pole_rad_s > 0.0 && std::abs(std::abs(pole) - r.lift_pole_rad_s) <= 1e-6 * r.lift_pole_rad_s)) {
       w.push_back(printf_string(
           "The fitted pole at %.4g rad/s lies beyond the record's Nyquist frequency (pi / h = %.4g rad/s for its "
           "mean step h = %.4g s): the samples cannot resolve it, so what places it (and its errors) comes from the "

@@ -60,10 +60,14 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
         validation.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(validation.size());
     return c;
   };
+  const std::size_t count = 3 * delays.size() * zones.size();
   for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third}) {
     const std::size_t plain = out.candidates.size();
     for (const bool delay : delays)
       for (const bool zone : zones) {
+        if (selection.progress)
+          selection.progress(std::string(to_string(order)) + (delay ? " + delay" : "") + (zone ? " + dead zone" : ""),
+                             out.candidates.size() + 1, count);
         const StructureCandidate* from = out.candidates.size() > plain ? &out.candidates[plain] : nullptr;
         // With both, start from the delayed fit and keep its delay.
         const StructureCandidate* delay_from = nullptr;

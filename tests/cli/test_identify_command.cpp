@@ -275,5 +275,24 @@ TEST(IdentifyCommand, RejectsBadOptions) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// Issue 20: --structure auto --initial-state on a 62 MiB record ran 111 s without a word. Above
+// 200 000 samples (or with --progress) each candidate is announced on stderr with the time left.
+TEST(IdentifyCommand, ALongFitSaysWhatItIsDoingOnStderrAndQuietOnesSayNothing) {
+  const auto quiet = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --structure auto");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  const auto told = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --structure auto --progress");
+  ASSERT_EQ(told.exit_code, 0) << told.err;
+  const auto without_timing = [](std::string text) {  // the solver's wall time differs from run to run
+    const auto at = text.find("  solver: ");
+    return at == std::string::npos ? text : text.erase(at, text.find('\n', at) - at);
+  };
+  EXPECT_EQ(without_timing(told.out), without_timing(quiet.out)) << "progress changes no result";
+  EXPECT_THAT(quiet.out, Not(HasSubstr("Nyquist"))) << "the lift's own pole is no fitted pole";
+  EXPECT_THAT(told.err, HasSubstr("identify: fitting every structure to 1001 samples of scenarios/servo-step.csv\n"));
+  EXPECT_THAT(told.err, HasSubstr("identify: first (1 of 6)\n"));
+  EXPECT_THAT(told.err, ::testing::ContainsRegex("identify: third \\+ delay \\(6 of 6\\), about [0-9]+ s left"));
+}
+
 }  // namespace
 }  // namespace fsmc

@@ -10,6 +10,7 @@
 // Only converged fits compete. The table of every candidate goes into the report.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct StructureSelectionOptions {
   //! Also try each structure with an estimated delay and with a dead zone.
   bool try_delay = true;
   bool try_dead_zone = true;
+  //! Called before each candidate's fit with its name, its place and the number of candidates
+  //! (a long selection says what it is doing).
+  std::function<void(const std::string& name, std::size_t index, std::size_t count)> progress;
 };
 
 //! Fits every candidate to `data` starting from `base` (its output, initial state, loss, limits),
