@@ -185,7 +185,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},
         BadInput{"bad_pareto", "--pareto --pareto-weights 1:0.1", R"(largest chatter weight)"},
-        BadInput{"missing_scenario", "--scenario nonexistent.yaml", R"(nonexistent\.yaml)"}),
+        BadInput{"missing_scenario", "--scenario nonexistent.yaml", R"(nonexistent\.yaml)"},
+        // Issue 20: a plant whose fit left a coefficient undetermined was tuned on.
+        BadInput{"undetermined_plant", "--plant " FSMC_SOURCE_DIR "/tests/corpus/plant/undetermined_coefficient.yaml",
+                 R"(undetermined_coefficient\.yaml:[0-9]+: standard_errors\.a1: the fit did not determine this coefficient)"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
