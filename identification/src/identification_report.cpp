@@ -27,13 +27,13 @@ double fastest_pole(const ServoModel& model) {
   return fastest;
 }
 
+}  // namespace
+
 std::string join_words(const std::vector<std::string>& items) {
   std::string s;
   for (std::size_t i = 0; i < items.size(); ++i) s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
   return s;
 }
-
-}  // namespace
 
 InverseInformation invert_information(const Eigen::MatrixXd& information, double reciprocal_condition) {
   InverseInformation out;

@@ -87,6 +87,9 @@ struct CoefficientCovariance {
 
 //! One sentence: whether the record determines each estimated coefficient apart (relative
 //! standard error within `threshold`), or only which combinations.
+//! "a, b and c": a list in a sentence.
+[[nodiscard]] std::string join_words(const std::vector<std::string>& items);
+
 [[nodiscard]] std::string identifiability_sentence(const std::array<CoefficientEstimate, 4>& coefficients,
                                                    const std::vector<DerivedQuantity>& combinations,
                                                    double threshold, bool planned);

@@ -10,6 +10,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include "fsmc/core/printf_string.hpp"
+#include "identification_report.hpp"
 
 namespace fsmc::identification {
 
@@ -61,14 +62,6 @@ QuantityAcrossRecords across(const std::string& name, const std::vector<Estimate
   return q;
 }
 
-//! "a, b and c".
-std::string listed(const std::vector<std::string>& items) {
-  std::string text;
-  for (std::size_t i = 0; i < items.size(); ++i)
-    text += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
-  return text;
-}
-
 std::vector<std::string> warnings_of(const RecordAgreement& a) {
   std::vector<std::string> disagree, ratios, repeat;
   for (const QuantityAcrossRecords& q : a.quantities) {
@@ -80,13 +73,13 @@ std::vector<std::string> warnings_of(const RecordAgreement& a) {
     }
   }
   if (disagree.empty()) return {};
-  return {"Across the records " + listed(a.records) + ", " + listed(disagree) + (disagree.size() == 1 ? " scatters " : " scatter ") +
-          listed(ratios) +
+  return {"Across the records " + detail::join_words(a.records) + ", " + detail::join_words(disagree) + (disagree.size() == 1 ? " scatters " : " scatter ") +
+          detail::join_words(ratios) +
           " times the standard errors each fit states (beyond their 99 % range): those errors cover each record's noise "
           "only, and the records differ by more (the plant changed between them, or the structure misses something: "
           "timing, friction, a nonlinearity). " +
           (repeat.empty() ? std::string("Nothing repeats within its errors.")
-                          : "What repeats within its errors: " + listed(repeat) + ".")};
+                          : "What repeats within its errors: " + detail::join_words(repeat) + ".")};
 }
 
 }  // namespace
@@ -97,7 +90,7 @@ bool RecordAgreement::all_agree() const {
 
 std::string RecordAgreement::brief_report() const {
   std::ostringstream out;
-  out << "  across " << records.size() << " records fitted alike (" << listed(records)
+  out << "  across " << records.size() << " records fitted alike (" << detail::join_words(records)
       << "): each record's value +- its stated error; the spread and how many stated errors it is\n";
   for (const QuantityAcrossRecords& q : quantities) {
     out << "    " << q.name << ":";

@@ -130,6 +130,14 @@ fs::path kept_name(const fs::path& target, std::string_view what) {
   return name;
 }
 
+//! Moves `folder`, which holds what fuzzysmc did not write, to a kept name beside the target,
+//! and says so on stderr (`how`: how those files came to be there).
+void keep_aside(const fs::path& folder, const fs::path& target, const std::string& how) {
+  const fs::path kept = kept_name(target, "kept");
+  if (::rename(folder.c_str(), kept.c_str()) == 0)
+    std::cerr << "fuzzysmc: note: " << quoted_path(kept) << " holds files that " << how << "; they were kept\n";
+}
+
 std::string staging_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-staging-"; }
 std::string old_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-old-"; }
 std::string temporary_prefix(const fs::path& file) { return "." + file.filename().string() + ".fuzzysmc-tmp-"; }
@@ -151,11 +159,8 @@ void clear_left_behind(const fs::path& target) {
     std::error_code ignored;
     const bool old_set = pid_in_name(folder.filename().string(), old_prefix(target)) != 0;
     if (old_set && !fs::exists(fs::symlink_status(target, ignored)) && ::rename(folder.c_str(), target.c_str()) == 0) continue;
-    if (detail::remove_listed(folder)) continue;
-    const fs::path kept = kept_name(target, "kept");
-    if (::rename(folder.c_str(), kept.c_str()) == 0)
-      std::cerr << "fuzzysmc: note: " << quoted_path(kept) << " holds files that a killed run into " << quoted_path(target)
-                << " found there and fuzzysmc did not write; they were kept\n";
+    if (!detail::remove_listed(folder))
+      keep_aside(folder, target, "a killed run into " + quoted_path(target) + " found there and fuzzysmc did not write");
   }
 }
 
@@ -343,12 +348,8 @@ void OutputFolder::retire(const fs::path& old, bool exchanged) {
       throw std::runtime_error(found + quoted_path(target_) + " is as it was; the new result is in " + quoted_path(kept));
     throw std::runtime_error(found + "the new result is in " + quoted_path(target_) + ", what was there in " + quoted_path(old));
   }
-  if (!detail::remove_listed(old)) {  // something arrived through a descriptor held open inside it
-    const fs::path kept = kept_name(target_, "kept");
-    if (::rename(old.c_str(), kept.c_str()) == 0)
-      std::cerr << "fuzzysmc: note: " << quoted_path(kept) << " holds files that arrived in the old "
-                << quoted_path(target_) << " while it was replaced; they were kept\n";
-  }
+  if (!detail::remove_listed(old))  // something arrived through a descriptor held open inside it
+    keep_aside(old, target_, "arrived in the old " + quoted_path(target_) + " while it was replaced");
 }
 
 void check_output_file(const fs::path& file, std::span<const fs::path> inputs, std::string_view option) {

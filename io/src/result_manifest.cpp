@@ -61,6 +61,15 @@ int open_holder(int root, const std::vector<std::string>& parts) {
   return fd;
 }
 
+//! The folders that hold the listed files ("a/b/c.csv" gives "a" and "a/b").
+std::set<std::string> folders_holding(const std::vector<std::string>& files) {
+  std::set<std::string> holders;
+  for (const std::string& file : files)
+    for (auto slash = file.find('/'); slash != std::string::npos; slash = file.find('/', slash + 1))
+      holders.insert(file.substr(0, slash));
+  return holders;
+}
+
 bool is_regular_at(int folder, const std::string& name) {
   struct stat s {};
   return ::fstatat(folder, name.c_str(), &s, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(s.st_mode);
@@ -114,12 +123,10 @@ std::vector<std::string> unlisted_entries(const fs::path& folder) {
   if (status.type() != fs::file_type::directory) return {folder.filename().string()};
   const std::optional<Manifest> manifest = read_manifest(folder);
   std::set<std::string> files, holders;
-  if (manifest)
-    for (const std::string& file : manifest->files) {
-      files.insert(file);
-      for (auto slash = file.find('/'); slash != std::string::npos; slash = file.find('/', slash + 1))
-        holders.insert(file.substr(0, slash));
-    }
+  if (manifest) {
+    files.insert(manifest->files.begin(), manifest->files.end());
+    holders = folders_holding(manifest->files);
+  }
   std::vector<std::string> unlisted;
   for (auto it = fs::recursive_directory_iterator(folder, error); !error && it != fs::recursive_directory_iterator();
        it.increment(error)) {
@@ -141,15 +148,13 @@ bool remove_listed(const fs::path& folder) {
   if (const std::optional<Manifest> manifest = read_manifest(folder); manifest) {
     const FolderFd root(::open(folder.c_str(), folder_flags));
     if (root.get() >= 0) {
-      std::set<std::string> holders;
       for (const std::string& file : manifest->files) {
         const std::vector<std::string> parts = components_of(file);
         const FolderFd holder(open_holder(root.get(), parts));
         if (holder.get() >= 0 && is_regular_at(holder.get(), parts.back())) ::unlinkat(holder.get(), parts.back().c_str(), 0);
-        for (auto slash = file.find('/'); slash != std::string::npos; slash = file.find('/', slash + 1))
-          holders.insert(file.substr(0, slash));
       }
       // Deepest first; a folder that still holds something is left (rmdir refuses it).
+      const std::set<std::string> holders = folders_holding(manifest->files);
       std::vector<std::string> deepest_first(holders.begin(), holders.end());
       std::sort(deepest_first.begin(), deepest_first.end(), [](const std::string& a, const std::string& b) {
         return std::count(a.begin(), a.end(), '/') > std::count(b.begin(), b.end(), '/');

@@ -82,16 +82,16 @@ void check_text(std::string_view text, const std::string& source) {
   std::size_t end_line = 0, line = 0;
   for (std::size_t start = 0; start < text.size(); ++line) {
     const std::size_t stop = std::min(text.find('\n', start), text.size());
+    // The line without its comment and trailing blanks ("... # the end" is an end marker).
     std::string_view content = text.substr(start, stop - start);
     start = stop + 1;
-    if (const auto hash = content.find('#'); hash != std::string_view::npos && end_line == 0 && content.substr(0, 3) == "...")
-      content = content.substr(0, hash);
+    content = content.substr(0, content.find('#'));
     while (!content.empty() && (content.back() == ' ' || content.back() == '\t' || content.back() == '\r')) content.remove_suffix(1);
     if (end_line == 0) {
       if (content == "...") end_line = line + 1;
       continue;
     }
-    if (!content.empty() && content.front() != '#')
+    if (!content.empty())
       throw InputError(source + ":" + std::to_string(line + 1) + ": text after the document's end ('...' at line " +
                        std::to_string(end_line) + "); a file holds one document");
   }
