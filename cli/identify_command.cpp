@@ -247,10 +247,8 @@ json result_json(const IdentificationResult& r) {
 
 // ---- the modes ----------------------------------------------------------------------------------
 
-//! A fit is a success only when it converged to numbers: a non-finite coefficient, fit or
-//! residual, an estimated coefficient whose standard error is not finite (the library's word for
-//! one the record does not determine), b0 = 0, or a plant still at the automatic start is a
-//! failed fit (exit 3), and nothing is written.
+//! A fit is a success only when it converged to numbers (identification::fit_defect says when a
+//! converged fit still is not one): otherwise exit 3, and nothing is written.
 void require_converged(const IdentificationResult& r, const std::string& source) {
   if (!r.converged()) {
     // Ceres counts the iterations of its last solve; r.iterations counts every solve's (the
@@ -262,27 +260,8 @@ void require_converged(const IdentificationResult& r, const std::string& source)
                        " after " + std::to_string(r.iterations) + " iterations in " + std::to_string(r.fits) +
                        " solves); nothing was written (try --max-iterations or a --guess plant)");
   }
-  auto fail = [&](const std::string& what) {
-    throw SolverFailed(source + ": the fit failed: " + what + "; nothing was written");
-  };
-  for (const CoefficientEstimate& c : r.coefficients) {
-    if (!std::isfinite(c.value)) fail(c.name + " is " + format_number(c.value));
-    if (c.estimated && !std::isfinite(c.standard_error))
-      fail("the record does not determine " + c.name + " (its standard error is " + format_number(c.standard_error) +
-           "); a record that excites the plant more, or a simpler --structure, may");
-  }
-  if (r.plant.b0 == 0.0) fail("b0 = 0 (the input has no effect on the output)");
-  // A solver that stops where it started from its own estimate has found nothing; a user's
-  // --guess that is already the optimum is a result.
-  const bool automatic_start = !r.options.initial_plant && !r.options.initial_model;
-  if (automatic_start && r.plant.a0 == r.initial_plant.a0 && r.plant.a1 == r.initial_plant.a1 &&
-      r.plant.a2 == r.initial_plant.a2 && r.plant.b0 == r.initial_plant.b0)
-    fail("the fit never left its automatic start (" + r.start + ")");
-  for (const auto& [name, value] : {std::pair{"fit_percent", r.fit_percent}, {"residual_rms_rad", r.residual_rms_rad},
-                                    {"noise_std_rad", r.noise_std_rad}})
-    if (!std::isfinite(value)) fail(std::string(name) + " is " + format_number(value) + " (check the units of y)");
-  for (const double y : r.fitted_output)
-    if (!std::isfinite(y)) fail("the fitted output is not finite");
+  if (const std::string defect = fit_defect(r); !defect.empty())
+    throw SolverFailed(source + ": the fit failed: " + defect + "; nothing was written");
 }
 
 //! An output that does not vary carries nothing to fit (any b0 "fits" a zero output).

@@ -1,7 +1,8 @@
 // The bad-input corpus (tests/corpus/<reader>/...): every file is an input that must be refused
 // with exit 2 (or the `# exit:` its second line gives), one line on stderr that names the file and
 // matches the `# expect:` regular expression of its first line (the line, the key or the column),
-// and nothing written. One folder per reader, each fed to the command that reads it:
+// and nothing written; the line stays under 300 characters besides the file's path. One folder
+// per reader, each fed to the command that reads it:
 //   scenario/  simulate --scenario      gains/  simulate --controller fuzzy --gains
 //   plant/     simulate --plant         motor/  identify --motor
 //   csv/       identify --data          flc/    simulate --controller fuzzy --flc
@@ -76,6 +77,8 @@ TEST_P(BadInputCorpus, IsRefusedWithOneLineNamingTheFileAndNothingIsWritten) {
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, ::testing::StartsWith("fuzzysmc: " + c.file.string())) << "the message does not name the file";
   EXPECT_THAT(r.err, ::testing::ContainsRegex(expect));
+  // Under 300 characters besides the path the user gave (issue 20: echoed content is cut).
+  EXPECT_LT(r.err.size() - std::min(r.err.size(), c.file.string().size()), 300u) << r.err;
   EXPECT_FALSE(fs::exists(out)) << "output written for a refused input";
 }
 

@@ -34,6 +34,7 @@ TEST_P(FlagRange, IsRefusedWithOneLineNamingTheFlagAndNothingIsWritten) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(test::line_count(r.err), 1u) << r.err;
   EXPECT_THAT(r.err, StartsWith("fuzzysmc: " + GetParam().message));
+  EXPECT_LT(r.err.size(), 300u) << r.err;  // issue 20: a message a user reads in one go
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -253,6 +253,13 @@ struct IdentificationResult {
 [[nodiscard]] IdentificationResult identify_third_order(const SampledRecord& data,
                                                         const IdentificationOptions& options = {});
 
+//! Why a converged fit is still not a result (empty: it is one): a non-finite coefficient, fit,
+//! residual or fitted output; an estimated coefficient whose standard error is not finite (the
+//! record does not determine it); b0 = 0; or a plant still exactly at the automatic start (the
+//! solver found nothing; a user's guess that is already the optimum is a result). The words name
+//! the quantity, never a flag: the caller adds what its user can do (fit_acceptance.cpp).
+[[nodiscard]] std::string fit_defect(const IdentificationResult& result);
+
 //! Why the record's input cannot determine an input offset or a dead zone (empty: it can). A
 //! dead zone shrinks every level |u| by the same w, which a gain imitates when |u| takes one
 //! value (a step, a +-A PRBS); an offset shifts every level, which a gain imitates when u takes one.
