@@ -46,7 +46,7 @@ struct ExportArguments {
 //! The controller the gains file is for: --controller, or the file's only one.
 ControllerKind chosen_kind(const ExportArguments& a) {
   if (!a.controller.empty()) {
-    return parse_controller_kind(a.controller, "--controller");
+    return parse_enum<ControllerKind>(a.controller, "--controller");
   }
   io::YamlSection root = io::YamlSection::load_file(a.gains);
   const io::YamlSection controllers = root.section("controllers");
@@ -155,7 +155,7 @@ void add_export_command(CLI::App& app) {
   c->add_option("--plant", a->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
       ->check(CLI::ExistingFile);
   c->add_option("--controller", a->controller,
-                "Which controller of the gains file (" + controller_kind_names(" | ") + "); default: its only one");
+                "Which controller of the gains file (" + enum_word_list<ControllerKind>(" | ") + "); default: its only one");
   c->add_option("--precision", a->precision, "C arithmetic: double | float")->capture_default_str();
   c->add_option("--name", a->name, "Name of the engine (fll, fis) or prefix of the C files and symbols");
   c->callback([a, c] {

@@ -63,10 +63,10 @@ struct IdentifyArguments {
 // ---- arguments -> options ---------------------------------------------------------------------
 
 IdentificationOptions fit_options(const IdentifyArguments& a) {
-  IdentificationOptions o{.a0 = parse_a0_mode(a.a0, "--a0"),
+  IdentificationOptions o{.a0 = parse_enum<A0Mode>(a.a0, "--a0"),
                           .estimate_initial_state = a.initial_state,
                           .estimate_delay = a.delay,
-                          .loss = parse_robust_loss(a.robust.empty() ? "huber" : a.robust, "--robust"),
+                          .loss = parse_enum<RobustLoss>(a.robust.empty() ? "huber" : a.robust, "--robust"),
                           .max_iterations = a.max_iterations};
   if (a.max_delay < 0) throw InputError("--max-delay: expected a whole number >= 0");
   o.max_delay_samples = static_cast<std::size_t>(a.max_delay);
@@ -80,7 +80,7 @@ IdentificationOptions fit_options(const IdentifyArguments& a) {
 
 ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_percent) {
   if (!(a.sample_rate_hz > 0.0)) throw InputError("--sample-rate-hz: expected a number > 0");
-  ExperimentPlan plan{.input = {.kind = parse_input_kind(a.input, "--input"),
+  ExperimentPlan plan{.input = {.kind = parse_enum<InputKind>(a.input, "--input"),
                                 .amplitude = a.amplitude_v,
                                 .clock_period_s = 1e-3 * a.clock_ms,
                                 .chirp_start_hz = a.chirp_start_hz,
@@ -88,7 +88,7 @@ ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_
                                 .seed = a.seed},
                       .sample_time_s = 1.0 / a.sample_rate_hz,
                       .rest_s = a.rest_s,
-                      .a0 = parse_a0_mode(a.a0, "--a0"),
+                      .a0 = parse_enum<A0Mode>(a.a0, "--a0"),
                       .estimate_initial_state = a.initial_state};
   plan.duration_s = a.duration_s > 0.0 ? a.duration_s : plan.input.kind == InputKind::step ? 1.0 : 2.0;
   check_experiment_size(plan.rest_s + plan.duration_s, plan.sample_time_s, "--duration-s, --sample-rate-hz");
@@ -186,7 +186,8 @@ io::PlantRecord plant_record(const IdentificationResult& r, const std::string& s
   record.provenance = {{"tool", "fuzzysmc identify"}, {"source", source}, {"structure", r.structure_name()},
                        {"output", std::string(to_string(r.options.output))}, {"a0", std::string(to_string(r.options.a0))},
                        {"robust_loss", std::string(to_string(r.options.loss))}, {"start", r.start},
-                       {"termination", std::string(to_string(r.termination))}, {"message", r.message}};
+                       {"termination", std::string(to_string(r.termination))},
+                       {"budget", std::string(to_string(r.budget))}, {"message", r.message}};
   return record;
 }
 
@@ -232,7 +233,7 @@ json result_json(const IdentificationResult& r) {
             {"samples", r.samples},
             {"sample_time_s", r.sample_time_s},
             {"delay_samples", r.delay_samples},
-            {"solver", {{"termination", to_string(r.termination)}, {"message", r.message},
+            {"solver", {{"termination", to_string(r.termination)}, {"budget", to_string(r.budget)}, {"message", r.message},
                         {"iterations", r.iterations}, {"fits", r.fits}, {"time_s", r.time_s}, {"start", r.start}}},
             {"warnings", r.warnings},
             {"feedback_test", {{"applicable", r.feedback.applicable}, {"lags", r.feedback.lags},
@@ -256,7 +257,7 @@ void require_converged(const IdentificationResult& r, const std::string& source)
     std::string why = r.message;
     if (const auto at = why.find(" Number of iterations:"); at != std::string::npos) why.erase(at);
     while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
-    throw SolverFailed(source + ": the fit did not converge (" + std::string(to_string(r.termination)) + ": " + why +
+    throw SolverFailed(source + ": the fit did not converge (" + termination_text(r.termination, r.budget) + ": " + why +
                        " after " + std::to_string(r.iterations) + " iterations in " + std::to_string(r.fits) +
                        " solves); nothing was written (try --max-iterations or a --guess plant)");
   }

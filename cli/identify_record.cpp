@@ -85,7 +85,7 @@ io::RecordFormat record_format(const RecordArguments& a) {
 
 OutputKind output_of(const RecordArguments& a, const io::RecordFormat& format) {
   if (a.output.empty()) return format.output;
-  const OutputKind kind = parse_output_kind(a.output, "--output");
+  const OutputKind kind = parse_enum<OutputKind>(a.output, "--output");
   if (format.y_unit_given && kind != format.output)
     throw InputError("--output " + a.output + " contradicts --units y=" + format.y_unit + ", which is " +
                      (format.output == OutputKind::angle ? "an angle" : "a speed"));
@@ -94,7 +94,7 @@ OutputKind output_of(const RecordArguments& a, const io::RecordFormat& format) {
 
 void apply_record_options(const RecordArguments& a, const io::RecordFormat& format, IdentificationOptions& o) {
   o.output = output_of(a, format);
-  if (a.structure != "auto") o.order = parse_model_order(a.structure, "--structure");
+  if (a.structure != "auto") o.order = parse_enum<ModelOrder>(a.structure, "--structure");
   if (a.delay_ms >= 0.0) {
     if (o.estimate_delay) throw InputError("--delay-ms and --delay exclude one another (a known delay, or estimate it)");
     o.delay_s = 1e-3 * a.delay_ms;

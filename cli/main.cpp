@@ -42,6 +42,13 @@ int main(int argc, char** argv) {
   } catch (const fsmc::SolverFailed& error) {
     std::cerr << "fuzzysmc: " << error.what() << '\n';
     return 3;
+  } catch (const fsmc::OutputError& error) {
+    std::cerr << "fuzzysmc: " << error.what() << '\n';
+    return 1;
+  } catch (const std::logic_error& error) {
+    // Ours, never the user's: a check inside fuzzysmc that should not fail.
+    std::cerr << "fuzzysmc: internal error: " << error.what() << " (please report it)\n";
+    return 1;
   } catch (const std::exception& error) {
     std::cerr << "fuzzysmc: " << error.what() << '\n';
     return 1;

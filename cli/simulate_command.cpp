@@ -46,7 +46,7 @@ void print_table(const Scenario& scenario, ControllerKind kind, const Metrics& m
 }
 
 void run_simulate(const SimulateArguments& args) {
-  const ControllerKind kind = parse_controller_kind(args.controller, "--controller");
+  const ControllerKind kind = parse_enum<ControllerKind>(args.controller, "--controller");
   Scenario scenario = io::load_scenario(args.scenario);
   if (!args.gains.empty()) io::load_gains(args.gains, scenario.gains, kind);
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
@@ -96,7 +96,7 @@ void add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArguments>();
   CLI::App* command = app.add_subcommand("simulate", "Simulate the robot under one controller; write trace.csv and metrics.json");
   command->add_option("--scenario", args->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
-  command->add_option("--controller", args->controller, controller_kind_names(" | "))->capture_default_str();
+  command->add_option("--controller", args->controller, enum_word_list<ControllerKind>(" | "))->capture_default_str();
   command->add_option("--gains", args->gains, "Gains YAML (as `tune` writes) overriding the scenario's")
       ->check(CLI::ExistingFile);
   command->add_option("--plant", args->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")

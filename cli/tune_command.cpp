@@ -16,7 +16,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,8 @@
 #include "tuning_json.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
 #include "fsmc/io/gains_yaml.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/plot.hpp"
@@ -131,7 +135,7 @@ struct Setup {
 
 Setup set_up(const TuneArguments& a, const CLI::App& command) {
   Setup s;
-  s.kind = parse_controller_kind(a.controller, "--controller");
+  s.kind = parse_enum<ControllerKind>(a.controller, "--controller");
 
   ObjectiveOptions& o = s.options.objective;
   const bool hard_goal = command.count("--max-error") || command.count("--max-u");
@@ -142,9 +146,9 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   } else {
     parse_weights(a.weights, o, "--weights");
   }
-  o.measure = parse_error_measure(a.measure, "--measure");
+  o.measure = parse_enum<ErrorMeasure>(a.measure, "--measure");
   o.space = a.task_space ? ErrorSpace::task : ErrorSpace::joint;
-  o.aggregation = parse_aggregation(a.aggregate, "--aggregate");
+  o.aggregation = parse_enum<Aggregation>(a.aggregate, "--aggregate");
   if (command.count("--max-error")) o.max_error = a.max_error;
   if (command.count("--max-u")) o.max_u_v = a.max_u;
   o.threads = a.threads;
@@ -156,8 +160,8 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
 
   SearchOptions& search = s.options.search;
   // The constrained defaults take the goals natively (AUGLAG would wrap CRS2 and BOBYQA).
-  search.global_algorithm = parse_algorithm(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
-  search.local_algorithm = parse_algorithm(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
+  search.global_algorithm = parse_enum<Algorithm>(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
+  search.local_algorithm = parse_enum<Algorithm>(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
   search.max_evaluations = a.max_evals;
   if (command.count("--max-time")) search.max_time_s = a.max_time;
   search.seed = a.seed;
@@ -169,13 +173,13 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
 
   if (a.pareto) {
     const auto colon = a.pareto_weights.find(':');
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      s.pareto.min_chatter_weight = std::stod(a.pareto_weights.substr(0, colon));
-      s.pareto.max_chatter_weight = std::stod(a.pareto_weights.substr(colon + 1));
-    } catch (const std::exception&) {
-      throw InputError("--pareto-weights: expected LOWEST:HIGHEST, got '" + a.pareto_weights + "'");
-    }
+    const std::string_view text = a.pareto_weights;
+    const std::optional<double> lowest = to_number(text.substr(0, colon));
+    const std::optional<double> highest = colon == std::string_view::npos ? std::nullopt : to_number(text.substr(colon + 1));
+    if (!lowest || !highest)
+      throw InputError("--pareto-weights: expected LOWEST:HIGHEST, got '" + quoted_excerpt(text) + "'", "--pareto-weights");
+    s.pareto.min_chatter_weight = *lowest;
+    s.pareto.max_chatter_weight = *highest;
     s.pareto.points = a.pareto_points;
     validate(s.pareto);
     ObjectiveOptions heaviest = o;  // the sweep's last point, checked before any work
@@ -236,7 +240,8 @@ void run_pareto(const TuneArguments& a, Setup& s, io::OutputFolder& output) {
     points.push_back({{"point", i + 1}, {"chatter_weight", p.chatter_weight}, {"error_ratio", p.error_ratio},
                       {"chatter_ratio", p.chatter_ratio}, {"feasible", p.feasible}, {"dominated", p.dominated},
                       {"evaluations", p.evaluations}, {"time_s", p.time_s},
-                      {"termination", std::string(to_string(p.termination))}, {"gains_file", file},
+                      {"termination", std::string(to_string(p.termination))},
+                      {"budget", std::string(to_string(p.budget))}, {"gains_file", file},
                       {"parameters", std::move(values)}});
   }
   const json result = {{"controller", a.controller}, {"scenario", s.scenario.name}, {"scenario_file", a.scenario},
@@ -299,7 +304,7 @@ void add_tune_command(CLI::App& app) {
   auto a = std::make_shared<TuneArguments>();
   CLI::App* c = app.add_subcommand("tune", "Tune a controller's gains with NLopt; write gains.yaml, result.json, history.csv");
   c->add_option("--scenario", a->scenario, "Scenario YAML file")->capture_default_str()->check(CLI::ExistingFile);
-  c->add_option("--controller", a->controller, controller_kind_names(" | "))->capture_default_str();
+  c->add_option("--controller", a->controller, enum_word_list<ControllerKind>(" | "))->capture_default_str();
   c->add_option("--gains", a->gains, "Gains YAML to start from instead of the scenario's")->check(CLI::ExistingFile);
   c->add_option("--plant", a->plant, "Plant YAML (as `identify` writes) replacing the scenario's plant")
       ->check(CLI::ExistingFile);

@@ -65,6 +65,7 @@ json tuning_result_json(const TuningResult& r, const std::vector<std::string>& c
           {"evaluations", r.search_result.evaluations},
           {"time_s", r.search_result.time_s},
           {"termination", std::string(to_string(r.search_result.termination))},
+          {"budget", std::string(to_string(r.search_result.budget))},
           {"message", r.search_result.message},
           {"nlopt_result", r.search_result.nlopt_result},
           {"nlopt_result_name", r.search_result.nlopt_result_name},

@@ -1,9 +1,9 @@
 // Internal to core: the kernel maps a long series' pages before the run writes them.
 //
 // A paper run writes 4-6 MB into memory it has just allocated (references, trace, disturbance),
-// and the first write to each 4 kB page is a page fault: about 10 us each on the 2-core VM
-// (BM_TouchFreshPages), half of the run. One madvise(MADV_POPULATE_WRITE) over a series maps its
-// pages in one call for about half of that, and changes no byte of memory (pages already mapped
+// and the first write to each 4 kB page is a page fault, a large share of the run
+// (BM_TouchFreshPages measures it). One madvise(MADV_POPULATE_WRITE) over a series maps its
+// pages in one call, for less, and changes no byte of memory (pages already mapped
 // are left as they are, so the neighbours of a series in the heap are untouched). It is a hint:
 // where the kernel or the C library does not know it (Linux before 5.14, other systems), nothing
 // happens and the pages fault in as they are written, as before.

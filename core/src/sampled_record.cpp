@@ -57,14 +57,6 @@ std::optional<RecordIssue> magnitude_issue(const SampledRecord& data) {
 
 }  // namespace
 
-std::string_view to_string(OutputKind kind) { return kind == OutputKind::angle ? "angle" : "speed"; }
-
-OutputKind parse_output_kind(std::string_view text, const std::string& field) {
-  if (text == "angle") return OutputKind::angle;
-  if (text == "speed") return OutputKind::speed;
-  throw InputError(field + ": expected angle or speed, got '" + std::string(text) + "'");
-}
-
 double SampledRecord::sample_time_s() const noexcept {
   if (t.size() < 2) return 0.0;
   return (t.back() - t.front()) / static_cast<double>(t.size() - 1);
@@ -86,15 +78,6 @@ SampledRecord make_sampled_record(double sample_time_s, std::vector<double> u, s
   // t0 + k h rather than a running sum, so that rounding does not accumulate along the record.
   for (std::size_t k = 0; k < data.t.size(); ++k) data.t[k] = t0_s + static_cast<double>(k) * sample_time_s;
   return data;
-}
-
-std::string_view to_string(RecordColumn column) {
-  switch (column) {
-    case RecordColumn::t: return "t";
-    case RecordColumn::u: return "u";
-    case RecordColumn::y: return "y";
-  }
-  return "?";
 }
 
 std::optional<RecordIssue> find_issue(const SampledRecord& data, const RecordRequirements& requirements) {

@@ -15,33 +15,8 @@
 
 namespace fsmc {
 
-std::string_view to_string(ControllerKind kind) noexcept {
-  switch (kind) {
-    case ControllerKind::classic: return "classic";
-    case ControllerKind::boundary: return "boundary";
-    case ControllerKind::fuzzy: return "fuzzy";
-    case ControllerKind::super_twisting: return "super_twisting";
-    case ControllerKind::pid: return "pid";
-  }
-  return "unknown";
-}
-
 std::ostream& operator<<(std::ostream& os, ControllerKind kind) { return os << to_string(kind); }
 
-ControllerKind parse_controller_kind(std::string_view text, const std::string& field) {
-  for (ControllerKind kind : all_controller_kinds)
-    if (to_string(kind) == text) return kind;
-  throw InputError(field + ": expected one of " + controller_kind_names(", ") + ", got '" + std::string(text) + "'");
-}
-
-std::string controller_kind_names(std::string_view separator) {
-  std::string names;
-  for (ControllerKind kind : all_controller_kinds) {
-    if (!names.empty()) names += separator;
-    names += to_string(kind);
-  }
-  return names;
-}
 
 Scenario Scenario::paper() {
   Scenario s;

@@ -58,21 +58,6 @@ std::vector<double> chirp(const InputSignal& s, std::size_t n, double h) {
 
 }  // namespace
 
-std::string_view to_string(InputKind kind) {
-  switch (kind) {
-    case InputKind::step: return "step";
-    case InputKind::prbs: return "prbs";
-    case InputKind::chirp: return "chirp";
-  }
-  return "unknown";
-}
-
-InputKind parse_input_kind(std::string_view text, const std::string& field) {
-  for (InputKind kind : {InputKind::step, InputKind::prbs, InputKind::chirp})
-    if (text == to_string(kind)) return kind;
-  throw InputError(field + ": expected step, prbs or chirp, got '" + std::string(text) + "'");
-}
-
 void validate(const InputSignal& s, const std::string& field) {
   if (!std::isfinite(s.amplitude) || s.amplitude == 0.0)
     fsmc::reject(field + ".amplitude", "finite and non-zero", s.amplitude);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "fsmc/core/fit_percent.hpp"
 #include "robust_statistics.hpp"
 
 namespace fsmc::identification::detail {
@@ -12,8 +13,8 @@ namespace fsmc::identification::detail {
 TerminationType termination_of(ceres::TerminationType type) {
   switch (type) {
     case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS: return TerminationType::convergence;
-    case ceres::NO_CONVERGENCE: return TerminationType::no_convergence;
+    case ceres::USER_SUCCESS: return TerminationType::converged;
+    case ceres::NO_CONVERGENCE: return TerminationType::budget_reached;  // max_num_iterations, the only budget set
     default: return TerminationType::failure;
   }
 }
@@ -145,13 +146,12 @@ Fit Fitter::solve_with_delay(std::vector<double> start) {
 
 double Fitter::fit_percent(const Fit& fit) const {
   const double ssr = 2.0 * fit.cost * scale_ * scale_;
-  if (!(spread_ > 0.0)) return ssr == 0.0 ? 100.0 : 0.0;
-  return 100.0 * (1.0 - std::sqrt(ssr / spread_));
+  return fit_percent_of_sums(ssr, spread_);
 }
 
 bool Fitter::better(const Fit& a, const Fit& b) {
-  const bool ca = termination_of(a.summary.termination_type) == TerminationType::convergence;
-  const bool cb = termination_of(b.summary.termination_type) == TerminationType::convergence;
+  const bool ca = termination_of(a.summary.termination_type) == TerminationType::converged;
+  const bool cb = termination_of(b.summary.termination_type) == TerminationType::converged;
   if (ca != cb) return ca;
   return a.cost < b.cost;
 }

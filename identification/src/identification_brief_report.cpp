@@ -73,7 +73,7 @@ std::string IdentificationResult::brief_report() const {
                          : std::string("not applicable (the input is constant)"))
         << "\n";
   }
-  out << "  solver: " << to_string(termination) << " after " << iterations << " iterations in " << fits
+  out << "  solver: " << termination_text(termination, budget) << " after " << iterations << " iterations in " << fits
       << (fits == 1 ? " fit" : " fits") << printf_string(", %.3g ms", 1e3 * time_s) << ": " << message << "\n"
       << "  start: " << start << "\n";
   for (const std::string& w : warnings) out << "warning: " << w << "\n";

@@ -11,6 +11,8 @@
 #include <Eigen/SVD>
 #include <limits>
 
+#include "fsmc/core/fit_percent.hpp"
+
 namespace fsmc::identification::detail {
 
 namespace {
@@ -279,7 +281,7 @@ void complete_result(const SampledRecord& data, const CovarianceInput& input, Id
     ssr += residuals[k] * residuals[k];
     sst += (data.y[k] - mean) * (data.y[k] - mean);
   }
-  r.fit_percent = sst > 0.0 ? 100.0 * (1.0 - std::sqrt(ssr / sst)) : (ssr == 0.0 ? 100.0 : 0.0);
+  r.fit_percent = fit_percent_of_sums(ssr, sst);
   r.residual_rms_rad = std::sqrt(ssr / static_cast<double>(n));
   if (r.options.loss == RobustLoss::none || n <= m) {
     r.noise_std_rad = n > m ? std::sqrt(ssr / static_cast<double>(n - m)) : 0.0;

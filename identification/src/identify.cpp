@@ -22,21 +22,6 @@
 
 namespace fsmc::identification {
 
-std::string_view to_string(RobustLoss loss) {
-  switch (loss) {
-    case RobustLoss::none: return "none";
-    case RobustLoss::huber: return "huber";
-    case RobustLoss::cauchy: return "cauchy";
-  }
-  return "none";
-}
-
-RobustLoss parse_robust_loss(std::string_view text, const std::string& field) {
-  for (RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
-    if (text == to_string(loss)) return loss;
-  throw InputError(field + ": expected none, huber or cauchy, got '" + std::string(text) + "'");
-}
-
 ModelStructure IdentificationOptions::structure() const {
   return {.a0 = a0,
           .estimate_initial_state = estimate_initial_state,
@@ -260,7 +245,7 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
 
   // The restart, when the local fit failed: every other start at the delay found, the best kept.
   auto failed = [&](const Fit& f) {
-    return detail::termination_of(f.summary.termination_type) != TerminationType::convergence ||
+    return detail::termination_of(f.summary.termination_type) != TerminationType::converged ||
            fitter.fit_percent(f) < options.restart_below_fit_percent;
   };
   if (options.restart && failed(best)) {
@@ -297,6 +282,7 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
     best = fitter.solve(best.delay_s, best.p, loss);
   }
   result.termination = detail::termination_of(best.summary.termination_type);
+  result.budget = result.termination == TerminationType::budget_reached ? Budget::iterations : Budget::none;
   result.message = best.summary.message;
   result.fits = fitter.fits;
   result.iterations = fitter.iterations;

@@ -7,14 +7,6 @@
 
 namespace fsmc::identification {
 
-std::string_view to_string(A0Mode mode) { return mode == A0Mode::zero ? "zero" : "free"; }
-
-A0Mode parse_a0_mode(std::string_view text, const std::string& field) {
-  if (text == "zero") return A0Mode::zero;
-  if (text == "free") return A0Mode::free;
-  throw InputError(field + ": expected zero or free, got '" + std::string(text) + "'");
-}
-
 ParameterMap::ParameterMap(ModelStructure structure, double sample_time_s, double a0_scale, double b0_sign,
                            double input_scale)
     : structure_(structure),

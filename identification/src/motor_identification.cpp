@@ -7,23 +7,10 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/fit_percent.hpp"
 #include "fsmc/identification/output_sensitivity.hpp"
 
 namespace fsmc::identification {
-
-namespace {
-
-double fit_percent(const std::vector<double>& measured, const std::vector<double>& model) {
-  const double mean = std::accumulate(measured.begin(), measured.end(), 0.0) / static_cast<double>(measured.size());
-  double error = 0.0, spread = 0.0;
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    error += (measured[k] - model[k]) * (measured[k] - model[k]);
-    spread += (measured[k] - mean) * (measured[k] - mean);
-  }
-  return spread > 0.0 ? 100.0 * (1.0 - std::sqrt(error / spread)) : 0.0;
-}
-
-}  // namespace
 
 SampledRecord simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan,
                                         std::uint64_t noise_seed, int substeps) {

@@ -1,6 +1,7 @@
 #include "fsmc/identification/output_sensitivity.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -70,18 +71,18 @@ void simulate_output(const SensitivityDiscretisation& model, std::span<const dou
   const std::size_t n = y.size();
   if (n == 0) return;
   if (u.size() + 1 < n)
-    throw InputError("simulate_output: " + std::to_string(n) + " outputs need at least " + std::to_string(n - 1) +
+    throw std::invalid_argument("simulate_output: " + std::to_string(n) + " outputs need at least " + std::to_string(n - 1) +
                      " inputs, got " + std::to_string(u.size()));
   const bool with_jacobian = !jacobian.empty();
   const std::size_t m = columns.size();
   std::array<bool, sensitivity_columns> wanted{};
   for (const std::size_t c : columns) {
     if (c >= sensitivity_columns || wanted[c])
-      throw InputError("simulate_output: sensitivity column " + std::to_string(c) + " is unknown or repeated");
+      throw std::invalid_argument("simulate_output: sensitivity column " + std::to_string(c) + " is unknown or repeated");
     wanted[c] = true;
   }
   if (with_jacobian && jacobian.size() != m * n)
-    throw InputError("simulate_output: the jacobian needs " + std::to_string(m * n) + " values, got " +
+    throw std::invalid_argument("simulate_output: the jacobian needs " + std::to_string(m * n) + " values, got " +
                      std::to_string(jacobian.size()));
   const double h = model.sample_time_s;
   const Eigen::Vector3d scale(1.0, h, h * h);  // z = scale .* x

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <string>
 
@@ -98,7 +99,7 @@ void RecordSimulator::simulate(std::span<const double> u, const Eigen::Vector3d&
   const std::size_t n = samples_;
   const int degree = degree_of(order_);
   if (y.size() != n || u.size() < n - 1)
-    throw InputError("record simulator: " + std::to_string(n) + " samples need " + std::to_string(n) +
+    throw std::invalid_argument("record simulator: " + std::to_string(n) + " samples need " + std::to_string(n) +
                      " outputs and at least " + std::to_string(n - 1) + " inputs, got " + std::to_string(y.size()) +
                      " and " + std::to_string(u.size()));
   const bool with_jacobian = !jacobian.empty();
@@ -107,11 +108,11 @@ void RecordSimulator::simulate(std::span<const double> u, const Eigen::Vector3d&
   for (const std::size_t c : columns) {
     const bool absent = (degree < 3 && (c == col_a2 || c == col_ddy0));
     if (c >= model_columns || wanted[c] || absent)
-      throw InputError("record simulator: column " + std::to_string(c) + " is unknown, repeated or not in the model");
+      throw std::invalid_argument("record simulator: column " + std::to_string(c) + " is unknown, repeated or not in the model");
     wanted[c] = true;
   }
   if (with_jacobian && (jacobian.size() != m * n || !with_derivatives_))
-    throw InputError("record simulator: the jacobian needs " + std::to_string(m * n) +
+    throw std::invalid_argument("record simulator: the jacobian needs " + std::to_string(m * n) +
                      " values and a model set with derivatives");
 
   const double h = h_;

@@ -10,21 +10,6 @@
 
 namespace fsmc::identification {
 
-std::string_view to_string(ModelOrder order) {
-  switch (order) {
-    case ModelOrder::first: return "first";
-    case ModelOrder::second: return "second";
-    case ModelOrder::third: return "third";
-  }
-  return "third";
-}
-
-ModelOrder parse_model_order(std::string_view text, const std::string& field) {
-  for (const ModelOrder order : {ModelOrder::first, ModelOrder::second, ModelOrder::third})
-    if (text == to_string(order)) return order;
-  throw InputError(field + ": expected first, second or third, got '" + std::string(text) + "'");
-}
-
 double ServoModel::effective_input(double u) const noexcept {
   const double x = u - input_offset_v;
   if (!(std::abs(x) > dead_zone_v)) return 0.0;
@@ -57,7 +42,7 @@ std::string ServoModel::to_string() const {
   std::snprintf(line, sizeof line,
                 "%s order: a0 = %.17g, a1 = %.17g, a2 = %.17g, b0 = %.17g, delay = %.17g s, offset = %.17g V, "
                 "dead zone = %.17g V",
-                std::string(identification::to_string(order)).c_str(), a0, a1, a2, b0, delay_s, input_offset_v, dead_zone_v);
+                std::string(fsmc::to_string(order)).c_str(), a0, a1, a2, b0, delay_s, input_offset_v, dead_zone_v);
   return line;
 }
 

@@ -95,7 +95,7 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
     if (!found || c.result.bic < out.candidates[out.chosen].result.bic) out.chosen = i;
     found = true;
   }
-  if (!found) throw InputError("structure auto: no candidate structure converged on this record");
+  if (!found) throw SolverFailed("structure auto: no candidate structure converged on this record");
   StructureCandidate& chosen = out.candidates[out.chosen];
   if (base.check_rest)
     if (const std::string moving = moving_start_warning(data, chosen.options, chosen.result); !moving.empty())

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <numeric>
 
+#include "fsmc/core/fit_percent.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/identification/record_simulator.hpp"
 
@@ -49,7 +50,7 @@ ValidationResult validate_fit(const IdentificationResult& fit, const SampledReco
     ssr += residuals[k] * residuals[k];
     sst += (record.y[k] - mean) * (record.y[k] - mean);
   }
-  out.fit_percent = sst > 0.0 ? 100.0 * (1.0 - std::sqrt(ssr / sst)) : (ssr == 0.0 ? 100.0 : 0.0);
+  out.fit_percent = fit_percent_of_sums(ssr, sst);
   out.residual_tests = test_residuals(residuals, record.u, fit.options.residual_lags);
   return out;
 }

@@ -1,7 +1,6 @@
 // FLL and FIS readers (fuzzy_interchange.hpp): strict, line by line, and saying on which line
 // what fuzzysmc cannot run.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -12,6 +11,8 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
 #include "fsmc/io/fuzzy_interchange.hpp"
 #include "fsmc/io/text_file.hpp"
 
@@ -51,33 +52,22 @@ std::string lower(std::string_view s) {
   return t;
 }
 
-//! A number as either tool writes it: decimal, exponent, "inf", "-inf", "nan" (any case).
-std::optional<double> number_of(std::string_view text) {
-  const std::string t = lower(trimmed(text));
-  if (t == "inf" || t == "+inf") return std::numeric_limits<double>::infinity();
-  if (t == "-inf") return -std::numeric_limits<double>::infinity();
-  if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
-  const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
-  double v = 0.0;
-  const auto [end, error] = std::from_chars(begin, t.data() + t.size(), v);
-  if (t.empty() || error != std::errc() || end != t.data() + t.size()) return std::nullopt;
-  return v;
-}
-
 //! Where the reader is: "file:line: " on every message.
 struct Place {
   const std::string& source;
   std::size_t line = 0;
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(source + ":" + std::to_string(line) + ": " + what);
+    throw InputError(source + ":" + std::to_string(line) + ": " + what, InputPlace{.file = source, .line = line});
   }
   [[noreturn]] void unsupported(const std::string& what) const {
     fail(what + " is unsupported (fuzzysmc runs one-input Mamdani rule bases: triangle, trapezoid and "
                 "shoulder terms, min implication, max aggregation, centroid)");
   }
+  //! A number as either tool writes it: decimal, exponent, "inf", "-inf", "nan" (any case, as
+  //! from_chars reads them).
   double number(std::string_view text, const std::string& what) const {
-    const auto v = number_of(text);
-    if (!v) fail(what + ": expected a number, got '" + std::string(text) + "'");
+    const auto v = to_number(trimmed(text));
+    if (!v) fail(what + ": expected a number, got '" + quoted_excerpt(text) + "'");
     return *v;
   }
 };

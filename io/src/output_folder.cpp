@@ -169,7 +169,7 @@ void clear_left_behind(const fs::path& target) {
 void detail::write_whole_file(const fs::path& file, std::string_view content, const fs::path& named,
                               FileSync sync) {
   const auto fail = [&](int error) {
-    throw std::runtime_error(named.string() + ": cannot write the file (" + std::strerror(error) + ")");
+    throw OutputError(named.string() + ": cannot write the file (" + std::strerror(error) + ")");
   };
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) fail(errno);
@@ -223,7 +223,7 @@ OutputFolder::OutputFolder(fs::path target, std::span<const fs::path> inputs, st
 void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
   std::error_code error;
   fs::create_directories(parent, error);
-  if (error) throw std::runtime_error(parent.string() + ": cannot create the folder: " + error.message());
+  if (error) throw OutputError(parent.string() + ": cannot create the folder: " + error.message());
 
   // flock on a file beside the target; the file is removed when done, so the lock taken must be
   // on the file that is still at that name (another run may have removed the one we opened).
@@ -231,7 +231,7 @@ void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
   while (true) {
     lock_fd_ = ::open(lock_file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock_fd_ < 0)
-      throw std::runtime_error(lock_file_.string() + ": cannot create the lock file: " + std::strerror(errno));
+      throw OutputError(lock_file_.string() + ": cannot create the lock file: " + std::strerror(errno));
     if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
       char holder[32] = {};
       const ssize_t n = ::pread(lock_fd_, holder, sizeof holder - 1, 0);
@@ -259,7 +259,7 @@ void OutputFolder::set_up(const fs::path& parent, const std::string& option) {
   clear_left_behind(target_);
   staging_ = parent / (staging_prefix(target_) + std::to_string(::getpid()));
   fs::create_directory(staging_, error);
-  if (error) throw std::runtime_error(staging_.string() + ": cannot create the folder: " + error.message());
+  if (error) throw OutputError(staging_.string() + ": cannot create the folder: " + error.message());
   // The marker comes first and lists each file before it is written, so that whatever a kill
   // leaves in the staging folder is listed for the next run's clean-up.
   detail::write_whole_file(staging_ / output_marker, detail::manifest_header(), target_ / output_marker,
@@ -345,8 +345,8 @@ void OutputFolder::retire(const fs::path& old, bool exchanged) {
     const std::string found = quoted_path(target_) + ": " + detail::some_names(unlisted) +
                               " appeared there while this run wrote it, and a run removes only what fuzzysmc wrote: ";
     if (restored)
-      throw std::runtime_error(found + quoted_path(target_) + " is as it was; the new result is in " + quoted_path(kept));
-    throw std::runtime_error(found + "the new result is in " + quoted_path(target_) + ", what was there in " + quoted_path(old));
+      throw OutputError(found + quoted_path(target_) + " is as it was; the new result is in " + quoted_path(kept));
+    throw OutputError(found + "the new result is in " + quoted_path(target_) + ", what was there in " + quoted_path(old));
   }
   if (!detail::remove_listed(old))  // something arrived through a descriptor held open inside it
     keep_aside(old, target_, "arrived in the old " + quoted_path(target_) + " while it was replaced");
@@ -390,14 +390,14 @@ void replace_files(const std::vector<std::pair<fs::path, std::string>>& files) {
       const fs::path folder = folder_of(file);
       std::error_code error;
       fs::create_directories(folder, error);
-      if (error) throw std::runtime_error(folder.string() + ": cannot create the folder: " + error.message());
+      if (error) throw OutputError(folder.string() + ": cannot create the folder: " + error.message());
       remove_stale_entries(folder, temporary_prefix(file));
       temporaries.push_back(folder / (temporary_prefix(file) + std::to_string(::getpid())));
       detail::write_whole_file(temporaries.back(), content, file);
     }
     for (std::size_t i = 0; i < files.size(); ++i)
       if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0)
-        throw std::runtime_error(files[i].first.string() + ": cannot write the file: " + std::strerror(errno));
+        throw OutputError(files[i].first.string() + ": cannot write the file: " + std::strerror(errno));
   } catch (...) {
     remove_temporaries();
     throw;

@@ -6,17 +6,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
-#include <exception>
 #include <stdexcept>
-#include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/fork_join.hpp"
 #include "fsmc/io/output_folder.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
@@ -75,7 +73,7 @@ public:
     const fs::path temporary = scratch_parent();
     remove_stale_entries(temporary, "fsmc-plot-");
     std::string pattern = (temporary / ("fsmc-plot-" + std::to_string(::getpid()) + "-XXXXXX")).string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("plot: cannot create a temporary folder");
+    if (::mkdtemp(pattern.data()) == nullptr) throw OutputError("plot: cannot create a temporary folder");
     path_ = pattern;
   }
   ~PlotScratch() {
@@ -103,11 +101,11 @@ int run_gnuplot(const fs::path& script, const fs::path& errors) {
   pid_t child = 0;
   const int started = ::posix_spawnp(&child, "gnuplot", &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) throw std::runtime_error(std::string("plot: cannot start gnuplot: ") + std::strerror(started));
+  if (started != 0) throw OutputError(std::string("plot: cannot start gnuplot: ") + std::strerror(started));
   int status = 0;
   // A signal handler (tune's Ctrl-C) interrupts the wait, not gnuplot.
   while (::waitpid(child, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("plot: cannot wait for gnuplot: ") + std::strerror(errno));
+    if (errno != EINTR) throw OutputError(std::string("plot: cannot wait for gnuplot: ") + std::strerror(errno));
   return status;
 }
 
@@ -231,7 +229,7 @@ bool gnuplot_available() {
 void require_gnuplot(std::string_view figures, std::string_view without) {
   (void)scratch_parent();  // before the work, as gnuplot itself
   if (gnuplot_available()) return;
-  throw std::runtime_error("gnuplot is not on the PATH, and it draws " + std::string(figures) +
+  throw OutputError("gnuplot is not on the PATH, and it draws " + std::string(figures) +
                            "; install gnuplot (Debian: gnuplot-nox) or " + std::string(without) +
                            "; nothing was written");
 }
@@ -265,7 +263,7 @@ std::string render_figure(const Figure& figure, const std::string& named) {
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
     const auto last_line = message.rfind('\n');
     if (last_line != std::string::npos) message = message.substr(last_line + 1);
-    throw std::runtime_error(named + ": gnuplot failed" + (message.empty() ? "" : ": " + message));
+    throw OutputError(named + ": gnuplot failed" + (message.empty() ? "" : ": " + message));
   }
   return read_text_file(partial.string());
 }
@@ -276,27 +274,8 @@ std::string render_png_bytes(const Figure& figure) { return render_figure(figure
 
 std::vector<std::string> render_png_bytes(std::span<const Figure> figures, unsigned threads) {
   std::vector<std::string> pngs(figures.size());
-  std::vector<std::exception_ptr> failures(figures.size());
-  std::atomic<std::size_t> next{0};
-  auto draw = [&] {
-    for (std::size_t i = next++; i < figures.size(); i = next++) {
-      try {
-        pngs[i] = render_png_bytes(figures[i]);
-      } catch (...) {
-        failures[i] = std::current_exception();
-      }
-    }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t helpers = std::min<std::size_t>(threads, figures.size()) - (figures.empty() ? 0 : 1);
-  {
-    std::vector<std::jthread> workers;
-    workers.reserve(helpers);
-    for (std::size_t w = 0; w < helpers; ++w) workers.emplace_back(draw);
-    draw();
-  }  // joined
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+  ForkJoin(static_cast<int>(threads)).run(figures.size(),
+                                          [&](std::size_t i, std::size_t) { pngs[i] = render_png_bytes(figures[i]); });
   return pngs;
 }
 

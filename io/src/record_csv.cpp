@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -11,19 +11,14 @@
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
 
 namespace fsmc::io {
 
 namespace {
-
-//! A cell of the user's, as a message quotes it: cut to a readable length (a CSV with one
-//! endless line, or a cell of a megabyte, must not make a megabyte of message).
-std::string echoed(std::string_view text) {
-  constexpr std::size_t longest = 40;
-  return text.size() <= longest ? std::string(text) : std::string(text.substr(0, longest - 3)) + "...";
-}
 
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -78,16 +73,16 @@ std::vector<std::string_view> split(std::string_view line, char delimiter) {
 
 //! A number in C syntax, a leading '+' allowed ("+0.5", as spreadsheets export signed columns);
 //! with a semicolon delimiter also with a decimal comma ("0,25").
-bool parse_number(std::string_view field, char delimiter, double& value) {
-  if (field.size() > 1 && field.front() == '+' && field[1] != '-' && field[1] != '+') field.remove_prefix(1);
-  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (!field.empty() && error == std::errc() && end == field.data() + field.size()) return true;
-  if (delimiter != ';' || field.find(',') == std::string_view::npos || field.find('.') != std::string_view::npos)
-    return false;
-  std::string dotted(field);
-  dotted[dotted.find(',')] = '.';
-  const auto [end2, error2] = std::from_chars(dotted.data(), dotted.data() + dotted.size(), value);
-  return error2 == std::errc() && end2 == dotted.data() + dotted.size();
+bool cell_number(std::string_view field, char delimiter, double& value) {
+  std::optional<double> number = to_number(field);
+  if (!number && delimiter == ';' && field.find(',') != std::string_view::npos &&
+      field.find('.') == std::string_view::npos) {
+    std::string dotted(field);
+    dotted[dotted.find(',')] = '.';
+    number = to_number(dotted);
+  }
+  if (number) value = *number;
+  return number.has_value();
 }
 
 struct Column {
@@ -125,9 +120,8 @@ double counts_per_revolution(std::string_view unit, bool speed) {
     if (number.size() < 2 || number.substr(number.size() - 2) != "/s") return 0.0;
     number.remove_suffix(2);
   }
-  double n = 0.0;
-  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), n);
-  return error == std::errc() && end == number.data() + number.size() && n > 0.0 && std::isfinite(n) ? n : 0.0;
+  const double n = to_number(number).value_or(0.0);
+  return n > 0.0 && std::isfinite(n) ? n : 0.0;
 }
 
 //! Volts per count of "counts:N@V" (N counts are V volts, e.g. a PWM duty of 255 at 12 V); 0
@@ -136,12 +130,8 @@ double volts_per_count(std::string_view unit) {
   constexpr std::string_view prefix = "counts:";
   const auto at = unit.find('@');
   if (unit.substr(0, prefix.size()) != prefix || at == std::string_view::npos) return 0.0;
-  double counts = 0.0, volts = 0.0;
-  const std::string_view n = unit.substr(prefix.size(), at - prefix.size()), v = unit.substr(at + 1);
-  const auto [n_end, n_error] = std::from_chars(n.data(), n.data() + n.size(), counts);
-  const auto [v_end, v_error] = std::from_chars(v.data(), v.data() + v.size(), volts);
-  if (n_error != std::errc() || n_end != n.data() + n.size() || v_error != std::errc() || v_end != v.data() + v.size())
-    return 0.0;
+  const double counts = to_number(unit.substr(prefix.size(), at - prefix.size())).value_or(0.0);
+  const double volts = to_number(unit.substr(at + 1)).value_or(0.0);
   return counts > 0.0 && volts > 0.0 && std::isfinite(counts) && std::isfinite(volts) ? volts / counts : 0.0;
 }
 
@@ -153,11 +143,10 @@ void parse_record_columns(std::string_view text, RecordFormat& format, const std
     // "1=t": a field number for a column, instead of "t=NAME".
     std::optional<std::size_t> number;
     if (key.find_first_not_of("0123456789") == std::string_view::npos) {
-      std::size_t n = 0;
-      const auto [end, error] = std::from_chars(key.data(), key.data() + key.size(), n);
-      if (error != std::errc() || end != key.data() + key.size() || n == 0 || n > 10'000)
-        throw InputError(field + ": field number '" + echoed(key) + "': expected 1 to 10000");
-      number = n;
+      const std::uint64_t n = to_whole_number(key).value_or(0);
+      if (n == 0 || n > 10'000)
+        throw InputError(field + ": field number '" + quoted_excerpt(key) + "': expected 1 to 10000", field);
+      number = static_cast<std::size_t>(n);
       std::swap(key, name);
     }
     auto set = [&](std::string& column, std::optional<std::size_t>& column_field) {
@@ -171,7 +160,7 @@ void parse_record_columns(std::string_view text, RecordFormat& format, const std
     else if (key == "y")
       set(format.y_column, format.y_field);
     else
-      throw InputError(field + ": unknown column '" + echoed(key) + "' (expected t, u or y)");
+      throw InputError(field + ": unknown column '" + quoted_excerpt(key) + "' (expected t, u or y)");
   }
 }
 
@@ -196,7 +185,7 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
       else if (const double per_count = volts_per_count(unit); per_count > 0.0)
         format.volts_per_u = per_count;
       else
-        throw InputError(field + ": u: expected V, mV or counts:N@V (N counts are V volts), got '" + echoed(unit) + "'");
+        throw InputError(field + ": u: expected V, mV or counts:N@V (N counts are V volts), got '" + quoted_excerpt(unit) + "'");
       format.u_unit = unit;
     } else if (key == "y") {
       const std::array<std::pair<std::string_view, double>, 4> angles = {
@@ -285,7 +274,7 @@ std::string match_columns(std::span<const std::string_view> header, std::vector<
     if (!found) {
       std::string present;
       for (std::size_t i = 0; i < std::min<std::size_t>(header.size(), 8); ++i)
-        present += (present.empty() ? "" : ", ") + echoed(header[i]);
+        present += (present.empty() ? "" : ", ") + quoted_excerpt(header[i]);
       if (header.size() > 8) present += " and " + std::to_string(header.size() - 8) + " more";
       return "header: missing column '" + std::string(c.names[0]) +
              (c.mapped.empty() ? "' (or '" + std::string(c.names[1]) + "')" : "'") + "; the header names: " + present +
@@ -298,7 +287,7 @@ std::string match_columns(std::span<const std::string_view> header, std::vector<
 
 bool all_numbers(std::span<const std::string_view> fields, char delimiter) {
   double ignored = 0.0;
-  return std::all_of(fields.begin(), fields.end(), [&](std::string_view f) { return parse_number(f, delimiter, ignored); });
+  return std::all_of(fields.begin(), fields.end(), [&](std::string_view f) { return cell_number(f, delimiter, ignored); });
 }
 
 //! Where the columns stand, from the first line that is not a comment.
@@ -374,10 +363,10 @@ SampledRecord parse_record_csv(const std::string& text, const std::string& sourc
     for (const Column& c : columns) {
       const std::string_view field = fields[c.field];
       double value = 0.0;
-      if (!parse_number(field, header->delimiter, value))
-        fail(line.number, column_text(c) + ": expected a number, got '" + echoed(field) + "'");
+      if (!cell_number(field, header->delimiter, value))
+        fail(line.number, column_text(c) + ": expected a number, got '" + quoted_excerpt(field) + "'");
       if (!std::isfinite(value) || !std::isfinite(value * c.scale))
-        fail(line.number, column_text(c) + ": expected a finite number, got '" + echoed(field) + "'");
+        fail(line.number, column_text(c) + ": expected a finite number, got '" + quoted_excerpt(field) + "'");
       (c.column == RecordColumn::t ? data.t : c.column == RecordColumn::u ? data.u : data.y).push_back(value * c.scale);
     }
     line_of_row.push_back(line.number);

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "fsmc/core/errors.hpp"
 #include "fsmc/io/output_folder.hpp"
 
 namespace fsmc::io::detail {
@@ -98,7 +99,7 @@ void append_to_manifest(const fs::path& folder, const std::string& relative, con
   const bool written = fd >= 0 && ::write(fd, line.data(), line.size()) == static_cast<ssize_t>(line.size());
   const int error = errno;
   if (fd >= 0) ::close(fd);
-  if (!written) throw std::runtime_error(named.string() + ": cannot write the file (" + std::strerror(error) + ")");
+  if (!written) throw OutputError(named.string() + ": cannot write the file (" + std::strerror(error) + ")");
 }
 
 std::optional<Manifest> read_manifest(const fs::path& folder) {

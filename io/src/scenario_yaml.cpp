@@ -125,7 +125,7 @@ SimulationOptions read_simulation(YamlSection section) {
 //! every leg's motor.
 TruthSpec read_truth(YamlSection section) {
   TruthSpec t;
-  t.kind = section.word("kind", parse_truth_kind);
+  t.kind = section.word("kind", parse_enum<TruthKind>);
   MotorExtras extras;
   if (auto friction = section.optional_section("friction")) {
     extras.viscous_friction = friction->number("viscous", NumberRule::non_negative);

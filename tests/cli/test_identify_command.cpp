@@ -55,7 +55,8 @@ TEST(IdentifyCommand, JsonCarriesTheFitItsUncertaintyAndTheSolver) {
   const auto r = test::run_fuzzysmc("identify --data scenarios/servo-step.csv --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["solver"]["termination"], "convergence");
+  EXPECT_EQ(j["solver"]["termination"], "converged");  // issue 21: "convergence" before
+  EXPECT_EQ(j["solver"]["budget"], "none");
   EXPECT_GT(j["fit_percent"].get<double>(), 99.0);
   EXPECT_EQ(j["coefficients"]["a0"]["estimated"], false);
   EXPECT_EQ(j["combinations"][0]["name"], "velocity_gain");

@@ -39,7 +39,8 @@ TEST(TuneCommand, WritesGainsThatSimulateReadsBackToTheReportedCost) {
   const auto result = nlohmann::json::parse(test::slurp(out / "result.json"));
   EXPECT_EQ(result["controller"], "boundary");
   EXPECT_EQ(result["evaluations"], 60);
-  EXPECT_EQ(result["termination"], "evaluation_budget");
+  EXPECT_EQ(result["termination"], "budget_reached");  // issue 21: "evaluation_budget" before
+  EXPECT_EQ(result["budget"], "evaluations");
   EXPECT_EQ(result["search"]["seed"], 3);
   EXPECT_LE(result["best"]["cost"].get<double>(), result["start"]["cost"].get<double>());
   ASSERT_EQ(result["parameters"].size(), 5u);
@@ -180,7 +181,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"zero_time", "--max-time 0", R"(--max-time: expected a number > 0 and <= 1000000000, got '0')"},
         BadInput{"bad_goal", "--max-error -1", R"(--max-error: expected a number > 0)"},
         BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
-        BadInput{"bad_controller", "--controller smc", R"(--controller: expected one of classic, boundary, fuzzy, super_twisting, pid)"},
+        BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy, super_twisting or pid)"},
         BadInput{"bad_algorithm", "--global lbfgs", R"(--global: expected none, crs2_lm, .* or cobyla \(or NLopt's name, e.g. GN_CRS2_LM\), got 'lbfgs')"},
         BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},

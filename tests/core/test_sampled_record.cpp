@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "support/enum_table_checks.hpp"
 #include "support/input_error.hpp"
 
 namespace fsmc {
@@ -24,6 +25,12 @@ SampledRecord good(std::size_t n = 60) {
     y[k] = 1e-3 * static_cast<double>(k);
   }
   return make_sampled_record(1e-3, u, y, 2.0);
+}
+
+TEST(SampledRecord, OutputKindsAndColumnsAreNamed) {
+  test::check_enum_table<OutputKind>();
+  test::check_enum_table<RecordColumn>();
+  EXPECT_EQ(to_string(OutputKind::speed), "speed");
 }
 
 TEST(SampledRecord, MakeSpacesTimesExactlyAndTheMeanStepIsH) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "support/enum_table_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "support/input_error.hpp"
@@ -11,11 +12,13 @@ namespace fsmc {
 namespace {
 
 TEST(ControllerKind, NamesRoundTrip) {
-  for (ControllerKind kind : all_controller_kinds) EXPECT_EQ(parse_controller_kind(to_string(kind)), kind);
-  EXPECT_EQ(test::input_error_of([] { (void)parse_controller_kind("Classic", "--controller"); }),
-            "--controller: expected one of classic, boundary, fuzzy, super_twisting, pid, got 'Classic'");
-  EXPECT_EQ(test::input_error_of([] { (void)parse_controller_kind(""); }),
-            "controller: expected one of classic, boundary, fuzzy, super_twisting, pid, got ''");
+  test::check_enum_table<ControllerKind>();
+  // Hand-written: the message a user sees, case kept as typed.
+  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<ControllerKind>("Classic", "--controller"); }),
+            "--controller: expected classic, boundary, fuzzy, super_twisting or pid, got 'Classic'");
+  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<ControllerKind>("", "controller"); }),
+            "controller: expected classic, boundary, fuzzy, super_twisting or pid, got ''");
+  EXPECT_EQ(enum_word_list<ControllerKind>(), "classic | boundary | fuzzy | super_twisting | pid");
 }
 
 TEST(Scenario, PaperCaseUsesThePaperMotorAndTheDisturbanceBound) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/enum_table_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/scenario.hpp"
@@ -28,9 +29,8 @@ Scenario short_paper(TruthKind kind) {
 }
 
 TEST(Truth, KindsAreNamedAndParsedBack) {
-  for (TruthKind kind : {TruthKind::reduced, TruthKind::motor, TruthKind::mechanism})
-    EXPECT_EQ(parse_truth_kind(to_string(kind)), kind);
-  EXPECT_EQ(test::input_error_of([] { (void)parse_truth_kind("rigid"); }),
+  test::check_enum_table<TruthKind>();
+  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<TruthKind>("rigid", "truth.kind"); }),
             "truth.kind: expected reduced, motor or mechanism, got 'rigid'");
 }
 

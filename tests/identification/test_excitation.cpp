@@ -1,5 +1,6 @@
 // The experiment inputs and the measurement noise: levels, switching, spectra-free invariants
 // (balance, zero mean, unit variance) checked with fixed seeds, and reproducibility.
+#include "support/enum_table_checks.hpp"
 #include "fsmc/identification/excitation.hpp"
 
 #include <gmock/gmock.h>
@@ -99,9 +100,8 @@ TEST(Excitation, RmsOfAConstantIsItsMagnitude) {
 }
 
 TEST(Excitation, NamesRoundTripAndBadSignalsAreRefused) {
-  for (InputKind kind : {InputKind::step, InputKind::prbs, InputKind::chirp})
-    EXPECT_EQ(parse_input_kind(to_string(kind)), kind);
-  EXPECT_THAT(input_error_of([] { (void)parse_input_kind("sine", "--input"); }), HasSubstr("--input"));
+  test::check_enum_table<InputKind>();
+  EXPECT_THAT(input_error_of([] { (void)parse_enum<InputKind>("sine", "--input"); }), HasSubstr("--input"));
   EXPECT_THAT(input_error_of([] { (void)make_input({.amplitude = 0.0}, 10, 1e-3); }), HasSubstr("input.amplitude"));
   EXPECT_THAT(input_error_of([] { (void)make_input({.clock_period_s = -1.0}, 10, 1e-3); }),
               HasSubstr("input.clock_period_s"));

@@ -1,5 +1,6 @@
 // identify_third_order against the acceptance cases (each a record of the paper's servo
 // made by the exact discretisation, so the truth is known), and the result's bookkeeping.
+#include "support/enum_table_checks.hpp"
 #include "fsmc/identification/identify.hpp"
 
 #include <gmock/gmock.h>
@@ -198,13 +199,20 @@ TEST(Identify, FitFiguresAreThoseOfTheFittedOutput) {
   EXPECT_LE(r.correlation.cwiseAbs().maxCoeff(), 1.0 + 1e-12);
 }
 
-TEST(Identify, TooFewIterationsEndsAsNoConvergenceWithCeresMessage) {
+TEST(Identify, TooFewIterationsEndsAsTheIterationBudgetWithCeresMessage) {
   const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.001), 3);
   const IdentificationResult r = identify_third_order(data, {.max_iterations = 1});
-  EXPECT_EQ(r.termination, TerminationType::no_convergence);
+  EXPECT_EQ(r.termination, TerminationType::budget_reached);
+  EXPECT_EQ(r.budget, Budget::iterations);
   EXPECT_FALSE(r.converged());
   EXPECT_THAT(r.message, HasSubstr("Maximum number of iterations"));
-  EXPECT_EQ(to_string(r.termination), "no_convergence");
+  EXPECT_THAT(r.brief_report(), HasSubstr("solver: budget_reached (iterations) after"));
+}
+
+TEST(Identify, AResultNobodyFinishedIsAFailure) {
+  const IdentificationResult r;
+  EXPECT_EQ(r.termination, TerminationType::failure);
+  EXPECT_FALSE(r.converged());
 }
 
 TEST(Identify, BriefReportShowsTheCoefficientsTheSolverAndTheWarnings) {
@@ -212,7 +220,7 @@ TEST(Identify, BriefReportShowsTheCoefficientsTheSolverAndTheWarnings) {
   const IdentificationResult r = identify_third_order(data);
   const std::string report = r.brief_report();
   for (const char* text : {"a0   = 0", "(fixed)", "a1   =", "velocity_gain b0/a1", "lag a2/a1", "poles (rad/s)",
-                           "fit ", "solver: convergence", "warning: "})
+                           "fit ", "solver: converged", "warning: "})
     EXPECT_THAT(report, HasSubstr(text));
 }
 
@@ -237,9 +245,11 @@ TEST(Identify, RefusesBadOptionsAndBadData) {
 }
 
 TEST(Identify, LossNamesRoundTrip) {
-  for (RobustLoss loss : {RobustLoss::none, RobustLoss::huber, RobustLoss::cauchy})
-    EXPECT_EQ(parse_robust_loss(to_string(loss)), loss);
-  EXPECT_THAT(input_error_of([] { (void)parse_robust_loss("l1", "--robust"); }), HasSubstr("--robust"));
+  test::check_enum_table<RobustLoss>();
+  test::check_enum_table<ModelOrder>();
+  test::check_enum_table<TerminationType>();
+  test::check_enum_table<Budget>();
+  EXPECT_THAT(input_error_of([] { (void)parse_enum<RobustLoss>("l1", "--robust"); }), HasSubstr("--robust"));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The solver's parameters: the map round-trips, its chain factors are the exact derivatives of
 // the map (checked by differences), and it refuses plants outside its domain.
+#include "support/enum_table_checks.hpp"
 #include "fsmc/identification/model_structure.hpp"
 
 #include <gmock/gmock.h>
@@ -91,9 +92,8 @@ TEST(ParameterMap, RefusesPlantsOutsideItsDomainAndBadScales) {
 }
 
 TEST(A0Mode, NamesRoundTrip) {
-  EXPECT_EQ(parse_a0_mode(to_string(A0Mode::zero)), A0Mode::zero);
-  EXPECT_EQ(parse_a0_mode(to_string(A0Mode::free)), A0Mode::free);
-  EXPECT_THAT(input_error_of([] { (void)parse_a0_mode("fixed", "--a0"); }), HasSubstr("--a0: expected zero or free"));
+  test::check_enum_table<A0Mode>();
+  EXPECT_THAT(input_error_of([] { (void)parse_enum<A0Mode>("fixed", "--a0"); }), HasSubstr("--a0: expected zero or free"));
 }
 
 }  // namespace

@@ -141,15 +141,15 @@ TEST(OutputSensitivity, SelectedColumnsAreThoseOfTheFullJacobian) {
 TEST(OutputSensitivity, RefusesBadSizesColumnsAndOverflow) {
   const auto model = SensitivityDiscretisation::discretise(test::moderate_plant, 0.05);
   std::vector<double> y(10), u(5), j(7 * 10);
-  EXPECT_THAT(input_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y); }),
+  EXPECT_THAT(test::logic_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y); }),
               HasSubstr("10 outputs need at least 9 inputs, got 5"));
   u.resize(9);
   std::vector<double> short_jacobian(5);
-  EXPECT_THAT(input_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y, short_jacobian); }),
+  EXPECT_THAT(test::logic_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y, short_jacobian); }),
               HasSubstr("the jacobian needs 70 values"));
   const std::array<std::size_t, 2> repeated = {col_a1, col_a1};
   std::vector<double> two(20);
-  EXPECT_THAT(input_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y, two, repeated); }),
+  EXPECT_THAT(test::logic_error_of([&] { simulate_output(model, u, Eigen::Vector3d::Zero(), 0, y, two, repeated); }),
               HasSubstr("unknown or repeated"));
   EXPECT_THAT(input_error_of([] { (void)SensitivityDiscretisation::discretise(test::moderate_plant, 0.0); }),
               HasSubstr("sample_time_s"));

@@ -197,7 +197,7 @@ TEST(RecordSimulator, RefusesBadTimesDelaysAndColumns) {
   std::vector<double> y(5), jacobian(5);
   const std::vector<double> u(5, 1.0);
   const std::array<std::size_t, 1> a2 = {col_a2};
-  EXPECT_THAT(input_error_of([&] { sim.simulate(u, Eigen::Vector3d::Zero(), y, jacobian, a2); }),
+  EXPECT_THAT(test::logic_error_of([&] { sim.simulate(u, Eigen::Vector3d::Zero(), y, jacobian, a2); }),
               HasSubstr("not in the model"));
   EXPECT_FALSE(sim.set_model({.order = ModelOrder::third, .a1 = 1.0, .a2 = 1.0, .b0 = 1.0}, false));
 }

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/study/experiments.hpp"
 #include "fsmc/study/robustness.hpp"
+#include "support/enum_table_checks.hpp"
 
 namespace fsmc::study {
 namespace {
@@ -31,6 +33,9 @@ TEST(RobustnessCases, PlantCasesChangeTheTruthAndModelCasesOnlyTheModel) {
                                             "amplifier_-20", "delay_1", "voltage_limit", "actuator_limit", "period_2ms",
                                             "position_only", "disturbance_x2", "model_+20", "model_-20"));
   // One case per JudgingCase, at its index, named as to_string names it.
+  test::check_enum_table<JudgingCase>();
+  test::check_enum_table<CaseFamily>();
+  test::check_enum_table<Experiment>();
   ASSERT_EQ(cases.size(), all_judging_cases.size());
   for (JudgingCase id : all_judging_cases) {
     EXPECT_TRUE(cases[index_of(id)].judging == id) << to_string(id);

@@ -5,8 +5,10 @@
 
 #include <cmath>
 
+#include "support/enum_table_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/tuning/objective.hpp"
+#include "fsmc/tuning/parameters.hpp"
 #include "support/input_error.hpp"
 #include "tuning_fixture.hpp"
 
@@ -258,13 +260,13 @@ TEST(Objective, NewWeightsRescaleTheTermsOnly) {
 }
 
 TEST(ParseMeasureAndAggregation, NamesRoundTripAndABadOneNamesTheFieldAndTheWords) {
-  for (ErrorMeasure m :
-       {ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae, ErrorMeasure::rms, ErrorMeasure::max_abs_error})
-    EXPECT_EQ(parse_error_measure(to_string(m)), m);
-  for (Aggregation a : {Aggregation::mean, Aggregation::worst}) EXPECT_EQ(parse_aggregation(to_string(a)), a);
-  EXPECT_EQ(test::input_error_of([] { (void)parse_error_measure("mse", "--measure"); }),
+  test::check_enum_table<ErrorMeasure>();
+  test::check_enum_table<Aggregation>();
+  test::check_enum_table<ErrorSpace>();
+  test::check_enum_table<ParameterScale>();  // parameters.hpp
+  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<ErrorMeasure>("mse", "--measure"); }),
             "--measure: expected iae, ise, itae, rms or max_abs_error, got 'mse'");
-  EXPECT_EQ(test::input_error_of([] { (void)parse_aggregation("median", "--aggregate"); }),
+  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<Aggregation>("median", "--aggregate"); }),
             "--aggregate: expected mean or worst, got 'median'");
 }
 

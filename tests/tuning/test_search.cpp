@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "support/enum_table_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/tuning/search.hpp"
 #include "support/input_error.hpp"
@@ -138,7 +139,8 @@ TEST(Search, TheEvaluationBudgetIsKeptExactly) {
                                                                      .f_tolerance = 0.0});
   EXPECT_EQ(r.evaluations, 77);
   EXPECT_EQ(calls, 77);
-  EXPECT_EQ(r.termination, TerminationType::evaluation_budget);
+  EXPECT_EQ(r.termination, TerminationType::budget_reached);
+  EXPECT_EQ(r.budget, Budget::evaluations);
   int sum = 0;
   for (const SearchStage& s : r.stages) sum += s.evaluations;
   EXPECT_EQ(sum, 77);
@@ -168,7 +170,8 @@ TEST(Search, TheTimeBudgetEndsTheSearch) {
   };
   const SearchResult r = search(slow, std::vector<double>{0.9, 0.9},
                                 {.max_evaluations = 100000, .max_time_s = 0.1, .x_tolerance = 0.0, .f_tolerance = 0.0});
-  EXPECT_EQ(r.termination, TerminationType::time_budget);
+  EXPECT_EQ(r.termination, TerminationType::budget_reached);
+  EXPECT_EQ(r.budget, Budget::time);
   EXPECT_LT(r.evaluations, 100000);
 }
 
@@ -218,12 +221,11 @@ TEST(Search, RejectsOptionsOutOfRange) {
 }
 
 TEST(Algorithm, NamesRoundTripInOursAndNloptsSpelling) {
-  for (Algorithm a : {Algorithm::none, Algorithm::crs2_lm, Algorithm::direct_l, Algorithm::isres, Algorithm::esch,
-                      Algorithm::bobyqa, Algorithm::sbplx, Algorithm::neldermead, Algorithm::cobyla})
-    EXPECT_EQ(parse_algorithm(to_string(a)), a);
-  EXPECT_EQ(parse_algorithm("GN_CRS2_LM"), Algorithm::crs2_lm);
-  EXPECT_EQ(parse_algorithm("LN_BOBYQA"), Algorithm::bobyqa);
-  EXPECT_THAT(test::input_error_of([] { (void)parse_algorithm("lbfgs", "--global"); }),
+  test::check_enum_table<Algorithm>();
+  EXPECT_EQ(parse_enum<Algorithm>("GN_CRS2_LM", "--global"), Algorithm::crs2_lm);
+  EXPECT_EQ(parse_enum<Algorithm>("LN_BOBYQA", "--local"), Algorithm::bobyqa);
+  EXPECT_EQ(to_string(Algorithm::bobyqa), "bobyqa");  // the alias is never the name
+  EXPECT_THAT(test::input_error_of([] { (void)parse_enum<Algorithm>("lbfgs", "--global"); }),
               HasSubstr("--global: expected none, crs2_lm, direct_l, isres, esch, bobyqa, sbplx, neldermead or cobyla"));
   EXPECT_TRUE(is_global(Algorithm::direct_l));
   EXPECT_FALSE(is_global(Algorithm::sbplx));

@@ -142,13 +142,13 @@ TEST(TuneGains, ReportsGivenVersusUsedAndABriefReport) {
   EXPECT_EQ(r.best_gains.classic.epsilon, 0.05);
   EXPECT_GE(r.best_gains.classic.surface.c0, 2e4);
   EXPECT_LE(r.best_gains.classic.surface.c0, 1e5);
-  EXPECT_EQ(r.search_result.termination, TerminationType::evaluation_budget);
+  EXPECT_EQ(r.search_result.termination, TerminationType::budget_reached);
   const std::string report = r.brief_report();
   EXPECT_THAT(report, HasSubstr("classic controller on 1 case (nominal)"));
   EXPECT_THAT(report, HasSubstr("25 evaluations"));
   EXPECT_THAT(report, HasSubstr("epsilon"));
   EXPECT_THAT(report, HasSubstr("(fixed)"));
-  EXPECT_THAT(report, HasSubstr("evaluation_budget"));
+  EXPECT_THAT(report, HasSubstr("budget_reached (evaluations)"));
 }
 
 TEST(TuneGains, RejectsBadInputBeforeSearching) {

@@ -2,23 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/fork_join.hpp"
 #include "fsmc/core/format_number.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
 #include "fsmc/core/validation.hpp"
 #include "messages.hpp"
-#include "worker_pool.hpp"
 
 namespace fsmc::tuning {
 
 namespace {
-
-constexpr std::array<ErrorMeasure, 5> all_measures{ErrorMeasure::iae, ErrorMeasure::ise, ErrorMeasure::itae,
-                                                   ErrorMeasure::rms, ErrorMeasure::max_abs_error};
 
 double pick(const ErrorMetrics& m, ErrorMeasure measure) {
   switch (measure) {
@@ -38,41 +39,6 @@ void require(bool ok, const std::string& option, const std::string& expected, do
 
 }  // namespace
 
-std::string_view to_string(ErrorMeasure measure) noexcept {
-  switch (measure) {
-    case ErrorMeasure::iae: return "iae";
-    case ErrorMeasure::ise: return "ise";
-    case ErrorMeasure::itae: return "itae";
-    case ErrorMeasure::rms: return "rms";
-    case ErrorMeasure::max_abs_error: return "max_abs_error";
-  }
-  return "unknown";
-}
-
-std::string_view to_string(ErrorSpace space) noexcept { return space == ErrorSpace::task ? "task" : "joint"; }
-
-std::string_view to_string(Aggregation aggregation) noexcept {
-  return aggregation == Aggregation::worst ? "worst" : "mean";
-}
-
-ErrorMeasure parse_error_measure(std::string_view text, const std::string& field) {
-  std::vector<std::string_view> names;
-  for (ErrorMeasure m : all_measures) {
-    if (to_string(m) == text) return m;
-    names.push_back(to_string(m));
-  }
-  detail::unknown_word(field, detail::one_of(names), text);
-}
-
-Aggregation parse_aggregation(std::string_view text, const std::string& field) {
-  constexpr std::array aggregations{Aggregation::mean, Aggregation::worst};
-  std::vector<std::string_view> names;
-  for (Aggregation a : aggregations) {
-    if (to_string(a) == text) return a;
-    names.push_back(to_string(a));
-  }
-  detail::unknown_word(field, detail::one_of(names), text);
-}
 
 void validate(const ObjectiveOptions& o) {
   const auto finite_non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
@@ -111,16 +77,12 @@ void parse_weights(std::string_view text_view, ObjectiveOptions& o, const std::s
   for (std::string item; std::getline(items, item, ',');) {
     const auto equals = item.find('=');
     const std::string name = item.substr(0, equals);
-    double value = 0.0;
-    try {
-      std::size_t used = 0;
-      if (equals == std::string::npos) throw std::invalid_argument("no value");
-      value = std::stod(item.substr(equals + 1), &used);
-      if (used != item.size() - equals - 1) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError(what + " " + text + ": expected NAME=NUMBER items (error, chatter, saturation), got '" +
-                       item + "'");
-    }
+    const std::optional<double> number =
+        equals == std::string::npos ? std::nullopt : to_number(std::string_view(item).substr(equals + 1));
+    if (!number)
+      throw InputError(what + " " + quoted_excerpt(text) + ": expected NAME=NUMBER items (error, chatter, saturation), got '" +
+                       quoted_excerpt(item) + "'", what);
+    const double value = *number;
     if (!(std::isfinite(value) && value >= 0.0))
       throw InputError(what + " " + text + ": the " + name + " weight must be finite and >= 0, got " + item.substr(equals + 1));
     if (name == "error") {
@@ -148,7 +110,7 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   task_error_mm_.resize(cases_.size());
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  pool_ = std::make_shared<detail::WorkerPool>(
+  pool_ = std::make_shared<ForkJoin>(
       std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size())));
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.

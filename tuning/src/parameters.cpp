@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
+#include <optional>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +10,7 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/gain_fields.hpp"
+#include "fsmc/core/parse_number.hpp"
 #include "messages.hpp"
 
 namespace fsmc::tuning {
@@ -104,20 +105,13 @@ void check_domain(const ParameterDefinition& d, double v, const std::string& wha
   }
 }
 
-std::optional<double> parse_number(std::string_view text, const std::string& context) {
+//! An empty field is no number (the caller says what was missing); anything else must be one.
+std::optional<double> optional_number(std::string_view text, const std::string& context) {
   if (text.empty()) return std::nullopt;
-  double v = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
-    throw InputError(context + ": expected a finite number, got '" + std::string(text) + "'");
-  return v;
+  return fsmc::parse_number(text, context);
 }
 
 }  // namespace
-
-std::string_view to_string(ParameterScale scale) noexcept {
-  return scale == ParameterScale::log ? "log" : "linear";
-}
 
 std::span<const ParameterDefinition> parameter_table(ControllerKind kind) noexcept {
   // One row per controller kind; a kind without a table cannot be tuned (ParameterSpace says so).
@@ -139,7 +133,7 @@ ParameterSetting parse_parameter_setting(std::string_view text, bool fixed_value
   ParameterSetting setting{.name = std::string(text.substr(0, equals))};
   std::string_view rest = text.substr(equals + 1);
   if (fixed_value) {
-    setting.fixed = parse_number(rest, context);
+    setting.fixed = optional_number(rest, context);
     if (!setting.fixed) throw InputError(context + ": expected NAME=VALUE");
     return setting;
   }
@@ -152,16 +146,9 @@ ParameterSetting parse_parameter_setting(std::string_view text, bool fixed_value
   }
   if (fields.size() < 2 || fields.size() > 3)
     throw InputError(context + ": expected NAME=LOWER:UPPER[:log|linear]");
-  setting.lower = parse_number(fields[0], context);
-  setting.upper = parse_number(fields[1], context);
-  if (fields.size() == 3) {
-    if (fields[2] == "log")
-      setting.scale = ParameterScale::log;
-    else if (fields[2] == "linear")
-      setting.scale = ParameterScale::linear;
-    else
-      throw InputError(context + ": expected the scale log or linear, got '" + std::string(fields[2]) + "'");
-  }
+  setting.lower = optional_number(fields[0], context);
+  setting.upper = optional_number(fields[1], context);
+  if (fields.size() == 3) setting.scale = parse_enum<ParameterScale>(fields[2], context + ": the scale");
   return setting;
 }
 

@@ -95,7 +95,8 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
                  .values = t.best_values,
                  .evaluations = t.search_result.evaluations,
                  .time_s = t.search_result.time_s,
-                 .termination = t.search_result.termination};
+                 .termination = t.search_result.termination,
+                 .budget = t.search_result.budget};
     done[i] = true;
     r.evaluations += t.search_result.evaluations;
     r.time_s += t.search_result.time_s;

@@ -331,14 +331,16 @@ SearchResult search(const SearchFunction& f, std::span<const double> start, cons
     result.termination = TerminationType::user_stop;
     m << "stopped on request after " << result.evaluations << " evaluations";
   } else if (run.time_out) {
-    result.termination = TerminationType::time_budget;
+    result.termination = TerminationType::budget_reached;
+    result.budget = Budget::time;
     m << "the time budget of " << options.max_time_s << " s ran out after " << result.evaluations << " evaluations";
   } else if (failed) {
     result.termination = TerminationType::failure;
     m << "NLopt failed in the " << failed_stage->name << " stage (" << failed_stage->nlopt_result_name
       << (failed_stage->nlopt_message.empty() ? "" : ": " + failed_stage->nlopt_message) << ")";
   } else if (result.evaluations >= options.max_evaluations) {
-    result.termination = TerminationType::evaluation_budget;
+    result.termination = TerminationType::budget_reached;
+    result.budget = Budget::evaluations;
     m << "the budget of " << options.max_evaluations << " evaluations is used up";
   } else {
     result.termination = TerminationType::converged;

@@ -21,17 +21,6 @@ using detail::info;
 
 }  // namespace
 
-std::string_view to_string(Algorithm algorithm) noexcept { return info(algorithm).name; }
-
-Algorithm parse_algorithm(std::string_view text, const std::string& field) {
-  std::vector<std::string_view> names;
-  for (const detail::AlgorithmInfo& i : detail::algorithms) {
-    if (i.name == text || i.nlopt_name == text) return i.algorithm;
-    names.push_back(i.name);
-  }
-  detail::unknown_word(field, detail::one_of(names) + " (or NLopt's name, e.g. GN_CRS2_LM)", text);
-}
-
 bool is_global(Algorithm algorithm) noexcept { return info(algorithm).global; }
 bool takes_constraints(Algorithm algorithm) noexcept { return info(algorithm).constraints; }
 

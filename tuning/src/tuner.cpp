@@ -102,7 +102,7 @@ std::string TuningResult::brief_report() const {
   const SearchResult& s = search_result;
   report += printf_string("%d evaluations in %.2f s (%.2f ms each, %d thread%s); %s: %s\n", s.evaluations, s.time_s,
                    s.evaluations > 0 ? 1e3 * s.time_s / s.evaluations : 0.0, threads, threads == 1 ? "" : "s",
-                   std::string(to_string(s.termination)).c_str(), s.message.c_str());
+                   termination_text(s.termination, s.budget).c_str(), s.message.c_str());
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const Parameter& p = parameters[i];
     report += printf_string("  %-13s %12.6g -> %-12.6g %s%s\n", p.name.c_str(), start_values[i], best_values[i], p.unit.c_str(),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fsmc/core/fit_percent.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/state_observer.hpp"
@@ -54,15 +55,6 @@ std::string describe(const identification::ExperimentPlan& plan) {
 
 }  // namespace
 
-std::string_view to_string(Experiment experiment) noexcept {
-  switch (experiment) {
-    case Experiment::step: return "step";
-    case Experiment::prbs: return "prbs";
-    case Experiment::validation: return "validation";
-  }
-  return "unknown";
-}
-
 double fit_percent_on(const ThirdOrderPlant& plant, const SampledRecord& data) {
   if (data.size() < 2) throw InputError("fit: the record has fewer than two samples");
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
@@ -83,7 +75,7 @@ double fit_percent_on(const ThirdOrderPlant& plant, const SampledRecord& data) {
     }
     x = step.step(x, data.u[k], 0.0, 0.0, 0.0);
   }
-  return 100.0 * (1.0 - std::sqrt(residual / spread));
+  return fit_percent_of_sums(residual, spread);
 }
 
 PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t seed) {

@@ -63,36 +63,6 @@ Disturbance another_realisation(const Disturbance& d, std::uint64_t seed, double
   return Disturbance(std::move(components));
 }
 
-std::string_view to_string(JudgingCase c) noexcept {
-  switch (c) {
-    case JudgingCase::nominal: return "nominal";
-    case JudgingCase::inertia_half: return "inertia_x0.5";
-    case JudgingCase::inertia_double: return "inertia_x2";
-    case JudgingCase::friction_x3: return "friction_x3";
-    case JudgingCase::amplifier_up: return "amplifier_+20";
-    case JudgingCase::amplifier_down: return "amplifier_-20";
-    case JudgingCase::delay_1: return "delay_1";
-    case JudgingCase::voltage_limit: return "voltage_limit";
-    case JudgingCase::actuator_limit: return "actuator_limit";
-    case JudgingCase::period_2ms: return "period_2ms";
-    case JudgingCase::position_only: return "position_only";
-    case JudgingCase::disturbance_x2: return "disturbance_x2";
-    case JudgingCase::model_up: return "model_+20";
-    case JudgingCase::model_down: return "model_-20";
-  }
-  return "unknown";
-}
-
-std::string_view to_string(CaseFamily family) noexcept {
-  switch (family) {
-    case CaseFamily::nominal: return "nominal";
-    case CaseFamily::plant: return "plant";
-    case CaseFamily::model: return "model";
-    case CaseFamily::monte_carlo: return "monte_carlo";
-  }
-  return "unknown";
-}
-
 void scale_inertia(Scenario& scenario, double factor) {
   std::array<ServoMotorParameters, 3> motors = scenario.truth_motors();
   for (ServoMotorParameters& m : motors) {

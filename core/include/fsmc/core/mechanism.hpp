@@ -1,4 +1,4 @@
-// The `mechanism` truth: the robot's three legs as ONE rigid mechanism (issue 9, section 1).
+// The `mechanism` truth: the robot's three legs as ONE rigid mechanism.
 //
 // The end point C = (X, Y) has two degrees of freedom and is the generalised coordinate; motor
 // i's output-shaft angle is theta_i = inverse_leg(i, C), so the legs meet at C by construction

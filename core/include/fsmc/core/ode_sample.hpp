@@ -30,9 +30,9 @@ namespace fsmc {
 //! \f$ |err_i| \le \epsilon_{abs} + \epsilon_{rel} (|x_i| + \Delta t\, |\dot x_i|) \f$.
 //! With the defaults the global error stays ~0.2 epsilon_rel of the signal's peak over a whole
 //! run: 2e-10 for the motor truth against the exact discretisation of the reduced plant over
-//! 11 500 samples of a PRBS (test_servo_motor.cpp), ~1e-12 for the mechanism, whose inertia is
-//! large. They cost ~7 dopri5 steps per 1 ms sample for the paper's servo (poles at
-//! |s| ~ 350-480 rad/s); ten times tighter costs ~1.5x. Where the right-hand side has a kink
+//! 11 500 samples of a PRBS (test_servo_motor.cpp). (The mechanism truth integrates with looser
+//! tolerances of its own, MechanismTruth::integration, which say why.) Ten times tighter costs
+//! about 1.5 times as much (bench_truth.cpp times the truths). Where the right-hand side has a kink
 //! (an amplifier entering or leaving its voltage limit) the embedded error estimate under-reads
 //! it: there the error reaches ~4e-8 of the state (test_servo_motor.cpp), then decays.
 struct OdeSampleOptions {

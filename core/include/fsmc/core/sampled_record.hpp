@@ -17,11 +17,14 @@
 // file:line:column message.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "fsmc/core/enum_names.hpp"
 
 namespace fsmc {
 
@@ -30,9 +33,10 @@ enum class OutputKind {
   angle,  //!< the shaft angle, rad
   speed,  //!< its derivative, rad/s (a tachometer, an encoder's count rate)
 };
-[[nodiscard]] std::string_view to_string(OutputKind kind);
-//! "angle" or "speed"; InputError naming `field` otherwise.
-[[nodiscard]] OutputKind parse_output_kind(std::string_view text, const std::string& field = "output");
+template <>
+struct EnumNames<OutputKind> {
+  static constexpr std::array<EnumWord<OutputKind>, 2> words{{{OutputKind::angle, "angle"}, {OutputKind::speed, "speed"}}};
+};
 
 struct SampledRecord {
   std::vector<double> t;  //!< s, strictly increasing (not necessarily uniformly spaced)
@@ -51,7 +55,11 @@ struct SampledRecord {
                                                 double t0_s = 0.0);
 
 enum class RecordColumn { t, u, y };
-[[nodiscard]] std::string_view to_string(RecordColumn column);
+template <>
+struct EnumNames<RecordColumn> {
+  static constexpr std::array<EnumWord<RecordColumn>, 3> words{
+      {{RecordColumn::t, "t"}, {RecordColumn::u, "u"}, {RecordColumn::y, "y"}}};
+};
 
 struct RecordRequirements {
   //! Fewer samples than this cannot pin a third-order model with its initial state and noise.

@@ -31,18 +31,19 @@ namespace fsmc {
 
 enum class ControllerKind { classic, boundary, fuzzy, super_twisting, pid };
 
-inline constexpr std::array<ControllerKind, 5> all_controller_kinds{
-    ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy, ControllerKind::super_twisting,
-    ControllerKind::pid};
+template <>
+struct EnumNames<ControllerKind> {
+  static constexpr std::array<EnumWord<ControllerKind>, 5> words{{{ControllerKind::classic, "classic"},
+                                                                  {ControllerKind::boundary, "boundary"},
+                                                                  {ControllerKind::fuzzy, "fuzzy"},
+                                                                  {ControllerKind::super_twisting, "super_twisting"},
+                                                                  {ControllerKind::pid, "pid"}}};
+};
+//! Every law, in the order files, tables and figures list them.
+inline constexpr auto all_controller_kinds = enum_values<ControllerKind>();
 
-[[nodiscard]] std::string_view to_string(ControllerKind kind) noexcept;
 //! Writes to_string(kind) (messages, logs, and test names: GoogleTest prints with it).
 std::ostream& operator<<(std::ostream& os, ControllerKind kind);
-//! "classic", "boundary", "fuzzy", "super_twisting" or "pid"; InputError naming `field` and
-//! listing them otherwise.
-[[nodiscard]] ControllerKind parse_controller_kind(std::string_view text, const std::string& field = "controller");
-//! The names above joined by `separator` ("classic | boundary | ..."), for help and error texts.
-[[nodiscard]] std::string controller_kind_names(std::string_view separator);
 
 //! The gains of every controller, so that one file can carry them all.
 struct ControllerGains {

@@ -1,44 +1,58 @@
-// How a long-running job ended: the one termination type of every result (identification's fit,
-// tuning's search), in Ceres' spirit (Summary::termination_type beside a message in the solver's
-// own words).
+// How a long-running job ended, by what it means for the caller (in Ceres' spirit: its five
+// values say what to do with the answer, not which test fired): the one termination type of
+// every result (identification's fit, tuning's search). Every result starts as failure until a
+// solver says otherwise, so that a result nobody finished is never taken for an answer.
 //
-// The values are the union of the words the two libraries have always written to JSON files,
-// reports and the cli's output, so that no written word changed when the two enums became one:
-// identification says convergence / no_convergence (Ceres' words), tuning says converged /
-// evaluation_budget / time_budget / user_stop; both say failure. Each library sets only its own.
+// The JSON words changed once (issue 21): identification's "convergence" and tuning's
+// "converged" are both "converged"; "no_convergence", "evaluation_budget" and "time_budget" are
+// "budget_reached", with the budget named beside it ("iterations", "evaluations", "time").
 #pragma once
 
-#include <string_view>
+#include <array>
+#include <string>
+
+#include "fsmc/core/enum_names.hpp"
 
 namespace fsmc {
 
 enum class TerminationType {
-  // ---- identification (Levenberg-Marquardt) ----
-  convergence,     //!< a tolerance was met: the fit is a local minimum of the cost
-  no_convergence,  //!< max_iterations reached first
-  // ---- tuning (the search) ----
-  converged,          //!< the last stage met its tolerance
-  evaluation_budget,  //!< max_evaluations used
-  time_budget,        //!< max_time_s passed
-  user_stop,          //!< the stop flag was raised
-  // ---- both ----
+  converged,       //!< a tolerance was met: the answer is a (local) optimum
+  budget_reached,  //!< a budget ran out first (which: Budget): the best so far, not an optimum
+  user_stop,       //!< the caller raised the stop flag: the best so far
   //! The solver could not proceed (identification: e.g. every trial step gave a non-finite
   //! output; tuning: NLopt failed, its message says why, and the best so far is still valid).
   failure,
 };
 
-//! The value's name as written ("convergence", "evaluation_budget", ...).
-[[nodiscard]] constexpr std::string_view to_string(TerminationType type) noexcept {
-  switch (type) {
-    case TerminationType::convergence: return "convergence";
-    case TerminationType::no_convergence: return "no_convergence";
-    case TerminationType::converged: return "converged";
-    case TerminationType::evaluation_budget: return "evaluation_budget";
-    case TerminationType::time_budget: return "time_budget";
-    case TerminationType::user_stop: return "user_stop";
-    case TerminationType::failure: return "failure";
-  }
-  return "unknown";
+//! Which budget ended a run that reached one.
+enum class Budget {
+  none,         //!< the run did not end by a budget
+  iterations,   //!< identification: max_iterations Levenberg-Marquardt steps
+  evaluations,  //!< tuning: max_evaluations cost evaluations
+  time,         //!< tuning: max_time_s of wall time
+};
+
+template <>
+struct EnumNames<TerminationType> {
+  static constexpr std::array<EnumWord<TerminationType>, 4> words{{{TerminationType::converged, "converged"},
+                                                                   {TerminationType::budget_reached, "budget_reached"},
+                                                                   {TerminationType::user_stop, "user_stop"},
+                                                                   {TerminationType::failure, "failure"}}};
+};
+
+template <>
+struct EnumNames<Budget> {
+  static constexpr std::array<EnumWord<Budget>, 4> words{{{Budget::none, "none"},
+                                                          {Budget::iterations, "iterations"},
+                                                          {Budget::evaluations, "evaluations"},
+                                                          {Budget::time, "time"}}};
+};
+
+//! How a report says it: "converged", "budget_reached (evaluations)".
+[[nodiscard]] inline std::string termination_text(TerminationType type, Budget budget) {
+  std::string text(to_string(type));
+  if (type == TerminationType::budget_reached && budget != Budget::none) text += " (" + std::string(to_string(budget)) + ")";
+  return text;
 }
 
 }  // namespace fsmc

@@ -18,16 +18,18 @@
 #include <optional>
 #include <string_view>
 
+#include "fsmc/core/enum_names.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/sample_input.hpp"
 
 namespace fsmc {
 
 enum class TruthKind { reduced, motor, mechanism };
-
-[[nodiscard]] std::string_view to_string(TruthKind kind) noexcept;
-//! "reduced", "motor" or "mechanism"; InputError naming `field` and listing them otherwise.
-[[nodiscard]] TruthKind parse_truth_kind(std::string_view text, const std::string& field = "truth.kind");
+template <>
+struct EnumNames<TruthKind> {
+  static constexpr std::array<EnumWord<TruthKind>, 3> words{
+      {{TruthKind::reduced, "reduced"}, {TruthKind::motor, "motor"}, {TruthKind::mechanism, "mechanism"}}};
+};
 
 using JointStates = std::array<Eigen::Vector3d, 3>;
 

@@ -8,12 +8,15 @@
 // std::mt19937_64, whose output the C++ standard fixes (std::normal_distribution's is not).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "fsmc/core/enum_names.hpp"
 
 namespace fsmc::identification {
 
@@ -23,10 +26,15 @@ enum class InputKind {
   chirp,  //!< amplitude sin(phase(t)), the frequency sweeping exponentially from start to end
 };
 
-//! "step", "prbs" or "chirp".
-[[nodiscard]] std::string_view to_string(InputKind kind);
-//! The kind named `text`; InputError naming `field` for anything else.
-[[nodiscard]] InputKind parse_input_kind(std::string_view text, const std::string& field = "input");
+}  // namespace fsmc::identification
+
+template <>
+struct fsmc::EnumNames<fsmc::identification::InputKind> {
+  using K = fsmc::identification::InputKind;
+  static constexpr std::array<EnumWord<K>, 3> words{{{K::step, "step"}, {K::prbs, "prbs"}, {K::chirp, "chirp"}}};
+};
+
+namespace fsmc::identification {
 
 struct InputSignal {
   InputKind kind = InputKind::step;

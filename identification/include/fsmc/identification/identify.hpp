@@ -64,9 +64,15 @@ enum class RobustLoss {
   huber,   //!< quadratic within the scale, linear beyond: outliers weigh like 1/|r|
   cauchy,  //!< log(1 + r^2/scale^2): gross outliers weigh almost nothing
 };
-[[nodiscard]] std::string_view to_string(RobustLoss loss);
-//! "none", "huber" or "cauchy"; InputError naming `field` otherwise.
-[[nodiscard]] RobustLoss parse_robust_loss(std::string_view text, const std::string& field = "robust");
+}  // namespace fsmc::identification
+
+template <>
+struct fsmc::EnumNames<fsmc::identification::RobustLoss> {
+  using L = fsmc::identification::RobustLoss;
+  static constexpr std::array<EnumWord<L>, 3> words{{{L::none, "none"}, {L::huber, "huber"}, {L::cauchy, "cauchy"}}};
+};
+
+namespace fsmc::identification {
 
 enum class CovarianceMethod {
   //! (J^T J)^-1 from the eigen-decomposition of J^T J, J the exact Jacobian at the fit.
@@ -103,7 +109,7 @@ struct IdentificationOptions {
   //! Where the solver starts: a given plant (a1, a2 > 0, as from reduced_plant of the motor's data
   //! sheet), or by default the automatic state-variable-filter estimate.
   std::optional<ThirdOrderPlant> initial_plant;
-  //! Levenberg-Marquardt iterations per fit; reaching it ends the fit as no_convergence.
+  //! Levenberg-Marquardt iterations per fit; reaching it ends the fit as budget_reached.
   int max_iterations = 200;
   //! Ceres' convergence tests (see ceres::Solver::Options): stop when the relative decrease of the
   //! cost, the scaled gradient or the relative step falls below these. They are tight on purpose,
@@ -212,8 +218,9 @@ struct IdentificationResult {
   std::vector<std::string> warnings;  //!< plain words; empty when the data support every coefficient
 
   // How it went.
-  //! convergence, no_convergence or failure (core/termination.hpp).
+  //! converged, budget_reached (max_iterations) or failure (core/termination.hpp).
   TerminationType termination = TerminationType::failure;
+  Budget budget = Budget::none;  //!< iterations when the budget was reached
   std::string message;  //!< the solver's own words (of the final fit)
   int iterations = 0;   //!< Levenberg-Marquardt iterations, all fits (delays, robust stage) together
   int fits = 0;         //!< solver runs: 1, plus one per extra delay candidate, plus the robust stage
@@ -239,7 +246,7 @@ struct IdentificationResult {
   //! One sentence: which of a1, a2, b0 the record determines apart, or only which combinations.
   std::string identifiability;
 
-  [[nodiscard]] bool converged() const noexcept { return termination == TerminationType::convergence; }
+  [[nodiscard]] bool converged() const noexcept { return termination == TerminationType::converged; }
   //! "third order, angle", "first order K/(s(tau s + 1)), speed, dead zone, delay" ...
   [[nodiscard]] std::string structure_name() const;
   //! A few lines: the coefficients with their standard errors, the combinations, the fit, how the

@@ -35,10 +35,15 @@ enum class A0Mode {
   free,  //!< a0 estimated too: y a position held by a spring, or a speed
 };
 
-//! "zero" or "free".
-[[nodiscard]] std::string_view to_string(A0Mode mode);
-//! The mode named `text`; InputError naming `field` for anything else.
-[[nodiscard]] A0Mode parse_a0_mode(std::string_view text, const std::string& field = "a0");
+}  // namespace fsmc::identification
+
+template <>
+struct fsmc::EnumNames<fsmc::identification::A0Mode> {
+  using M = fsmc::identification::A0Mode;
+  static constexpr std::array<EnumWord<M>, 2> words{{{M::zero, "zero"}, {M::free, "free"}}};
+};
+
+namespace fsmc::identification {
 
 struct ModelStructure {
   //! For the third order; the first has a0 = 0 and the second a0 free whatever this says.

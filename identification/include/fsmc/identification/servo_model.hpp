@@ -15,6 +15,7 @@
 // p/10 is under 10 % in gain and 6 degrees in phase.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <span>
 #include <string>
@@ -33,9 +34,15 @@ enum class ModelOrder {
   second,  //!< b0/(s^2 + a1 s + a0), a0 free
   third,   //!< b0/(s^3 + a2 s^2 + a1 s + a0), the paper's servo
 };
-[[nodiscard]] std::string_view to_string(ModelOrder order);
-//! "first", "second" or "third"; InputError naming `field` otherwise.
-[[nodiscard]] ModelOrder parse_model_order(std::string_view text, const std::string& field = "structure");
+}  // namespace fsmc::identification
+
+template <>
+struct fsmc::EnumNames<fsmc::identification::ModelOrder> {
+  using O = fsmc::identification::ModelOrder;
+  static constexpr std::array<EnumWord<O>, 3> words{{{O::first, "first"}, {O::second, "second"}, {O::third, "third"}}};
+};
+
+namespace fsmc::identification {
 //! The degree n of the denominator: 2 or 3.
 [[nodiscard]] constexpr int degree_of(ModelOrder order) noexcept { return order == ModelOrder::third ? 3 : 2; }
 

@@ -38,23 +38,36 @@
 #include "fsmc/tuning/cases.hpp"
 #include "fsmc/tuning/prepared_case.hpp"
 
-namespace fsmc::tuning {
-
-namespace detail {
-class WorkerPool;
+namespace fsmc {
+class ForkJoin;  // fork_join.hpp: the threads an Objective's evaluations share
 }
+
+namespace fsmc::tuning {
 
 enum class ErrorMeasure { iae, ise, itae, rms, max_abs_error };
 enum class ErrorSpace { joint, task };
 enum class Aggregation { mean, worst };
 
-[[nodiscard]] std::string_view to_string(ErrorMeasure measure) noexcept;
-[[nodiscard]] std::string_view to_string(ErrorSpace space) noexcept;
-[[nodiscard]] std::string_view to_string(Aggregation aggregation) noexcept;
-//! The value named `text` as to_string spells it; InputError naming `field` and listing the names
-//! otherwise.
-[[nodiscard]] ErrorMeasure parse_error_measure(std::string_view text, const std::string& field = "measure");
-[[nodiscard]] Aggregation parse_aggregation(std::string_view text, const std::string& field = "aggregation");
+}  // namespace fsmc::tuning
+
+template <>
+struct fsmc::EnumNames<fsmc::tuning::ErrorMeasure> {
+  using M = fsmc::tuning::ErrorMeasure;
+  static constexpr std::array<EnumWord<M>, 5> words{
+      {{M::iae, "iae"}, {M::ise, "ise"}, {M::itae, "itae"}, {M::rms, "rms"}, {M::max_abs_error, "max_abs_error"}}};
+};
+template <>
+struct fsmc::EnumNames<fsmc::tuning::ErrorSpace> {
+  using S = fsmc::tuning::ErrorSpace;
+  static constexpr std::array<EnumWord<S>, 2> words{{{S::joint, "joint"}, {S::task, "task"}}};
+};
+template <>
+struct fsmc::EnumNames<fsmc::tuning::Aggregation> {
+  using A = fsmc::tuning::Aggregation;
+  static constexpr std::array<EnumWord<A>, 2> words{{{A::mean, "mean"}, {A::worst, "worst"}}};
+};
+
+namespace fsmc::tuning {
 
 struct ObjectiveOptions {
   //! The tracking measure E. iae (rad s) weighs the whole run evenly; ise punishes large errors;
@@ -181,7 +194,7 @@ private:
   ObjectiveOptions options_;
   std::vector<PreparedCase> cases_;
   //! The evaluations' threads; their number is threads().
-  std::shared_ptr<detail::WorkerPool> pool_;
+  std::shared_ptr<ForkJoin> pool_;
   double error_reference_ = 1.0;
   double chatter_reference_ = 1.0;
   // Scratch, sized once: every case's three leg traces (task space only; joint space keeps no

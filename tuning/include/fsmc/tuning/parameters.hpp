@@ -19,13 +19,22 @@
 #include <string_view>
 #include <vector>
 
+#include "fsmc/core/enum_names.hpp"
 #include "fsmc/core/scenario.hpp"
 
 namespace fsmc::tuning {
 
 enum class ParameterScale { linear, log };
 
-[[nodiscard]] std::string_view to_string(ParameterScale scale) noexcept;
+}  // namespace fsmc::tuning
+
+template <>
+struct fsmc::EnumNames<fsmc::tuning::ParameterScale> {
+  using S = fsmc::tuning::ParameterScale;
+  static constexpr std::array<EnumWord<S>, 2> words{{{S::linear, "linear"}, {S::log, "log"}}};
+};
+
+namespace fsmc::tuning {
 
 //! One row of a controller's table.
 struct ParameterDefinition {

@@ -46,7 +46,8 @@ struct ParetoPoint {
   std::vector<double> values;  //!< the parameters, table order
   int evaluations = 0;
   double time_s = 0.0;
-  TerminationType termination = TerminationType::converged;
+  TerminationType termination = TerminationType::failure;
+  Budget budget = Budget::none;
 };
 
 //! One evaluation on the all-evaluations front.

@@ -41,10 +41,25 @@ enum class Algorithm {
   cobyla,      //!< LN_COBYLA: linear models, takes constraints natively (local)
 };
 
-[[nodiscard]] std::string_view to_string(Algorithm algorithm) noexcept;
-//! The algorithm named `text` as to_string spells it ("crs2_lm") or as NLopt does ("GN_CRS2_LM");
-//! InputError naming `field` and listing the names otherwise.
-[[nodiscard]] Algorithm parse_algorithm(std::string_view text, const std::string& field = "algorithm");
+}  // namespace fsmc::tuning
+
+//! Our name ("crs2_lm"), then NLopt's ("GN_CRS2_LM"), which parse_enum also accepts.
+template <>
+struct fsmc::EnumNames<fsmc::tuning::Algorithm> {
+  using A = fsmc::tuning::Algorithm;
+  static constexpr std::array<EnumWord<A>, 17> words{{
+      {A::none, "none"},           {A::crs2_lm, "crs2_lm"},     {A::direct_l, "direct_l"},
+      {A::isres, "isres"},         {A::esch, "esch"},           {A::bobyqa, "bobyqa"},
+      {A::sbplx, "sbplx"},         {A::neldermead, "neldermead"}, {A::cobyla, "cobyla"},
+      {A::crs2_lm, "GN_CRS2_LM"},  {A::direct_l, "GN_DIRECT_L"}, {A::isres, "GN_ISRES"},
+      {A::esch, "GN_ESCH"},        {A::bobyqa, "LN_BOBYQA"},    {A::sbplx, "LN_SBPLX"},
+      {A::neldermead, "LN_NELDERMEAD"}, {A::cobyla, "LN_COBYLA"},
+  }};
+  static constexpr std::string_view also = "(or NLopt's name, e.g. GN_CRS2_LM)";
+};
+
+namespace fsmc::tuning {
+
 [[nodiscard]] bool is_global(Algorithm algorithm) noexcept;
 [[nodiscard]] bool takes_constraints(Algorithm algorithm) noexcept;
 
@@ -142,8 +157,9 @@ struct SearchResult {
   int best_evaluation = 0;  //!< 0-based index of the best point among all evaluations
   int evaluations = 0;
   double time_s = 0.0;
-  //! converged, evaluation_budget, time_budget, user_stop or failure (core/termination.hpp).
-  TerminationType termination = TerminationType::converged;
+  //! converged, budget_reached (evaluations or time), user_stop or failure (core/termination.hpp).
+  TerminationType termination = TerminationType::failure;
+  Budget budget = Budget::none;
   std::string message;
   //! Of the last stage that ran.
   int nlopt_result = 0;

@@ -12,6 +12,7 @@
 // of each plant on the validation record says which one reproduces the robot.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -26,8 +27,17 @@ namespace fsmc::study {
 
 //! The experiments, in the order of PlantIdentification::records (fits: step and prbs).
 enum class Experiment : std::size_t { step, prbs, validation };
-//! "step", "prbs", "validation": the keys results.json gives the records and fits.
-[[nodiscard]] std::string_view to_string(Experiment experiment) noexcept;
+
+}  // namespace fsmc::study
+
+//! The keys results.json gives the records and fits.
+template <>
+struct fsmc::EnumNames<fsmc::study::Experiment> {
+  using E = fsmc::study::Experiment;
+  static constexpr std::array<EnumWord<E>, 3> words{{{E::step, "step"}, {E::prbs, "prbs"}, {E::validation, "validation"}}};
+};
+
+namespace fsmc::study {
 [[nodiscard]] constexpr std::size_t index_of(Experiment experiment) noexcept {
   return static_cast<std::size_t>(experiment);
 }

@@ -37,7 +37,6 @@ enum class CaseFamily {
   model,        //!< the truth as given, the controllers' model perturbed
   monte_carlo,  //!< a truth drawn at random
 };
-[[nodiscard]] std::string_view to_string(CaseFamily family) noexcept;
 
 //! The judging cases above, in the order robustness_cases() returns them: a case's index in
 //! that list (StudyResult::cases, every ControllerStudy::runs) is its value.
@@ -57,13 +56,39 @@ enum class JudgingCase : std::size_t {
   model_up,
   model_down,
 };
-inline constexpr std::array all_judging_cases = {
-    JudgingCase::nominal,        JudgingCase::inertia_half,   JudgingCase::inertia_double, JudgingCase::friction_x3,
-    JudgingCase::amplifier_up,   JudgingCase::amplifier_down, JudgingCase::delay_1,        JudgingCase::voltage_limit,
-    JudgingCase::actuator_limit, JudgingCase::period_2ms,     JudgingCase::position_only,  JudgingCase::disturbance_x2,
-    JudgingCase::model_up,       JudgingCase::model_down};
-//! The case's name in the report and results.json: "nominal", "inertia_x0.5", ..., "model_-20".
-[[nodiscard]] std::string_view to_string(JudgingCase c) noexcept;
+
+}  // namespace fsmc::study
+
+template <>
+struct fsmc::EnumNames<fsmc::study::CaseFamily> {
+  using F = fsmc::study::CaseFamily;
+  static constexpr std::array<EnumWord<F>, 4> words{
+      {{F::nominal, "nominal"}, {F::plant, "plant"}, {F::model, "model"}, {F::monte_carlo, "monte_carlo"}}};
+};
+
+//! The case's name in the report and results.json.
+template <>
+struct fsmc::EnumNames<fsmc::study::JudgingCase> {
+  using C = fsmc::study::JudgingCase;
+  static constexpr std::array<EnumWord<C>, 14> words{{{C::nominal, "nominal"},
+                                                      {C::inertia_half, "inertia_x0.5"},
+                                                      {C::inertia_double, "inertia_x2"},
+                                                      {C::friction_x3, "friction_x3"},
+                                                      {C::amplifier_up, "amplifier_+20"},
+                                                      {C::amplifier_down, "amplifier_-20"},
+                                                      {C::delay_1, "delay_1"},
+                                                      {C::voltage_limit, "voltage_limit"},
+                                                      {C::actuator_limit, "actuator_limit"},
+                                                      {C::period_2ms, "period_2ms"},
+                                                      {C::position_only, "position_only"},
+                                                      {C::disturbance_x2, "disturbance_x2"},
+                                                      {C::model_up, "model_+20"},
+                                                      {C::model_down, "model_-20"}}};
+};
+
+namespace fsmc::study {
+
+inline constexpr auto all_judging_cases = enum_values<JudgingCase>();
 [[nodiscard]] constexpr std::size_t index_of(JudgingCase c) noexcept { return static_cast<std::size_t>(c); }
 
 struct StudyCase {
