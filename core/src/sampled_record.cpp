@@ -6,17 +6,11 @@
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc {
 
 namespace {
-
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
 
 //! Three digits: enough to show a magnitude, short enough for a one-line message.
 std::string short_number(double value) {
@@ -73,7 +67,7 @@ SampledRecord make_sampled_record(double sample_time_s, std::vector<double> u, s
   if (u.size() != y.size())
     throw InputError("record: u has " + std::to_string(u.size()) + " samples but y has " + std::to_string(y.size()));
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
-    throw InputError("record: sample_time_s must be finite and > 0, got " + number_text(sample_time_s));
+    throw InputError("record: sample_time_s must be finite and > 0, got " + format_number(sample_time_s));
   SampledRecord data{.t = std::vector<double>(u.size()), .u = std::move(u), .y = std::move(y)};
   // t0 + k h rather than a running sum, so that rounding does not accumulate along the record.
   for (std::size_t k = 0; k < data.t.size(); ++k) data.t[k] = t0_s + static_cast<double>(k) * sample_time_s;
@@ -98,14 +92,14 @@ std::optional<RecordIssue> find_issue(const SampledRecord& data, const RecordReq
     for (const auto& [column, values] : {std::pair{RecordColumn::t, &data.t}, std::pair{RecordColumn::u, &data.u},
                                          std::pair{RecordColumn::y, &data.y}}) {
       const double value = (*values)[k];
-      if (!std::isfinite(value)) return issue(column, k, "expected a finite number, got " + number_text(value));
+      if (!std::isfinite(value)) return issue(column, k, "expected a finite number, got " + format_number(value));
     }
   }
   for (std::size_t k = 1; k < n; ++k)
     if (!(data.t[k] > data.t[k - 1]))
       return issue(
           RecordColumn::t, k,
-          "time must increase strictly, got " + number_text(data.t[k]) + " after " + number_text(data.t[k - 1]));
+          "time must increase strictly, got " + format_number(data.t[k]) + " after " + format_number(data.t[k - 1]));
   const double h = data.sample_time_s();
   for (std::size_t k = 1; requirements.sampling_tolerance && k < n; ++k) {
     const double step = data.t[k] - data.t[k - 1];

@@ -23,6 +23,16 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1);
 }
 
+//! The same place as data (InputError::place()), `key` the YAML path of what is wrong.
+InputPlace place_of(const std::string& source, const YAML::Mark& mark, std::string key) {
+  InputPlace place{.file = source, .key = std::move(key)};
+  if (!mark.is_null()) {
+    place.line = static_cast<std::size_t>(mark.line) + 1;
+    place.column = static_cast<std::size_t>(mark.column) + 1;
+  }
+  return place;
+}
+
 //! Counts the documents of a text, up to two, and where the second starts. (Not YAML::LoadAll:
 //! yaml-cpp 0.7 makes endless empty documents of a text starting with ',' and dies of bad_alloc
 //! at 4 GB; the fuzzer, tests/fuzz, found it.)
@@ -188,18 +198,23 @@ std::string YamlSection::key_path(const std::string& key) const {
 }
 
 void YamlSection::fail_at(const YAML::Node& node, const std::string& key, const std::string& what) const {
-  throw InputError(location(*source_, node.Mark()) + ": " + key_path(key) + ": " + what);
+  throw InputError(location(*source_, node.Mark()) + ": " + key_path(key) + ": " + what,
+                   place_of(*source_, node.Mark(), key_path(key)));
 }
 
 void YamlSection::rethrow_at(const std::string& key, const InputError& error) const {
   const YAML::Node value = node_[key];
-  throw InputError(location(*source_, (value.IsDefined() ? value : node_).Mark()) + ": " + error.what());
+  const YAML::Mark mark = (value.IsDefined() ? value : node_).Mark();
+  throw InputError(location(*source_, mark) + ": " + error.what(), place_of(*source_, mark, key_path(key)));
 }
 
 void YamlSection::rethrow_at_path(const InputError& error) const {
+  // The path the library names: its error's key (validate(x, field) sets it), or for an older
+  // thrower the message's first words when they read as one.
   const std::string message = error.what();
-  const std::string path = message.substr(0, message.find(": "));
-  const bool is_path = path.size() < message.size() && !path.empty() &&
+  std::string path = error.place().key;
+  if (path.empty()) path = message.substr(0, message.find(": "));
+  const bool is_path = path.size() <= message.size() && !path.empty() &&
                        path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") ==
                            std::string::npos;
   YAML::Node at;  // the deepest node of the path found (reset, never assigned: assignment writes into the tree)
@@ -219,8 +234,8 @@ void YamlSection::rethrow_at_path(const InputError& error) const {
       at.reset(here);
     }
   }
-  if (!at.IsDefined()) throw InputError(*source_ + ": " + message);
-  throw InputError(location(*source_, at.Mark()) + ": " + message);
+  if (!at.IsDefined()) throw InputError(*source_ + ": " + message, InputPlace{.file = *source_, .key = path});
+  throw InputError(location(*source_, at.Mark()) + ": " + message, place_of(*source_, at.Mark(), path));
 }
 
 void YamlSection::fail(const std::string& key, const std::string& what) const {

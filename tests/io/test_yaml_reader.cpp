@@ -54,6 +54,30 @@ TEST(YamlSection, ErrorsNameTheFileTheLineAndTheKeyPath) {
   EXPECT_THAT(input_error_of([&] { (void)root.section("name"); }), HasSubstr("demo.yaml:1: name: expected a mapping"));
 }
 
+// Issue 21: the place is data too, for a caller (the Python module) that points into the file.
+TEST(YamlSection, ErrorsCarryTheirPlaceAsData) {
+  YamlSection root = YamlSection::parse(kText, "demo.yaml");
+  YamlSection gains = root.section("gains");
+  try {
+    (void)gains.number("neg", NumberRule::positive);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place().file, "demo.yaml");
+    EXPECT_EQ(e.place().line, 7u);
+    EXPECT_EQ(e.place().column, 8u);  // "  neg: -1": the value starts in column 8
+    EXPECT_EQ(e.place().key, "gains.neg");
+  }
+  // A library's error, rethrown at the path its key names (not at the words of its message).
+  try {
+    gains.rethrow_at_path(InputError("a value the library refuses", "point"));
+    ADD_FAILURE() << "returned";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "demo.yaml:8: a value the library refuses");
+    EXPECT_EQ(e.place().line, 8u);
+    EXPECT_EQ(e.place().key, "point");
+  }
+}
+
 TEST(YamlSection, FinishRejectsKeysNobodyRead) {
   YamlSection root = YamlSection::parse("a: 1\nb: 2\nc: 3\n", "x.yaml");
   (void)root.number("a");

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fsmc/core/errors.hpp"
-#include "fsmc/core/printf_string.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::tuning::detail {
 
@@ -14,7 +14,7 @@ inline void require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
 }
 
-//! A value as a message shows it: six significant digits ("0.333333", "1e+06").
-inline std::string number(double v) { return printf_string("%g", v); }
+//! A value as a message shows it: the number itself (format_number), as every library's messages.
+inline std::string number(double v) { return format_number(v); }
 
 }  // namespace fsmc::tuning::detail

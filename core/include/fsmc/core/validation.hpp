@@ -5,18 +5,17 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 
 namespace fsmc {
 
-//! Throws InputError "<field> must be <expected>, got <got>".
+//! Throws InputError "<field> must be <expected>, got <got>", with place().key = field; the
+//! value as format_number writes it (the number itself, as the user can type it back).
 [[noreturn]] inline void reject(const std::string& field, const std::string& expected, double got) {
-  std::ostringstream message;
-  message << field << " must be " << expected << ", got " << got;
-  throw InputError(message.str());
+  throw InputError(field + " must be " + expected + ", got " + format_number(got), field);
 }
 
 inline void require_finite(double value, const std::string& field) {

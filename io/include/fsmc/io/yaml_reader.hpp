@@ -62,10 +62,11 @@ public:
 
   //! "file:line: path.key: what" as an InputError.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
-  //! A library's InputError about what was read, which starts with the field's path as this
-  //! file spells it ("controllers.fuzzy.spread_alpha: ..."), rethrown with the file and the line
-  //! of that key below this section (or of the deepest part of the path the file holds; only the
-  //! file when none of it is there, as for a default the file left out).
+  //! A library's InputError about what was read, whose key (InputError::place(), as
+  //! validate(x, field) sets it; else the message's first words) is the field's path as this
+  //! file spells it ("controllers.fuzzy.spread_alpha"), rethrown with the file and the line of
+  //! that key below this section (or of the deepest part of the path the file holds; only the
+  //! file when none of it is there, as for a default the file left out), its place set too.
   [[noreturn]] void rethrow_at_path(const InputError& error) const;
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] const std::string& source() const noexcept { return *source_; }
