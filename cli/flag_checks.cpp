@@ -1,4 +1,5 @@
 #include "flag_checks.hpp"
+#include "option_flags.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -49,6 +50,16 @@ CLI::Validator whole_in(std::int64_t low, std::int64_t high) {
         return value >= low && value <= high ? std::string() : "expected " + range + got(text);
       },
       "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
+
+CLI::Validator number_keeping(OptionRule rule) {
+  const std::string expected = "expected a number that is " + std::string(rule_text(rule));
+  return CLI::Validator(
+      [=](std::string& text) {
+        const std::optional<double> value = to_number(text);
+        return value && keeps(rule, *value) ? std::string() : expected + got(text);
+      },
+      std::string(rule_text(rule)));
 }
 
 CLI::Validator seed_value() {

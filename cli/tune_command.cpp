@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "flag_checks.hpp"
 #include "flc_option.hpp"
+#include "option_flags.hpp"
 #include "run_limits.hpp"
 #include "pareto_figure.hpp"
 #include "tuning_json.hpp"
@@ -49,32 +50,32 @@ namespace {
 using namespace fsmc::tuning;
 using nlohmann::json;
 
+//! The weights as --weights writes them, "error=1,chatter=0.1,saturation=10".
+std::string weights_text(const ObjectiveOptions& o) {
+  return "error=" + format_number(o.error_weight) + ",chatter=" + format_number(o.chatter_weight) +
+         ",saturation=" + format_number(o.saturation_weight);
+}
+
+//! The options' own fields are bound by their tables (option_flags.hpp), so their defaults are
+//! the structs' own; the rest are the command's.
 struct TuneArguments {
   std::string scenario = "scenarios/paper.yaml";
   std::string controller = "fuzzy";
   std::string gains;
   std::string plant;
   std::string flc;
-  std::string weights = "error=1,chatter=0.1";
-  std::string measure = "iae";
+  ObjectiveOptions objective;
+  SearchOptions search;
+  ParetoOptions pareto_options;
+  std::string weights = weights_text(ObjectiveOptions{});
   bool task_space = false;
-  double max_error = 0.0;
-  double max_u = 0.0;
   bool robust = false;
-  std::string aggregate = "mean";
-  int max_evals = 600;
-  double max_time = 0.0;  // 0: none
-  std::uint64_t seed = 1;
-  std::string global = "crs2_lm";
-  std::string local = "bobyqa";
-  int starts = 3;
-  int threads = 0;
   std::vector<std::string> params;
   std::vector<std::string> fixes;
   bool pareto = false;
   bool no_figures = false;
-  int pareto_points = 7;
-  std::string pareto_weights = "0.001:10";
+  std::string pareto_weights =
+      format_number(ParetoOptions{}.min_chatter_weight) + ":" + format_number(ParetoOptions{}.max_chatter_weight);
   std::string out;
   bool quiet = false;
 };
@@ -138,7 +139,8 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   s.kind = parse_enum<ControllerKind>(a.controller, "--controller");
 
   ObjectiveOptions& o = s.options.objective;
-  const bool hard_goal = command.count("--max-error") || command.count("--max-u");
+  o = a.objective;
+  const bool hard_goal = o.max_error || o.max_u_v;
   // "Minimise chattering subject to the goals" unless the user weighs the terms otherwise.
   if (hard_goal && !command.count("--weights")) {
     o.error_weight = 0.0;
@@ -146,12 +148,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   } else {
     parse_weights(a.weights, o, "--weights");
   }
-  o.measure = parse_enum<ErrorMeasure>(a.measure, "--measure");
   o.space = a.task_space ? ErrorSpace::task : ErrorSpace::joint;
-  o.aggregation = parse_enum<Aggregation>(a.aggregate, "--aggregate");
-  if (command.count("--max-error")) o.max_error = a.max_error;
-  if (command.count("--max-u")) o.max_u_v = a.max_u;
-  o.threads = a.threads;
   try {
     validate(o);
   } catch (const InputError& e) {
@@ -159,14 +156,11 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
   }
 
   SearchOptions& search = s.options.search;
+  search = a.search;
   // The constrained defaults take the goals natively (AUGLAG would wrap CRS2 and BOBYQA).
-  search.global_algorithm = parse_enum<Algorithm>(command.count("--global") || !hard_goal ? a.global : "isres", "--global");
-  search.local_algorithm = parse_enum<Algorithm>(command.count("--local") || !hard_goal ? a.local : "cobyla", "--local");
-  search.max_evaluations = a.max_evals;
-  if (command.count("--max-time")) search.max_time_s = a.max_time;
-  search.seed = a.seed;
-  search.starts = a.starts;
-  validate(search);
+  if (hard_goal && !command.count("--global")) search.global_algorithm = Algorithm::isres;
+  if (hard_goal && !command.count("--local")) search.local_algorithm = Algorithm::cobyla;
+  validate(search, FieldNames::flag);
 
   for (const std::string& p : a.params) s.options.parameters.push_back(parse_parameter_setting(p, false, "--param"));
   for (const std::string& f : a.fixes) s.options.parameters.push_back(parse_parameter_setting(f, true, "--fix"));
@@ -178,10 +172,16 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
     const std::optional<double> highest = colon == std::string_view::npos ? std::nullopt : to_number(text.substr(colon + 1));
     if (!lowest || !highest)
       throw InputError("--pareto-weights: expected LOWEST:HIGHEST, got '" + quoted_excerpt(text) + "'", "--pareto-weights");
+    if (!(*highest > *lowest))
+      throw InputError("--pareto-weights: HIGHEST must be > LOWEST, got '" + quoted_excerpt(text) + "'", "--pareto-weights");
+    s.pareto = a.pareto_options;
     s.pareto.min_chatter_weight = *lowest;
     s.pareto.max_chatter_weight = *highest;
-    s.pareto.points = a.pareto_points;
-    validate(s.pareto);
+    try {
+      validate(s.pareto, FieldNames::flag);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--pareto-weights: ") + e.what(), "--pareto-weights");
+    }
     ObjectiveOptions heaviest = o;  // the sweep's last point, checked before any work
     heaviest.chatter_weight = s.pareto.max_chatter_weight;
     try {
@@ -310,29 +310,15 @@ void add_tune_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   c->add_option("--flc", a->flc, flc_help)->check(CLI::ExistingFile);
   c->add_option("--weights", a->weights, "Cost weights error=W,chatter=W[,saturation=W], each >= 0")->capture_default_str();
-  c->add_option("--measure", a->measure, "Tracking measure: iae | ise | itae | rms | max_abs_error")->capture_default_str();
   c->add_flag("--task-space", a->task_space, "Measure the end point's error |C - C_d| (mm) instead of the joints' (rad)");
-  c->add_option("--max-error", a->max_error, "Hard goal max |e| <= E (rad; mm with --task-space): minimise chattering under it")
-      ->check(finite_in(0.0, 1e9, Lowest::excluded));
-  c->add_option("--max-u", a->max_u, "Hard goal peak |u| <= U (V)")->check(finite_in(0.0, 1e9, Lowest::excluded));
   c->add_flag("--robust", a->robust, "Tune on the robust set: nominal, model +-20 %, disturbance x2, sensor noise");
-  c->add_option("--aggregate", a->aggregate, "How the robust set's costs combine: mean | worst")->capture_default_str();
-  c->add_option("--max-evals", a->max_evals, "Evaluation budget (per point with --pareto)")
-      ->capture_default_str()
-      ->check(whole_in(1, 1'000'000'000));
-  c->add_option("--max-time", a->max_time, "Wall-time budget, s (default: none)")->check(finite_in(0.0, 1e9, Lowest::excluded));
-  c->add_option("--seed", a->seed, "Seed of the stochastic stages")->capture_default_str()->check(seed_value());
-  c->add_option("--global", a->global, "Global stage: crs2_lm | direct_l | isres | esch | none")->capture_default_str();
-  c->add_option("--local", a->local, "Local stage: bobyqa | sbplx | neldermead | cobyla | none")->capture_default_str();
-  c->add_option("--starts", a->starts, "Local polishes from distinct points (multi-start)")
-      ->capture_default_str()
-      ->check(whole_in(1, 10'000));
-  c->add_option("--threads", a->threads, "Threads per evaluation (0: all cores)")->capture_default_str()->check(whole_in(0, 4096));
+  add_option_flags(*c, a->objective, objective_option_fields);
+  add_option_flags(*c, a->search, search_option_fields);
   c->add_option("--param", a->params, "Bounds and scale of a parameter, NAME=LOWER:UPPER[:log|linear] (repeatable)");
   c->add_option("--fix", a->fixes, "Hold a parameter at a value, NAME=VALUE (repeatable)");
   c->add_flag("--pareto", a->pareto, "Sweep the chatter weight and write the Pareto front (CSV and figure)");
   c->add_flag("--no-figures", a->no_figures, "With --pareto: do not draw pareto.png (which needs gnuplot)");
-  c->add_option("--pareto-points", a->pareto_points, "Points of the sweep")->capture_default_str()->check(whole_in(2, 1000));
+  add_option_flags(*c, a->pareto_options, pareto_option_fields);
   c->add_option("--pareto-weights", a->pareto_weights, "Chatter weights swept, LOWEST:HIGHEST (log grid)")->capture_default_str();
   c->add_option("--out", a->out, "Output folder")->required();
   c->add_flag("--quiet", a->quiet, "No progress on stderr and no report on stdout");

@@ -1,6 +1,8 @@
 #include "tuning_json.hpp"
 
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 namespace fsmc::cli {
 
@@ -9,7 +11,25 @@ using nlohmann::json;
 
 namespace {
 
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+//! An options struct as its field table describes it (core/option_fields.hpp): one key per field,
+//! the member's name; a number that is not finite (no time budget) or not given is null.
+template <class Options, class... Enums, std::size_t N>
+json options_json(const Options& options, const std::array<OptionField<Options, Enums...>, N>& fields) {
+  json j = json::object();
+  for_each_option(options, fields, [&](const auto& f, const auto& value) {
+    using Value = std::remove_cvref_t<decltype(value)>;
+    const std::string key(f.name);
+    if constexpr (std::is_same_v<Value, std::optional<double>>)
+      j[key] = value && std::isfinite(*value) ? json(*value) : json(nullptr);
+    else if constexpr (std::is_same_v<Value, double>)
+      j[key] = std::isfinite(value) ? json(value) : json(nullptr);
+    else if constexpr (std::is_enum_v<Value>)
+      j[key] = std::string(to_string(value));
+    else
+      j[key] = value;
+  });
+  return j;
+}
 
 json evaluation_json(const Evaluation& e) {
   json cases = json::array();
@@ -47,19 +67,11 @@ json tuning_result_json(const TuningResult& r, const std::vector<std::string>& c
   return {{"controller", std::string(to_string(r.kind))},
           {"cases", case_names},
           {"parameters", std::move(parameters)},
-          {"objective",
-           {{"measure", std::string(to_string(o.measure))}, {"space", std::string(to_string(o.space))},
-            {"error_weight", o.error_weight}, {"chatter_weight", o.chatter_weight},
-            {"saturation_weight", o.saturation_weight}, {"divergence_cost", o.divergence_cost},
-            {"aggregation", std::string(to_string(o.aggregation))}, {"max_error", optional_number(o.max_error)},
-            {"max_u_v", optional_number(o.max_u_v)}, {"error_reference", r.error_reference},
-            {"chatter_reference_v_s", r.chatter_reference}}},
-          {"search",
-           {{"global_algorithm", std::string(to_string(s.global_algorithm))},
-            {"local_algorithm", std::string(to_string(s.local_algorithm))}, {"max_evaluations", s.max_evaluations},
-            {"max_time_s", std::isfinite(s.max_time_s) ? json(s.max_time_s) : json(nullptr)},
-            {"global_share", s.global_share}, {"seed", s.seed}, {"starts", s.starts}, {"population", s.population},
-            {"x_tolerance", s.x_tolerance}, {"f_tolerance", s.f_tolerance}, {"threads", r.threads}}},
+          // What was asked, field by field; then what was used where it differs from what was given.
+          {"objective", options_json(o, objective_option_fields)},
+          {"references", {{"error", r.error_reference}, {"chatter_v_s", r.chatter_reference}}},
+          {"search", options_json(s, search_option_fields)},
+          {"threads", r.threads},
           {"start", evaluation_json(r.start)},
           {"best", evaluation_json(r.best)},
           {"evaluations", r.search_result.evaluations},

@@ -51,7 +51,7 @@ fsmc_add_test_suite(fsmc_study_tests study "*.cpp")
 target_link_libraries(fsmc_study_tests PRIVATE fsmc::study)
 
 fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
-target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io)
+target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io fsmc::tuning)  # tuning: the option tables result.json follows
 target_compile_definitions(fsmc_cli_tests PRIVATE
   FSMC_EXECUTABLE="$<TARGET_FILE:fuzzysmc>" FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fsmc_cli_tests fuzzysmc)

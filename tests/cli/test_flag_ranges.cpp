@@ -57,9 +57,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFlag{"tune_seed_negative", "tune --seed -1", "--seed: " + seed_range + "'-1'"},
         BadFlag{"benchmark_seed_huge", "benchmark --quick --seed 99999999999999999999",
                 "--seed: " + seed_range + "'99999999999999999999'"},
-        BadFlag{"threads_negative", "tune --threads -1", "--threads: expected a whole number from 0 to 4096, got '-1'"},
-        BadFlag{"max_evals_fraction", "tune --max-evals 2.5", "--max-evals: expected a whole number from 1 to 1000000000"},
-        BadFlag{"max_time_nan", "tune --max-time nan", "--max-time: expected a number > 0 and <= 1000000000, got 'nan'"},
+        BadFlag{"threads_negative", "tune --threads -1", "--threads: expected a whole number from 0 to 2147483647, got '-1'"},
+        BadFlag{"max_evals_fraction", "tune --max-evals 2.5", "--max-evals: expected a whole number from 1 to 2147483647"},
+        BadFlag{"max_time_nan", "tune --max-time nan", "--max-time: expected a number that is > 0 (or infinite for no limit), got 'nan'"},
         BadFlag{"max_delay_negative", "identify --max-delay -2", "--max-delay: expected a whole number from 0 to 1000"},
         // Issue 20: the flag said 100000 while the fit refused more than 1000 as options.max_delay_samples.
         BadFlag{"max_delay_above_the_fit_s_limit", "identify --data scenarios/servo-step.csv --delay --max-delay 5000",

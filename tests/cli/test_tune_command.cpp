@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "fsmc/tuning/objective.hpp"
+#include "fsmc/tuning/search.hpp"
 
 namespace fsmc {
 namespace {
@@ -42,6 +44,16 @@ TEST(TuneCommand, WritesGainsThatSimulateReadsBackToTheReportedCost) {
   EXPECT_EQ(result["termination"], "budget_reached");  // issue 21: "evaluation_budget" before
   EXPECT_EQ(result["budget"], "evaluations");
   EXPECT_EQ(result["search"]["seed"], 3);
+  // The options as their field tables describe them: a key for every field, the flags' values.
+  for (const auto& f : tuning::search_option_fields) EXPECT_TRUE(result["search"].contains(std::string(f.name))) << f.name;
+  for (const auto& f : tuning::objective_option_fields)
+    EXPECT_TRUE(result["objective"].contains(std::string(f.name))) << f.name;
+  EXPECT_EQ(result["search"].size(), tuning::search_option_fields.size());
+  EXPECT_EQ(result["search"]["max_evaluations"], 60);
+  EXPECT_EQ(result["search"]["max_time_s"], nullptr) << "no time budget";
+  EXPECT_EQ(result["search"]["global_algorithm"], "crs2_lm") << "the struct's own default";
+  EXPECT_EQ(result["objective"]["max_error"], nullptr);
+  EXPECT_GT(result["references"]["chatter_v_s"].get<double>(), 0.0) << "measured on the start";
   EXPECT_LE(result["best"]["cost"].get<double>(), result["start"]["cost"].get<double>());
   ASSERT_EQ(result["parameters"].size(), 5u);
   EXPECT_EQ(result["parameters"][4]["name"], "phi");
@@ -177,15 +189,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"unknown_parameter", "--controller classic --param phi=1:2",
                  R"('phi' is not a parameter of the classic controller \(expected one of c0, c1, k, epsilon\))"},
         BadInput{"unknown_fixed", "--fix alpha=1", R"('alpha' is not a parameter of the fuzzy controller)"},
-        BadInput{"zero_budget", "--max-evals 0", R"(--max-evals: expected a whole number from 1 to 1000000000, got '0')"},
-        BadInput{"zero_time", "--max-time 0", R"(--max-time: expected a number > 0 and <= 1000000000, got '0')"},
-        BadInput{"bad_goal", "--max-error -1", R"(--max-error: expected a number > 0)"},
+        BadInput{"zero_budget", "--max-evals 0", R"(--max-evals: expected a whole number from 1 to 2147483647, got '0')"},
+        BadInput{"zero_time", "--max-time 0", R"(--max-time: expected a number that is > 0 \(or infinite for no limit\), got '0')"},
+        BadInput{"bad_goal", "--max-error -1", R"(--max-error: expected a number that is finite and > 0)"},
         BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
         BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy, super_twisting or pid)"},
         BadInput{"bad_algorithm", "--global lbfgs", R"(--global: expected none, crs2_lm, .* or cobyla \(or NLopt's name, e.g. GN_CRS2_LM\), got 'lbfgs')"},
-        BadInput{"local_as_global", "--global bobyqa", R"(the global algorithm must be a global one)"},
+        BadInput{"local_as_global", "--global bobyqa", R"(--global must be a global algorithm)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},
-        BadInput{"bad_pareto", "--pareto --pareto-weights 1:0.1", R"(largest chatter weight)"},
+        BadInput{"bad_pareto", "--pareto --pareto-weights 1:0.1", R"(--pareto-weights: HIGHEST must be > LOWEST, got '1:0.1')"},
         BadInput{"missing_scenario", "--scenario nonexistent.yaml", R"(nonexistent\.yaml)"},
         // Issue 20: a plant whose fit left a coefficient undetermined was tuned on.
         BadInput{"undetermined_plant", "--plant " FSMC_SOURCE_DIR "/tests/corpus/plant/undetermined_coefficient.yaml",

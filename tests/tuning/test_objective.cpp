@@ -47,10 +47,10 @@ TEST(Objective, GivenReferencesReplaceTheStartingGainsOwn) {
   EXPECT_DOUBLE_EQ(at_start.chatter_ratio, 2.0);
   EXPECT_DOUBLE_EQ(at_start.cost, 0.25 + 0.5 * 2.0);
   EXPECT_THAT(test::input_error_of([&] { Objective(ControllerKind::fuzzy, cases, start, {.error_reference = 0.0}); }),
-              HasSubstr("the error reference must be finite and > 0"));
+              HasSubstr("error_reference must be finite and > 0"));
   EXPECT_THAT(
       test::input_error_of([&] { Objective(ControllerKind::fuzzy, cases, start, {.chatter_reference = NAN}); }),
-      HasSubstr("the chatter reference must be finite and > 0"));
+      HasSubstr("chatter_reference must be finite and > 0"));
 }
 
 TEST(ReferenceMeasures, AreTheReferencesAnObjectiveTakesFromTheGainsOnItsFirstCase) {
@@ -256,7 +256,7 @@ TEST(Objective, NewWeightsRescaleTheTermsOnly) {
   EXPECT_EQ(after.error_ratio, before.error_ratio);
   EXPECT_EQ(after.error_term, 3.0 * before.error_ratio);
   EXPECT_EQ(after.chatter_term, 0.0);
-  EXPECT_THAT(test::input_error_of([&] { objective.set_weights(-1.0, 1.0); }), HasSubstr("the error weight"));
+  EXPECT_THAT(test::input_error_of([&] { objective.set_weights(-1.0, 1.0); }), HasSubstr("error_weight must be finite and >= 0, got -1"));
 }
 
 TEST(ParseMeasureAndAggregation, NamesRoundTripAndABadOneNamesTheFieldAndTheWords) {
@@ -314,13 +314,13 @@ TEST(Objective, RejectsWhatCannotBeTuned) {
   auto error = [&](ObjectiveOptions o) {
     return test::input_error_of([&] { (void)Objective(ControllerKind::fuzzy, cases, g, o); });
   };
-  EXPECT_THAT(error({.error_weight = -1.0}), HasSubstr("the error weight must be finite and >= 0, got -1"));
-  EXPECT_THAT(error({.chatter_weight = std::nan("")}), HasSubstr("the chatter weight"));
-  EXPECT_THAT(error({.saturation_weight = -2.0}), HasSubstr("the saturation weight"));
-  EXPECT_THAT(error({.divergence_cost = 0.0}), HasSubstr("the divergence cost"));
-  EXPECT_THAT(error({.max_error = 0.0}), HasSubstr("the max-error goal"));
-  EXPECT_THAT(error({.max_u_v = -1.0}), HasSubstr("the max-u goal"));
-  EXPECT_THAT(error({.threads = -1}), HasSubstr("the thread count"));
+  EXPECT_THAT(error({.error_weight = -1.0}), HasSubstr("error_weight must be finite and >= 0, got -1"));
+  EXPECT_THAT(error({.chatter_weight = std::nan("")}), HasSubstr("chatter_weight must be finite and >= 0, got nan"));
+  EXPECT_THAT(error({.saturation_weight = -2.0}), HasSubstr("saturation_weight must be finite and >= 0, got -2"));
+  EXPECT_THAT(error({.divergence_cost = 0.0}), HasSubstr("divergence_cost must be finite and > 0, got 0"));
+  EXPECT_THAT(error({.max_error = 0.0}), HasSubstr("max_error must be finite and > 0, got 0"));
+  EXPECT_THAT(error({.max_u_v = -1.0}), HasSubstr("max_u_v must be finite and > 0, got -1"));
+  EXPECT_THAT(error({.threads = -1}), HasSubstr("threads must be >= 0, got -1"));
   EXPECT_THAT(error({.error_weight = 0.0, .chatter_weight = 0.0}), HasSubstr("nothing to minimise"));
   EXPECT_THAT(test::input_error_of([&] { (void)Objective(ControllerKind::fuzzy, {}, g); }), HasSubstr("empty"));
 

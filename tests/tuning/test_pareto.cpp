@@ -27,11 +27,11 @@ TEST(ChatterWeightGrid, IsLogarithmicWithExactEnds) {
   EXPECT_EQ(grid.front(), 1e-2);
   EXPECT_EQ(grid.back(), 1e2);
   for (std::size_t i = 1; i < grid.size(); ++i) EXPECT_NEAR(grid[i] / grid[i - 1], 10.0, 1e-12);
-  EXPECT_THAT(test::input_error_of([] { (void)chatter_weight_grid({.points = 1}); }), HasSubstr(">= 2 points"));
+  EXPECT_THAT(test::input_error_of([] { (void)chatter_weight_grid({.points = 1}); }), HasSubstr("points must be >= 2, got 1"));
   EXPECT_THAT(test::input_error_of([] { (void)chatter_weight_grid({.min_chatter_weight = 0.0}); }),
-              HasSubstr("smallest chatter weight"));
+              HasSubstr("min_chatter_weight must be finite and > 0"));
   EXPECT_THAT(test::input_error_of([] { (void)chatter_weight_grid({.min_chatter_weight = 2.0, .max_chatter_weight = 1.0}); }),
-              HasSubstr("largest chatter weight"));
+              HasSubstr("max_chatter_weight must be > min_chatter_weight (2), got 1"));
 }
 
 TEST(ParetoFront, TradesTrackingForChatteringAlongTheSweep) {

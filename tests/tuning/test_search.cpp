@@ -208,14 +208,14 @@ TEST(Search, RejectsOptionsOutOfRange) {
   auto error = [&](SearchOptions o) {
     return test::input_error_of([&] { (void)search(f, std::vector<double>{0.5}, o); });
   };
-  EXPECT_THAT(error({.max_evaluations = 0}), HasSubstr("the evaluation budget must be >= 1, got 0"));
-  EXPECT_THAT(error({.global_algorithm = Algorithm::bobyqa}), HasSubstr("the global algorithm must be a global one"));
-  EXPECT_THAT(error({.local_algorithm = Algorithm::crs2_lm}), HasSubstr("the local algorithm must be a local one"));
-  EXPECT_THAT(error({.global_share = 1.5}), HasSubstr("the global share"));
-  EXPECT_THAT(error({.max_time_s = 0.0}), HasSubstr("the time budget must be > 0 s"));
-  EXPECT_THAT(error({.starts = 0}), HasSubstr("local starts"));
+  EXPECT_THAT(error({.max_evaluations = 0}), HasSubstr("max_evaluations must be >= 1, got 0"));
+  EXPECT_THAT(error({.global_algorithm = Algorithm::bobyqa}), HasSubstr("global_algorithm must be a global algorithm"));
+  EXPECT_THAT(error({.local_algorithm = Algorithm::crs2_lm}), HasSubstr("local_algorithm must be a local algorithm"));
+  EXPECT_THAT(error({.global_share = 1.5}), HasSubstr("global_share must be in [0, 1], got 1.5"));
+  EXPECT_THAT(error({.max_time_s = 0.0}), HasSubstr("max_time_s must be > 0"));
+  EXPECT_THAT(error({.starts = 0}), HasSubstr("starts must be >= 1, got 0"));
   EXPECT_THAT(error({.population = -3}), HasSubstr("population"));
-  EXPECT_THAT(error({.initial_step = 0.0}), HasSubstr("initial step"));
+  EXPECT_THAT(error({.initial_step = 0.0}), HasSubstr("initial_step must be in (0, 1], got 0"));
   EXPECT_THAT(test::input_error_of([&] { (void)search(f, std::vector<double>{}, {}); }),
               HasSubstr("at least one free parameter"));
 }

@@ -159,8 +159,8 @@ TEST(TuneGains, RejectsBadInputBeforeSearching) {
   EXPECT_THAT(error({.parameters = {{.name = "phi"}}}), HasSubstr("'phi' is not a parameter of the fuzzy controller"));
   EXPECT_THAT(error({.parameters = {{.name = "c1", .lower = 300.0, .upper = 100.0}}}),
               HasSubstr("the lower bound 300 is above the upper bound 100"));
-  EXPECT_THAT(error({.search = {.max_evaluations = 0}}), HasSubstr("the evaluation budget must be >= 1"));
-  EXPECT_THAT(error({.objective = {.chatter_weight = -0.1}}), HasSubstr("the chatter weight"));
+  EXPECT_THAT(error({.search = {.max_evaluations = 0}}), HasSubstr("max_evaluations must be >= 1"));
+  EXPECT_THAT(error({.objective = {.chatter_weight = -0.1}}), HasSubstr("chatter_weight must be finite and >= 0"));
   EXPECT_THAT(test::input_error_of([&] { (void)tune_gains(ControllerKind::fuzzy, {}, {}); }), HasSubstr("empty"));
   Objective objective(ControllerKind::pid, cases, cases[0].scenario.gains);
   const ParameterSpace fuzzy(ControllerKind::fuzzy, cases[0].scenario.gains);

@@ -32,28 +32,11 @@ double pick(const ErrorMetrics& m, ErrorMeasure measure) {
   return m.iae;
 }
 
-//! "<option> must be <expected>, got <got>" unless ok: core's wording (core/validation.hpp).
-void require(bool ok, const std::string& option, const std::string& expected, double got) {
-  if (!ok) fsmc::reject(option, expected, got);
-}
-
 }  // namespace
 
 
-void validate(const ObjectiveOptions& o) {
-  const auto finite_non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  const auto finite_positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  require(finite_non_negative(o.error_weight), "the error weight", "finite and >= 0", o.error_weight);
-  require(finite_non_negative(o.chatter_weight), "the chatter weight", "finite and >= 0", o.chatter_weight);
-  require(finite_non_negative(o.saturation_weight), "the saturation weight", "finite and >= 0", o.saturation_weight);
-  require(finite_positive(o.divergence_cost), "the divergence cost", "finite and > 0", o.divergence_cost);
-  if (o.max_error) require(finite_positive(*o.max_error), "the max-error goal", "finite and > 0", *o.max_error);
-  if (o.max_u_v) require(finite_positive(*o.max_u_v), "the max-u goal", "finite and > 0 (V)", *o.max_u_v);
-  if (o.error_reference)
-    require(finite_positive(*o.error_reference), "the error reference", "finite and > 0", *o.error_reference);
-  if (o.chatter_reference)
-    require(finite_positive(*o.chatter_reference), "the chatter reference", "finite and > 0 (V/s)", *o.chatter_reference);
-  require(o.threads >= 0, "the thread count", ">= 0", o.threads);
+void validate(const ObjectiveOptions& o, FieldNames names) {
+  validate_options(o, objective_option_fields, names);
   if (o.error_weight == 0.0 && o.chatter_weight == 0.0 && !o.max_error && !o.max_u_v)
     throw InputError("the error and chatter weights are both 0 and no hard goal is set: nothing to minimise");
   // At the yardstick's own performance a stable case costs up to the weights' sum (both ratios 1,

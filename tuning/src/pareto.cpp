@@ -4,26 +4,21 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
+#include "fsmc/core/validation.hpp"
 #include "fsmc/core/printf_string.hpp"
 
 namespace fsmc::tuning {
 
-void validate(const ParetoOptions& o) {
-  std::ostringstream m;
-  if (o.points < 2) {
-    m << "the Pareto sweep needs >= 2 points, got " << o.points;
-  } else if (!(std::isfinite(o.min_chatter_weight) && o.min_chatter_weight > 0.0)) {
-    m << "the smallest chatter weight of the Pareto sweep must be finite and > 0, got " << o.min_chatter_weight;
-  } else if (!(std::isfinite(o.max_chatter_weight) && o.max_chatter_weight > o.min_chatter_weight)) {
-    m << "the largest chatter weight of the Pareto sweep must be finite and > the smallest ("
-      << o.min_chatter_weight << "), got " << o.max_chatter_weight;
-  } else {
-    return;
-  }
-  throw InputError(m.str());
+void validate(const ParetoOptions& o, FieldNames names) {
+  validate_options(o, pareto_option_fields, names);
+  const std::string points = field_name(option_field(pareto_option_fields, "points"), names, "");
+  if (o.points < 2) reject(points, ">= 2", o.points);
+  if (!(o.max_chatter_weight > o.min_chatter_weight))
+    throw InputError("max_chatter_weight must be > min_chatter_weight (" + format_number(o.min_chatter_weight) +
+                     "), got " + format_number(o.max_chatter_weight), "max_chatter_weight");
 }
 
 std::vector<double> chatter_weight_grid(const ParetoOptions& o) {

@@ -14,9 +14,6 @@ namespace fsmc::tuning {
 
 namespace {
 
-using detail::require;
-using detail::number;
-
 using detail::info;
 
 }  // namespace
@@ -36,26 +33,17 @@ bool better(const SearchValue& a, const SearchValue& b) noexcept {
   return va < vb || (va == vb && a.cost < b.cost);
 }
 
-void validate(const SearchOptions& o) {
-  require(o.global_algorithm == Algorithm::none || is_global(o.global_algorithm),
-          "the global algorithm must be a global one (crs2_lm, direct_l, isres, esch) or none, got " +
-              std::string(to_string(o.global_algorithm)));
-  require(o.local_algorithm == Algorithm::none || !is_global(o.local_algorithm),
-          "the local algorithm must be a local one (bobyqa, sbplx, neldermead, cobyla) or none, got " +
-              std::string(to_string(o.local_algorithm)));
-  require(o.max_evaluations >= 1, "the evaluation budget must be >= 1, got " + std::to_string(o.max_evaluations));
-  require(o.global_share >= 0.0 && o.global_share <= 1.0,
-          "the global share must be in [0, 1], got " + number(o.global_share));
-  require(o.max_time_s > 0.0, "the time budget must be > 0 s, got " + number(o.max_time_s));
-  require(o.starts >= 1, "the number of local starts must be >= 1, got " + std::to_string(o.starts));
-  require(o.population >= 0, "the population must be >= 0, got " + std::to_string(o.population));
-  require(std::isfinite(o.x_tolerance) && o.x_tolerance >= 0.0, "the x tolerance must be finite and >= 0, got " + number(o.x_tolerance));
-  require(std::isfinite(o.f_tolerance) && o.f_tolerance >= 0.0, "the f tolerance must be finite and >= 0, got " + number(o.f_tolerance));
-  require(o.initial_step > 0.0 && o.initial_step <= 1.0, "the initial step must be in (0, 1], got " + number(o.initial_step));
-  require(std::isfinite(o.constraint_tolerance) && o.constraint_tolerance >= 0.0,
-          "the constraint tolerance must be finite and >= 0, got " + number(o.constraint_tolerance));
-  require(std::isfinite(o.progress_interval_s) && o.progress_interval_s >= 0.0,
-          "the progress interval must be finite and >= 0 s, got " + number(o.progress_interval_s));
+void validate(const SearchOptions& o, FieldNames names) {
+  validate_options(o, search_option_fields, names);
+  // The stages' kinds, which no one field's rule can say.
+  const auto& global = option_field(search_option_fields, "global_algorithm");
+  const auto& local = option_field(search_option_fields, "local_algorithm");
+  if (o.global_algorithm != Algorithm::none && !is_global(o.global_algorithm))
+    throw InputError(field_name(global, names, "") + " must be a global algorithm (crs2_lm, direct_l, isres, esch) or "
+                     "none, got " + std::string(to_string(o.global_algorithm)), field_name(global, names, ""));
+  if (o.local_algorithm != Algorithm::none && is_global(o.local_algorithm))
+    throw InputError(field_name(local, names, "") + " must be a local algorithm (bobyqa, sbplx, neldermead, cobyla) or "
+                     "none, got " + std::string(to_string(o.local_algorithm)), field_name(local, names, ""));
 }
 
 }  // namespace fsmc::tuning

@@ -34,6 +34,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fsmc/core/enum_names.hpp"
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "fsmc/tuning/cases.hpp"
 #include "fsmc/tuning/prepared_case.hpp"
@@ -110,8 +112,35 @@ struct ObjectiveOptions {
   int threads = 0;
 };
 
-//! Throws InputError naming the option unless the options are in range (see above).
-void validate(const ObjectiveOptions& options);
+//! ObjectiveOptions described once (core/option_fields.hpp). The weights have no flag of their
+//! own: `tune --weights error=W,chatter=W,saturation=W` sets them together (parse_weights).
+inline constexpr std::array<OptionField<ObjectiveOptions, ErrorMeasure, ErrorSpace, Aggregation>, 12>
+    objective_option_fields{{
+        {"measure", "--measure", "", OptionRule::any, "Tracking measure", &ObjectiveOptions::measure},
+        {"space", "", "", OptionRule::any, "Where the error is measured", &ObjectiveOptions::space},
+        {"error_weight", "", "", OptionRule::non_negative, "Weight of the tracking error", &ObjectiveOptions::error_weight},
+        {"chatter_weight", "", "", OptionRule::non_negative, "Weight of the chattering", &ObjectiveOptions::chatter_weight},
+        {"saturation_weight", "", "", OptionRule::non_negative, "Weight of the share of samples at the limit",
+         &ObjectiveOptions::saturation_weight},
+        {"divergence_cost", "", "", OptionRule::positive, "What a divergent case costs",
+         &ObjectiveOptions::divergence_cost},
+        {"aggregation", "--aggregate", "", OptionRule::any, "How the robust set's costs combine",
+         &ObjectiveOptions::aggregation},
+        {"max_error", "--max-error", "rad; mm with --task-space", OptionRule::positive,
+         "Hard goal max |e| <= E: minimise chattering under it", &ObjectiveOptions::max_error},
+        {"max_u_v", "--max-u", "V", OptionRule::positive, "Hard goal peak |u| <= U", &ObjectiveOptions::max_u_v},
+        {"error_reference", "", "", OptionRule::positive, "E_ref given instead of measured",
+         &ObjectiveOptions::error_reference},
+        {"chatter_reference", "", "V/s", OptionRule::positive, "C_ref given instead of measured",
+         &ObjectiveOptions::chatter_reference},
+        {"threads", "--threads", "", OptionRule::non_negative, "Threads per evaluation (0: all cores)",
+         &ObjectiveOptions::threads},
+    }};
+
+//! Throws InputError naming the option (its member, or its flag with FieldNames::flag) unless
+//! every option keeps its rule, something is to be minimised, and the weights' sum stays a tenth
+//! of the divergence cost (see above).
+void validate(const ObjectiveOptions& options, FieldNames names = FieldNames::member);
 
 //! Sets the weights named in "error=1,chatter=0.1[,saturation=10]" (any subset, any order; the
 //! others keep their values). Throws InputError naming `what` (e.g. "--weights") and the text

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/tuning/tuner.hpp"
 
 namespace fsmc::tuning {
@@ -29,8 +30,19 @@ struct ParetoOptions {
   bool warm_start = true;
 };
 
-//! Throws InputError naming the option unless the options are in range.
-void validate(const ParetoOptions& options);
+inline constexpr std::array<OptionField<ParetoOptions>, 4> pareto_option_fields{{
+    {"points", "--pareto-points", "", OptionRule::at_least_one, "Points of the sweep (>= 2)", &ParetoOptions::points},
+    {"min_chatter_weight", "", "", OptionRule::positive, "The sweep's lowest chatter weight",
+     &ParetoOptions::min_chatter_weight},
+    {"max_chatter_weight", "", "", OptionRule::positive, "The sweep's highest chatter weight",
+     &ParetoOptions::max_chatter_weight},
+    {"warm_start", "", "", OptionRule::any, "Start each point from the previous point's best",
+     &ParetoOptions::warm_start},
+}};
+
+//! Throws InputError naming the option (its member, or its flag with FieldNames::flag) unless
+//! the options keep their rules, points >= 2 and min < max.
+void validate(const ParetoOptions& options, FieldNames names = FieldNames::member);
 
 //! The log grid min * (max / min)^(i / (points - 1)), i = 0 .. points - 1.
 [[nodiscard]] std::vector<double> chatter_weight_grid(const ParetoOptions& options);

@@ -25,6 +25,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fsmc/core/enum_names.hpp"
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/termination.hpp"
 
 namespace fsmc::tuning {
@@ -135,9 +137,37 @@ struct SearchOptions {
   double progress_interval_s = 1.0;
 };
 
-//! Throws InputError naming the option unless every option is in range, and unless the global
-//! and local algorithms are of their kind.
-void validate(const SearchOptions& options);
+//! SearchOptions described once (core/option_fields.hpp): validation, result.json and tune's
+//! flags walk it. (stop and progress are the caller's hooks, not options a user sets.)
+inline constexpr std::array<OptionField<SearchOptions, Algorithm>, 13> search_option_fields{{
+    {"global_algorithm", "--global", "", OptionRule::any, "Global stage", &SearchOptions::global_algorithm},
+    {"local_algorithm", "--local", "", OptionRule::any, "Local stage", &SearchOptions::local_algorithm},
+    {"max_evaluations", "--max-evals", "", OptionRule::at_least_one, "Evaluation budget (per point with --pareto)",
+     &SearchOptions::max_evaluations},
+    {"global_share", "", "", OptionRule::fraction, "Share of the budget for the global stage",
+     &SearchOptions::global_share},
+    {"max_time_s", "--max-time", "s", OptionRule::positive_or_infinite, "Wall-time budget (default: none)",
+     &SearchOptions::max_time_s},
+    {"seed", "--seed", "", OptionRule::any, "Seed of the stochastic stages", &SearchOptions::seed},
+    {"starts", "--starts", "", OptionRule::at_least_one, "Local polishes from distinct points (multi-start)",
+     &SearchOptions::starts},
+    {"population", "", "", OptionRule::non_negative, "Population of the global stage (0: NLopt's)",
+     &SearchOptions::population},
+    {"x_tolerance", "", "", OptionRule::non_negative, "Local stage's step tolerance (unit box)",
+     &SearchOptions::x_tolerance},
+    {"f_tolerance", "", "", OptionRule::non_negative, "Local stage's relative cost tolerance",
+     &SearchOptions::f_tolerance},
+    {"initial_step", "", "", OptionRule::step_fraction, "Local stage's first step (share of the box)",
+     &SearchOptions::initial_step},
+    {"constraint_tolerance", "", "", OptionRule::non_negative, "Tolerance on each constraint",
+     &SearchOptions::constraint_tolerance},
+    {"progress_interval_s", "", "s", OptionRule::non_negative, "Seconds between progress reports",
+     &SearchOptions::progress_interval_s},
+}};
+
+//! Throws InputError naming the option (its member, or its flag with FieldNames::flag) unless
+//! every option keeps its rule, and unless the global and local algorithms are of their kind.
+void validate(const SearchOptions& options, FieldNames names = FieldNames::member);
 
 struct SearchStage {
   std::string name;  //!< "start", "global", "local 1", ...
