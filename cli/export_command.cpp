@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "option_flags.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/core/rule_base_smc.hpp"
@@ -29,17 +30,27 @@
 #endif
 
 namespace fsmc::cli {
+enum class ExportFormat { fll, fis, c };
+}  // namespace fsmc::cli
+
+template <>
+struct fsmc::EnumNames<fsmc::cli::ExportFormat> {
+  using F = fsmc::cli::ExportFormat;
+  static constexpr std::array<EnumWord<F>, 3> words{{{F::fll, "fll"}, {F::fis, "fis"}, {F::c, "c"}}};
+};
+
+namespace fsmc::cli {
 
 namespace {
 
 struct ExportArguments {
   std::string gains;
-  std::string format;
+  ExportFormat format = ExportFormat::c;
   std::string out;
   std::string scenario = "scenarios/paper.yaml";
   std::string plant;
   std::string controller;
-  std::string precision = "double";
+  io::CPrecision precision = io::CPrecision::double_precision;
   std::string name;
 };
 
@@ -61,9 +72,10 @@ ControllerKind chosen_kind(const ExportArguments& a) {
 
 //! The comment every exported file starts with: who wrote it, from what, and the law it holds.
 std::string provenance(const ExportArguments& a, ControllerKind kind) {
-  return "Written by fuzzysmc " FSMC_VERSION " (fuzzysmc export --format " + a.format + " --gains " + a.gains +
+  return "Written by fuzzysmc " FSMC_VERSION " (fuzzysmc export --format " + std::string(to_string(a.format)) +
+         " --gains " + a.gains +
          " --controller " + std::string(to_string(kind)) + "\n--scenario " + a.scenario +
-         (a.plant.empty() ? "" : " --plant " + a.plant) + (a.precision == "float" ? " --precision float" : "") + ").";
+         (a.plant.empty() ? "" : " --plant " + a.plant) + (a.precision == io::CPrecision::single_precision ? " --precision float" : "") + ").";
 }
 
 std::string fuzzy_comment(const ExportArguments& a, const FuzzySmcGains& g) {
@@ -84,14 +96,14 @@ std::string fuzzy_comment(const ExportArguments& a, const FuzzySmcGains& g) {
 
 void export_rule_base(const ExportArguments& a, ControllerKind kind, const Scenario& scenario) {
   if (kind != ControllerKind::fuzzy)
-    throw InputError("--format " + a.format + ": only the fuzzy controller has a rule base, not the " +
+    throw InputError("--format " + std::string(to_string(a.format)) + ": only the fuzzy controller has a rule base, not the " +
                      std::string(to_string(kind)) + " controller");
   const FuzzySmcGains& g = scenario.gains.fuzzy;
   if (!(g.output_scale > 0.0))
     fail_in_gains(a.gains, "output_scale", "must be > 0 to export the rule base (its output range would be a point)");
   const fuzzy::MamdaniRuleBase rb = scaled_diagonal_rule_base(g);
   const io::FuzzyFileText text{.name = a.name.empty() ? "fsmc_fuzzy" : a.name, .comment = fuzzy_comment(a, g)};
-  const std::string content = a.format == "fll" ? io::rule_base_to_fll(rb, text) : io::rule_base_to_fis(rb, text);
+  const std::string content = a.format == ExportFormat::fll ? io::rule_base_to_fll(rb, text) : io::rule_base_to_fis(rb, text);
   io::replace_files({{a.out, content}});
 }
 
@@ -104,7 +116,7 @@ void export_c_folder(const ExportArguments& a, ControllerKind kind, const Scenar
       .model = scenario.model(),
       .sample_time_s = scenario.simulation.sample_time_s,
       .u_max_v = scenario.simulation.u_max_v,
-      .precision = a.precision == "float" ? io::CPrecision::single_precision : io::CPrecision::double_precision,
+      .precision = a.precision,
       .provenance = provenance(a, kind),
       .version = FSMC_VERSION};
   // Everything is generated before the folder is touched: a refusal writes nothing.
@@ -120,18 +132,14 @@ void export_c_folder(const ExportArguments& a, ControllerKind kind, const Scenar
 }
 
 void run_export(const ExportArguments& a) {
-  if (a.format != "fll" && a.format != "fis" && a.format != "c")
-    throw InputError("--format: expected fll, fis or c, got '" + a.format + "'");
-  if (a.precision != "double" && a.precision != "float")
-    throw InputError("--precision: expected double or float, got '" + a.precision + "'");
-  if (a.precision != "double" && a.format != "c")
+  if (a.precision != io::CPrecision::double_precision && a.format != ExportFormat::c)
     throw InputError("--precision: only --format c has an arithmetic to choose (FLL and FIS numbers are written exactly)");
   const ControllerKind kind = chosen_kind(a);
   Scenario scenario = io::load_scenario(a.scenario);
   io::load_gains(a.gains, scenario.gains, kind);
   if (!a.plant.empty()) scenario.plant = io::load_plant(a.plant);
   const std::filesystem::path inputs[] = {a.scenario, a.gains, a.plant};
-  if (a.format == "c") {
+  if (a.format == ExportFormat::c) {
     export_c_folder(a, kind, scenario, inputs);
     return;
   }
@@ -147,7 +155,7 @@ void add_export_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "export", "Write a tuned controller for other tools: its rule base as FLL or FIS, or the controller as C99");
   c->add_option("--gains", a->gains, "Gains YAML (as `tune` writes)")->required()->check(CLI::ExistingFile);
-  c->add_option("--format", a->format, "fll (fuzzylite) | fis (MATLAB) | c (C99 source)")->required();
+  add_word_option(*c, "--format", a->format, "fll is fuzzylite's, fis MATLAB's, c C99 source")->default_str("")->required();
   c->add_option("--out", a->out, "Output file (fll, fis) or folder (c)")->required();
   c->add_option("--scenario", a->scenario, "Scenario YAML: the model, sample time and actuator limit")
       ->capture_default_str()
@@ -156,7 +164,7 @@ void add_export_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   c->add_option("--controller", a->controller,
                 "Which controller of the gains file (" + enum_word_list<ControllerKind>(" | ") + "); default: its only one");
-  c->add_option("--precision", a->precision, "C arithmetic: double | float")->capture_default_str();
+  add_word_option(*c, "--precision", a->precision, "C arithmetic");
   c->add_option("--name", a->name, "Name of the engine (fll, fis) or prefix of the C files and symbols");
   c->callback([a, c] {
     // An empty --name would quietly become the default; the user meant some name.

@@ -70,9 +70,7 @@ IdentificationOptions fit_options(const IdentifyArguments& a) {
                           .max_iterations = a.max_iterations};
   if (a.max_delay < 0) throw InputError("--max-delay: expected a whole number >= 0");
   o.max_delay_samples = static_cast<std::size_t>(a.max_delay);
-  if (a.covariance == "ceres") o.covariance = CovarianceMethod::ceres;
-  else if (a.covariance != "jacobian")
-    throw InputError("--covariance: expected jacobian or ceres, got '" + a.covariance + "'");
+  o.covariance = parse_enum<CovarianceMethod>(a.covariance, "--covariance");
   if (!a.guess.empty()) o.initial_plant = io::load_plant(a.guess);
   validate(o, a.guess.empty() ? "options" : a.guess + ": options");
   return o;

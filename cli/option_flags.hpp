@@ -24,6 +24,17 @@ namespace fsmc::cli {
 //! A number that keeps `rule` ("expected a number that is finite and > 0, got 'nan'").
 [[nodiscard]] CLI::Validator number_keeping(OptionRule rule);
 
+//! A flag whose value is one of an enum's words, read by its table (parse_enum, whose error names
+//! the flag); the help ends with the words, the default shown is the value's own.
+template <NamedEnum E>
+CLI::Option* add_word_option(CLI::App& app, const std::string& flag, E& value, const std::string& help) {
+  return app
+      .add_option_function<std::string>(
+          flag, [&value, flag](const std::string& text) { value = parse_enum<E>(text, flag); },
+          help + ": " + enum_word_list<E>())
+      ->default_str(std::string(to_string(value)));
+}
+
 namespace detail {
 
 template <class Field>
@@ -50,10 +61,7 @@ void add_flag_for(CLI::App& app, const Field& f, Value& value) {
     app.add_flag(flag, value, help_of(f));
   } else {
     static_assert(NamedEnum<Value>, "an options field of a type the flags cannot read");
-    app.add_option_function<std::string>(
-           flag, [&value, flag](const std::string& text) { value = parse_enum<Value>(text, flag); },
-           help_of(f) + ": " + enum_word_list<Value>())
-        ->default_str(std::string(to_string(value)));
+    add_word_option(app, flag, value, help_of(f));
   }
 }
 

@@ -153,14 +153,11 @@ void parse_record_columns(std::string_view text, RecordFormat& format, const std
       if (number) column_field = number;
       else column = name;
     };
-    if (key == "t")
-      set(format.t_column, format.t_field);
-    else if (key == "u")
-      set(format.u_column, format.u_field);
-    else if (key == "y")
-      set(format.y_column, format.y_field);
-    else
-      throw InputError(field + ": unknown column '" + quoted_excerpt(key) + "' (expected t, u or y)");
+    switch (parse_enum<RecordColumn>(key, field + ": the column")) {
+      case RecordColumn::t: set(format.t_column, format.t_field); break;
+      case RecordColumn::u: set(format.u_column, format.u_field); break;
+      case RecordColumn::y: set(format.y_column, format.y_field); break;
+    }
   }
 }
 

@@ -44,13 +44,7 @@ PointToPointMotion read_motion(YamlSection section) {
   motion.duration_s = section.number("duration_s", NumberRule::positive);
   motion.rest_before_s = section.number("rest_before_s", NumberRule::non_negative);
   motion.rest_after_s = section.number("rest_after_s", NumberRule::non_negative);
-  const std::string scaling = section.text("time_scaling");
-  if (scaling == "minimum_jerk")
-    motion.time_scaling = TimeScaling::minimum_jerk;
-  else if (scaling == "minimum_snap")
-    motion.time_scaling = TimeScaling::minimum_snap;
-  else
-    section.fail("time_scaling", "expected minimum_jerk or minimum_snap, got '" + scaling + "'");
+  motion.time_scaling = section.word("time_scaling", parse_enum<TimeScaling>);
   section.finish();
   return motion;
 }

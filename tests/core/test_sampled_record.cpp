@@ -1,6 +1,7 @@
 // The sampled record: its mean step, how it is built, and every reason it can be unfit to
 // identify from, each found at the right sample and column, in the documented order.
 #include "fsmc/core/sampled_record.hpp"
+#include "fsmc/core/trajectory.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@ SampledRecord good(std::size_t n = 60) {
 TEST(SampledRecord, OutputKindsAndColumnsAreNamed) {
   test::check_enum_table<OutputKind>();
   test::check_enum_table<RecordColumn>();
+  test::check_enum_table<TimeScaling>();  // trajectory.hpp
   EXPECT_EQ(to_string(OutputKind::speed), "speed");
 }
 

@@ -249,6 +249,8 @@ TEST(Identify, LossNamesRoundTrip) {
   test::check_enum_table<ModelOrder>();
   test::check_enum_table<TerminationType>();
   test::check_enum_table<Budget>();
+  test::check_enum_table<CovarianceMethod>();
+  test::check_enum_table<StandardErrors>();
   EXPECT_THAT(input_error_of([] { (void)parse_enum<RobustLoss>("l1", "--robust"); }), HasSubstr("--robust"));
 }
 

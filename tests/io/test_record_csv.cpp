@@ -271,7 +271,7 @@ TEST(RecordCsv, MappedColumnsAndUnitsSayWhatIsWrongInOneLine) {
   EXPECT_THAT(input_error_of([&] { parse_record_units("y=furlongs", f); }), HasSubstr("--units: y: expected an angle"));
   EXPECT_THAT(input_error_of([&] { parse_record_units("t=min", f); }), HasSubstr("--units: t: expected s, ms or us"));
   EXPECT_THAT(input_error_of([&] { parse_record_units("y=counts:0", f); }), HasSubstr("--units: y"));
-  EXPECT_THAT(input_error_of([&] { parse_record_columns("x=time", f); }), HasSubstr("--columns: unknown column 'x'"));
+  EXPECT_THAT(input_error_of([&] { parse_record_columns("x=time", f); }), HasSubstr("--columns: the column: expected t, u or y, got 'x'"));
   EXPECT_THAT(input_error_of([&] { parse_record_columns("t", f); }), HasSubstr("--columns: expected key=value"));
 }
 

@@ -17,6 +17,7 @@
 #include <array>
 #include <vector>
 
+#include "fsmc/core/enum_names.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/taylor.hpp"
 
@@ -25,6 +26,11 @@ namespace fsmc {
 enum class TimeScaling {
   minimum_jerk,  //!< quintic 10 s^3 - 15 s^4 + 6 s^5; jerk jumps to 60/T^3 at the ends
   minimum_snap,  //!< septic 35 s^4 - 84 s^5 + 70 s^6 - 20 s^7; jerk zero at the ends
+};
+template <>
+struct EnumNames<TimeScaling> {
+  static constexpr std::array<EnumWord<TimeScaling>, 2> words{
+      {{TimeScaling::minimum_jerk, "minimum_jerk"}, {TimeScaling::minimum_snap, "minimum_snap"}}};
 };
 
 //! s(tau) of the scaling on a series tau (Horner), for tau in [0, 1]: s(0) = 0, s(1) = 1.

@@ -87,6 +87,21 @@ enum class StandardErrors {
   white,     //!< sigma^2 (J^T J)^-1: right only when the residuals are white
 };
 
+}  // namespace fsmc::identification
+
+template <>
+struct fsmc::EnumNames<fsmc::identification::CovarianceMethod> {
+  using C = fsmc::identification::CovarianceMethod;
+  static constexpr std::array<EnumWord<C>, 2> words{{{C::jacobian, "jacobian"}, {C::ceres, "ceres"}}};
+};
+template <>
+struct fsmc::EnumNames<fsmc::identification::StandardErrors> {
+  using S = fsmc::identification::StandardErrors;
+  static constexpr std::array<EnumWord<S>, 2> words{{{S::coloured, "coloured"}, {S::white, "white"}}};
+};
+
+namespace fsmc::identification {
+
 struct IdentificationOptions {
   //! zero (default): an integrating plant, y the shaft angle. free: a0 estimated as well.
   A0Mode a0 = A0Mode::zero;

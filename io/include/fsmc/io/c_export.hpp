@@ -15,6 +15,7 @@
 // the sum, which may cancel to near 0).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -24,6 +25,17 @@
 namespace fsmc::io {
 
 enum class CPrecision { double_precision, single_precision };
+
+}  // namespace fsmc::io
+
+//! As `export --precision` names them: the C type.
+template <>
+struct fsmc::EnumNames<fsmc::io::CPrecision> {
+  using P = fsmc::io::CPrecision;
+  static constexpr std::array<EnumWord<P>, 2> words{{{P::double_precision, "double"}, {P::single_precision, "float"}}};
+};
+
+namespace fsmc::io {
 
 struct CControllerSpec {
   std::string name;  //!< prefix of the files and of every symbol: a C identifier
