@@ -89,7 +89,7 @@ TEST(RobustCases, RejectOptionsOutOfRange) {
   EXPECT_THAT(test::input_error_of([&] { (void)robust_cases(s, {.model_error = -0.1}); }),
               HasSubstr("robust.model_error"));
   EXPECT_THAT(test::input_error_of([&] { (void)robust_cases(s, {.disturbance_factor = 0.5}); }),
-              HasSubstr("robust.disturbance_factor must be >= 1"));
+              HasSubstr("robust.disturbance_factor must be finite and >= 1"));
   RobustSetOptions o;
   o.noise.velocity_rad_s = std::nan("");
   EXPECT_THAT(test::input_error_of([&] { (void)robust_cases(s, o); }), HasSubstr("robust.noise.velocity_rad_s"));

@@ -119,7 +119,7 @@ TEST(ParetoFront, NeedsAnErrorWeight) {
   TuningOptions options;
   options.objective.error_weight = 0.0;
   EXPECT_THAT(test::input_error_of([&] { (void)pareto_front(ControllerKind::pid, cases, options); }),
-              HasSubstr("error weight > 0"));
+              HasSubstr("objective.error_weight must be > 0 for a Pareto sweep, got 0"));
 }
 
 }  // namespace

@@ -1,27 +1,15 @@
 #include "fsmc/tuning/cases.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <variant>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc::tuning {
 
-namespace {
-
-void require_non_negative(double v, const std::string& field) {
-  if (!(std::isfinite(v) && v >= 0.0)) {
-    std::ostringstream m;
-    m << field << " must be finite and >= 0, got " << v;
-    throw InputError(m.str());
-  }
-}
-
-}  // namespace
-
 ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error) {
-  if (!(std::abs(error) < 1.0)) throw InputError("the model error must be within (-1, 1), got " + std::to_string(error));
+  if (!(std::abs(error) < 1.0)) reject("the model error", "within (-1, 1)", error);
   return {.a0 = model.a0 * (1.0 + error),
           .a1 = model.a1 * (1.0 + error),
           .a2 = model.a2 * (1.0 + error),
@@ -34,14 +22,12 @@ void validate(const MeasurementNoise& noise, const std::string& field) {
   require_non_negative(noise.acceleration_rad_s2, field + ".acceleration_rad_s2");
 }
 
-void validate(const RobustSetOptions& options) {
-  require_non_negative(options.model_error, "robust.model_error");
-  if (options.model_error >= 1.0)
-    throw InputError("robust.model_error must be < 1 (b0 would change sign), got " + std::to_string(options.model_error));
-  require_non_negative(options.disturbance_factor, "robust.disturbance_factor");
-  if (options.disturbance_factor < 1.0)
-    throw InputError("robust.disturbance_factor must be >= 1, got " + std::to_string(options.disturbance_factor));
-  validate(options.noise, "robust.noise");
+void validate(const RobustSetOptions& options, const std::string& field) {
+  require_non_negative(options.model_error, field + ".model_error");
+  if (options.model_error >= 1.0) reject(field + ".model_error", "< 1 (b0 would change sign)", options.model_error);
+  if (!(std::isfinite(options.disturbance_factor) && options.disturbance_factor >= 1.0))
+    reject(field + ".disturbance_factor", "finite and >= 1", options.disturbance_factor);
+  validate(options.noise, field + ".noise");
 }
 
 Disturbance scaled_disturbance(const Disturbance& disturbance, double factor) {

@@ -53,7 +53,7 @@ ParetoResult pareto_front(ControllerKind kind, std::vector<TuningCase> cases, co
                           const ParetoOptions& pareto) {
   const std::vector<double> grid = chatter_weight_grid(pareto);
   if (!(options.objective.error_weight > 0.0))
-    throw InputError("the Pareto sweep needs an error weight > 0, got " + std::to_string(options.objective.error_weight));
+    reject("objective.error_weight", "> 0 for a Pareto sweep", options.objective.error_weight);
   if (cases.empty()) throw InputError("tuning: the set of cases is empty");
   const ParameterSpace space(kind, cases.front().scenario.gains, options.parameters);
   ObjectiveOptions objective_options = options.objective;

@@ -62,8 +62,8 @@ struct RobustSetOptions {
   MeasurementNoise noise{.position_rad = 1e-6, .velocity_rad_s = 1e-5, .acceleration_rad_s2 = 5e-3, .seed = 7};
 };
 
-//! Throws InputError naming the member unless the options are in range (see above).
-void validate(const RobustSetOptions& options);
+//! Throws InputError naming `field`.<member> unless the options are in range (see above).
+void validate(const RobustSetOptions& options, const std::string& field = "robust");
 
 //! `model` off by `error` (|error| < 1): a0, a1, a2 x (1 + error) and b0 x (1 - error), the
 //! opposite directions that spoil the cancellation in u_eq (see above). Throws InputError otherwise.
