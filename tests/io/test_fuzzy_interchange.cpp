@@ -118,7 +118,30 @@ std::string with(std::string text, const std::string& from, const std::string& t
   return text.replace(at, from.size(), to);
 }
 
-TEST(FuzzyInterchange, TheGoodFllReads) { EXPECT_NO_THROW((void)parse_fll(good_fll, "f.fll")); }
+// What the file says, read back term by term and rule by rule, and its outputs worked by hand.
+TEST(FuzzyInterchange, TheGoodFllReadsAsItIsWritten) {
+  const fuzzy::MamdaniRuleBase rb = parse_fll(good_fll, "f.fll");
+  EXPECT_EQ(rb.input().name, "s");
+  EXPECT_EQ(rb.input().universe.min, -1.0);
+  EXPECT_EQ(rb.input().universe.max, 1.0);
+  EXPECT_THAT(rb.input().term_names, ::testing::ElementsAre("a", "b"));
+  EXPECT_THAT(rb.output().term_names, ::testing::ElementsAre("x", "y"));
+  // Triangle -1 -1 1: the left shoulder's foot at -1 and its peak at -1, down to 0 at 1.
+  EXPECT_EQ(rb.input().terms[0].a, -1.0);
+  EXPECT_EQ(rb.input().terms[0].b, -1.0);
+  EXPECT_EQ(rb.input().terms[0].c, -1.0);
+  EXPECT_EQ(rb.input().terms[0].d, 1.0);
+  ASSERT_EQ(rb.rules().size(), 2u);
+  EXPECT_EQ(rb.rules()[0].input_term, 0u);  // if s is a
+  EXPECT_EQ(rb.rules()[0].output_term, 1u);  // then u is y
+  EXPECT_EQ(rb.rules()[1].input_term, 1u);
+  EXPECT_EQ(rb.rules()[1].output_term, 0u);
+  // S = -1: only a fires, fully: y, the triangle (-1, 0) (1, 1) (1, 0), has its centroid at
+  // (-1 + 1 + 1) / 3 = 1/3. S = 1: x, its mirror, -1/3. S = 0: both at 0.5, a symmetric union: 0.
+  EXPECT_NEAR(rb.evaluate(-1.0), 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(rb.evaluate(1.0), -1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(rb.evaluate(0.0), 0.0, 1e-15);
+}
 
 TEST(FuzzyInterchange, RefusesWhatItCannotRunNamingTheLine) {
   const Refusal cases[] = {
