@@ -206,44 +206,15 @@ IdentificationResult identify_third_order(const SampledRecord& data, const Ident
   return identify(data, third);
 }
 
-IdentificationResult identify(const SampledRecord& data, const IdentificationOptions& options) {
-  const auto started = Clock::now();
-  validate(options);
-  validate(data);
-  if (const std::string issue = input_nonlinearity_issue(data, options.estimate_input_offset, options.estimate_dead_zone);
-      !issue.empty())
-    throw InputError(issue);
+namespace {
 
-  IdentificationResult result;
-  result.options = options;
-  result.samples = data.size();
-  result.sample_time_s = data.sample_time_s();
-  result.uniformly_sampled = data.uniformly_sampled();
-  const ModelStructure structure = options.structure();
-  const double h = data.sample_time_s();
-  const double duration = h * static_cast<double>(data.size() - 1);
-  const double scale = detail::output_scale(data.y);
-
-  // Where to start.
-  const double first_delay_s =
-      options.estimate_delay ? 0.0 : options.delay_s.value_or(h * static_cast<double>(options.delay_samples));
-  Start start = primary_start(data, options, structure, static_cast<std::size_t>(std::lround(first_delay_s / h)));
-  result.start = start.name;
-
-  // a0 may be 0 or negative: a linear parameter, one unit of which is a pole at about 1/T. The
-  // offset and the dead zone: one unit is the input's RMS.
-  const double a0_scale = std::max(std::abs(start.model.a0), start.model.a1 / duration);
-  double input_rms = 0.0;
-  for (const double v : data.u) input_rms += v * v;
-  input_rms = std::sqrt(input_rms / static_cast<double>(data.size()));
-  const ParameterMap map(structure, h, a0_scale, start.model.b0, input_rms > 0.0 ? input_rms : 1.0);
-  Fitter fitter(data, map, scale, options);
-
-  // Least squares at the options' delay (searched when asked).
+//! The least-squares fit from `start` at the options' delay (searched when asked), and when it
+//! failed, from every other start at the delay found, the best kept; result.start and
+//! result.restarts say which start won.
+Fit least_squares(const SampledRecord& data, const IdentificationOptions& options, const ModelStructure& structure,
+                  const ParameterMap& map, Fitter& fitter, const Start& start, IdentificationResult& result) {
   Fit best = fitter.solve_with_delay(map.parameters_of(start.model, start.x0));
   ServoModel started_from = start.model;
-
-  // The restart, when the local fit failed: every other start at the delay found, the best kept.
   auto failed = [&](const Fit& f) {
     return detail::termination_of(f.summary.termination_type) != TerminationType::converged ||
            fitter.fit_percent(f) < options.restart_below_fit_percent;
@@ -266,21 +237,141 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
     }
   }
   result.initial_plant = started_from.third_order_plant(default_lift_pole_rad_s(started_from));
+  return best;
+}
+
+//! The robust stage, on the residuals of the least-squares fit (none: no loss, `best` kept).
+std::shared_ptr<const ceres::LossFunction> robust_stage(const SampledRecord& data, const IdentificationOptions& options,
+                                                        const ParameterMap& map, Fitter& fitter, double scale,
+                                                        Fit& best, IdentificationResult& result) {
+  if (options.loss == RobustLoss::none) return nullptr;
+  const double tuning = options.loss == RobustLoss::huber ? 1.345 : 2.385;
+  double spread = options.loss_scale_rad.value_or(0.0);
+  if (!options.loss_scale_rad)
+    spread = tuning * detail::robust_spread(detail::residuals_of(data, map, best.delay_s, best.p));
+  if (!(spread > 0.0)) spread = 1e-12 * scale;  // an exact fit: any positive scale will do
+  result.loss_scale_rad = spread;
+  std::shared_ptr<const ceres::LossFunction> loss = detail::make_loss(options.loss, spread / scale);
+  best = fitter.solve(best.delay_s, best.p, loss);
+  return loss;
+}
+
+//! The output at the fit, and (J^T J)^-1 there. J's thin SVD decides the rank (the test Ceres
+//! makes: J^T J's reciprocal condition number) and gives the (pseudo-)inverse; ceres::Covariance
+//! computes the same matrix on request, from its own evaluation of J.
+//! (Ceres' problem holds the parameters by address, hence `best` not const.)
+detail::CovarianceInput covariance_at_fit(const SampledRecord& data, const IdentificationOptions& options,
+                                          const ParameterMap& map, Fit& best, double scale,
+                                          const std::shared_ptr<const ceres::LossFunction>& loss,
+                                          IdentificationResult& result) {
+  FitProblem final_problem(data, map, best.delay_s, scale, loss, best.p);
+  result.distinct_intervals = final_problem.simulator.distinct_lengths();
+  detail::CovarianceInput covariance_input{.map = map, .p = best.p, .scale = scale};
+  const std::size_t n = data.size(), m = map.size();
+  std::vector<double> r(n), jacobian(n * m);
+  const double* parameters = best.p.data();
+  double* jacobians[] = {jacobian.data()};
+  const bool evaluated = final_problem.cost->Evaluate(&parameters, r.data(), jacobians);
+  result.fitted_output = final_problem.cost->simulated();
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
+      jacobian.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
+  if (!evaluated || !j.allFinite()) return covariance_input;
+  covariance_input.unscaled = detail::invert_jacobian(j, covariance_reciprocal_condition);
+  // ceres::Covariance only for a full-rank J (it would log its refusal of any other to stderr).
+  if (options.covariance == CovarianceMethod::ceres && covariance_input.unscaled.null_space.cols() == 0)
+    covariance_input.unscaled.covariance =
+        detail::ceres_covariance(final_problem.problem, best.p, covariance_reciprocal_condition);
+  // The sandwich for coloured residuals (identify.hpp): P (J^T Sigma J) P, all normalised.
+  if (options.standard_errors == StandardErrors::coloured && options.loss == RobustLoss::none &&
+      covariance_input.unscaled.covariance.size() > 0) {
+    const detail::ArNoise noise = detail::fit_ar_noise(r, m);
+    const Eigen::MatrixXd& pinv = covariance_input.unscaled.covariance;
+    covariance_input.sandwich = pinv * detail::coloured_information(jacobian, n, m, noise) * pinv;
+    result.noise_model = {.ar_coefficients = noise.phi, .innovation_std_rad = std::sqrt(noise.innovation_variance) * scale};
+  }
+  return covariance_input;
+}
+
+//! The residual tests and the information criteria of a finished fit.
+void residual_checks(const SampledRecord& data, const IdentificationOptions& options, std::size_t map_size,
+                     IdentificationResult& result) {
+  std::vector<double> residuals(data.size());
+  double ssr = 0.0;
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    residuals[k] = result.fitted_output[k] - data.y[k];
+    ssr += residuals[k] * residuals[k];
+  }
+  result.residual_tests = test_residuals(residuals, data.u, options.residual_lags);
+  result.feedback = test_feedback(residuals, data.u, options.residual_lags);
+  result.estimated_parameters = map_size + (options.estimate_delay ? 1 : 0);
+  const double dn = static_cast<double>(data.size());
+  const double log_likelihood_term = dn * std::log(std::max(ssr / dn, std::numeric_limits<double>::min()));
+  result.aic = log_likelihood_term + 2.0 * static_cast<double>(result.estimated_parameters);
+  result.bic = log_likelihood_term + std::log(dn) * static_cast<double>(result.estimated_parameters);
+}
+
+//! Speed data fitted as an angle: a poor angle fit that the derivative model does far better
+//! (empty when it does not).
+std::string looks_like_speed_warning(const SampledRecord& data, const IdentificationOptions& options,
+                                     const IdentificationResult& result) {
+  if (options.output != OutputKind::angle || !(result.fit_percent < options.warn_fit_percent)) return {};
+  IdentificationOptions as_speed = options;
+  as_speed.output = OutputKind::speed;
+  as_speed.restart = false;
+  as_speed.initial_plant.reset();
+  as_speed.initial_model.reset();
+  try {
+    const IdentificationResult speed = identify(data, as_speed);
+    if (speed.converged() && speed.fit_percent > result.fit_percent + 20.0)
+      return printf_string(
+          "y looks like a speed, not an angle: fitted as the derivative of the angle model (--output speed) the "
+          "fit is %.1f %% instead of %.1f %%. An angle model cannot follow a speed: it integrates what it sees.",
+          speed.fit_percent, result.fit_percent);
+  } catch (const InputError&) {
+    // the speed interpretation is not fittable either: nothing to say
+  }
+  return {};
+}
+
+}  // namespace
+
+IdentificationResult identify(const SampledRecord& data, const IdentificationOptions& options) {
+  const auto started = Clock::now();
+  validate(options);
+  validate(data);
+  if (const std::string issue = input_nonlinearity_issue(data, options.estimate_input_offset, options.estimate_dead_zone);
+      !issue.empty())
+    throw InputError(issue);
+
+  IdentificationResult result;
+  result.options = options;
+  result.samples = data.size();
+  result.sample_time_s = data.sample_time_s();
+  result.uniformly_sampled = data.uniformly_sampled();
+  const ModelStructure structure = options.structure();
+  const double h = data.sample_time_s();
+  const double duration = h * static_cast<double>(data.size() - 1);
+  const double scale = detail::output_scale(data.y);
+
+  // Where to start.
+  const double first_delay_s =
+      options.estimate_delay ? 0.0 : options.delay_s.value_or(h * static_cast<double>(options.delay_samples));
+  const Start start = primary_start(data, options, structure, static_cast<std::size_t>(std::lround(first_delay_s / h)));
+  result.start = start.name;
+
+  // a0 may be 0 or negative: a linear parameter, one unit of which is a pole at about 1/T. The
+  // offset and the dead zone: one unit is the input's RMS.
+  const double a0_scale = std::max(std::abs(start.model.a0), start.model.a1 / duration);
+  double input_rms = 0.0;
+  for (const double v : data.u) input_rms += v * v;
+  input_rms = std::sqrt(input_rms / static_cast<double>(data.size()));
+  const ParameterMap map(structure, h, a0_scale, start.model.b0, input_rms > 0.0 ? input_rms : 1.0);
+  Fitter fitter(data, map, scale, options);
+
+  Fit best = least_squares(data, options, structure, map, fitter, start, result);
   result.delay_s = best.delay_s;
   result.delay_samples = static_cast<std::size_t>(std::lround(best.delay_s / h));
-
-  // The robust stage, on the residuals of the least-squares fit.
-  std::shared_ptr<const ceres::LossFunction> loss;
-  if (options.loss != RobustLoss::none) {
-    const double tuning = options.loss == RobustLoss::huber ? 1.345 : 2.385;
-    double spread = options.loss_scale_rad.value_or(0.0);
-    if (!options.loss_scale_rad)
-      spread = tuning * detail::robust_spread(detail::residuals_of(data, map, best.delay_s, best.p));
-    if (!(spread > 0.0)) spread = 1e-12 * scale;  // an exact fit: any positive scale will do
-    result.loss_scale_rad = spread;
-    loss = detail::make_loss(options.loss, spread / scale);
-    best = fitter.solve(best.delay_s, best.p, loss);
-  }
+  const std::shared_ptr<const ceres::LossFunction> loss = robust_stage(data, options, map, fitter, scale, best, result);
   result.termination = detail::termination_of(best.summary.termination_type);
   result.budget = result.termination == TerminationType::budget_reached ? Budget::iterations : Budget::none;
   result.message = best.summary.message;
@@ -292,80 +383,20 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
   map.to_servo_model(best.p, result.model, result.initial_state);
   result.lift_pole_rad_s = structure.order == ModelOrder::third ? 0.0 : default_lift_pole_rad_s(result.model);
   result.plant = result.model.third_order_plant(result.lift_pole_rad_s);
-  FitProblem final_problem(data, map, best.delay_s, scale, loss, best.p);
-  result.distinct_intervals = final_problem.simulator.distinct_lengths();
-  // The output, and (J^T J)^-1 at the fit. J's thin SVD decides the rank (the test Ceres makes:
-  // J^T J's reciprocal condition number) and gives the (pseudo-)inverse; ceres::Covariance
-  // computes the same matrix on request, from its own evaluation of J.
-  detail::CovarianceInput covariance_input{.map = map, .p = best.p, .scale = scale};
-  {
-    const std::size_t n = data.size(), m = map.size();
-    std::vector<double> r(n), jacobian(n * m);
-    const double* parameters = best.p.data();
-    double* jacobians[] = {jacobian.data()};
-    const bool evaluated = final_problem.cost->Evaluate(&parameters, r.data(), jacobians);
-    result.fitted_output = final_problem.cost->simulated();
-    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
-        jacobian.data(), static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
-    if (evaluated && j.allFinite()) {
-      covariance_input.unscaled = detail::invert_jacobian(j, covariance_reciprocal_condition);
-      // ceres::Covariance only for a full-rank J (it would log its refusal of any other to stderr).
-      if (options.covariance == CovarianceMethod::ceres && covariance_input.unscaled.null_space.cols() == 0)
-        covariance_input.unscaled.covariance =
-            detail::ceres_covariance(final_problem.problem, best.p, covariance_reciprocal_condition);
-      // The sandwich for coloured residuals (identify.hpp): P (J^T Sigma J) P, all normalised.
-      if (options.standard_errors == StandardErrors::coloured && options.loss == RobustLoss::none &&
-          covariance_input.unscaled.covariance.size() > 0) {
-        const detail::ArNoise noise = detail::fit_ar_noise(r, m);
-        const Eigen::MatrixXd& pinv = covariance_input.unscaled.covariance;
-        covariance_input.sandwich = pinv * detail::coloured_information(jacobian, n, m, noise) * pinv;
-        result.noise_model = {.ar_coefficients = noise.phi,
-                              .innovation_std_rad = std::sqrt(noise.innovation_variance) * scale};
-      }
-    }
-  }
-  detail::complete_result(data, covariance_input, result);
+  detail::complete_result(data, covariance_at_fit(data, options, map, best, scale, loss, result), result);
   if (result.noise_model.innovation_std_rad == 0.0) result.noise_model.innovation_std_rad = result.noise_std_rad;
 
   // The checks of the fit: residual tests, information criteria, warnings.
-  std::vector<double> residuals(data.size());
-  double ssr = 0.0;
-  for (std::size_t k = 0; k < data.size(); ++k) {
-    residuals[k] = result.fitted_output[k] - data.y[k];
-    ssr += residuals[k] * residuals[k];
-  }
-  result.residual_tests = test_residuals(residuals, data.u, options.residual_lags);
-  result.feedback = test_feedback(residuals, data.u, options.residual_lags);
-  result.estimated_parameters = map.size() + (options.estimate_delay ? 1 : 0);
-  const double dn = static_cast<double>(data.size());
-  const double log_likelihood_term = dn * std::log(std::max(ssr / dn, std::numeric_limits<double>::min()));
-  result.aic = log_likelihood_term + 2.0 * static_cast<double>(result.estimated_parameters);
-  result.bic = log_likelihood_term + std::log(dn) * static_cast<double>(result.estimated_parameters);
+  residual_checks(data, options, map.size(), result);
   std::vector<std::string> checks = detail::fit_warnings(data, result, fitter.delay_at_limit);
   result.warnings.insert(result.warnings.end(), checks.begin(), checks.end());
-  // Speed data fitted as an angle: a poor angle fit that the derivative model does far better.
-  if (options.output == OutputKind::angle && result.fit_percent < options.warn_fit_percent) {
-    IdentificationOptions as_speed = options;
-    as_speed.output = OutputKind::speed;
-    as_speed.restart = false;
-    as_speed.initial_plant.reset();
-    as_speed.initial_model.reset();
-    try {
-      const IdentificationResult speed = identify(data, as_speed);
-      if (speed.converged() && speed.fit_percent > result.fit_percent + 20.0)
-        result.warnings.push_back(printf_string(
-            "y looks like a speed, not an angle: fitted as the derivative of the angle model (--output speed) the "
-            "fit is %.1f %% instead of %.1f %%. An angle model cannot follow a speed: it integrates what it sees.",
-            speed.fit_percent, result.fit_percent));
-    } catch (const InputError&) {
-      // the speed interpretation is not fittable either: nothing to say
-    }
-  }
+  if (std::string speed = looks_like_speed_warning(data, options, result); !speed.empty())
+    result.warnings.push_back(std::move(speed));
   if (options.check_rest)
-    if (const std::string moving = moving_start_warning(data, options, result); !moving.empty())
-      result.warnings.push_back(moving);
-  if (const std::string lag = detail::timestamp_lag_warning(data, result, fitter, best); !lag.empty())
-    result.warnings.push_back(lag);
+    if (std::string moving = moving_start_warning(data, options, result); !moving.empty())
+      result.warnings.push_back(std::move(moving));
+  if (std::string lag = detail::timestamp_lag_warning(data, result, fitter, best); !lag.empty())
+    result.warnings.push_back(std::move(lag));
   result.time_s = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }
