@@ -258,6 +258,55 @@ std::vector<std::vector<double>> local_starts(const Run& run) {
   return starts;
 }
 
+//! The start, always evaluated: it fixes the number of constraints and bounds the result.
+SearchStage evaluate_start(Run& run, std::span<const double> start) {
+  const Clock::time_point began = Clock::now();
+  std::vector<double> x0(start.begin(), start.end());
+  for (double& c : x0) c = std::clamp(c, 0.0, 1.0);
+  run.points.push_back(x0);
+  run.values.push_back(run.f(x0));
+  SearchValue& v = run.values.back();
+  run.constraint_count = v.constraints.size();
+  if (!std::isfinite(v.cost)) {
+    v.cost = std::numeric_limits<double>::max();
+    v.feasible = false;
+  }
+  run.best = 0;
+  run.report(false);
+  return {.name = "start", .evaluations = 1, .best_cost = v.cost, .time_s = seconds(Clock::now() - began)};
+}
+
+//! How the search ended, by consequence (core/termination.hpp), and the message that says why.
+void set_termination(const Run& run, const SearchOptions& options, SearchResult& result) {
+  const SearchStage& last = result.stages.back();
+  const auto failed_stage = std::find_if(result.stages.begin(), result.stages.end(), [](const SearchStage& s) {
+    return s.nlopt_result == nlopt::FAILURE || s.nlopt_result == nlopt::INVALID_ARGS ||
+           s.nlopt_result == nlopt::OUT_OF_MEMORY;
+  });
+  std::ostringstream m;
+  if (run.user_stopped) {
+    result.termination = TerminationType::user_stop;
+    m << "stopped on request after " << result.evaluations << " evaluations";
+  } else if (run.time_out) {
+    result.termination = TerminationType::budget_reached;
+    result.budget = Budget::time;
+    m << "the time budget of " << options.max_time_s << " s ran out after " << result.evaluations << " evaluations";
+  } else if (failed_stage != result.stages.end()) {
+    result.termination = TerminationType::failure;
+    m << "NLopt failed in the " << failed_stage->name << " stage (" << failed_stage->nlopt_result_name
+      << (failed_stage->nlopt_message.empty() ? "" : ": " + failed_stage->nlopt_message) << ")";
+  } else if (result.evaluations >= options.max_evaluations) {
+    result.termination = TerminationType::budget_reached;
+    result.budget = Budget::evaluations;
+    m << "the budget of " << options.max_evaluations << " evaluations is used up";
+  } else {
+    result.termination = TerminationType::converged;
+    m << "the " << last.name << " stage converged (" << last.nlopt_result_name << ") after " << result.evaluations
+      << " evaluations";
+  }
+  result.message = m.str();
+}
+
 }  // namespace
 
 SearchResult search(const SearchFunction& f, std::span<const double> start, const SearchOptions& options) {
@@ -268,24 +317,7 @@ SearchResult search(const SearchFunction& f, std::span<const double> start, cons
     run.deadline = run.started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.max_time_s));
 
   SearchResult result;
-  // The start, always evaluated: it fixes the number of constraints and bounds the result.
-  std::vector<double> x0(start.begin(), start.end());
-  for (double& c : x0) c = std::clamp(c, 0.0, 1.0);
-  {
-    const Clock::time_point began = Clock::now();
-    run.points.push_back(x0);
-    run.values.push_back(f(x0));
-    SearchValue& v = run.values.back();
-    run.constraint_count = v.constraints.size();
-    if (!std::isfinite(v.cost)) {
-      v.cost = std::numeric_limits<double>::max();
-      v.feasible = false;
-    }
-    run.best = 0;
-    run.report(false);
-    result.stages.push_back({.name = "start", .evaluations = 1, .best_cost = v.cost,
-                             .time_s = seconds(Clock::now() - began)});
-  }
+  result.stages.push_back(evaluate_start(run, start));
 
   const auto time_left = [&] { return run.deadline == Clock::time_point::max() ? Clock::duration::max() : run.deadline - Clock::now(); };
   const auto stage_end = [&](double share) {
@@ -318,36 +350,9 @@ SearchResult search(const SearchFunction& f, std::span<const double> start, cons
   result.best = run.best_value();
   result.evaluations = run.evaluations();
   result.time_s = seconds(Clock::now() - run.started);
-  const SearchStage& last = result.stages.back();
-  result.nlopt_result = last.nlopt_result;
-  result.nlopt_result_name = last.nlopt_result_name;
-  const auto failed_stage = std::find_if(result.stages.begin(), result.stages.end(), [](const SearchStage& s) {
-    return s.nlopt_result == nlopt::FAILURE || s.nlopt_result == nlopt::INVALID_ARGS ||
-           s.nlopt_result == nlopt::OUT_OF_MEMORY;
-  });
-  const bool failed = failed_stage != result.stages.end();
-  std::ostringstream m;
-  if (run.user_stopped) {
-    result.termination = TerminationType::user_stop;
-    m << "stopped on request after " << result.evaluations << " evaluations";
-  } else if (run.time_out) {
-    result.termination = TerminationType::budget_reached;
-    result.budget = Budget::time;
-    m << "the time budget of " << options.max_time_s << " s ran out after " << result.evaluations << " evaluations";
-  } else if (failed) {
-    result.termination = TerminationType::failure;
-    m << "NLopt failed in the " << failed_stage->name << " stage (" << failed_stage->nlopt_result_name
-      << (failed_stage->nlopt_message.empty() ? "" : ": " + failed_stage->nlopt_message) << ")";
-  } else if (result.evaluations >= options.max_evaluations) {
-    result.termination = TerminationType::budget_reached;
-    result.budget = Budget::evaluations;
-    m << "the budget of " << options.max_evaluations << " evaluations is used up";
-  } else {
-    result.termination = TerminationType::converged;
-    m << "the " << last.name << " stage converged (" << last.nlopt_result_name << ") after " << result.evaluations
-      << " evaluations";
-  }
-  result.message = m.str();
+  result.nlopt_result = result.stages.back().nlopt_result;
+  result.nlopt_result_name = result.stages.back().nlopt_result_name;
+  set_termination(run, options, result);
   run.report(true);
   return result;
 }
