@@ -366,23 +366,8 @@ void run_make_sample(const IdentifyArguments& a) {
   std::cout << "wrote " << a.make_sample << " (" << data.size() << " samples)\n";
 }
 
-}  // namespace
-
-void add_identify_command(CLI::App& app) {
-  auto a = std::make_shared<IdentifyArguments>();
-  CLI::App* c = app.add_subcommand(
-      "identify",
-      "Fit y''' + a2 y'' + a1 y' + a0 y = b0 u to a record (--data), to a motor's full-order model (--motor; "
-      "default: the paper's motor), or plan an experiment (--design)");
-  c->add_option("--data", a->data,
-                "Record to fit: CSV (comma, semicolon, tab or blanks) with a header naming t, u, y (t_s, u_v, y_rad; "
-                "--columns for other names); the plant is at rest with u = 0 before the first sample unless "
-                "--initial-state, and the times may be irregular")
-      ->check(CLI::ExistingFile);
-  c->add_option("--motor", a->motor, "Motor YAML (a `motor:` section as in scenarios/paper.yaml, optional `motor_extras:`)")
-      ->check(CLI::ExistingFile);
-  c->add_flag("--design", a->design, "Expected standard errors of a planned experiment, from the Fisher information");
-  c->add_option("--make-sample", a->make_sample, "Write a record of the full-order motor (with noise) to this CSV");
+//! The fit's flags: the model's structure, the solver, and where it starts.
+void add_fit_flags(CLI::App* c, IdentifyArguments* a) {
   c->add_option("--a0", a->a0, "zero (an integrating plant, y the shaft angle) | free")->capture_default_str();
   c->add_flag("--initial-state", a->initial_state, "Estimate the state (y, y', y'') at the first sample");
   c->add_flag("--delay", a->delay,
@@ -402,9 +387,10 @@ void add_identify_command(CLI::App& app) {
       ->check(whole_in(1, 1'000'000));
   c->add_option("--covariance", a->covariance, "jacobian | ceres (ceres::Covariance, same result, slower)")
       ->capture_default_str();
-  c->add_option("--out", a->out, "Write the fitted plant YAML (for simulate/tune --plant)");
-  c->add_flag("--json", a->json, "Print the result as JSON instead of the report");
-  c->add_option("--plot", a->plot, "Write a PNG of measured vs fitted output and the residual");
+}
+
+//! The flags of a planned or simulated experiment (--design, --make-sample, --motor).
+void add_experiment_flags(CLI::App* c, IdentifyArguments* a) {
   c->add_option("--plant", a->plant, "--design: the nominal plant YAML (default: the motor's formula)")
       ->check(CLI::ExistingFile);
   c->add_option("--input", a->input, "--design, --make-sample: step | prbs | chirp")->capture_default_str();
@@ -433,34 +419,64 @@ void add_identify_command(CLI::App& app) {
       ->check(finite_in(0.0, 1e6));
   c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str()->check(seed_value());
   c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str()->check(seed_value());
+}
+
+//! Before any work: the modes and flags that exclude one another, the command line kept for
+//! the provenance of what is written, and the outputs, which may not be an input or each other.
+void check_identify_arguments(IdentifyArguments& a, const CLI::App* c) {
+  const int modes = (a.data.empty() ? 0 : 1) + (a.design ? 1 : 0) + (a.make_sample.empty() ? 0 : 1);
+  if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");
+  if (c->count("--max-delay") > 0 && c->count("--max-delay-ms") > 0)
+    throw InputError("--max-delay and --max-delay-ms exclude one another (samples, or milliseconds)");
+  if (c->count("--noise-percent") > 0 && c->count("--noise-rad") > 0)
+    throw InputError("--noise-percent and --noise-rad exclude one another (give the noise one way)");
+  if (!a.data.empty() && !a.motor.empty())
+    throw InputError("--motor and --data exclude one another (to start a fit from a plant, use --guess)");
+  if (!a.plant.empty() && !a.design) throw InputError("--plant is the nominal plant of --design (to start a fit, use --guess)");
+  if ((a.design || !a.make_sample.empty()) && (!a.out.empty() || !a.plot.empty()))
+    throw InputError("--out and --plot are for a fit (--data or --motor)");
+  std::ostringstream line;  // the command, for the provenance of what is written
+  for (const CLI::Option* option : c->get_options())
+    if (option->count() > 0 && option->get_name() != "--help")
+      line << (line.tellp() > 0 ? " " : "") << option->get_name()
+           << (option->get_expected_min() > 0 ? " " + option->as<std::string>() : "");
+  a.command_line = line.str();
+  // The outputs are checked before the work: a refused name costs nothing.
+  std::vector<fs::path> inputs = {a.data, a.motor, a.guess, a.plant};
+  inputs.insert(inputs.end(), a.record.validate.begin(), a.record.validate.end());
+  std::vector<io::NamedOutput> outputs;
+  for (const auto& [file, option] : {std::pair{&a.out, "--out"}, {&a.plot, "--plot"}, {&a.make_sample, "--make-sample"}})
+    if (c->count(option) > 0) outputs.push_back({*file, option});
+  io::check_output_files(outputs, inputs);
+  if (!a.plot.empty()) io::require_gnuplot("the --plot figure", "leave out --plot");
+}
+
+}  // namespace
+
+void add_identify_command(CLI::App& app) {
+  auto a = std::make_shared<IdentifyArguments>();
+  CLI::App* c = app.add_subcommand(
+      "identify",
+      "Fit y''' + a2 y'' + a1 y' + a0 y = b0 u to a record (--data), to a motor's full-order model (--motor; "
+      "default: the paper's motor), or plan an experiment (--design)");
+  c->add_option("--data", a->data,
+                "Record to fit: CSV (comma, semicolon, tab or blanks) with a header naming t, u, y (t_s, u_v, y_rad; "
+                "--columns for other names); the plant is at rest with u = 0 before the first sample unless "
+                "--initial-state, and the times may be irregular")
+      ->check(CLI::ExistingFile);
+  c->add_option("--motor", a->motor, "Motor YAML (a `motor:` section as in scenarios/paper.yaml, optional `motor_extras:`)")
+      ->check(CLI::ExistingFile);
+  c->add_flag("--design", a->design, "Expected standard errors of a planned experiment, from the Fisher information");
+  c->add_option("--make-sample", a->make_sample, "Write a record of the full-order motor (with noise) to this CSV");
+  add_fit_flags(c, a.get());
+  c->add_option("--out", a->out, "Write the fitted plant YAML (for simulate/tune --plant)");
+  c->add_flag("--json", a->json, "Print the result as JSON instead of the report");
+  c->add_option("--plot", a->plot, "Write a PNG of measured vs fitted output and the residual");
+  add_experiment_flags(c, a.get());
   add_record_options(*c, a->record);
   c->footer(limits_footer);
   c->callback([a, c] {
-    const int modes = (a->data.empty() ? 0 : 1) + (a->design ? 1 : 0) + (a->make_sample.empty() ? 0 : 1);
-    if (modes > 1) throw InputError("--data, --design and --make-sample exclude one another");
-    if (c->count("--max-delay") > 0 && c->count("--max-delay-ms") > 0)
-      throw InputError("--max-delay and --max-delay-ms exclude one another (samples, or milliseconds)");
-    if (c->count("--noise-percent") > 0 && c->count("--noise-rad") > 0)
-      throw InputError("--noise-percent and --noise-rad exclude one another (give the noise one way)");
-    if (!a->data.empty() && !a->motor.empty())
-      throw InputError("--motor and --data exclude one another (to start a fit from a plant, use --guess)");
-    if (!a->plant.empty() && !a->design) throw InputError("--plant is the nominal plant of --design (to start a fit, use --guess)");
-    if ((a->design || !a->make_sample.empty()) && (!a->out.empty() || !a->plot.empty()))
-      throw InputError("--out and --plot are for a fit (--data or --motor)");
-    std::ostringstream line;  // the command, for the provenance of what is written
-    for (const CLI::Option* option : c->get_options())
-      if (option->count() > 0 && option->get_name() != "--help")
-        line << (line.tellp() > 0 ? " " : "") << option->get_name()
-             << (option->get_expected_min() > 0 ? " " + option->as<std::string>() : "");
-    a->command_line = line.str();
-    // The outputs are checked before the work: a refused name costs nothing.
-    std::vector<fs::path> inputs = {a->data, a->motor, a->guess, a->plant};
-    inputs.insert(inputs.end(), a->record.validate.begin(), a->record.validate.end());
-    std::vector<io::NamedOutput> outputs;
-    for (const auto& [file, option] : {std::pair{&a->out, "--out"}, {&a->plot, "--plot"}, {&a->make_sample, "--make-sample"}})
-      if (c->count(option) > 0) outputs.push_back({*file, option});
-    io::check_output_files(outputs, inputs);
-    if (!a->plot.empty()) io::require_gnuplot("the --plot figure", "leave out --plot");
+    check_identify_arguments(*a, c);
     if (!a->data.empty()) run_fit(*a);
     else if (a->design) run_design(*a);
     else if (!a->make_sample.empty()) run_make_sample(*a);
