@@ -117,121 +117,148 @@ std::string matched_sentence(const MatchedComparison& matched) {
   return f.str();
 }
 
-}  // namespace
+//! What every claim's check reads: the study, its two protagonists on the nominal truth, and the
+//! Monte Carlo and matched-chattering evidence.
+struct ClaimContext {
+  const StudyResult& r;
+  const ControllerStudy& fuzzy;
+  const ControllerStudy& classic;
+  std::vector<MonteCarloSpread> spreads;
+  MatchedComparison matched;
+  std::size_t nominal;
+  RunSummary fuzzy_nominal;
+  RunSummary classic_nominal;
+};
 
-std::vector<ClaimCheck> check_claims(const StudyResult& r) {
-  std::vector<ClaimCheck> checks;
-  if (r.cases.empty()) return checks;
-  const ControllerStudy& fuzzy_study = controller_named(r, "fuzzy");
-  const ControllerStudy& classic_study = controller_named(r, "classic");
-  const ControllerStudy* fuzzy = &fuzzy_study;
-  const ControllerStudy* classic = &classic_study;
-  const std::vector<MonteCarloSpread> spreads = monte_carlo_spreads(r);
-  const MatchedComparison matched = matched_comparison(r);
-  // Every case the claims read is where its index says, or the study is a defect.
-  for (JudgingCase c : all_judging_cases) (void)case_index(r, c);
-  const std::size_t nominal = case_index(r, JudgingCase::nominal);
-  const RunSummary fuzzy_nominal = summary_of(*fuzzy, nominal);
-  const RunSummary classic_nominal = summary_of(*classic, nominal);
-
+ClaimCheck smooth_claim(const ClaimContext& x) {
   ClaimCheck smooth{.claim = "the output of the fuzzy variable structure controller is smooth, and has no obvious oscillation",
                     .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal truth",
                     .threshold = 0.1};
-  rate(r, smooth, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).chattering, classic_nominal.chattering); });
+  rate(x.r, smooth,
+       [&](const ControllerStudy& c) { return ratio(summary_of(c, x.nominal).chattering, x.classic_nominal.chattering); });
   {
-    const std::size_t sensed = case_index(r, JudgingCase::position_only);
+    const std::size_t sensed = case_index(x.r, JudgingCase::position_only);
     std::ostringstream f;
-    f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(fuzzy_nominal.chattering) << " V/s against classic SMC's "
-      << num(classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
+    f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(x.fuzzy_nominal.chattering) << " V/s against classic SMC's "
+      << num(x.classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
       << "other laws without sgn(S) in u (boundary layer, super-twisting, PID). From an encoder and an observer "
       << "(position_only) fuzzy SMC's chattering is "
-      << num(summary_of(*fuzzy, sensed).chattering) << " V/s and classic SMC's " << num(summary_of(*classic, sensed).chattering)
-      << " V/s." << spread_sentence(spreads, &MonteCarloSpread::chattering_v_s, "chattering", "V/s")
-      << matched_sentence(matched);
+      << num(summary_of(x.fuzzy, sensed).chattering) << " V/s and classic SMC's "
+      << num(summary_of(x.classic, sensed).chattering)
+      << " V/s." << spread_sentence(x.spreads, &MonteCarloSpread::chattering_v_s, "chattering", "V/s")
+      << matched_sentence(x.matched);
     smooth.finding = f.str();
   }
-  const double excursion = joint_excursion(r);
+  return smooth;
+}
+
+ClaimCheck superposed_claim(const ClaimContext& x) {
+  const double excursion = joint_excursion(x.r);
   ClaimCheck superposed{.claim = "the expectation and the actual angular displacement curves superpose nearly",
                         .measure = "max |e| over the legs relative to the largest joint excursion of the motion (" +
                                    num(excursion) + " rad), nominal case",
                         .threshold = 0.01};
-  rate(r, superposed, [&](const ControllerStudy& c) { return ratio(summary_of(c, nominal).joint_max, excursion); });
+  rate(x.r, superposed, [&](const ControllerStudy& c) { return ratio(summary_of(c, x.nominal).joint_max, excursion); });
   {
     std::ostringstream f;
-    f << judgement(superposed) << " Fuzzy SMC's worst joint error is " << num(fuzzy_nominal.joint_max) << " rad ("
-      << num(fuzzy_nominal.task_max) << " mm at the end point); classic SMC's is " << num(classic_nominal.joint_max)
+    f << judgement(superposed) << " Fuzzy SMC's worst joint error is " << num(x.fuzzy_nominal.joint_max) << " rad ("
+      << num(x.fuzzy_nominal.task_max) << " mm at the end point); classic SMC's is " << num(x.classic_nominal.joint_max)
       << " rad: ";
-    if (std::isinf(fuzzy_nominal.joint_max) || std::isinf(classic_nominal.joint_max))
+    if (std::isinf(x.fuzzy_nominal.joint_max) || std::isinf(x.classic_nominal.joint_max))
       f << "one of them diverged on the paper case.";
-    else if (fuzzy_nominal.joint_max > classic_nominal.joint_max)
-      f << "classic SMC is " << num(fuzzy_nominal.joint_max / classic_nominal.joint_max)
+    else if (x.fuzzy_nominal.joint_max > x.classic_nominal.joint_max)
+      f << "classic SMC is " << num(x.fuzzy_nominal.joint_max / x.classic_nominal.joint_max)
         << " times as accurate, and pays for it in chattering.";
     else
-      f << "fuzzy SMC is " << num(classic_nominal.joint_max / fuzzy_nominal.joint_max)
+      f << "fuzzy SMC is " << num(x.classic_nominal.joint_max / x.fuzzy_nominal.joint_max)
         << " times as accurate as classic SMC.";
-    f << spread_sentence(spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
+    f << spread_sentence(x.spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
     superposed.finding = f.str();
   }
+  return superposed;
+}
 
-  const std::size_t doubled = case_index(r, JudgingCase::disturbance_x2);
+ClaimCheck rejection_claim(const ClaimContext& x) {
+  const std::size_t doubled = case_index(x.r, JudgingCase::disturbance_x2);
   ClaimCheck rejection{.claim = "the anti-interference ability of the system is strong",
                        .measure = "max |e| with every disturbance component doubled relative to nominal (a loop whose "
                                   "error is proportional to d gives 2, one invariant to d gives 1)",
                        .threshold = 1.5};
-  rate(r, rejection, [&](const ControllerStudy& c) {
-    return ratio(summary_of(c, doubled).joint_max, summary_of(c, nominal).joint_max);
+  rate(x.r, rejection, [&](const ControllerStudy& c) {
+    return ratio(summary_of(c, doubled).joint_max, summary_of(c, x.nominal).joint_max);
   });
   {
     std::ostringstream f;
     // The largest push the fuzzy term can give, at the edge of its universe, against the D / b0 a
     // switching term needs to dominate the nominal disturbance (matched through b0).
-    const FuzzySmc law(r.model, fuzzy->gains.fuzzy);
-    const double reach = std::abs(law.fuzzy_term(10.0 * 3.0 / fuzzy->gains.fuzzy.input_scale));
-    const double needed = r.scenario.disturbance.bound() / r.model.b0;
-    f << judgement(rejection) << " Fuzzy SMC's error grows from " << num(fuzzy_nominal.joint_max) << " to "
-      << num(summary_of(*fuzzy, doubled).joint_max) << " rad. Its fuzzy term reaches at most " << num(reach)
+    const FuzzySmc law(x.r.model, x.fuzzy.gains.fuzzy);
+    const double reach = std::abs(law.fuzzy_term(10.0 * 3.0 / x.fuzzy.gains.fuzzy.input_scale));
+    const double needed = x.r.scenario.disturbance.bound() / x.r.model.b0;
+    f << judgement(rejection) << " Fuzzy SMC's error grows from " << num(x.fuzzy_nominal.joint_max) << " to "
+      << num(summary_of(x.fuzzy, doubled).joint_max) << " rad. Its fuzzy term reaches at most " << num(reach)
       << " V, against the D / b0 = " << num(needed) << " V a switching term needs to dominate the nominal disturbance"
       << (reach < needed ? ", so beyond it the law rejects d only through -k S, as a linear loop does." : ".")
       << " The switching gains of classic and boundary-layer SMC are designed for D, which twice d exceeds.";
-    const ControllerStudy& paper = controller_named(r, "fuzzy_paper");
-    const FuzzySmc paper_law(r.model, paper.gains.fuzzy);
+    const ControllerStudy& paper = controller_named(x.r, "fuzzy_paper");
+    const FuzzySmc paper_law(x.r.model, paper.gains.fuzzy);
     const double paper_reach = std::abs(paper_law.fuzzy_term(10.0 * 3.0 / paper.gains.fuzzy.input_scale));
     f << " Tuned as the paper means it (fuzzy_paper: its fuzzy term must reach D / b0 + epsilon = "
-      << num(r.paper_fuzzy_reach_v) << " V; it reaches " << num(paper_reach) << " V), the ratio is "
-      << num(ratio(summary_of(paper, doubled).joint_max, summary_of(paper, nominal).joint_max)) << ", at "
-      << num(summary_of(paper, nominal).chattering) << " V/s of chattering on the nominal truth.";
+      << num(x.r.paper_fuzzy_reach_v) << " V; it reaches " << num(paper_reach) << " V), the ratio is "
+      << num(ratio(summary_of(paper, doubled).joint_max, summary_of(paper, x.nominal).joint_max)) << ", at "
+      << num(summary_of(paper, x.nominal).chattering) << " V/s of chattering on the nominal truth.";
     rejection.finding = f.str();
   }
+  return rejection;
+}
 
+ClaimCheck insensitive_claim(const ClaimContext& x) {
   std::vector<std::size_t> plant_indices;
   for (JudgingCase c : {JudgingCase::inertia_half, JudgingCase::inertia_double, JudgingCase::friction_x3,
                         JudgingCase::amplifier_up, JudgingCase::amplifier_down})
-    plant_indices.push_back(case_index(r, c));
+    plant_indices.push_back(case_index(x.r, c));
   auto worst_of = [](const ControllerStudy& c, const std::vector<std::size_t>& indices) {
     double worst = 0.0;
     for (std::size_t i : indices) worst = std::max(worst, summary_of(c, i).joint_max);
     return worst;
   };
-  const std::vector<std::size_t> model_indices = {case_index(r, JudgingCase::model_up),
-                                                  case_index(r, JudgingCase::model_down)};
+  const std::vector<std::size_t> model_indices = {case_index(x.r, JudgingCase::model_up),
+                                                  case_index(x.r, JudgingCase::model_down)};
   ClaimCheck insensitive{.claim = "the change to the object's parameters is insensitive",
                          .measure = "worst max |e| over the truths with the object's parameters changed (inertia x0.5 "
                                     "and x2, friction x3, amplifier gain +-20 %) relative to the nominal truth",
                          .threshold = 1.5};
-  rate(r, insensitive, [&](const ControllerStudy& c) { return ratio(worst_of(c, plant_indices), summary_of(c, nominal).joint_max); });
+  rate(x.r, insensitive, [&](const ControllerStudy& c) { return ratio(worst_of(c, plant_indices), summary_of(c, x.nominal).joint_max); });
   {
     std::ostringstream f;
     f << judgement(insensitive) << " With the plant unchanged and the controllers' model off by +-20 % instead, the "
-      << "ratio is " << num(ratio(worst_of(*fuzzy, model_indices), fuzzy_nominal.joint_max)) << " for fuzzy SMC and "
-      << num(ratio(worst_of(*classic, model_indices), classic_nominal.joint_max))
+      << "ratio is " << num(ratio(worst_of(x.fuzzy, model_indices), x.fuzzy_nominal.joint_max)) << " for fuzzy SMC and "
+      << num(ratio(worst_of(x.classic, model_indices), x.classic_nominal.joint_max))
       << " for classic SMC. A plant that differs from the model spoils the cancellation in u_eq, and what is left "
       << "acts on S like an extra disturbance that grows with the motion's acceleration."
-      << spread_sentence(spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
+      << spread_sentence(x.spreads, &MonteCarloSpread::max_error_rad, "max |e|", "rad");
     insensitive.finding = f.str();
   }
+  return insensitive;
+}
 
-  for (ClaimCheck* check : {&smooth, &superposed, &rejection, &insensitive}) checks.push_back(std::move(*check));
-  return checks;
+}  // namespace
+
+std::vector<ClaimCheck> check_claims(const StudyResult& r) {
+  if (r.cases.empty()) return {};
+  // Every case the claims read is where its index says, or the study is a defect.
+  for (JudgingCase c : all_judging_cases) (void)case_index(r, c);
+  const ControllerStudy& fuzzy = controller_named(r, "fuzzy");
+  const ControllerStudy& classic = controller_named(r, "classic");
+  const std::size_t nominal = case_index(r, JudgingCase::nominal);
+  const ClaimContext x{.r = r,
+                       .fuzzy = fuzzy,
+                       .classic = classic,
+                       .spreads = monte_carlo_spreads(r),
+                       .matched = matched_comparison(r),
+                       .nominal = nominal,
+                       .fuzzy_nominal = summary_of(fuzzy, nominal),
+                       .classic_nominal = summary_of(classic, nominal)};
+  return {smooth_claim(x), superposed_claim(x), rejection_claim(x), insensitive_claim(x)};
 }
 
 }  // namespace fsmc::study
