@@ -210,18 +210,16 @@ std::size_t case_index(const StudyResult& result, JudgingCase c) {
   return i;
 }
 
-StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  if (options.given_gains) {
-    const auto controllers = study_controllers();
-    for (const auto& given : *options.given_gains)
-      if (std::none_of(controllers.begin(), controllers.end(), [&](const auto& c) { return c.second == given.first; }))
-        throw std::logic_error("run_study: gains given for '" + given.first + "', which is no controller of the study");
-  }
-  const StudyBudget budget = budget_of(options);
+namespace {
+
+//! The experiment up to its runs: the model identified on the truth, the tuning set, the judging
+//! and Monte Carlo cases, the yardstick (when any controller is tuned), and the controllers with
+//! the gains given for them.
+StudyResult set_up_study(const Scenario& scenario, const StudyOptions& options,
+                         std::vector<tuning::TuningCase>& tuning_set) {
   StudyResult result;
   result.scenario = scenario;
-  result.budget = budget;
+  result.budget = budget_of(options);
   result.seed = options.seed;
 
   say(options, "experiments on the " + std::string(to_string(scenario.truth.kind)) +
@@ -229,7 +227,7 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   result.identification = identify_on_truth(scenario, options.seed);
   result.model = result.identification.model;
 
-  const std::vector<tuning::TuningCase> tuning_set = tuning_set_of(scenario, result.model, options.seed);
+  tuning_set = tuning_set_of(scenario, result.model, options.seed);
   for (tuning::RobustCase c : tuning::all_robust_cases)
     result.tuning_cases.emplace_back(tuning_set.at(tuning::index_of(c)).name, tuning_case_description(c));
   result.cases = robustness_cases(scenario, result.model);
@@ -242,7 +240,7 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
     result.yardstick = yardstick_of(tuning_set.at(tuning::index_of(tuning::RobustCase::nominal)));
   result.paper_fuzzy_reach_v = scenario.disturbance.bound() / result.model.b0 + scenario.gains.classic.epsilon;
 
-  for (const auto& [kind, name] : study_controllers()) {
+  for (const auto& [kind, name] : controllers) {
     ControllerStudy study{.kind = kind, .name = name, .gains_source = "hand-picked (scenario)", .gains = scenario.gains};
     if (options.given_gains)
       if (const auto found = options.given_gains->find(name); found != options.given_gains->end()) {
@@ -251,56 +249,94 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
       }
     result.controllers.push_back(std::move(study));
   }
+  return result;
+}
 
-  // Every case runs the scenario's motion: its references are sampled once per sample time,
-  // before anything runs, and shared by every run.
-  // The runs' traces share the table (the study keeps the nominal case's).
-  std::map<double, std::shared_ptr<const ReferenceTable>> references;
+//! Every case runs the scenario's motion: its references are sampled once per sample time,
+//! before anything runs, and shared by every run (the study keeps the nominal case's trace).
+struct CaseReferences {
+  std::vector<std::shared_ptr<const ReferenceTable>> cases;
+  std::vector<std::shared_ptr<const ReferenceTable>> monte_carlo;
+};
+
+CaseReferences sample_case_references(const StudyResult& result) {
+  std::map<double, std::shared_ptr<const ReferenceTable>> by_step;
   auto references_of = [&](const StudyCase& c) {
     const double h = c.scenario.simulation.sample_time_s;
-    auto found = references.find(h);
-    if (found == references.end())
-      found = references
+    auto found = by_step.find(h);
+    if (found == by_step.end())
+      found = by_step
                   .emplace(h, std::make_shared<const ReferenceTable>(
                                   sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)))
                   .first;
     return found->second;
   };
-  std::vector<std::shared_ptr<const ReferenceTable>> case_references, monte_carlo_references;
-  for (const StudyCase& c : result.cases) case_references.push_back(references_of(c));
-  for (const StudyCase& c : result.monte_carlo_cases) monte_carlo_references.push_back(references_of(c));
-  const std::size_t doubled = case_index(result, JudgingCase::disturbance_x2);
+  CaseReferences references;
+  for (const StudyCase& c : result.cases) references.cases.push_back(references_of(c));
+  for (const StudyCase& c : result.monte_carlo_cases) references.monte_carlo.push_back(references_of(c));
+  return references;
+}
 
-  // One queue for the whole study: each controller's tuning is a job (its objective on one
-  // thread: the controllers, not the legs, share the cores, which keeps both cores busy through
-  // the NLopt bookkeeping and the Pareto sweep's setup), and when it has the gains it queues
-  // its runs on the truth, so that judging one law overlaps tuning the next. Every job writes
-  // only its own slot and an objective's numbers do not depend on its thread count, so the
-  // results are those of a serial study.
-  std::mutex say_mutex;
-  const auto say_locked = [&](const std::string& line) {
-    const std::lock_guard lock(say_mutex);
-    say(options, line);
-  };
-  std::vector<std::vector<ControllerGains>> fronts(result.controllers.size());
-  JobQueue queue;
-  const auto queue_runs = [&](std::size_t i) {
-    ControllerStudy* study = &result.controllers[i];
-    const StudyResult* r = &result;
-    study->runs.resize(result.cases.size());
-    study->monte_carlo.resize(result.monte_carlo_cases.size());
-    study->held_out_front.resize(fronts[i].size());
-    for (std::size_t c = 0; c < result.cases.size(); ++c)
-      queue.add([study, r, c, refs = case_references[c]] {
+//! One queue for the whole study: each controller's tuning is a job (its objective on one
+//! thread: the controllers, not the legs, share the cores, which keeps both cores busy through
+//! the NLopt bookkeeping and the Pareto sweep's setup), and when it has the gains it queues its
+//! runs on the truth, so that judging one law overlaps tuning the next. Every job writes only
+//! its own slot and an objective's numbers do not depend on its thread count, so the results
+//! are those of a serial study.
+class StudyJobs {
+public:
+  StudyJobs(StudyResult& result, const StudyOptions& options, const std::vector<tuning::TuningCase>& tuning_set)
+      : result_(result),
+        options_(options),
+        tuning_set_(tuning_set),
+        references_(sample_case_references(result)),
+        doubled_(case_index(result, JudgingCase::disturbance_x2)),
+        fronts_(result.controllers.size()) {}
+
+  //! Every controller: judged at once when its gains were given, else tuned first.
+  void run() {
+    const auto given = [&](const std::string& name) {
+      return options_.given_gains && options_.given_gains->contains(name);
+    };
+    for (std::size_t i = 0; i < result_.controllers.size(); ++i) {
+      if (given(result_.controllers[i].name))
+        queue_runs(i);
+      else
+        queue_.add([this, i] { tune(i); });
+    }
+    say(options_, "judging on the " + std::string(to_string(result_.scenario.truth.kind)) + " truth: " +
+                      std::to_string(result_.cases.size()) + " cases, " +
+                      std::to_string(result_.monte_carlo_cases.size()) + " Monte Carlo truths and the Pareto points of " +
+                      std::to_string(result_.controllers.size()) + " controllers, each as soon as it is tuned");
+    queue_.run(options_.threads);
+  }
+
+private:
+  void say_locked(const std::string& line) {
+    const std::lock_guard lock(say_mutex_);
+    say(options_, line);
+  }
+
+  //! Controller i's runs on every judging case, every Monte Carlo truth and, for each of its
+  //! Pareto points, the nominal and doubled-disturbance cases; its slots only: no other job
+  //! touches them.
+  void queue_runs(std::size_t i) {
+    ControllerStudy* study = &result_.controllers[i];
+    const StudyResult* r = &result_;
+    study->runs.resize(result_.cases.size());
+    study->monte_carlo.resize(result_.monte_carlo_cases.size());
+    study->held_out_front.resize(fronts_[i].size());
+    for (std::size_t c = 0; c < result_.cases.size(); ++c)
+      queue_.add([study, r, c, refs = references_.cases[c]] {
         study->runs[c] = run_case(r->cases[c], *study, study->gains, refs, c == 0);
       });
-    for (std::size_t m = 0; m < result.monte_carlo_cases.size(); ++m)
-      queue.add([study, r, m, refs = monte_carlo_references[m]] {
+    for (std::size_t m = 0; m < result_.monte_carlo_cases.size(); ++m)
+      queue_.add([study, r, m, refs = references_.monte_carlo[m]] {
         study->monte_carlo[m] = summarise(run_case(r->monte_carlo_cases[m], *study, study->gains, refs, false));
       });
-    for (std::size_t p = 0; p < fronts[i].size(); ++p)
-      queue.add([study, r, gains = fronts[i][p], p, doubled, nominal_refs = case_references[0],
-                 doubled_refs = case_references[doubled]] {
+    for (std::size_t p = 0; p < fronts_[i].size(); ++p)
+      queue_.add([study, r, gains = fronts_[i][p], p, doubled = doubled_, nominal_refs = references_.cases[0],
+                  doubled_refs = references_.cases[doubled_]] {
         const auto nominal = summarise(run_case(r->cases[0], *study, gains, nominal_refs, false));
         const auto twice = summarise(run_case(r->cases[doubled], *study, gains, doubled_refs, false));
         HeldOutPoint& out = study->held_out_front[p];
@@ -308,32 +344,35 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
         if (nominal) out.iae = nominal->joint_iae, out.chattering = nominal->chattering;
         if (twice) out.max_error_doubled_d = twice->joint_max, out.chattering_doubled_d = twice->chattering;
       });
-  };
-  // Each controller's best gains at every chatter weight of its sweep: what is judged on the truth.
-  const auto tune = [&](std::size_t i) {
-    ControllerStudy& study = result.controllers[i];
-    tuning::TuningOptions t = tuning_options(options, *result.yardstick, budget.tuning);
+  }
+
+  //! Controller i tuned on the model, then its Pareto sweep: its best gains at every chatter
+  //! weight are what is judged on the truth beside the tuned gains.
+  void tune(std::size_t i) {
+    ControllerStudy& study = result_.controllers[i];
+    const StudyBudget& budget = result_.budget;
+    tuning::TuningOptions t = tuning_options(options_, *result_.yardstick, budget.tuning);
     t.objective.threads = 1;
     std::string goal;
     if (study.name == "fuzzy_paper") {
       // The paper's law: the fuzzy term must reach D / b0 + epsilon, as the switching term of
       // eq. (4) does; its spread stays the paper's, so that reach = output_scale x max|U|.
-      const double per_volt = fuzzy_reach_per_volt(result.model, study.gains.fuzzy);
-      const double lowest = result.paper_fuzzy_reach_v / per_volt;
+      const double per_volt = fuzzy_reach_per_volt(result_.model, study.gains.fuzzy);
+      const double lowest = result_.paper_fuzzy_reach_v / per_volt;
       t.parameters.push_back({.name = "spread_alpha", .fixed = study.gains.fuzzy.spread_alpha});
       t.parameters.push_back({.name = "output_scale", .lower = lowest, .upper = std::max(100.0, 10.0 * lowest)});
       goal = ", output_scale >= " + std::to_string(lowest);
     }
     say_locked("tuning " + study.name + " on the identified model (" + std::to_string(budget.tuning) +
-               " evaluations on " + std::to_string(tuning_set.size()) + " cases" + goal + ")");
-    study.tuning = tuning::tune_gains(study.kind, tuning_set, t);
+               " evaluations on " + std::to_string(tuning_set_.size()) + " cases" + goal + ")");
+    study.tuning = tuning::tune_gains(study.kind, tuning_set_, t);
     study.gains = study.tuning->best_gains;
     study.gains_source = "tuned";
 
     say_locked("Pareto front of " + study.name + " (" + std::to_string(budget.pareto_points) + " weights)");
     tuning::TuningOptions pareto_options = t;
     pareto_options.search.max_evaluations = budget.pareto;
-    std::vector<tuning::TuningCase> start_set = tuning_set;
+    std::vector<tuning::TuningCase> start_set = tuning_set_;
     for (tuning::TuningCase& c : start_set) c.scenario.gains = study.gains;
     const tuning::ParetoResult front = tuning::pareto_front(
         study.kind, start_set, pareto_options,
@@ -344,21 +383,34 @@ StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
       points.chattering.push_back(p.chattering);
     }
     study.pareto = std::move(points);
-    for (const tuning::ParetoPoint& p : front.points) fronts[i].push_back(p.gains);
-    say_locked("judging " + study.name + " on the " + std::string(to_string(scenario.truth.kind)) + " truth");
-    queue_runs(i);  // this controller's slots only: no other job touches them
-  };
-  for (std::size_t i = 0; i < result.controllers.size(); ++i) {
-    if (given(result.controllers[i].name))
-      queue_runs(i);
-    else
-      queue.add([&tune, i] { tune(i); });
+    for (const tuning::ParetoPoint& p : front.points) fronts_[i].push_back(p.gains);
+    say_locked("judging " + study.name + " on the " + std::string(to_string(result_.scenario.truth.kind)) + " truth");
+    queue_runs(i);
   }
-  say(options, "judging on the " + std::string(to_string(scenario.truth.kind)) + " truth: " +
-                   std::to_string(result.cases.size()) + " cases, " + std::to_string(result.monte_carlo_cases.size()) +
-                   " Monte Carlo truths and the Pareto points of " + std::to_string(result.controllers.size()) +
-                   " controllers, each as soon as it is tuned");
-  queue.run(options.threads);
+
+  StudyResult& result_;
+  const StudyOptions& options_;
+  const std::vector<tuning::TuningCase>& tuning_set_;
+  const CaseReferences references_;
+  const std::size_t doubled_;
+  std::vector<std::vector<ControllerGains>> fronts_;
+  std::mutex say_mutex_;
+  JobQueue queue_;
+};
+
+}  // namespace
+
+StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (options.given_gains) {
+    const auto controllers = study_controllers();
+    for (const auto& given : *options.given_gains)
+      if (std::none_of(controllers.begin(), controllers.end(), [&](const auto& c) { return c.second == given.first; }))
+        throw std::logic_error("run_study: gains given for '" + given.first + "', which is no controller of the study");
+  }
+  std::vector<tuning::TuningCase> tuning_set;
+  StudyResult result = set_up_study(scenario, options, tuning_set);
+  StudyJobs(result, options, tuning_set).run();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
