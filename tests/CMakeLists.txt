@@ -49,6 +49,7 @@ target_include_directories(fsmc_tuning_tests PRIVATE ${PROJECT_SOURCE_DIR}/tunin
 
 fsmc_add_test_suite(fsmc_study_tests study "*.cpp")
 target_link_libraries(fsmc_study_tests PRIVATE fsmc::study)
+target_include_directories(fsmc_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/study/src)
 
 fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
 target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io fsmc::tuning)  # tuning: the option tables result.json follows

@@ -1,0 +1,141 @@
+// How a record's columns are named and what units they are in (record_csv.hpp's RecordFormat):
+// the --columns and --units lists, read item by item. Reading the record is record_csv.cpp's.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
+#include "fsmc/io/record_csv.hpp"
+#include "trimmed.hpp"
+
+namespace fsmc::io {
+
+// Named, not only unnamed: the unity build joins this file with record_csv.cpp, whose own
+// helpers (trim among them) live in its unnamed namespace.
+namespace record_format {
+namespace {
+
+//! "key=value" items of a comma-separated list, each trimmed.
+std::vector<std::pair<std::string_view, std::string_view>> key_values(std::string_view text, const std::string& field) {
+  std::vector<std::pair<std::string_view, std::string_view>> items;
+  for (const std::string_view item : split(text, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string_view::npos || detail::trimmed(item.substr(0, eq)).empty() || detail::trimmed(item.substr(eq + 1)).empty())
+      throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");
+    items.emplace_back(detail::trimmed(item.substr(0, eq)), detail::trimmed(item.substr(eq + 1)));
+  }
+  return items;
+}
+
+//! counts per revolution of "counts:N" or "counts:N/s"; 0 when `unit` is not of that form.
+double counts_per_revolution(std::string_view unit, bool speed) {
+  constexpr std::string_view prefix = "counts:";
+  if (unit.substr(0, prefix.size()) != prefix) return 0.0;
+  std::string_view number = unit.substr(prefix.size());
+  if (speed) {
+    if (number.size() < 2 || number.substr(number.size() - 2) != "/s") return 0.0;
+    number.remove_suffix(2);
+  }
+  const double n = to_number(number).value_or(0.0);
+  return n > 0.0 && std::isfinite(n) ? n : 0.0;
+}
+
+//! Volts per count of "counts:N@V" (N counts are V volts, e.g. a PWM duty of 255 at 12 V); 0
+//! when `unit` is not of that form.
+double volts_per_count(std::string_view unit) {
+  constexpr std::string_view prefix = "counts:";
+  const auto at = unit.find('@');
+  if (unit.substr(0, prefix.size()) != prefix || at == std::string_view::npos) return 0.0;
+  const double counts = to_number(unit.substr(prefix.size(), at - prefix.size())).value_or(0.0);
+  const double volts = to_number(unit.substr(at + 1)).value_or(0.0);
+  return counts > 0.0 && volts > 0.0 && std::isfinite(counts) && std::isfinite(volts) ? volts / counts : 0.0;
+}
+
+}  // namespace
+}  // namespace record_format
+
+void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
+  using namespace record_format;
+  for (const auto& item : key_values(text, field)) {
+    std::string_view key = item.first, name = item.second;  // (not a structured binding: a lambda reads them)
+    // "1=t": a field number for a column, instead of "t=NAME".
+    std::optional<std::size_t> number;
+    if (key.find_first_not_of("0123456789") == std::string_view::npos) {
+      const std::uint64_t n = to_whole_number(key).value_or(0);
+      if (n == 0 || n > 10'000)
+        throw InputError(field + ": field number '" + quoted_excerpt(key) + "': expected 1 to 10000", field);
+      number = static_cast<std::size_t>(n);
+      std::swap(key, name);
+    }
+    auto set = [&](std::string& column, std::optional<std::size_t>& column_field) {
+      if (number) column_field = number;
+      else column = name;
+    };
+    switch (parse_enum<RecordColumn>(key, field + ": the column")) {
+      case RecordColumn::t: set(format.t_column, format.t_field); break;
+      case RecordColumn::u: set(format.u_column, format.u_field); break;
+      case RecordColumn::y: set(format.y_column, format.y_field); break;
+    }
+  }
+}
+
+void parse_record_units(std::string_view text, RecordFormat& format, const std::string& field) {
+  using namespace record_format;
+  constexpr double pi = 3.14159265358979323846;
+  for (const auto& [key, unit] : key_values(text, field)) {
+    if (key == "t") {
+      if (unit == "s")
+        format.seconds_per_t = 1.0;
+      else if (unit == "ms")
+        format.seconds_per_t = 1e-3;
+      else if (unit == "us" || unit == "\xC2\xB5s")
+        format.seconds_per_t = 1e-6;
+      else
+        throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
+      format.t_unit = unit;
+    } else if (key == "u") {
+      if (unit == "V")
+        format.volts_per_u = 1.0;
+      else if (unit == "mV")
+        format.volts_per_u = 1e-3;
+      else if (const double per_count = volts_per_count(unit); per_count > 0.0)
+        format.volts_per_u = per_count;
+      else
+        throw InputError(field + ": u: expected V, mV or counts:N@V (N counts are V volts), got '" + quoted_excerpt(unit) + "'");
+      format.u_unit = unit;
+    } else if (key == "y") {
+      const std::array<std::pair<std::string_view, double>, 4> angles = {
+          std::pair{"rad", 1.0}, std::pair{"deg", pi / 180.0}, std::pair{"rev", 2.0 * pi}, std::pair{"", 0.0}};
+      const std::array<std::pair<std::string_view, double>, 4> speeds = {
+          std::pair{"rad/s", 1.0}, std::pair{"deg/s", pi / 180.0}, std::pair{"rpm", pi / 30.0},
+          std::pair{"rev/s", 2.0 * pi}};
+      double scale = 0.0;
+      OutputKind kind = OutputKind::angle;
+      for (const auto& [name, value] : angles)
+        if (!name.empty() && unit == name) scale = value;
+      for (const auto& [name, value] : speeds)
+        if (unit == name) scale = value, kind = OutputKind::speed;
+      if (const double n = counts_per_revolution(unit, false); n > 0.0) scale = 2.0 * pi / n;
+      if (const double n = counts_per_revolution(unit, true); n > 0.0) scale = 2.0 * pi / n, kind = OutputKind::speed;
+      if (scale == 0.0)
+        throw InputError(field +
+                         ": y: expected an angle (rad, deg, rev, counts:N) or a speed (rad/s, deg/s, rpm, "
+                         "rev/s, counts:N/s), got '" +
+                         std::string(unit) + "'");
+      format.si_per_y = scale;
+      format.output = kind;
+      format.y_unit = unit;
+      format.y_unit_given = true;
+    } else {
+      throw InputError(field + ": unknown column '" + std::string(key) + "' (expected t, u or y)");
+    }
+  }
+}
+
+}  // namespace fsmc::io
