@@ -15,6 +15,7 @@
 #include "fsmc/core/word_list.hpp"
 #include "fsmc/io/results.hpp"
 #include "fsmc/io/text_file.hpp"
+#include "csv_fields.hpp"
 #include "trimmed.hpp"
 
 namespace fsmc::io {
@@ -27,42 +28,6 @@ char delimiter_of(std::string_view header) {
   for (const char c : {',', ';', '\t'})
     if (header.find(c) != std::string_view::npos) return c;
   return ' ';
-}
-
-//! The fields of a line, each trimmed; a field in double quotes (as spreadsheets write headers,
-//! RFC 4180) is its inside, which may hold the delimiter (a doubled quote inside stays two:
-//! neither our column names nor numbers hold one). Text after a closing quote keeps the field as
-//! written, so that the message shows it. With blanks as the delimiter, a run of them is one.
-std::vector<std::string_view> split(std::string_view line, char delimiter) {
-  constexpr auto npos = std::string_view::npos;
-  std::vector<std::string_view> fields;
-  if (delimiter == ' ') {
-    std::size_t from = line.find_first_not_of(" \t\r");
-    while (from != npos) {
-      const std::size_t end = line.find_first_of(" \t\r", from);
-      fields.push_back(line.substr(from, end == npos ? npos : end - from));
-      from = end == npos ? npos : line.find_first_not_of(" \t\r", end);
-    }
-    return fields;
-  }
-  std::size_t from = 0;
-  while (true) {
-    std::size_t end = line.find(delimiter, from);
-    std::string_view field = detail::trimmed(line.substr(from, end - from));
-    if (!field.empty() && field.front() == '"') {
-      const std::size_t open = static_cast<std::size_t>(field.data() - line.data());
-      std::size_t close = open + 1;
-      while ((close = line.find('"', close)) != npos && close + 1 < line.size() && line[close + 1] == '"') close += 2;
-      if (close != npos) {
-        end = line.find(delimiter, close);
-        const bool clean = detail::trimmed(line.substr(close + 1, end - close - 1)).empty();
-        field = clean ? line.substr(open + 1, close - open - 1) : detail::trimmed(line.substr(from, end - from));
-      }
-    }
-    fields.push_back(field);
-    if (end == npos) return fields;
-    from = end + 1;
-  }
 }
 
 //! A number in C syntax, a leading '+' allowed ("+0.5", as spreadsheets export signed columns);
@@ -185,7 +150,7 @@ using Fail = std::function<void(std::size_t, const std::string&)>;
 Header read_header(const TextLine& line, const std::optional<TextLine>& comment, std::vector<Column>& columns,
                    const Fail& fail) {
   Header h{.line = line.number, .delimiter = delimiter_of(line.content)};
-  const std::vector<std::string_view> fields = split(line.content, h.delimiter);
+  const std::vector<std::string_view> fields = detail::split_fields(line.content, h.delimiter);
   h.fields = fields.size();
   h.first_line_is_data = all_numbers(fields, h.delimiter);
   for (Column& c : columns)
@@ -202,7 +167,7 @@ Header read_header(const TextLine& line, const std::optional<TextLine>& comment,
     return h;
   }
   if (comment) {
-    const std::vector<std::string_view> names = split(comment->comment, delimiter_of(comment->comment));
+    const std::vector<std::string_view> names = detail::split_fields(comment->comment, delimiter_of(comment->comment));
     if (names.size() == fields.size() && match_columns(names, columns).empty()) {
       h.line = comment->number;
       return h;
@@ -235,7 +200,7 @@ SampledRecord parse_record_csv(const std::string& text, const std::string& sourc
       header = read_header(line, last_comment, columns, fail);
       if (!header->first_line_is_data) continue;
     }
-    const std::vector<std::string_view> fields = split(line.content, header->delimiter);
+    const std::vector<std::string_view> fields = detail::split_fields(line.content, header->delimiter);
     if (fields.size() != header->fields)
       fail(line.number, "expected " + std::to_string(header->fields) + " fields as in the header (line " +
                             std::to_string(header->line) + "), got " + std::to_string(fields.size()));

@@ -1,6 +1,7 @@
 // How a record's columns are named and what units they are in (record_csv.hpp's RecordFormat):
 // the --columns and --units lists, read item by item. Reading the record is record_csv.cpp's.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include "fsmc/core/parse_number.hpp"
 #include "fsmc/core/word_list.hpp"
 #include "fsmc/io/record_csv.hpp"
+#include "csv_fields.hpp"
 #include "trimmed.hpp"
 
 namespace fsmc::io {
@@ -24,7 +26,7 @@ namespace {
 //! "key=value" items of a comma-separated list, each trimmed.
 std::vector<std::pair<std::string_view, std::string_view>> key_values(std::string_view text, const std::string& field) {
   std::vector<std::pair<std::string_view, std::string_view>> items;
-  for (const std::string_view item : split(text, ',')) {
+  for (const std::string_view item : detail::split_fields(text, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string_view::npos || detail::trimmed(item.substr(0, eq)).empty() || detail::trimmed(item.substr(eq + 1)).empty())
       throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");

@@ -1,0 +1,49 @@
+// Internal to fsmc::io: a delimited line cut into its fields, as the record reader
+// (record_csv.cpp) reads a CSV line and the format reader (record_format.cpp) a --columns list.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "trimmed.hpp"
+
+namespace fsmc::io::detail {
+
+//! The fields of a line, each trimmed; a field in double quotes (as spreadsheets write headers,
+//! RFC 4180) is its inside, which may hold the delimiter (a doubled quote inside stays two:
+//! neither our column names nor numbers hold one). Text after a closing quote keeps the field as
+//! written, so that the message shows it. With blanks as the delimiter, a run of them is one.
+inline std::vector<std::string_view> split_fields(std::string_view line, char delimiter) {
+  constexpr auto npos = std::string_view::npos;
+  std::vector<std::string_view> fields;
+  if (delimiter == ' ') {
+    std::size_t from = line.find_first_not_of(" \t\r");
+    while (from != npos) {
+      const std::size_t end = line.find_first_of(" \t\r", from);
+      fields.push_back(line.substr(from, end == npos ? npos : end - from));
+      from = end == npos ? npos : line.find_first_not_of(" \t\r", end);
+    }
+    return fields;
+  }
+  std::size_t from = 0;
+  while (true) {
+    std::size_t end = line.find(delimiter, from);
+    std::string_view field = trimmed(line.substr(from, end - from));
+    if (!field.empty() && field.front() == '"') {
+      const std::size_t open = static_cast<std::size_t>(field.data() - line.data());
+      std::size_t close = open + 1;
+      while ((close = line.find('"', close)) != npos && close + 1 < line.size() && line[close + 1] == '"') close += 2;
+      if (close != npos) {
+        end = line.find(delimiter, close);
+        const bool clean = trimmed(line.substr(close + 1, end - close - 1)).empty();
+        field = clean ? line.substr(open + 1, close - open - 1) : trimmed(line.substr(from, end - from));
+      }
+    }
+    fields.push_back(field);
+    if (end == npos) return fields;
+    from = end + 1;
+  }
+}
+
+}  // namespace fsmc::io::detail
