@@ -166,7 +166,7 @@ Mechanism::Dynamics Mechanism::evaluate(const Vec2& c, const Vec2& v, const std:
   const double n2 = n.squaredNorm();
   if (!(n2 > rank_tolerance * rank_tolerance * gx.squaredNorm() * gy.squaredNorm())) {
     throw SimulationDiverged("the three legs' Jacobian lost rank (a forward singularity) at (" +
-                                 std::to_string(c.x() * 1e3) + ", " + std::to_string(c.y() * 1e3) + ") mm" +
+                                 format_number(c.x() * 1e3) + ", " + format_number(c.y() * 1e3) + ") mm" +
                                  at_time(time_s),
                              time_s, 0);
   }

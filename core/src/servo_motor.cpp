@@ -116,7 +116,7 @@ Eigen::Vector3d FullOrderMotor::advance(const Eigen::Vector3d& state, const Samp
   const Eigen::Vector3d next(x[0], x[1], x[2]);
   if (!next.allFinite()) {
     throw SimulationDiverged("the motor's state left the finite numbers in the sample from t = " +
-                                 std::to_string(start_time_s) + " s",
+                                 format_number(start_time_s) + " s",
                              start_time_s, 0);
   }
   return next;

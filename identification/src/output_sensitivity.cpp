@@ -6,6 +6,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc::identification {
 
@@ -48,7 +50,7 @@ bool companion_transition(int degree, const std::array<double, 3>& alpha, double
 SensitivityDiscretisation SensitivityDiscretisation::discretise(const ThirdOrderPlant& plant, double sample_time_s) {
   validate(plant);
   if (!std::isfinite(sample_time_s) || sample_time_s <= 0.0)
-    throw InputError("sample_time_s must be finite and > 0, got " + std::to_string(sample_time_s));
+    reject("sample_time_s", "finite and > 0", sample_time_s);
   const double h = sample_time_s;
   const std::array<double, 3> alpha = {plant.a0 * h * h * h, plant.a1 * h * h, plant.a2 * h};
   CompanionTransition transition;
@@ -61,7 +63,7 @@ SensitivityDiscretisation SensitivityDiscretisation::discretise(const ThirdOrder
   d.dphi = transition.dphi;
   d.dgamma = transition.dgamma;
   if (!finite)
-    throw InputError("sample_time_s " + std::to_string(h) + " is too long for this plant: exp(A h) overflows");
+    throw InputError("sample_time_s " + format_number(h) + " is too long for this plant: exp(A h) overflows", "sample_time_s");
   return d;
 }
 

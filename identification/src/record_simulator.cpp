@@ -7,6 +7,7 @@
 #include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/validation.hpp"
 
 namespace fsmc::identification {
 
@@ -28,7 +29,7 @@ RecordSimulator::RecordSimulator(std::span<const double> t, double delay_s, Mode
       throw InputError("record simulator: t[" + std::to_string(k) + "] does not increase strictly");
   }
   if (!std::isfinite(delay_s) || delay_s < 0.0)
-    throw InputError("record simulator: the delay must be finite and >= 0, got " + std::to_string(delay_s));
+    reject("record simulator: the delay", "finite and >= 0", delay_s);
   h_ = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
   const double tolerance = length_tolerance * h_;
 
