@@ -1,11 +1,9 @@
-// Internal to fsmc::tuning: the helpers every option check and parser of the tuner words its
-// errors with.
+// Internal to fsmc::tuning: the check the tuner's parsers word their errors with.
 #pragma once
 
 #include <string>
 
 #include "fsmc/core/errors.hpp"
-#include "fsmc/core/format_number.hpp"
 
 namespace fsmc::tuning::detail {
 
@@ -13,8 +11,5 @@ namespace fsmc::tuning::detail {
 inline void require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
 }
-
-//! A value as a message shows it: the number itself (format_number), as every library's messages.
-inline std::string number(double v) { return format_number(v); }
 
 }  // namespace fsmc::tuning::detail

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/parse_number.hpp"
 #include "messages.hpp"
@@ -17,7 +18,6 @@ namespace fsmc::tuning {
 
 namespace {
 
-using detail::number;
 
 constexpr auto linear = ParameterScale::linear;
 constexpr auto log = ParameterScale::log;
@@ -98,10 +98,10 @@ double read(const Parameter& p, const ControllerGains& gains) {
 void check_domain(const ParameterDefinition& d, double v, const std::string& what) {
   const bool above_min = d.domain_min_included ? v >= d.domain_min : v > d.domain_min;
   if (!std::isfinite(v) || !above_min || v > d.domain_max) {
-    std::string expected = std::string(d.domain_min_included ? ">= " : "> ") + number(d.domain_min);
-    if (d.domain_max < 1e300) expected += " and <= " + number(d.domain_max);
+    std::string expected = std::string(d.domain_min_included ? ">= " : "> ") + format_number(d.domain_min);
+    if (d.domain_max < 1e300) expected += " and <= " + format_number(d.domain_max);
     throw InputError("parameter " + std::string(d.name) + ": " + what + " must be finite and " + expected +
-                     ", got " + number(v));
+                     ", got " + format_number(v));
   }
 }
 
@@ -186,10 +186,10 @@ ParameterSpace::ParameterSpace(ControllerKind kind, const ControllerGains& start
     check_domain(d, p.lower, "the lower bound");
     check_domain(d, p.upper, "the upper bound");
     if (p.lower > p.upper)
-      throw InputError("parameter " + p.name + ": the lower bound " + number(p.lower) + " is above the upper bound " +
-                       number(p.upper));
+      throw InputError("parameter " + p.name + ": the lower bound " + format_number(p.lower) + " is above the upper bound " +
+                       format_number(p.upper));
     if (p.scale == ParameterScale::log && p.lower <= 0.0)
-      throw InputError("parameter " + p.name + ": a log scale needs a lower bound > 0, got " + number(p.lower));
+      throw InputError("parameter " + p.name + ": a log scale needs a lower bound > 0, got " + format_number(p.lower));
     p.given = read(p, start);
     if (fixed) {
       check_domain(d, *fixed, "the fixed value");
