@@ -5,9 +5,10 @@
 // truth through the delay line.
 //
 // The loop is a template over the law and over what it records. with_law() finds the concrete
-// (final) law once per run, so that compute() is a direct call the compiler can inline into the
-// loop instead of a virtual call per sample; a law it does not list (a user's own class) runs
-// through the virtual interface, with the same numbers. The record is either the trace
+// (final) law once per run, among the classes the registered laws list (law_registry.hpp's
+// LawClasses), so that compute() is a direct call the compiler can inline into the loop instead
+// of a virtual call per sample; any other class (a user's own, a user's rule base) runs through
+// the virtual interface, with the same numbers. The record is either the trace
 // (TraceRecord) or the leg's metrics accumulated sample by sample (MetricsRecord), which gives
 // leg_metrics()'s numbers to the bit without writing or re-reading six series of n samples.
 #pragma once
@@ -16,15 +17,14 @@
 #include <cmath>
 #include <optional>
 #include <span>
+#include <tuple>
 #include <sstream>
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/metrics.hpp"
-#include "fsmc/core/pid.hpp"
+#include "fsmc/core/law_registry.hpp"
 #include "fsmc/core/simulation.hpp"
-#include "fsmc/core/sliding_mode.hpp"
-#include "fsmc/core/super_twisting.hpp"
 #include "metrics_accumulator.hpp"
 #include "prefault.hpp"
 
@@ -62,16 +62,22 @@ inline void check_leg_inputs(const DiscretePlant& plant, const DisturbanceSample
   require_covered(disturbance, plant.sample_time_s, reference.size());
 }
 
-//! Calls f(law) with `controller` as its concrete final class when it is one of core's laws, as
-//! Controller& otherwise. Once per run: a dynamic_cast per kind.
+template <class F>
+decltype(auto) with_law_among(Controller& controller, F& f, std::tuple<>*) {
+  return f(controller);
+}
+
+template <class F, class Law, class... Others>
+decltype(auto) with_law_among(Controller& controller, F& f, std::tuple<Law, Others...>*) {
+  if (auto* law = dynamic_cast<Law*>(&controller)) return f(*law);
+  return with_law_among(controller, f, static_cast<std::tuple<Others...>*>(nullptr));
+}
+
+//! Calls f(law) with `controller` as its concrete final class when it is one of the registered
+//! laws' (LawClasses), as Controller& otherwise. Once per run: a dynamic_cast per class.
 template <class F>
 decltype(auto) with_law(Controller& controller, F&& f) {
-  if (auto* law = dynamic_cast<FuzzySmc*>(&controller)) return f(*law);
-  if (auto* law = dynamic_cast<BoundaryLayerSmc*>(&controller)) return f(*law);
-  if (auto* law = dynamic_cast<ClassicSmc*>(&controller)) return f(*law);
-  if (auto* law = dynamic_cast<SuperTwistingSmc*>(&controller)) return f(*law);
-  if (auto* law = dynamic_cast<Pid*>(&controller)) return f(*law);
-  return f(controller);
+  return with_law_among(controller, f, static_cast<LawClasses*>(nullptr));
 }
 
 //! Records every sample into a LegTrace sized once for n samples: written by index, so that the

@@ -2,14 +2,9 @@
 
 #include <cmath>
 
-#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
-
-void validate(const PidGains& gains, const std::string& field) {
-  validate_fields(gains, pid_fields, field);
-}
 
 Pid::Pid(PidGains gains, double sample_time_s, double u_max, SlidingSurface reported_surface)
     : gains_(gains), sample_time_s_(sample_time_s), u_max_(u_max), reported_surface_(reported_surface) {

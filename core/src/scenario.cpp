@@ -5,7 +5,6 @@
 #include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/motor_truth.hpp"
 #include "fsmc/core/reduced_truth.hpp"
-#include "fsmc/core/rule_base_smc.hpp"
 #include "fsmc/core/validation.hpp"
 
 #include <cmath>
@@ -24,14 +23,6 @@ Scenario Scenario::paper() {
   s.gains.classic.disturbance_bound = s.disturbance.bound();
   s.gains.boundary.disturbance_bound = s.disturbance.bound();
   return s;
-}
-
-void validate(const ControllerGains& gains, const std::string& field) {
-  validate(gains.classic, field + ".classic");
-  validate(gains.boundary, field + ".boundary");
-  validate(gains.fuzzy, field + ".fuzzy");
-  validate(gains.super_twisting, field + ".super_twisting");
-  validate(gains.pid, field + ".pid");
 }
 
 void validate(const Scenario& scenario) {
@@ -67,23 +58,7 @@ void validate(const Scenario& scenario) {
 }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario& scenario) {
-  const ThirdOrderPlant model = scenario.model();
-  switch (kind) {
-    case ControllerKind::classic: return std::make_unique<ClassicSmc>(model, scenario.gains.classic);
-    case ControllerKind::boundary:
-      return std::make_unique<BoundaryLayerSmc>(model, scenario.gains.boundary);
-    case ControllerKind::fuzzy:
-      if (scenario.fuzzy_rule_base)
-        return std::make_unique<RuleBaseSmc>(model, scenario.gains.fuzzy, scenario.fuzzy_rule_base);
-      return std::make_unique<FuzzySmc>(model, scenario.gains.fuzzy);
-    case ControllerKind::super_twisting:
-      return std::make_unique<SuperTwistingSmc>(model, scenario.gains.super_twisting,
-                                                scenario.simulation.sample_time_s, scenario.simulation.u_max_v);
-    case ControllerKind::pid:
-      return std::make_unique<Pid>(scenario.gains.pid, scenario.simulation.sample_time_s,
-                                   scenario.simulation.u_max_v, scenario.gains.classic.surface);
-  }
-  throw InputError("unknown controller kind");
+  return visit_law(kind, [&]<ControllerKind K>(LawTag<K>) { return Law<K>::make(scenario, gains_of<K>(scenario.gains)); });
 }
 
 std::array<ServoMotorParameters, 3> Scenario::truth_motors() const {

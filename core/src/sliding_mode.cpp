@@ -1,26 +1,9 @@
 #include "fsmc/core/sliding_mode.hpp"
 
 #include "fsmc/core/fuzzy_diagonal.hpp"
-#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
-
-void validate(const ClassicSmcGains& gains, const std::string& field) {
-  validate(gains.surface, field + ".surface");
-  validate_fields(gains, classic_fields, field);
-}
-
-void validate(const BoundaryLayerSmcGains& gains, const std::string& field) {
-  validate(gains.surface, field + ".surface");
-  validate_fields(gains, boundary_fields, field);
-}
-
-void validate(const FuzzySmcGains& gains, const std::string& field) {
-  validate(gains.surface, field + ".surface");
-  validate_fields(gains, fuzzy_fields, field);
-  (void)fuzzy::diagonal_term_centres(gains.spread_alpha, field + ".spread_alpha");  // the terms must stay apart
-}
 
 ClassicSmc::ClassicSmc(ThirdOrderPlant model, ClassicSmcGains gains) : model_(model), gains_(gains) {
   validate(model_, "model");

@@ -3,16 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
-
-void validate(const SuperTwistingSmcGains& gains, const std::string& field) {
-  validate(gains.surface, field + ".surface");
-  validate_fields(gains, super_twisting_fields, field);
-}
 
 SuperTwistingSmc::SuperTwistingSmc(ThirdOrderPlant model, SuperTwistingSmcGains gains, double sample_time_s,
                                    double u_max)

@@ -1,19 +1,19 @@
-// The C99 export of a controller (c_export.hpp). Each law is written from its equation, with the
-// operations in the order the C++ law does them, so that the double version agrees with it to a
-// few units of rounding; the constants are the C++ controller's own numbers in the shortest text
-// that reads back to the same value (double), or rounded once to float.
+// The C99 export of a controller (c_export.hpp): the frame every law shares (the header, init, the
+// check program, the vectors) around the law's own text (core/c_law_text.hpp, written by each
+// law's file); the constants are the C++ controller's own numbers in the shortest text that reads
+// back to the same value (double), or rounded once to float.
 #include "fsmc/io/c_export.hpp"
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <random>
 #include <sstream>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
-#include "fsmc/core/fuzzy_diagonal.hpp"
+#include "fsmc/core/c_law_text.hpp"
+#include "fsmc/core/gain_fields.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc::io {
@@ -39,93 +39,33 @@ std::string upper(std::string s) {
   return s;
 }
 
-//! A C floating literal of `value` in the chosen precision: "0.25", "3.0", "1e+06"; "0.1f" in float.
-class Literal {
-public:
-  explicit Literal(CPrecision p) : single_(p == CPrecision::single_precision) {}
-  [[nodiscard]] std::string operator()(double value) const {
-    char buffer[40];
-    const auto result = single_ ? std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value))
-                                : std::to_chars(buffer, buffer + sizeof buffer, value);
-    std::string text(buffer, result.ptr);
-    if (text.find_first_of(".e") == std::string::npos) text += ".0";
-    return single_ ? text + "f" : text;
-  }
-
-private:
-  bool single_;
-};
+//! The law's own C text (laws/<name>.cpp) of the spec's kind.
+CLawText law_text(const CControllerSpec& spec, const CLawWriter& writer) {
+  return visit_law(spec.kind, [&]<ControllerKind K>(LawTag<K>) { return Law<K>::c_text(writer, gains_of<K>(spec.gains)); });
+}
 
 struct Emitter {
   const CControllerSpec& spec;
-  Literal lit;
+  CLawWriter writer;
+  CLawText text;     // the law's share
   std::string real;  // the typedef's name, NAME_real
 
-  [[nodiscard]] bool single() const { return spec.precision == CPrecision::single_precision; }
-  [[nodiscard]] bool has_limit() const { return std::isfinite(spec.u_max_v); }
-  [[nodiscard]] bool sliding() const { return spec.kind != ControllerKind::pid; }
-  [[nodiscard]] bool integrating() const {
-    return spec.kind == ControllerKind::super_twisting || spec.kind == ControllerKind::pid;
-  }
-  [[nodiscard]] const SlidingSurface& surface() const {
-    const ControllerGains& g = spec.gains;
-    switch (spec.kind) {
-      case ControllerKind::classic: return g.classic.surface;
-      case ControllerKind::boundary: return g.boundary.surface;
-      case ControllerKind::fuzzy: return g.fuzzy.surface;
-      case ControllerKind::super_twisting: return g.super_twisting.surface;
-      case ControllerKind::pid: break;
-    }
-    return g.classic.surface;  // not used by the PID law
-  }
-
-  [[nodiscard]] std::string constant(const char* name, double value, const char* comment) const {
-    return "static const real " + std::string(name) + " = " + lit(value) + ";  /* " + comment + " */\n";
-  }
+  [[nodiscard]] std::string lit(double value) const { return writer.literal(value); }
+  [[nodiscard]] bool single() const { return writer.single(); }
+  [[nodiscard]] bool has_limit() const { return writer.has_limit(); }
+  [[nodiscard]] bool sliding() const { return controller_gain_fields(spec.kind).front().in_surface; }
+  [[nodiscard]] bool integrating() const { return text.integrates; }
 
   //! The gains of the law, one "name = value unit" a line, for the header comment.
   [[nodiscard]] std::string gains_lines() const {
-    const ControllerGains& g = spec.gains;
-    const auto line = [](const std::string& key, double v, const std::string& unit) {
-      return " *   " + key + " = " + format_number(v) + (unit.empty() ? "" : " " + unit) + "\n";
-    };
+    ControllerGains values = spec.gains;  // the table reaches a member through a non-const reference
     std::string t;
-    if (sliding()) t += line("c0", surface().c0, "1/s^2") + line("c1", surface().c1, "1/s");
-    switch (spec.kind) {
-      case ControllerKind::classic:
-        t += line("k", g.classic.k, "V/(rad/s^2)") + line("epsilon", g.classic.epsilon, "V") +
-             line("disturbance_bound", g.classic.disturbance_bound, "rad/s^3");
-        break;
-      case ControllerKind::boundary:
-        t += line("k", g.boundary.k, "V/(rad/s^2)") + line("epsilon", g.boundary.epsilon, "V") +
-             line("disturbance_bound", g.boundary.disturbance_bound, "rad/s^3") + line("phi", g.boundary.phi, "rad/s^2");
-        break;
-      case ControllerKind::fuzzy:
-        t += line("k", g.fuzzy.k, "V/(rad/s^2)") + line("input_scale", g.fuzzy.input_scale, "1/(rad/s^2)") +
-             line("output_scale", g.fuzzy.output_scale, "V") + line("spread_alpha", g.fuzzy.spread_alpha, "");
-        break;
-      case ControllerKind::super_twisting:
-        t += line("k1", g.super_twisting.k1, "V/(rad/s^2)^(1/2)") + line("k2", g.super_twisting.k2, "V/s");
-        break;
-      case ControllerKind::pid:
-        t += line("kp", g.pid.kp, "V/rad") + line("ki", g.pid.ki, "V/(rad s)") + line("kd", g.pid.kd, "V s/rad");
-        break;
+    for (const ControllerGainField& f : controller_gain_fields(spec.kind)) {
+      const bool unitless = f.unit == "1";
+      t += " *   " + std::string(f.name) + " = " + format_number(f.value(values)) +
+           (unitless ? "" : " " + std::string(f.unit)) + "\n";
     }
     return t;
-  }
-
-  [[nodiscard]] std::string law_equation() const {
-    switch (spec.kind) {
-      case ControllerKind::classic: return "u = u_eq - k S - (epsilon + D/b0) sgn(S)   (classic sliding mode)";
-      case ControllerKind::boundary: return "u = u_eq - k S - (epsilon + D/b0) sat(S/phi)   (boundary layer)";
-      case ControllerKind::fuzzy:
-        return "u = u_eq - k S + output_scale U(input_scale S)   (fuzzy; U: the diagonal\n"
-               " *   rule base's exact centroid, in closed form)";
-      case ControllerKind::super_twisting:
-        return "u = u_eq - k1 |S|^(1/2) sgn(S) + v,  v <- v - k2 sgn(S) h   (super-twisting)";
-      case ControllerKind::pid: return "u = -(kp e + ki I + kd e'),  I <- I + e h unless saturated   (PID)";
-    }
-    return "";
   }
 
   [[nodiscard]] std::string header() const {
@@ -135,7 +75,7 @@ struct Emitter {
     h << "/* " << n << ".h: the " << to_string(spec.kind) << " controller as C99.\n *\n";
     std::istringstream prov(spec.provenance);
     for (std::string l; std::getline(prov, l);) h << " * " << l << "\n";
-    h << " *\n * Law: " << law_equation() << "\n";
+    h << " *\n * Law: " << text.equation << "\n";
     if (sliding())
       h << " *   S = e'' + c1 e' + c0 e,  e = y - y_d;\n"
            " *   u_eq = (y_d''' + a2 y'' + a1 y' + a0 y - c1 e'' - c0 e') / b0\n";
@@ -150,8 +90,7 @@ struct Emitter {
     h << " * Actuator limit: " << (has_limit() ? format_number(spec.u_max_v) + " V" : "none")
       << (integrating() && has_limit() ? " (the integrator's anti-windup uses it)" : "") << ".\n";
     h << " * Arithmetic: " << (single() ? "float" : "double") << "."
-      << (spec.kind == ControllerKind::super_twisting ? " Needs libm: sqrt" + std::string(single() ? "f" : "") + " (link -lm)."
-                                                       : " Needs no libm.")
+      << (text.needs_sqrt ? " Needs libm: sqrt" + std::string(single() ? "f" : "") + " (link -lm)." : " Needs no libm.")
       << "\n *\n"
       << " * Call " << n << "_init() once, then " << n << "_step() every h seconds (e.g. from a timer\n"
       << " * interrupt) with the measured x = {y, y', y''} (rad, rad/s, rad/s^2) and the reference\n"
@@ -164,9 +103,11 @@ struct Emitter {
     h << "#define " << N << "_SAMPLE_TIME_S " << lit(spec.sample_time_s) << "\n";
     if (has_limit()) h << "#define " << N << "_U_MAX_V " << lit(spec.u_max_v) << "\n";
     h << "\ntypedef struct {\n";
-    if (sliding()) h << "  " << real << " surface;   /* S of the last step, rad/s^2 (for telemetry) */\n";
-    if (spec.kind == ControllerKind::super_twisting) h << "  " << real << " integral;  /* v, V */\n";
-    if (spec.kind == ControllerKind::pid) h << "  " << real << " integral;  /* the integral of e, rad s */\n";
+    for (const CStateMember& member : text.state) {
+      std::string declared = std::string(member.name) + ";";
+      declared.resize(std::max<std::size_t>(declared.size() + 1, 11), ' ');  // the comments line up
+      h << "  " << real << " " << declared << "/* " << member.comment << " */\n";
+    }
     h << "} " << n << "_state;\n\n";
     h << "void " << n << "_init(" << n << "_state *state);\n";
     h << real << " " << n << "_step(" << n << "_state *state, const " << real << " x[3], const " << real
@@ -174,126 +115,19 @@ struct Emitter {
     return h.str();
   }
 
-  [[nodiscard]] std::string common_functions(bool with_sgn) const {
-    std::string t;
-    const SlidingSurface& s = surface();
-    const ThirdOrderPlant& m = spec.model;
-    t += constant("C0", s.c0, "1/s^2") + constant("C1", s.c1, "1/s");
-    t += constant("A0", m.a0, "1/s^3") + constant("A1", m.a1, "1/s^2") + constant("A2", m.a2, "1/s") +
-         constant("B0", m.b0, "rad/(s^3 V)");
-    if (with_sgn)
-      t += "\n/* sgn with sgn(0) = 0 */\nstatic real sgn(real v) { return v > 0 ? (real)1 : (v < 0 ? (real)-1 : (real)0); }\n";
-    t += "\n/* S = e'' + c1 e' + c0 e */\nstatic real sliding_surface(const real e[3]) { return e[2] + C1 * e[1] + C0 * e[0]; }\n";
-    t += "\n/* The equivalent control of the model: what cancels its own dynamics. */\n"
-         "static real equivalent_control(const real x[3], const real r[4], const real e[3]) {\n"
-         "  return (r[3] + A2 * x[2] + A1 * x[1] + A0 * x[0] - C1 * e[2] - C0 * e[1]) / B0;\n}\n";
-    return t;
-  }
-
-  [[nodiscard]] std::string fuzzy_map() const {
-    const FuzzySmcGains& g = spec.gains.fuzzy;
-    const fuzzy::DiagonalMap map(g.spread_alpha);
-    std::string t = constant("K", g.k, "V/(rad/s^2)") + constant("INPUT_SCALE", g.input_scale, "1/(rad/s^2)") +
-                    constant("OUTPUT_SCALE", g.output_scale, "V");
-    t += "\n/* The diagonal rule base's centroid in closed form (fuzzysmc's fuzzy_diagonal.cpp): on the segment\n"
-         " * [p, p + 1/inv_width] between neighbouring term centres that x = min(|s|, 3) falls in, two rules\n"
-         " * fire and the centroid is p + M(t) / A(t), t = (x - p) inv_width, with A quadratic and M cubic. */\n";
-    t += "static const real CENTRE_4 = " + lit(map.c4()) + ";\nstatic const real CENTRE_5 = " + lit(map.c5()) + ";\n";
-    t += "static const real SEGMENT[3][9] = {  /* p, inv_width, area[0..2], moment[0..3] */\n";
-    for (const auto& sg : map.segments()) {
-      t += "  {" + lit(sg.p) + ", " + lit(sg.inv_width);
-      for (double a : sg.area) t += ", " + lit(a);
-      for (double mo : sg.moment) t += ", " + lit(mo);
-      t += "},\n";
-    }
-    t += "};\n\n";
-    t += "static real diagonal_map(real s) {\n"
-         "  real x;\n  const real *g;\n  real t, area, moment, centroid;\n"
-         "  if (s != s) return 0;  /* NaN: no rule fires */\n"
-         "  x = s < 0 ? -s : s;\n  if (x > 3) x = 3;\n"
-         "  g = SEGMENT[(x >= CENTRE_4) + (x >= CENTRE_5)];\n"
-         "  t = (x - g[0]) * g[1];\n"
-         "  area = g[2] + t * (g[3] + t * g[4]);\n"
-         "  moment = g[5] + t * (g[6] + t * (g[7] + t * g[8]));\n"
-         "  centroid = g[0] + moment / area;\n"
-         "  return s > 0 ? -centroid : centroid;  /* the map is odd and opposes S */\n}\n";
-    return t;
-  }
-
+  //! The law's definitions, NAME_init (every state member to 0) and NAME_step around its body.
   [[nodiscard]] std::string law() const {
-    const ControllerGains& g = spec.gains;
     const std::string n = spec.name;
-    const std::string errors = "  real e[3];\n  e[0] = x[0] - reference[0];\n  e[1] = x[1] - reference[1];\n"
-                               "  e[2] = x[2] - reference[2];\n";
-    const std::string init_head = "void " + n + "_init(" + n + "_state *state) {\n";
-    const std::string step_head =
-        "real " + n + "_step(" + n + "_state *state, const real x[3], const real reference[4]) {\n";
-    std::string t;
-    switch (spec.kind) {
-      case ControllerKind::classic:
-      case ControllerKind::boundary: {
-        const bool classic = spec.kind == ControllerKind::classic;
-        const double k = classic ? g.classic.k : g.boundary.k;
-        const double eps = classic ? g.classic.epsilon : g.boundary.epsilon;
-        const double d = classic ? g.classic.disturbance_bound : g.boundary.disturbance_bound;
-        t += common_functions(classic) + "\n" + constant("K", k, "V/(rad/s^2)") +
-             constant("SWITCHING", eps + d / spec.model.b0, "epsilon + D/b0, V");
-        if (!classic) {
-          t += constant("PHI", g.boundary.phi, "rad/s^2");
-          t += "\n/* sat: clipped to [-1, 1] */\nstatic real sat(real v) { return v > 1 ? (real)1 : (v < -1 ? (real)-1 : v); }\n";
-        }
-        t += "\n" + init_head + "  state->surface = 0;\n}\n\n" + step_head + errors;
-        t += "  state->surface = sliding_surface(e);\n";
-        t += classic ? "  return equivalent_control(x, reference, e) - K * state->surface - SWITCHING * sgn(state->surface);\n}\n"
-                     : "  return equivalent_control(x, reference, e) - K * state->surface -\n"
-                       "         SWITCHING * sat(state->surface / PHI);\n}\n";
-        break;
-      }
-      case ControllerKind::fuzzy:
-        t += common_functions(false) + "\n" + fuzzy_map();
-        t += "\n" + init_head + "  state->surface = 0;\n}\n\n" + step_head + errors;
-        t += "  state->surface = sliding_surface(e);\n"
-             "  return equivalent_control(x, reference, e) - K * state->surface +\n"
-             "         OUTPUT_SCALE * diagonal_map(INPUT_SCALE * state->surface);\n}\n";
-        break;
-      case ControllerKind::super_twisting: {
-        t += common_functions(true) + "\n" + constant("K1", g.super_twisting.k1, "V/(rad/s^2)^(1/2)") +
-             constant("K2", g.super_twisting.k2, "V/s") + constant("H", spec.sample_time_s, "s");
-        if (has_limit()) t += constant("U_MAX", spec.u_max_v, "V: v is kept within +-U_MAX (anti-windup)");
-        const std::string sqrt_fn = single() ? "sqrtf" : "sqrt";
-        t += "\n" + init_head + "  state->surface = 0;\n  state->integral = 0;\n}\n\n" + step_head + errors;
-        t += "  real s, u, v;\n  s = sliding_surface(e);\n  state->surface = s;\n";
-        t += "  u = equivalent_control(x, reference, e) - K1 * " + sqrt_fn + "(s < 0 ? -s : s) * sgn(s) + state->integral;\n";
-        t += "  /* v' = -k2 sgn(S), held over the coming sample like the command */\n";
-        t += "  v = state->integral - K2 * sgn(s) * H;\n";
-        if (has_limit()) t += "  if (v < -U_MAX) v = -U_MAX;\n  else if (U_MAX < v) v = U_MAX;\n";
-        t += "  state->integral = v;\n  return u;\n}\n";
-        break;
-      }
-      case ControllerKind::pid:
-        t += constant("KP", g.pid.kp, "V/rad") + constant("KI", g.pid.ki, "V/(rad s)") +
-             constant("KD", g.pid.kd, "V s/rad") + constant("H", spec.sample_time_s, "s");
-        if (has_limit()) t += constant("U_MAX", spec.u_max_v, "V: the integral stops while u is beyond it");
-        t += "\n" + init_head + "  state->integral = 0;\n}\n\n" + step_head;
-        t += "  const real e = x[0] - reference[0];\n  const real de = x[1] - reference[1];\n";
-        t += "  const real u = -(KP * e + KI * state->integral + KD * de);\n";
-        if (has_limit()) {
-          t += "  /* conditional integration: no integrating of the error that pushes u further out */\n";
-          t += "  const int saturated_low = u <= -U_MAX && e > 0;\n  const int saturated_high = u >= U_MAX && e < 0;\n";
-          t += "  if (!saturated_low && !saturated_high) state->integral += e * H;\n";
-        } else {
-          t += "  state->integral += e * H;\n";
-        }
-        t += "  return u;\n}\n";
-        break;
-    }
-    return t;
+    std::string t = text.definitions + "\n" + "void " + n + "_init(" + n + "_state *state) {\n";
+    for (const CStateMember& m : text.state) t += "  state->" + std::string(m.name) + " = 0;\n";
+    t += "}\n\nreal " + n + "_step(" + n + "_state *state, const real x[3], const real reference[4]) {\n";
+    return t + text.step + "}\n";
   }
 
   [[nodiscard]] std::string source() const {
     std::string t = "/* " + spec.name + ".c: the law of " + spec.name + ".h (see there), written by fuzzysmc " +
                     spec.version + ". */\n#include \"" + spec.name + ".h\"\n";
-    if (spec.kind == ControllerKind::super_twisting) t += "\n#include <math.h>\n";
+    if (text.needs_sqrt) t += "\n#include <math.h>\n";
     t += "\ntypedef " + real + " real;\n\n" + law();
     return t;
   }
@@ -336,51 +170,25 @@ struct Emitter {
     return c.str();
   }
 
-  [[nodiscard]] static std::string lit_double(double v) { return Literal(CPrecision::double_precision)(v); }
+  [[nodiscard]] std::string lit_double(double v) const {
+    return CLawWriter(false, spec.model, spec.sample_time_s, spec.u_max_v).literal(v);
+  }
 };
 
 // ---- the vectors -------------------------------------------------------------------------------
 
-//! The size of the terms u is summed from, for the relative tolerance (c_export.hpp).
+//! The size of the terms u is summed from, for the relative tolerance (c_export.hpp), as the
+//! law says (its term_size); `integral_bound` is what its integrator can have reached by now.
 struct ScaleOf {
   const CControllerSpec& spec;
-  double integral_bound = 0.0;  // |v| (super-twisting) or ki |I| (PID) can reach by now
+  double integral_bound = 0.0;
 
   double operator()(const ControlInput& in) {
-    const ControllerGains& g = spec.gains;
-    const ThirdOrderPlant& m = spec.model;
-    const TrackingError e = tracking_error(in);
-    const Eigen::Vector3d& x = in.state;
-    const auto surface_size = [&](const SlidingSurface& s) {
-      return std::abs(e.acceleration) + std::abs(s.c1 * e.velocity) + std::abs(s.c0 * e.position);
-    };
-    const auto ueq_size = [&](const SlidingSurface& s) {
-      return (std::abs(in.reference.jerk) + std::abs(m.a2 * x[2]) + std::abs(m.a1 * x[1]) + std::abs(m.a0 * x[0]) +
-              std::abs(s.c1 * e.acceleration) + std::abs(s.c0 * e.velocity)) /
-             std::abs(m.b0);
-    };
-    switch (spec.kind) {
-      case ControllerKind::classic:
-        return ueq_size(g.classic.surface) + g.classic.k * surface_size(g.classic.surface) + g.classic.epsilon +
-               g.classic.disturbance_bound / std::abs(m.b0);
-      case ControllerKind::boundary:
-        return ueq_size(g.boundary.surface) + g.boundary.k * surface_size(g.boundary.surface) + g.boundary.epsilon +
-               g.boundary.disturbance_bound / std::abs(m.b0);
-      case ControllerKind::fuzzy:
-        return ueq_size(g.fuzzy.surface) + g.fuzzy.k * surface_size(g.fuzzy.surface) + 3.0 * g.fuzzy.output_scale;
-      case ControllerKind::super_twisting: {
-        const double size = ueq_size(g.super_twisting.surface) +
-                            g.super_twisting.k1 * std::sqrt(surface_size(g.super_twisting.surface)) + integral_bound;
-        integral_bound = std::min(integral_bound + g.super_twisting.k2 * spec.sample_time_s, spec.u_max_v);
-        return size;
-      }
-      case ControllerKind::pid: {
-        const double size = g.pid.kp * std::abs(e.position) + integral_bound + g.pid.kd * std::abs(e.velocity);
-        integral_bound += g.pid.ki * std::abs(e.position) * spec.sample_time_s;
-        return size;
-      }
-    }
-    return 1.0;
+    const TermSizeInput terms{.input = in, .model = spec.model, .sample_time_s = spec.sample_time_s,
+                              .u_max_v = spec.u_max_v};
+    return visit_law(spec.kind, [&]<ControllerKind K>(LawTag<K>) {
+      return Law<K>::term_size(gains_of<K>(spec.gains), terms, integral_bound);
+    });
   }
 };
 
@@ -435,14 +243,7 @@ void validate_spec(const CControllerSpec& spec) {
   validate(spec.model, "model");
   require_positive(spec.sample_time_s, "simulation.sample_time_s");
   require_positive_or_infinite(spec.u_max_v, "simulation.u_max_v");
-  const ControllerGains& g = spec.gains;
-  switch (spec.kind) {
-    case ControllerKind::classic: validate(g.classic, "controllers.classic"); break;
-    case ControllerKind::boundary: validate(g.boundary, "controllers.boundary"); break;
-    case ControllerKind::fuzzy: validate(g.fuzzy, "controllers.fuzzy"); break;
-    case ControllerKind::super_twisting: validate(g.super_twisting, "controllers.super_twisting"); break;
-    case ControllerKind::pid: validate(g.pid, "controllers.pid"); break;
-  }
+  validate_law_gains(spec.kind, spec.gains);
 }
 
 }  // namespace
@@ -454,7 +255,8 @@ double c_check_tolerance(CPrecision precision) noexcept {
 CExport export_c(const CControllerSpec& spec, std::size_t vectors, std::uint64_t seed) {
   validate_spec(spec);
   if (vectors < 1) throw InputError("export_c: at least one vector");
-  const Emitter emitter{.spec = spec, .lit = Literal(spec.precision), .real = spec.name + "_real"};
+  const CLawWriter writer(spec.precision == CPrecision::single_precision, spec.model, spec.sample_time_s, spec.u_max_v);
+  const Emitter emitter{.spec = spec, .writer = writer, .text = law_text(spec, writer), .real = spec.name + "_real"};
   return {.header = emitter.header(), .source = emitter.source(), .check = emitter.check(),
           .vectors = vectors_text(spec, vectors, seed)};
 }

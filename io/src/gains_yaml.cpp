@@ -17,19 +17,9 @@ std::string key(std::string_view name, double value) {
   return "    " + std::string(name) + ": " + format_number(value) + "\n";
 }
 
-void validate_gains(const ControllerGains& g, ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::classic: return validate(g.classic, "controllers.classic");
-    case ControllerKind::boundary: return validate(g.boundary, "controllers.boundary");
-    case ControllerKind::fuzzy: return validate(g.fuzzy, "controllers.fuzzy");
-    case ControllerKind::super_twisting: return validate(g.super_twisting, "controllers.super_twisting");
-    case ControllerKind::pid: return validate(g.pid, "controllers.pid");
-  }
-}
-
 //! The keys of the kind's gain_fields.hpp table, in its order, which is the reader's.
 std::string controller_block(const ControllerGains& g, ControllerKind kind) {
-  validate_gains(g, kind);
+  validate_law_gains(kind, g);
   ControllerGains values = g;  // the table reaches a member through a non-const reference
   std::string text = "  " + std::string(to_string(kind)) + ":\n", surface;
   for (const ControllerGainField& f : controller_gain_fields(kind))

@@ -170,12 +170,13 @@ void read_gains(YamlSection section, ControllerKind kind, ControllerGains& gains
   section.finish();
 }
 
-//! Reads the controllers present; with `all_required` every one must be there. Returns how many.
-int read_controllers(YamlSection section, ControllerGains& gains, bool all_required) {
+//! Reads the controllers present; a law the file omits keeps its defaults (its own file's, in
+//! laws/<name>.hpp), so that a new law edits no scenario. Returns how many were read.
+int read_controllers(YamlSection section, ControllerGains& gains) {
   int read_count = 0;
   for (const ControllerKind kind : all_controller_kinds) {
     const std::string key(to_string(kind));
-    if (all_required || section.has(key)) {
+    if (section.has(key)) {
       read_gains(section.section(key), kind, gains);
       ++read_count;
     } else {
@@ -238,7 +239,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     if (auto truth = root.optional_section("truth")) scenario.truth = read_truth(*truth);
     scenario.disturbance = read_disturbance(root, "disturbance");
     scenario.simulation = read_simulation(root.section("simulation"));
-    read_controllers(root.section("controllers"), scenario.gains, true);
+    if (auto controllers = root.optional_section("controllers")) read_controllers(*controllers, scenario.gains);
     root.finish();
     try {
       validate(scenario);
@@ -262,7 +263,7 @@ void load_gains(const std::string& file, ControllerGains& gains, std::optional<C
     // leave the scenario's gains in place.
     if (used_for && !controllers.has(std::string(to_string(*used_for))))
       root.fail("controllers", "holds no gains for the " + std::string(to_string(*used_for)) + " controller");
-    if (read_controllers(controllers, updated, false) == 0) root.fail("controllers", "holds no controller's gains");
+    if (read_controllers(controllers, updated) == 0) root.fail("controllers", "holds no controller's gains");
     root.finish();
     try {
       validate(updated);  // the checks across a law's gains, at the key they name

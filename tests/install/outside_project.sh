@@ -23,9 +23,12 @@ mkdir -p "$scratch"
 "$cmake" --install "$build" --prefix "$prefix" --config "$config" >"$scratch/install.log" ||
   { cat "$scratch/install.log"; fail "cmake --install failed"; }
 
-# 1. The installed headers are exactly the libraries' public headers.
+# 1. The installed headers are exactly the libraries' public headers (core's with the two that
+# core/CMakeLists.txt generates from its list of laws).
 for library in core io identification tuning; do
-  diff <(cd "$source/$library/include" && find . -name '*.hpp' | sort) \
+  generated=""
+  [[ $library == core ]] && generated=$'./fsmc/core/law_headers.hpp\n./fsmc/core/law_list.hpp'
+  diff <( (cd "$source/$library/include" && find . -name '*.hpp'; [[ -n $generated ]] && echo "$generated") | sort) \
        <(cd "$prefix/include" && find "./fsmc/$library" -name '*.hpp' | sort) ||
     fail "the installed headers of $library differ from $library/include (above)"
 done

@@ -132,6 +132,27 @@ TEST(LoadPlant, ReadsThePlantMappingAndIgnoresProvenance) {
   fs::remove(bad);
 }
 
+// A law the file leaves out keeps the defaults of its own file (laws/<name>.hpp), so that a new
+// law edits no scenario; the laws the file lists are read as written.
+TEST(ParseScenario, ALawTheFileOmitsKeepsItsOwnDefaults) {
+  std::string text = read_text_file(kPaper);
+  const std::size_t pid = text.find("  pid:");
+  ASSERT_NE(pid, std::string::npos);
+  std::size_t end = text.find('\n', pid) + 1;
+  while (end < text.size() && text.compare(end, 4, "    ") == 0) end = text.find('\n', end) + 1;
+  text.erase(pid, end - pid);
+  text += "\n";
+  const Scenario s = parse_scenario(text, "inline.yaml");
+  const PidGains defaults;
+  EXPECT_EQ(s.gains.pid.kp, defaults.kp);
+  EXPECT_EQ(s.gains.pid.ki, defaults.ki);
+  EXPECT_EQ(s.gains.pid.kd, defaults.kd);
+  EXPECT_EQ(s.gains.classic.disturbance_bound, 2000.0);  // as paper.yaml writes it
+  const std::size_t controllers = text.find("controllers:");
+  text.erase(controllers);
+  EXPECT_EQ(parse_scenario(text, "inline.yaml").gains.fuzzy.input_scale, FuzzySmcGains{}.input_scale);
+}
+
 TEST(ParseScenario, AnOptionalControllerModelIsRead) {
   std::string text = read_text_file(kPaper);
   text += "controller_model: {a0: 0, a1: 100000, a2: 400, b0: 2500}\n";

@@ -18,26 +18,14 @@ namespace fsmc::tuning {
 
 namespace {
 
-
-constexpr auto linear = ParameterScale::linear;
-constexpr auto log = ParameterScale::log;
-
-//! One row of a tuning table: the gain (by its name in core/gain_fields.hpp) and its box.
-struct Box {
-  std::string_view name;
-  double lower;
-  double upper;
-  ParameterScale scale;
-  double domain_max = 1e300;  //!< where the search must stop short of what the law accepts
-};
-
-//! The rows of `boxes`, each completed from the gain of that name: unit, domain (from the gain's
-//! rule) and where it lives. A name the kind has no gain of does not compile.
-template <std::size_t N>
-constexpr std::array<ParameterDefinition, N> table(std::span<const ControllerGainField> gains,
-                                                   const std::array<Box, N>& boxes) {
-  std::array<ParameterDefinition, N> rows{};
-  for (std::size_t i = 0; i < N; ++i) {
+//! The law's boxes (laws/<name>.hpp), each completed from the gain of that name: unit, domain
+//! (from the gain's rule) and where it lives. A box that names no gain of the law does not compile.
+template <ControllerKind K>
+constexpr auto table() {
+  constexpr auto& gains = law_gain_fields<K>;
+  constexpr auto& boxes = Law<K>::boxes;
+  std::array<ParameterDefinition, boxes.size()> rows{};
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
     // Found by index, not by pointer: GCC's UBSan instruments a pointer's comparison with
     // nullptr, which then is no longer a constant expression.
     std::size_t found = gains.size();
@@ -58,37 +46,8 @@ constexpr std::array<ParameterDefinition, N> table(std::span<const ControllerGai
   return rows;
 }
 
-// The default boxes, for the paper's servo (b0 ~ 3007 rad/s^3/V, h = 1 ms) and gains of that
-// order; a user with another plant narrows or widens them with --param.
-// - c0, c1: the sliding dynamics s^2 + c1 s + c0; the hand-picked 1e4, 200 is a double root at
-//   -100 rad/s. The box spans roots from ~1 rad/s to beyond what a 1 kHz loop can follow (c1 up
-//   to 2000), so both the sluggish and the divergent ends are in it: the objective must cope.
-// - k: -k S gives dS/dt = -b0 k S, a discrete-time pole at 1 - b0 k h; it leaves the unit circle
-//   near k = 2 / (b0 h) ~ 0.67, so [0, 1] includes the unstable end. Linear: 0 is meaningful.
-// - epsilon: the switching margin on top of D / b0 ~ 0.67 V; linear from 0.
-// - phi, input_scale, output_scale: scale factors, searched by ratio over four decades.
-// - spread_alpha: the fuzzy centres 3 sgn(k)(|k|/3)^alpha; [1/3, 3] goes from centres packed at
-//   the ends to centres packed at 0.
-// - super-twisting k1, k2: by ratio over four decades around the shipped 0.3, 20. The classic
-//   conditions (b0 k2 > |d'|, b0 k1 >= 1.5 sqrt(b0 k2)) for the paper's disturbance ask k2 of
-//   ~10 V/s and k1 of ~0.1; both ends of the box break them, one by too little gain, the other by
-//   a v' that the 1 kHz loop turns into chattering.
-// - PID: kp, ki by ratio around the shipped 1500, 30000; kd linear from 0.
-constexpr Box c0_box{"c0", 1e2, 1e6, log}, c1_box{"c1", 10.0, 2000.0, log};
-constexpr Box k_box{"k", 0.0, 1.0, linear}, epsilon_box{"epsilon", 0.0, 1.0, linear};
-
-constexpr auto classic_table = table(classic_gain_fields, std::array{c0_box, c1_box, k_box, epsilon_box});
-constexpr auto boundary_table =
-    table(boundary_gain_fields, std::array{c0_box, c1_box, k_box, epsilon_box, Box{"phi", 0.01, 100.0, log}});
-constexpr auto fuzzy_table = table(fuzzy_gain_fields, std::array{c0_box, c1_box, k_box, Box{"input_scale", 0.01, 100.0, log},
-                                                                 Box{"output_scale", 0.01, 100.0, log},
-                                                                 // Beyond alpha ~ 600 the inner centres underflow
-                                                                 // onto 0 and the rule base refuses them.
-                                                                 Box{"spread_alpha", 1.0 / 3.0, 3.0, log, 100.0}});
-constexpr auto super_twisting_table =
-    table(super_twisting_gain_fields, std::array{c0_box, c1_box, Box{"k1", 3e-3, 30.0, log}, Box{"k2", 0.2, 2000.0, log}});
-constexpr auto pid_table = table(pid_gain_fields, std::array{Box{"kp", 10.0, 1e5, log}, Box{"ki", 10.0, 1e6, log},
-                                                             Box{"kd", 0.0, 100.0, linear}});
+template <ControllerKind K>
+constexpr auto law_table = table<K>();
 
 // Reading through the table's accessor; the accessor only forms a reference, it never writes.
 double read(const Parameter& p, const ControllerGains& gains) {
@@ -114,15 +73,7 @@ std::optional<double> optional_number(std::string_view text, const std::string& 
 }  // namespace
 
 std::span<const ParameterDefinition> parameter_table(ControllerKind kind) noexcept {
-  // One row per controller kind; a kind without a table cannot be tuned (ParameterSpace says so).
-  switch (kind) {
-    case ControllerKind::classic: return classic_table;
-    case ControllerKind::boundary: return boundary_table;
-    case ControllerKind::fuzzy: return fuzzy_table;
-    case ControllerKind::super_twisting: return super_twisting_table;
-    case ControllerKind::pid: return pid_table;
-  }
-  return {};
+  return visit_law(kind, []<ControllerKind K>(LawTag<K>) { return std::span<const ParameterDefinition>(law_table<K>); });
 }
 
 ParameterSetting parse_parameter_setting(std::string_view text, bool fixed_value, const std::string& what) {

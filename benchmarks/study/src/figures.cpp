@@ -16,12 +16,11 @@ using io::PlotSeries;
 
 //! One colour per controller, the same in every figure.
 std::string colour_of(const std::string& controller) {
-  if (controller == "classic") return "#d62728";
-  if (controller == "boundary") return "#ff7f0e";
-  if (controller == "fuzzy") return "#1f77b4";
-  if (controller == "fuzzy_paper") return "#17becf";
-  if (controller == "pid") return "#2ca02c";
-  if (controller == "super_twisting") return "#9467bd";
+  for (const ControllerKind kind : all_controller_kinds) {
+    if (to_string(kind) == controller) return std::string(law_colour(kind));
+    for (const StudyVariant& variant : study_variants(kind))
+      if (variant.name == controller) return std::string(variant.colour);
+  }
   return "#7f7f7f";
 }
 

@@ -134,7 +134,7 @@ std::vector<std::pair<ControllerKind, std::string>> study_controllers() {
   std::vector<std::pair<ControllerKind, std::string>> list;
   for (ControllerKind kind : all_controller_kinds) {
     list.emplace_back(kind, std::string(to_string(kind)));
-    if (kind == ControllerKind::fuzzy) list.emplace_back(kind, "fuzzy_paper");
+    for (const StudyVariant& variant : study_variants(kind)) list.emplace_back(kind, std::string(variant.name));
   }
   return list;
 }

@@ -16,43 +16,19 @@
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/fuzzy_rule_base.hpp"
 #include "fsmc/core/kinematics.hpp"
+#include "fsmc/core/law_registry.hpp"
 #include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/metrics.hpp"
-#include "fsmc/core/pid.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/core/simulation.hpp"
-#include "fsmc/core/sliding_mode.hpp"
-#include "fsmc/core/super_twisting.hpp"
 #include "fsmc/core/trajectory.hpp"
 #include "fsmc/core/truth.hpp"
 
 namespace fsmc {
 
-enum class ControllerKind { classic, boundary, fuzzy, super_twisting, pid };
-
-template <>
-struct EnumNames<ControllerKind> {
-  static constexpr std::array<EnumWord<ControllerKind>, 5> words{{{ControllerKind::classic, "classic"},
-                                                                  {ControllerKind::boundary, "boundary"},
-                                                                  {ControllerKind::fuzzy, "fuzzy"},
-                                                                  {ControllerKind::super_twisting, "super_twisting"},
-                                                                  {ControllerKind::pid, "pid"}}};
-};
-//! Every law, in the order files, tables and figures list them.
-inline constexpr auto all_controller_kinds = enum_values<ControllerKind>();
-
 //! Writes to_string(kind) (messages, logs, and test names: GoogleTest prints with it).
 std::ostream& operator<<(std::ostream& os, ControllerKind kind);
-
-//! The gains of every controller, so that one file can carry them all.
-struct ControllerGains {
-  ClassicSmcGains classic;
-  BoundaryLayerSmcGains boundary;
-  FuzzySmcGains fuzzy;
-  SuperTwistingSmcGains super_twisting;
-  PidGains pid;
-};
 
 //! The robot being simulated (truth.hpp), apart from what the controllers believe.
 struct TruthSpec {
@@ -98,9 +74,6 @@ struct Scenario {
 //! The truth the scenario names, ready to run at its sample time. The motors' disturbance is
 //! scaled by the b0 of reduced_plant(motor), the scenario's nominal servo.
 [[nodiscard]] std::unique_ptr<Truth> make_truth(const Scenario& scenario);
-
-//! Every law's gains, each under `field`.<law> (controllers.fuzzy.spread_alpha: ...).
-void validate(const ControllerGains& gains, const std::string& field = "controllers");
 
 //! Every part of the scenario; InputError names the field.
 void validate(const Scenario& scenario);

@@ -1,8 +1,7 @@
 // What the tuner may change, controller by controller, as tables: each row names one gain, gives
 // its default search box and scale, the domain the control law accepts, and where the value lives
-// in ControllerGains. The name, unit, domain and place come from the gain's row in
-// core/gain_fields.hpp; parameters.cpp adds the box. A new controller is one more table there;
-// nothing else in the tuner knows which controller it tunes.
+// in ControllerGains. The name, unit, domain and place come from the gain's row, and the box from
+// the law's own file (core/laws/<name>.hpp); nothing in the tuner knows which controller it tunes.
 //
 // The optimiser never sees gains: it works on the free parameters only, each mapped onto [0, 1],
 //   linear: v = lower + x (upper - lower),   log: v = lower (upper / lower)^x,
@@ -20,21 +19,13 @@
 #include <vector>
 
 #include "fsmc/core/enum_names.hpp"
+#include "fsmc/core/gain_field.hpp"
 #include "fsmc/core/scenario.hpp"
 
 namespace fsmc::tuning {
 
-enum class ParameterScale { linear, log };
-
-}  // namespace fsmc::tuning
-
-template <>
-struct fsmc::EnumNames<fsmc::tuning::ParameterScale> {
-  using S = fsmc::tuning::ParameterScale;
-  static constexpr std::array<EnumWord<S>, 2> words{{{S::linear, "linear"}, {S::log, "log"}}};
-};
-
-namespace fsmc::tuning {
+//! How the tuner steps through a box (core/gain_field.hpp, where each law's boxes are given).
+using ParameterScale = fsmc::ParameterScale;
 
 //! One row of a controller's table.
 struct ParameterDefinition {
