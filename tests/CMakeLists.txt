@@ -52,7 +52,7 @@ target_link_libraries(fsmc_study_tests PRIVATE fsmc::study)
 target_include_directories(fsmc_study_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/study/src)
 
 fsmc_add_test_suite(fsmc_cli_tests cli "*.cpp")
-target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io fsmc::tuning)  # tuning: the option tables result.json follows
+target_link_libraries(fsmc_cli_tests PRIVATE fsmc::io fsmc::tuning fsmc::study)  # tuning: the option tables result.json follows; study: its list of entries
 target_compile_definitions(fsmc_cli_tests PRIVATE
   FSMC_EXECUTABLE="$<TARGET_FILE:fuzzysmc>" FSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fsmc_cli_tests fuzzysmc)

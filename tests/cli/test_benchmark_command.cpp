@@ -12,18 +12,31 @@
 
 #include "cli_runner.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "fsmc/io/gains_yaml.hpp"
+#include "fsmc/io/scenario_yaml.hpp"
+#include "fsmc/study/study.hpp"
 
 namespace fsmc {
 namespace {
 
 namespace fs = std::filesystem;
 
+//! The study's entries in its order (study::study_controllers(): every registered law, each
+//! followed by its variants), with the paper's, the baselines' and fuzzy_paper among them.
+std::vector<std::string> study_names() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : study::study_controllers()) names.push_back(name);
+  for (const char* known : {"classic", "boundary", "fuzzy", "fuzzy_paper", "super_twisting", "pid"})
+    EXPECT_NE(std::find(names.begin(), names.end(), known), names.end()) << known;
+  return names;
+}
+
 TEST(BenchmarkCommand, QuickStudyWritesEveryFileAndEveryFiniteMetric) {
   const test::ScratchFolder scratch("benchmark");
   const fs::path out = scratch / "study";
   const auto r = test::run_fuzzysmc("benchmark --quick --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<std::string> controllers = {"classic", "boundary", "fuzzy", "fuzzy_paper", "super_twisting", "pid"};
+  const std::vector<std::string> controllers = study_names();
   for (const std::string& controller : controllers)
     EXPECT_TRUE(fs::exists(out / ("traces/" + controller + ".csv"))) << controller;
   for (const char* file : {"report.md", "results.json", "figures/fig6_task_velocity.png", "figures/fig7_limb_A1B1C.png",
@@ -100,18 +113,16 @@ TEST(BenchmarkCommand, AGainsDirFileMustHoldItsControllerAndIsCheckedAtOnce) {
   EXPECT_FALSE(fs::exists(folder / "study"));
 }
 
-//! The scenario's own `controllers:` section: a gains file that holds every law's hand-picked gains.
+//! A gains file that holds every law's hand-picked gains: the scenario's own, and a law's defaults
+//! where paper.yaml leaves it out.
 std::string scenario_gains() {
-  const std::string paper = test::paper_yaml();
-  return paper.substr(paper.find("\ncontrollers:") + 1);
+  return io::gains_to_yaml(io::load_scenario(FSMC_SOURCE_DIR "/scenarios/paper.yaml").gains, all_controller_kinds);
 }
-
-const char* const study_names[] = {"classic", "boundary", "fuzzy", "fuzzy_paper", "super_twisting", "pid"};
 
 TEST(BenchmarkCommand, AFullGainsDirReplacesEveryTuning) {
   const test::ScratchFolder folder("benchmark-gains");
   fs::create_directories(folder / "gains");
-  for (const char* name : study_names) std::ofstream(folder / "gains" / (std::string(name) + ".yaml")) << scenario_gains();
+  for (const std::string& name : study_names()) std::ofstream(folder / "gains" / (name + ".yaml")) << scenario_gains();
   std::ofstream(folder / "gains" / "boundary.yaml") << "controllers:\n  boundary:\n    surface: {c0: 20000, c1: 250}\n"
                                                        "    k: 0.1\n    epsilon: 0.1\n    disturbance_bound: 2000\n"
                                                        "    phi: 4\n";
@@ -172,12 +183,15 @@ TEST(BenchmarkCommand, AGainsDirIsReadWhereItHasFilesTheRestTunedAndOneWithoutAn
   const auto r = test::run_fuzzysmc("benchmark --quick --tuning-evals 20 --no-figures --gains-dir " +
                                     (folder / "gains").string() + " --out " + (folder / "study").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string tuned;  // every entry but pid, in the study's order
+  for (const std::string& name : study_names())
+    if (name != "pid") tuned += (tuned.empty() ? "" : ", ") + name;
   EXPECT_THAT(r.err, ::testing::HasSubstr("benchmark: gains read from " + (folder / "gains").string() +
-                                          " for pid; tuning classic, boundary, fuzzy, fuzzy_paper, super_twisting\n"));
+                                          " for pid; tuning " + tuned + "\n"));
   const auto results = nlohmann::json::parse(test::slurp(folder / "study" / "results.json"));
-  for (const char* name : study_names) {
+  for (const std::string& name : study_names()) {
     const auto& controller = results["controllers"][name];
-    if (std::string(name) == "pid") {
+    if (name == "pid") {
       EXPECT_THAT(controller["gains_source"].get<std::string>(), ::testing::EndsWith("pid.yaml"));
       EXPECT_FALSE(controller.contains("tuning"));
     } else {

@@ -193,7 +193,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"zero_time", "--max-time 0", R"(--max-time: expected a number that is > 0 \(or infinite for no limit\), got '0')"},
         BadInput{"bad_goal", "--max-error -1", R"(--max-error: expected a number that is finite and > 0)"},
         BadInput{"bad_measure", "--measure mse", R"(--measure: expected iae, ise, itae, rms or max_abs_error)"},
-        BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy, super_twisting or pid)"},
+        BadInput{"bad_controller", "--controller smc", R"(--controller: expected classic, boundary, fuzzy, super_twisting(, [a-z_]+)* or [a-z_]+, got 'smc')"},
         BadInput{"bad_algorithm", "--global lbfgs", R"(--global: expected none, crs2_lm, .* or cobyla \(or NLopt's name, e.g. GN_CRS2_LM\), got 'lbfgs')"},
         BadInput{"local_as_global", "--global bobyqa", R"(--global must be a global algorithm)"},
         BadInput{"bad_bounds_text", "--param c0=1", R"(--param c0=1: expected NAME=LOWER:UPPER)"},

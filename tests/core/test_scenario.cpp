@@ -11,14 +11,21 @@
 namespace fsmc {
 namespace {
 
+using ::testing::AllOf;
+using ::testing::EndsWith;
+using ::testing::StartsWith;
+
 TEST(ControllerKind, NamesRoundTrip) {
   test::check_enum_table<ControllerKind>();
-  // Hand-written: the message a user sees, case kept as typed.
-  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<ControllerKind>("Classic", "--controller"); }),
-            "--controller: expected classic, boundary, fuzzy, super_twisting or pid, got 'Classic'");
-  EXPECT_EQ(test::input_error_of([] { (void)parse_enum<ControllerKind>("", "controller"); }),
-            "controller: expected classic, boundary, fuzzy, super_twisting or pid, got ''");
-  EXPECT_EQ(enum_word_list<ControllerKind>(), "classic | boundary | fuzzy | super_twisting | pid");
+  // Hand-written: the message a user sees, case kept as typed. The paper's and the first laws
+  // come first in the registry's order; a law registered later joins the end of the list.
+  const std::string last(to_string(all_controller_kinds.back()));
+  EXPECT_THAT(test::input_error_of([] { (void)parse_enum<ControllerKind>("Classic", "--controller"); }),
+              AllOf(StartsWith("--controller: expected classic, boundary, fuzzy, super_twisting"),
+                    EndsWith(" or " + last + ", got 'Classic'")));
+  EXPECT_THAT(test::input_error_of([] { (void)parse_enum<ControllerKind>("", "controller"); }),
+              AllOf(StartsWith("controller: expected classic, boundary, fuzzy, super_twisting"), EndsWith(", got ''")));
+  EXPECT_THAT(enum_word_list<ControllerKind>(), StartsWith("classic | boundary | fuzzy | super_twisting | pid"));
 }
 
 TEST(Scenario, PaperCaseUsesThePaperMotorAndTheDisturbanceBound) {

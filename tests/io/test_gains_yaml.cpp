@@ -44,7 +44,10 @@ double random_positive(std::mt19937_64& rng, double lo_exponent, double hi_expon
 
 TEST(GainsYaml, WritesThePaperKeysInThePaperOrder) {
   const ControllerGains g = Scenario::paper().gains;
-  const std::string text = gains_to_yaml(g, all_controller_kinds, "tuned by a test\n\nsecond line");
+  // The paper's laws and the first baselines; a law registered later writes its own block after them.
+  constexpr std::array paper_laws{ControllerKind::classic, ControllerKind::boundary, ControllerKind::fuzzy,
+                                  ControllerKind::super_twisting, ControllerKind::pid};
+  const std::string text = gains_to_yaml(g, paper_laws, "tuned by a test\n\nsecond line");
   EXPECT_EQ(text,
             "# tuned by a test\n"
             "#\n"
