@@ -12,6 +12,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 
 #include "cli_runner.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "fsmc/io/gains_yaml.hpp"
 #include "fsmc/io/scenario_yaml.hpp"
 
 namespace fsmc {
@@ -70,7 +72,8 @@ TEST(ExportRefusals, NameTheFileLineAndKeyAndWriteNothing) {
   expect_refused("export --gains " + gains_file + " --controller classic --format fll --out " + out.string(), out,
                  "only the fuzzy controller has a rule base");
   expect_refused("export --gains " + gains_file + " --format fll --out " + out.string(), out,
-                 gains_file + ":4: controllers: holds the gains of 5 controllers: choose one with --controller");
+                 gains_file + ":4: controllers: holds the gains of " + std::to_string(all_controller_kinds.size()) +
+                     " controllers: choose one with --controller");
   expect_refused("export --gains " + gains_file + " --controller fuzzy --format xml --out " + out.string(), out,
                  "--format: expected fll, fis or c, got 'xml'");
   const auto folder = scratch / "c";
@@ -81,6 +84,14 @@ TEST(ExportRefusals, NameTheFileLineAndKeyAndWriteNothing) {
                  "--name: expected a name, got ''");
   expect_refused("export --gains " + bad.string() + " --controller fuzzy --format c --out " + folder.string(), folder,
                  bad.string() + ":18: controllers.fuzzy.input_scale:");
+}
+
+// The golden gains are every registered law's: a law added without its block there fails here.
+TEST(ExportGoldenGains, HoldEveryLaw) {
+  for (const ControllerKind kind : all_controller_kinds) {
+    ControllerGains gains;
+    EXPECT_NO_THROW(io::load_gains(FSMC_SOURCE_DIR "/" + gains_file, gains, kind)) << kind;
+  }
 }
 
 // ---- C ------------------------------------------------------------------------------------------
@@ -176,12 +187,25 @@ TEST(ExportCReadme, TheInterruptExampleCompiles) {
   EXPECT_EQ(std::system(compile.c_str()), 0) << slurp(folder / "compile.txt");
 }
 
-// Without an actuator limit (u_max_v: .inf) the integrators of super-twisting and PID run free:
-// no limit constant and no clamp in the code, and still the C++ law's u.
+//! The laws whose C text holds an integrator (super-twisting's v, the PID's and others' integral).
+std::vector<std::string> integrating_kinds() {
+  std::vector<std::string> kinds;
+  const CLawWriter writer(false, ThirdOrderPlant{}, 1e-3, 10.0);
+  for_each_law([&]<ControllerKind K>(LawTag<K>) {
+    if (Law<K>::c_text(writer, LawGains<K>{}).integrates) kinds.emplace_back(Law<K>::name);
+  });
+  return kinds;
+}
+
+// Without an actuator limit (u_max_v: .inf) the integrators run free: no limit constant and no
+// clamp in the code, and still the C++ law's u.
 TEST(ExportCUnlimited, IntegratorsWithoutALimitMatchTheCppLaw) {
   const test::ScratchFolder scratch("export-c-unlimited");
   const std::string scenario = test::variant_of_paper(scratch, "unlimited.yaml", {{"u_max_v: 10", "u_max_v: .inf"}});
-  for (const char* kind : {"super_twisting", "pid"}) {
+  const std::vector<std::string> kinds = integrating_kinds();
+  for (const char* known : {"super_twisting", "pid"})
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), known), kinds.end()) << known;
+  for (const std::string& kind : kinds) {
     const auto folder = scratch / kind;
     const auto r = run_fuzzysmc(std::string("export --gains ") + gains_file + " --scenario " + scenario +
                                 " --controller " + kind + " --format c --out " + folder.string());
@@ -195,13 +219,14 @@ TEST(ExportCUnlimited, IntegratorsWithoutALimitMatchTheCppLaw) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryKind, ExportC,
-                         ::testing::Values(CCase{ControllerKind::classic, false}, CCase{ControllerKind::classic, true},
-                                           CCase{ControllerKind::boundary, false}, CCase{ControllerKind::boundary, true},
-                                           CCase{ControllerKind::fuzzy, false}, CCase{ControllerKind::fuzzy, true},
-                                           CCase{ControllerKind::super_twisting, false},
-                                           CCase{ControllerKind::super_twisting, true},
-                                           CCase{ControllerKind::pid, false}, CCase{ControllerKind::pid, true}),
+std::vector<CCase> every_kind_in_both_precisions() {
+  std::vector<CCase> cases;
+  for (const ControllerKind kind : all_controller_kinds)
+    for (const bool single : {false, true}) cases.push_back({kind, single});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryKind, ExportC, ::testing::ValuesIn(every_kind_in_both_precisions()),
                          [](const auto& test_info) {
                            return std::string(to_string(test_info.param.kind)) +
                                   (test_info.param.single ? "_float" : "_double");
