@@ -8,7 +8,7 @@ fsmc_find_package(core Boost 1.74)
 # text, colour, study variants) and its source src/laws/<name>.cpp; naming it here is all that
 # registers it. From this list come law_list.hpp (the FSMC_LAWS X-macro, from which
 # law_registry.hpp makes ControllerKind, ControllerGains and every dispatch) and law_headers.hpp.
-set(FSMC_LAWS classic boundary fuzzy super_twisting pid)
+set(FSMC_LAWS classic boundary fuzzy super_twisting pid integral)
 
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/include/fsmc/core)
 set(law_macro "")

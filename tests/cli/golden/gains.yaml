@@ -26,3 +26,10 @@ controllers:
     kp: 1450
     ki: 29000
     kd: 1.5
+  integral:
+    surface: {c0: 11500, c1: 205}
+    ci: 230000
+    k: 0.21
+    epsilon: 0.12
+    disturbance_bound: 2050
+    phi: 4.5
