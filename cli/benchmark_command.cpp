@@ -9,7 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "flag_checks.hpp"
+#include "option_flags.hpp"
 #include "run_limits.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/io/output_folder.hpp"
@@ -25,9 +25,7 @@ struct BenchmarkArguments {
   std::string scenario = "scenarios/paper.yaml";
   std::string out = "out/study";
   std::string gains_dir;
-  bool quick = false;
-  std::uint64_t seed = 1;
-  int tuning_evaluations = 0;
+  study::StudyOptions options;  //!< its flags from study_option_fields
   bool quiet = false;
   bool no_figures = false;
 };
@@ -66,7 +64,7 @@ std::string gains_notice(const std::map<std::string, study::GivenGains>& given, 
 void run_benchmark(const BenchmarkArguments& args) {
   const Scenario scenario = io::load_scenario(args.scenario);
   check_run_size(scenario, args.scenario, 1);  // per run; the nominal runs' traces are written
-  study::StudyOptions options{.quick = args.quick, .seed = args.seed, .tuning_evaluations = args.tuning_evaluations};
+  study::StudyOptions options = args.options;
   if (!args.gains_dir.empty()) {
     options.given_gains = gains_files_in(args.gains_dir, scenario);
     if (!args.quiet) std::fprintf(stderr, "%s\n", gains_notice(*options.given_gains, args.gains_dir).c_str());
@@ -101,10 +99,7 @@ void add_benchmark_command(CLI::App& app) {
   command->add_option("--out", args->out, "Output folder (replaced whole when the study succeeds; only a folder fuzzysmc wrote, or an empty one)")->capture_default_str();
   command->add_option("--gains-dir", args->gains_dir, "Read <dir>/<controller>.yaml gains instead of tuning that controller (the others are tuned)")
       ->check(CLI::ExistingDirectory);
-  command->add_flag("--quick", args->quick, "Small budgets: the same study in seconds");
-  command->add_option("--seed", args->seed, "Seed of the tuning's random search")->capture_default_str()->check(seed_value());
-  command->add_option("--tuning-evals", args->tuning_evaluations, "Evaluations per controller (0: the mode's default)")
-      ->check(CLI::Range(0, 1'000'000'000));
+  add_option_flags(*command, args->options, study::study_option_fields);
   command->add_flag("--quiet", args->quiet, "No progress, no summary");
   command->add_flag("--no-figures", args->no_figures, "Do not draw figures/*.png (which need gnuplot)");
   command->footer(limits_footer);

@@ -207,7 +207,7 @@ TEST(BenchmarkCommand, AGainsDirIsReadWhereItHasFilesTheRestTunedAndOneWithoutAn
 TEST(BenchmarkCommand, BadArgumentsFailWithOneLineExitTwoAndNoOutput) {
   const test::ScratchFolder folder("benchmark-bad");
   for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--tuning-evals -3", "--tuning-evals: Value -3 not in range 0 to 1000000000"},
+           {"--tuning-evals -3", "--tuning-evals: expected a whole number from 0 to 2147483647, got '-3'"},
            {"--gains-dir " + (folder / "none").string(), "--gains-dir: Directory does not exist"},
            {"--scenario /etc/hostname", "/etc/hostname: expected a YAML mapping at the top level"}}) {
     const auto r = test::run_fuzzysmc("benchmark --quick --quiet " + arguments + " --out " + (folder / "out").string());

@@ -73,8 +73,11 @@ void scale_inertia(Scenario& scenario, double factor) {
   scale_masses(scenario.truth.mechanism, factor);
 }
 
+void validate(const RobustnessOptions& options) { validate_options(options, robustness_option_fields); }
+
 std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrderPlant& model,
                                         const RobustnessOptions& options) {
+  validate(options);
   Scenario base = nominal;
   base.controller_model = model;
   std::vector<StudyCase> cases;

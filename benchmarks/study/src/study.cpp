@@ -342,8 +342,11 @@ private:
 
 }  // namespace
 
+void validate(const StudyOptions& options, FieldNames names) { validate_options(options, study_option_fields, names); }
+
 StudyResult run_study(const Scenario& scenario, const StudyOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  validate(options);
   if (options.given_gains) {
     const auto controllers = study_controllers();
     for (const auto& given : *options.given_gains)

@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/scenario.hpp"
 
 namespace fsmc::study {
@@ -106,6 +107,19 @@ struct RobustnessOptions {
   //! seed + n). Fixed, not the study's seed: every study judges on the same sensor noise.
   std::uint64_t sensing_seed = 11;
 };
+
+//! RobustnessOptions field by field (core/option_fields.hpp), for its check and its JSON.
+inline constexpr std::array<OptionField<RobustnessOptions>, 3> robustness_option_fields{{
+    {"voltage_limit_v", "", "V", OptionRule::positive, "The voltage_limit case's amplifier limit",
+     &RobustnessOptions::voltage_limit_v},
+    {"actuator_limit_v", "", "V", OptionRule::positive, "The actuator_limit case's |u| limit",
+     &RobustnessOptions::actuator_limit_v},
+    {"sensing_seed", "", "", OptionRule::any, "The position_only case's encoder noise seed",
+     &RobustnessOptions::sensing_seed},
+}};
+
+//! Every field by its rule (robustness_option_fields): InputError naming the member.
+void validate(const RobustnessOptions& options);
 
 //! The cases above, one per JudgingCase in its order; `model` is what the controllers use (the
 //! identified plant).

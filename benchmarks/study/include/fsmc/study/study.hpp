@@ -18,6 +18,7 @@
 // and the parallel judging runs each write their own slot.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -25,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/study/controller_run.hpp"
 #include "fsmc/study/experiments.hpp"
 #include "fsmc/study/figures.hpp"
@@ -68,6 +70,29 @@ struct StudyOptions {
   //! Lines of progress ("tuning fuzzy: 120/300 evaluations ...").
   std::function<void(const std::string&)> progress;
 };
+
+//! StudyOptions field by field (core/option_fields.hpp): `benchmark`'s flags (their defaults
+//! are the members' own) and the options' check come from it. given_gains (a folder's files, which
+//! the command reads) and progress (a callback) are not values a table holds.
+inline constexpr std::array<OptionField<StudyOptions>, 7> study_option_fields{{
+    {"quick", "--quick", "", OptionRule::any, "Small budgets: the same study in seconds", &StudyOptions::quick},
+    {"seed", "--seed", "", OptionRule::any,
+     "The study's one seed (the tuner's search, the records' encoder, the tuning set's noise, the Monte Carlo truths)",
+     &StudyOptions::seed},
+    {"tuning_evaluations", "--tuning-evals", "", OptionRule::non_negative,
+     "Evaluations per controller (0: the mode's default, 1000 or 40 with --quick)", &StudyOptions::tuning_evaluations},
+    {"pareto_evaluations", "", "", OptionRule::non_negative, "Evaluations per Pareto point (0: the mode's default)",
+     &StudyOptions::pareto_evaluations},
+    {"pareto_points", "", "", OptionRule::non_negative, "Pareto points per controller (0: the mode's default)",
+     &StudyOptions::pareto_points},
+    {"monte_carlo_truths", "", "", OptionRule::non_negative, "Monte Carlo truths (0: the mode's default, 50 or 8)",
+     &StudyOptions::monte_carlo_truths},
+    {"threads", "", "", OptionRule::non_negative, "Threads for the judging runs (0: the machine's cores)",
+     &StudyOptions::threads},
+}};
+
+//! Every field by its rule (study_option_fields): InputError naming it as `names` asks.
+void validate(const StudyOptions& options, FieldNames names = FieldNames::member);
 
 //! One Pareto point's gains judged on the truth: the tuning front carried to held-out cases.
 struct HeldOutPoint {
