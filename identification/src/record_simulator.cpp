@@ -17,6 +17,32 @@ namespace {
 //! this are one: timestamps read from text differ from their nominal values by ~1e-13 of a step.
 constexpr double length_tolerance = 1e-9;
 
+//! The held input v after the offset and the dead zone, and its derivatives by each.
+struct HeldInput {
+  double v = 0.0;
+  double dv_doffset = 0.0;
+  double dv_ddead = 0.0;
+};
+
+HeldInput held_input(double u, double offset, double dead_zone) noexcept {
+  const double x = u - offset;
+  if (!(std::abs(x) > dead_zone)) return {};
+  const double sign = x > 0.0 ? 1.0 : -1.0;
+  return {.v = x - sign * dead_zone, .dv_doffset = -1.0, .dv_ddead = -sign};
+}
+
+//! The columns simulate() may fill, each at most once: a program's misuse (invalid_argument).
+std::array<bool, model_columns> wanted_columns(std::span<const std::size_t> columns, int degree) {
+  std::array<bool, model_columns> wanted{};
+  for (const std::size_t c : columns) {
+    const bool absent = (degree < 3 && (c == col_a2 || c == col_ddy0));
+    if (c >= model_columns || wanted[c] || absent)
+      throw std::invalid_argument("record simulator: column " + std::to_string(c) + " is unknown, repeated or not in the model");
+    wanted[c] = true;
+  }
+  return wanted;
+}
+
 }  // namespace
 
 RecordSimulator::RecordSimulator(std::span<const double> t, double delay_s, ModelOrder order, OutputKind output)
@@ -105,13 +131,7 @@ void RecordSimulator::simulate(std::span<const double> u, const Eigen::Vector3d&
                      " and " + std::to_string(u.size()));
   const bool with_jacobian = !jacobian.empty();
   const std::size_t m = columns.size();
-  std::array<bool, model_columns> wanted{};
-  for (const std::size_t c : columns) {
-    const bool absent = (degree < 3 && (c == col_a2 || c == col_ddy0));
-    if (c >= model_columns || wanted[c] || absent)
-      throw std::invalid_argument("record simulator: column " + std::to_string(c) + " is unknown, repeated or not in the model");
-    wanted[c] = true;
-  }
+  const std::array<bool, model_columns> wanted = wanted_columns(columns, degree);
   if (with_jacobian && (jacobian.size() != m * n || !with_derivatives_))
     throw std::invalid_argument("record simulator: the jacobian needs " + std::to_string(m * n) +
                      " values and a model set with derivatives");
@@ -153,17 +173,8 @@ void RecordSimulator::simulate(std::span<const double> u, const Eigen::Vector3d&
   };
   write();
   for (const Segment& s : segments_) {
-    // The held input through the offset and the dead zone, and its derivatives.
-    double v = 0.0, dv_doffset = 0.0, dv_ddead = 0.0;
-    if (s.input >= 0) {
-      const double x = u[static_cast<std::size_t>(s.input)] - offset_;
-      if (std::abs(x) > dead_zone_) {
-        const double sign = x > 0.0 ? 1.0 : -1.0;
-        v = x - sign * dead_zone_;
-        dv_doffset = -1.0;
-        dv_ddead = -sign;
-      }
-    }
+    const auto [v, dv_doffset, dv_ddead] =
+        s.input >= 0 ? held_input(u[static_cast<std::size_t>(s.input)], offset_, dead_zone_) : HeldInput{};
     const CompanionTransition& tr = transitions_[s.length];
     const double f = beta_ * v;
     // The sensitivities use z before the step, so they are updated first.
