@@ -22,7 +22,7 @@ namespace fsmc::cli {
 namespace {
 
 struct BenchmarkArguments {
-  std::string scenario = "scenarios/paper.yaml";
+  std::string scenario = default_scenario_file;
   std::string out = "out/study";
   std::string gains_dir;
   study::StudyOptions options;  //!< its flags from study_option_fields

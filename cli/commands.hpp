@@ -7,6 +7,11 @@
 
 namespace fsmc::cli {
 
+//! The scenario every command reads unless told otherwise (README's commands run from the
+//! source folder), and the law simulate and tune use by default.
+inline constexpr const char* default_scenario_file = "scenarios/paper.yaml";
+inline constexpr const char* default_controller = "fuzzy";
+
 void add_simulate_command(CLI::App& app);
 void add_tune_command(CLI::App& app);
 void add_identify_command(CLI::App& app);

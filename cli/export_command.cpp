@@ -47,7 +47,7 @@ struct ExportArguments {
   std::string gains;
   ExportFormat format = ExportFormat::c;
   std::string out;
-  std::string scenario = "scenarios/paper.yaml";
+  std::string scenario = default_scenario_file;
   std::string plant;
   std::string controller;
   io::CPrecision precision = io::CPrecision::double_precision;

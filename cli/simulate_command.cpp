@@ -20,8 +20,8 @@ namespace fsmc::cli {
 namespace {
 
 struct SimulateArguments {
-  std::string scenario = "scenarios/paper.yaml";
-  std::string controller = "fuzzy";
+  std::string scenario = default_scenario_file;
+  std::string controller = default_controller;
   std::string gains;
   std::string plant;
   std::string flc;

@@ -59,8 +59,8 @@ std::string weights_text(const ObjectiveOptions& o) {
 //! The options' own fields are bound by their tables (option_flags.hpp), so their defaults are
 //! the structs' own; the rest are the command's.
 struct TuneArguments {
-  std::string scenario = "scenarios/paper.yaml";
-  std::string controller = "fuzzy";
+  std::string scenario = default_scenario_file;
+  std::string controller = default_controller;
   std::string gains;
   std::string plant;
   std::string flc;
