@@ -17,6 +17,7 @@
 #include <system_error>
 
 #include "fsmc/core/errors.hpp"
+#include "output_paths.hpp"
 #include "result_manifest.hpp"
 #include "whole_file_writer.hpp"
 
@@ -25,6 +26,10 @@ namespace fsmc::io {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::contains_path;
+using detail::folder_of;
+using detail::quoted_path;
+using detail::resolved;
 
 //! "out/study/" and "out/study/." are "out/study": the name the staging folder is made from.
 fs::path normal_target(const fs::path& target) {
@@ -33,21 +38,6 @@ fs::path normal_target(const fs::path& target) {
   return p;
 }
 
-fs::path folder_of(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
-
-//! True when `outer` is `inner` or one of its parents (both absolute and canonical).
-bool contains_path(const fs::path& outer, const fs::path& inner) {
-  auto i = inner.begin();
-  for (auto o = outer.begin(); o != outer.end(); ++o, ++i)
-    if (i == inner.end() || *o != *i) return false;
-  return true;
-}
-
-fs::path resolved(const fs::path& p) {
-  std::error_code error;
-  fs::path r = fs::weakly_canonical(fs::absolute(p), error);
-  return error ? fs::absolute(p).lexically_normal() : r;
-}
 
 //! A process that has ended but not been reaped (a zombie: its parent was killed too, and the
 //! container's PID 1 may never reap it) is dead for our purpose, though kill(pid, 0) finds it.
@@ -71,8 +61,6 @@ long pid_in_name(std::string_view name, std::string_view prefix) {
   if (i == prefix.size() || (i < name.size() && name[i] != '-')) return 0;
   return pid;
 }
-
-std::string quoted_path(const fs::path& p) { return "'" + p.string() + "'"; }
 
 //! The refusals of the policy, checked before anything is touched.
 void check_target_folder(const fs::path& target, std::span<const fs::path> inputs, const std::string& option) {
@@ -140,7 +128,6 @@ void keep_aside(const fs::path& folder, const fs::path& target, const std::strin
 
 std::string staging_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-staging-"; }
 std::string old_prefix(const fs::path& target) { return "." + target.filename().string() + ".fuzzysmc-old-"; }
-std::string temporary_prefix(const fs::path& file) { return "." + file.filename().string() + ".fuzzysmc-tmp-"; }
 
 //! What a killed run left beside the target, cleared under the lock: the old set a killed
 //! two-rename publish had moved aside goes back to the target when the target is missing;
@@ -350,58 +337,6 @@ void OutputFolder::retire(const fs::path& old, bool exchanged) {
   }
   if (!detail::remove_listed(old))  // something arrived through a descriptor held open inside it
     keep_aside(old, target_, "arrived in the old " + quoted_path(target_) + " while it was replaced");
-}
-
-void check_output_file(const fs::path& file, std::span<const fs::path> inputs, std::string_view option) {
-  const std::string name = std::string(option) + " " + quoted_path(file);
-  if (file.empty()) throw InputError(std::string(option) + ": expected a file name, got ''");
-  if (!file.has_filename() || file.filename() == "." || file.filename() == "..")
-    throw InputError(name + ": expected a file name, not a folder");
-  std::error_code error;
-  const fs::file_status status = fs::status(file, error);
-  if (status.type() == fs::file_type::directory) throw InputError(name + ": is a folder, not a file");
-  if (fs::exists(status) && status.type() != fs::file_type::regular)
-    throw InputError(name + ": is not a regular file (a device, a pipe, ...); nothing was written");
-  for (const fs::path& input : inputs)
-    if (!input.empty() && fs::exists(status) && fs::equivalent(file, input, error))
-      throw InputError(name + ": is an input of this run; choose another file");
-}
-
-void check_output_files(std::span<const NamedOutput> outputs, std::span<const fs::path> inputs) {
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    check_output_file(outputs[i].file, inputs, outputs[i].option);
-    for (std::size_t j = 0; j < i; ++j) {
-      std::error_code error;
-      if (resolved(outputs[i].file) == resolved(outputs[j].file) || fs::equivalent(outputs[i].file, outputs[j].file, error))
-        throw InputError(std::string(outputs[i].option) + " " + quoted_path(outputs[i].file) + ": is also the " +
-                         std::string(outputs[j].option) + " file; give each its own name");
-    }
-  }
-}
-
-void replace_files(const std::vector<std::pair<fs::path, std::string>>& files) {
-  std::vector<fs::path> temporaries;
-  auto remove_temporaries = [&] {
-    std::error_code ignored;
-    for (const fs::path& t : temporaries) fs::remove(t, ignored);
-  };
-  try {
-    for (const auto& [file, content] : files) {
-      const fs::path folder = folder_of(file);
-      std::error_code error;
-      fs::create_directories(folder, error);
-      if (error) throw OutputError(folder.string() + ": cannot create the folder: " + error.message());
-      remove_stale_entries(folder, temporary_prefix(file));
-      temporaries.push_back(folder / (temporary_prefix(file) + std::to_string(::getpid())));
-      detail::write_whole_file(temporaries.back(), content, file);
-    }
-    for (std::size_t i = 0; i < files.size(); ++i)
-      if (::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0)
-        throw OutputError(files[i].first.string() + ": cannot write the file: " + std::strerror(errno));
-  } catch (...) {
-    remove_temporaries();
-    throw;
-  }
 }
 
 }  // namespace fsmc::io
