@@ -39,11 +39,11 @@ void fit(benchmark::State& state, InputKind kind, IdentificationOptions options,
   IdentificationResult r;
   for (auto _ : state) {
     r = identify_third_order(data, options);
-    benchmark::DoNotOptimize(r.plant);
+    benchmark::DoNotOptimize(r.plant());
   }
   state.counters["samples"] = static_cast<double>(data.size());
   state.counters["iterations"] = r.iterations;
-  state.counters["a1_rel_error"] = std::abs(r.plant.a1 / a1 - 1.0);
+  state.counters["a1_rel_error"] = std::abs(r.plant().a1 / a1 - 1.0);
   state.SetLabel(std::string(to_string(r.termination)));
 }
 
@@ -97,10 +97,10 @@ void BM_Fit1000Irregular(benchmark::State& state) {
   IdentificationResult r;
   for (auto _ : state) {
     r = identify_third_order(data);
-    benchmark::DoNotOptimize(r.plant);
+    benchmark::DoNotOptimize(r.plant());
   }
   state.counters["distinct_intervals"] = static_cast<double>(r.distinct_intervals);
-  state.counters["a1_rel_error"] = std::abs(r.plant.a1 / plant.a1 - 1.0);
+  state.counters["a1_rel_error"] = std::abs(r.plant().a1 / plant.a1 - 1.0);
   state.SetLabel(std::string(to_string(r.termination)));
 }
 BENCHMARK(BM_Fit1000Irregular)->Unit(benchmark::kMillisecond);

@@ -112,7 +112,7 @@ void require_converged(const IdentificationResult& r, const std::string& source)
     std::string why = r.message;
     if (const auto at = why.find(" Number of iterations:"); at != std::string::npos) why.erase(at);
     while (!why.empty() && (why.back() == '.' || why.back() == ' ')) why.pop_back();
-    throw SolverFailed(source + ": the fit did not converge (" + termination_text(r.termination, r.budget) + ": " + why +
+    throw SolverFailed(source + ": the fit did not converge (" + termination_text(r.termination, r.budget()) + ": " + why +
                        " after " + std::to_string(r.iterations) + " iterations in " + std::to_string(r.fits) +
                        " solves); nothing was written (try --max-iterations or a --guess plant)");
   }

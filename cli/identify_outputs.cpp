@@ -78,7 +78,7 @@ std::string output_key(const std::string& name, const IdentificationResult& r) {
 io::PlantRecord plant_record(const IdentificationResult& r, const std::string& source, const std::string& command) {
   io::PlantRecord record{.comment = "fuzzysmc identify: " + command + "\n" +
                                     "Read by `fuzzysmc simulate --plant` and `tune --plant` (only `plant:`).",
-                         .plant = r.plant};
+                         .plant = r.plant()};
   io::NumberSection errors{.key = "standard_errors"}, combinations{.key = "identifiable"};
   for (const CoefficientEstimate& c : r.coefficients) errors.values.emplace_back(c.name, c.standard_error);
   for (const DerivedQuantity& d : r.combinations) {
@@ -90,9 +90,9 @@ io::PlantRecord plant_record(const IdentificationResult& r, const std::string& s
                                        .values = {{"fit_percent", r.fit_percent},
                                                   {output_key("residual_rms", r), r.residual_rms_rad},
                                                   {output_key("noise_std", r), r.noise_std_rad},
-                                                  {"samples", static_cast<double>(r.samples)},
+                                                  {"samples", static_cast<double>(r.samples())},
                                                   {"sample_time_s", r.sample_time_s},
-                                                  {"delay_samples", static_cast<double>(r.delay_samples)}}}};
+                                                  {"delay_samples", static_cast<double>(r.delay_samples())}}}};
   if (r.options.estimate_initial_state)
     record.sections.push_back({.key = "initial_state",
                                .values = {{"y_rad", r.initial_state(0)},
@@ -107,12 +107,12 @@ io::PlantRecord plant_record(const IdentificationResult& r, const std::string& s
                              .values = {{"delay_s", r.model.delay_s},
                                         {"input_offset_v", r.model.input_offset_v},
                                         {"dead_zone_v", r.model.dead_zone_v},
-                                        {"lift_pole_rad_s", r.lift_pole_rad_s}}});
+                                        {"lift_pole_rad_s", r.lift_pole_rad_s()}}});
   record.provenance = {{"tool", "fuzzysmc identify"}, {"source", source}, {"structure", r.structure_name()},
                        {"output", std::string(to_string(r.options.output))}, {"a0", std::string(to_string(r.options.a0))},
-                       {"robust_loss", std::string(to_string(r.options.loss))}, {"start", r.start},
+                       {"robust_loss", std::string(to_string(r.options.loss))}, {"start", r.start.method},
                        {"termination", std::string(to_string(r.termination))},
-                       {"budget", std::string(to_string(r.budget))}, {"message", r.message}};
+                       {"budget", std::string(to_string(r.budget()))}, {"message", r.message}};
   return record;
 }
 
@@ -146,8 +146,9 @@ json correlation_json(const std::vector<std::string>& names, const Eigen::Matrix
 
 json result_json(const IdentificationResult& r) {
   json poles = json::array();
-  for (const auto& p : r.plant.poles()) poles.push_back({{"re", p.real()}, {"im", p.imag()}});
-  json j = {{"plant", io::to_json(r.plant)},
+  const ThirdOrderPlant plant = r.plant();
+  for (const auto& p : plant.poles()) poles.push_back({{"re", p.real()}, {"im", p.imag()}});
+  json j = {{"plant", io::to_json(plant)},
             {"coefficients", coefficients_json(r.coefficients)},
             {"combinations", combinations_json(r.combinations)},
             {"correlation", correlation_json(r.parameter_names, r.correlation)},
@@ -155,11 +156,11 @@ json result_json(const IdentificationResult& r) {
             {"fit_percent", r.fit_percent},
             {output_key("residual_rms", r), r.residual_rms_rad},
             {output_key("noise_std", r), r.noise_std_rad},
-            {"samples", r.samples},
+            {"samples", r.samples()},
             {"sample_time_s", r.sample_time_s},
-            {"delay_samples", r.delay_samples},
-            {"solver", {{"termination", to_string(r.termination)}, {"budget", to_string(r.budget)}, {"message", r.message},
-                        {"iterations", r.iterations}, {"fits", r.fits}, {"time_s", r.time_s}, {"start", r.start}}},
+            {"delay_samples", r.delay_samples()},
+            {"solver", {{"termination", to_string(r.termination)}, {"budget", to_string(r.budget())}, {"message", r.message},
+                        {"iterations", r.iterations}, {"fits", r.fits}, {"time_s", r.time_s}, {"start", r.start.method}}},
             {"warnings", r.warnings},
             {"feedback_test", {{"applicable", r.feedback.applicable}, {"lags", r.feedback.lags},
                                {"statistic", r.feedback.statistic}, {"threshold", r.feedback.threshold},

@@ -205,7 +205,7 @@ nlohmann::json record_json(const RecordFit& fit) {
        {{"order", to_string(r.model.order)}, {"a0", r.model.a0}, {"a1", r.model.a1}, {"a2", r.model.a2},
         {"b0", r.model.b0}, {"delay_s", r.model.delay_s}, {"input_offset_v", r.model.input_offset_v},
         {"input_offset_standard_error_v", r.input_offset_standard_error}, {"dead_zone_v", r.model.dead_zone_v},
-        {"dead_zone_standard_error_v", r.dead_zone_standard_error}, {"lift_pole_rad_s", r.lift_pole_rad_s}}},
+        {"dead_zone_standard_error_v", r.dead_zone_standard_error}, {"lift_pole_rad_s", r.lift_pole_rad_s()}}},
       {"initial_state_estimated", r.options.estimate_initial_state},
       {"identifiability", r.identifiability},
       {"uniformly_sampled", r.uniformly_sampled},

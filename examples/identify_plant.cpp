@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
     for (const fsmc::identification::CoefficientEstimate& c : fit.coefficients)
       if (c.estimated) std::printf("%s = %.9g +- %.3g\n", c.name.c_str(), c.value, c.standard_error);
     // What a step determines best: the speed per volt the ramp settles to.
-    std::printf("velocity gain b0/a1 = %.9g rad/s per V\n", fit.plant.b0 / fit.plant.a1);
+    const fsmc::ThirdOrderPlant plant = fit.plant();
+    std::printf("velocity gain b0/a1 = %.9g rad/s per V\n", plant.b0 / plant.a1);
     std::printf("fit = %.4f %%\n", fit.fit_percent);
   } catch (const fsmc::InputError& e) {  // a bad record: one line naming the file, line and column
     std::fprintf(stderr, "%s\n", e.what());

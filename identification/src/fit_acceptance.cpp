@@ -15,13 +15,14 @@ std::string fit_defect(const IdentificationResult& r) {
       return "the record does not determine " + c.name + " (its standard error is " + format_number(c.standard_error) +
              "); a record that excites the plant more, or a simpler structure, may";
   }
-  if (r.plant.b0 == 0.0) return "b0 = 0 (the input has no effect on the output)";
+  const ThirdOrderPlant plant = r.plant();
+  if (plant.b0 == 0.0) return "b0 = 0 (the input has no effect on the output)";
   // A solver that stops where its own estimate started it has found nothing; a user's guess
   // that is already the optimum is a result.
   const bool automatic_start = !r.options.initial_plant && !r.options.initial_model;
-  if (automatic_start && r.plant.a0 == r.initial_plant.a0 && r.plant.a1 == r.initial_plant.a1 &&
-      r.plant.a2 == r.initial_plant.a2 && r.plant.b0 == r.initial_plant.b0)
-    return "the fit never left its automatic start (" + r.start + ")";
+  const ThirdOrderPlant& start = r.start.plant;
+  if (automatic_start && plant.a0 == start.a0 && plant.a1 == start.a1 && plant.a2 == start.a2 && plant.b0 == start.b0)
+    return "the fit never left its automatic start (" + r.start.method + ")";
   for (const auto& [name, value] :
        {std::pair{"fit_percent", r.fit_percent}, {"residual_rms", r.residual_rms_rad}, {"noise_std", r.noise_std_rad}})
     if (!std::isfinite(value)) return std::string(name) + " is " + format_number(value) + " (check the units of y)";

@@ -109,8 +109,9 @@ void estimated_start_warnings(const SampledRecord& data, const IdentificationRes
 //! that lifts a lower order to third is the lift's, placed far out on purpose.)
 void nyquist_warning(const SampledRecord& data, const IdentificationResult& r, std::vector<std::string>& w) {
   const double nyquist_rad_s = std::numbers::pi / data.sample_time_s();
-  for (const std::complex<double>& pole : r.plant.poles()) {
-    const bool lift = r.lift_pole_rad_s > 0.0 && std::abs(std::abs(pole) - r.lift_pole_rad_s) <= 1e-6 * r.lift_pole_rad_s;
+  const double lift_pole = r.lift_pole_rad_s();
+  for (const std::complex<double>& pole : r.plant().poles()) {
+    const bool lift = lift_pole > 0.0 && std::abs(std::abs(pole) - lift_pole) <= 1e-6 * lift_pole;
     if (!(std::abs(pole) > nyquist_rad_s) || lift) continue;
     w.push_back(printf_string(
         "The fitted pole at %.4g rad/s lies beyond the record's Nyquist frequency (pi / h = %.4g rad/s for its "
@@ -177,7 +178,7 @@ std::vector<std::string> fit_warnings(const SampledRecord& data, const Identific
   if (delay_at_limit)
     w.push_back(printf_string("The estimated delay (%.4g ms, %zu samples) is at the search limit (--max-delay %zu): "
                               "the true delay may be longer; raise --max-delay.",
-                              1e3 * r.delay_s, r.delay_samples, o.max_delay_samples));
+                              1e3 * r.model.delay_s, r.delay_samples(), o.max_delay_samples));
   // The start: at rest before the record (x0 = 0), or an estimated state that rest must allow.
   if (o.estimate_initial_state)
     estimated_start_warnings(data, r, speed, w);

@@ -24,10 +24,10 @@ std::string IdentificationResult::brief_report() const {
   const bool speed = options.output == OutputKind::speed;
   out << (model.order == ModelOrder::third ? "third-order plant y''' + a2 y'' + a1 y' + a0 y = b0 u"
                                            : structure_name())
-      << " from " << samples << " samples at " << printf_string("%.6g", 1.0 / sample_time_s) << " Hz"
+      << " from " << samples() << " samples at " << printf_string("%.6g", 1.0 / sample_time_s) << " Hz"
       << (uniformly_sampled ? "" : printf_string(" (mean; irregular: %zu distinct intervals)", distinct_intervals));
-  if (options.estimate_delay || delay_s > 0.0)
-    out << printf_string(", input delay %.4g ms (%.3g samples)", 1e3 * delay_s, delay_s / sample_time_s);
+  if (options.estimate_delay || model.delay_s > 0.0)
+    out << printf_string(", input delay %.4g ms (%.3g samples)", 1e3 * model.delay_s, model.delay_s / sample_time_s);
   out << "\n";
   if (speed) out << "  y is the speed (rad/s): the model is the angle's, y = d/dt of its output\n";
   for (const CoefficientEstimate& c : coefficients) {
@@ -56,7 +56,8 @@ std::string IdentificationResult::brief_report() const {
     out << "  initial state: at rest, u = 0 before the first sample (assumed; --initial-state estimates it)\n";
   out << "  poles (rad/s):";
   for (const auto& p : model.poles()) out << " " << detail::pole_text(p) << ";";
-  if (lift_pole_rad_s > 0.0) out << printf_string(" (lifted to third order by a pole at %.4g rad/s)", lift_pole_rad_s);
+  if (const double lift_pole = lift_pole_rad_s(); lift_pole > 0.0)
+    out << printf_string(" (lifted to third order by a pole at %.4g rad/s)", lift_pole);
   out << "\n  " << identifiability << "\n";
   const char* unit = speed ? "rad/s" : "rad";
   out << printf_string("  fit %.4f %%, residual rms %.4g %s, noise %.4g %s", fit_percent, residual_rms_rad, unit,
@@ -73,9 +74,9 @@ std::string IdentificationResult::brief_report() const {
                          : std::string("not applicable (the input is constant)"))
         << "\n";
   }
-  out << "  solver: " << termination_text(termination, budget) << " after " << iterations << " iterations in " << fits
+  out << "  solver: " << termination_text(termination, budget()) << " after " << iterations << " iterations in " << fits
       << (fits == 1 ? " fit" : " fits") << printf_string(", %.3g ms", 1e3 * time_s) << ": " << message << "\n"
-      << "  start: " << start << "\n";
+      << "  start: " << start.method << "\n";
   for (const std::string& w : warnings) out << "warning: " << w << "\n";
   return out.str();
 }

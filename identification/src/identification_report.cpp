@@ -302,8 +302,8 @@ void complete_result(const SampledRecord& data, const CovarianceInput& input, Id
         .name = names[i], .value = values[i], .standard_error = 0.0, .estimated = estimated[i]};
 
   CoefficientCovariance coefficient_cov;
-  r.covariance_available = input.unscaled.covariance.size() > 0;
-  if (r.covariance_available) {
+  const bool covariance_available = input.unscaled.covariance.size() > 0;
+  if (covariance_available) {
     InverseInformation scaled = input.unscaled;
     if (input.sandwich.size() > 0) {
       scaled.covariance = input.sandwich;
@@ -338,7 +338,7 @@ void complete_result(const SampledRecord& data, const CovarianceInput& input, Id
   r.warnings = uncertainty_warnings(r.coefficients, r.combinations, r.model,
                                     facts_of(data.u, data.sample_time_s(), r.noise_std_rad),
                                     r.options.warn_relative_standard_error, false);
-  if (!r.covariance_available)
+  if (!covariance_available)
     r.warnings.insert(r.warnings.begin(),
                       "The standard errors could not be computed: the model's output or its Jacobian is not finite "
                       "at the fit.");

@@ -126,7 +126,7 @@ struct CovarianceInput {
                                                     bool delay_at_limit);
 
 //! Fills the coefficients, initial state, correlation, combinations, fit figures and warnings of
-//! `result`, whose model, plant, initial state, fitted output, delay and options are set.
+//! `result`, whose model (its delay included), initial state, fitted output and options are set.
 void complete_result(const SampledRecord& data, const CovarianceInput& input, IdentificationResult& result);
 
 }  // namespace fsmc::identification::detail

@@ -132,7 +132,7 @@ std::string moving_start_warning(const SampledRecord& data, const Identification
       "%.6g instead of %.6g. The assumption of rest bends every coefficient: use --initial-state, or cut the record "
       "where the plant rests.",
       started.initial_state(0), started.initial_state(1), started.initial_state(2), started.fit_percent,
-      from_rest.fit_percent, f, f_99, started.plant.b0, from_rest.plant.b0);
+      from_rest.fit_percent, f, f_99, started.plant().b0, from_rest.plant().b0);
 }
 
 std::string input_nonlinearity_issue(const SampledRecord& data, bool offset, bool dead_zone) {
@@ -185,13 +185,13 @@ Fit least_squares(const SampledRecord& data, const IdentificationOptions& option
       if (Fitter::better(fit, best)) {
         best = std::move(fit);
         started_from = s.model;
-        result.start = s.name + " (restart " + std::to_string(result.restarts) + " after the first start, " +
-                       start.name + ", failed)";
+        result.start.method = s.name + " (restart " + std::to_string(result.restarts) + " after the first start, " +
+                              start.name + ", failed)";
       }
       if (!failed(best)) break;
     }
   }
-  result.initial_plant = started_from.third_order_plant(default_lift_pole_rad_s(started_from));
+  result.start.plant = started_from.third_order_plant(default_lift_pole_rad_s(started_from));
   return best;
 }
 
@@ -300,7 +300,6 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
 
   IdentificationResult result;
   result.options = options;
-  result.samples = data.size();
   result.sample_time_s = data.sample_time_s();
   result.uniformly_sampled = data.uniformly_sampled();
   const ModelStructure structure = options.structure();
@@ -312,7 +311,7 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
   const double first_delay_s =
       options.estimate_delay ? 0.0 : options.delay_s.value_or(h * static_cast<double>(options.delay_samples));
   const Start start = primary_start(data, options, structure, static_cast<std::size_t>(std::lround(first_delay_s / h)));
-  result.start = start.name;
+  result.start.method = start.name;
 
   // a0 may be 0 or negative: a linear parameter, one unit of which is a pole at about 1/T. The
   // offset and the dead zone: one unit is the input's RMS.
@@ -324,11 +323,8 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
   Fitter fitter(data, map, scale, options);
 
   Fit best = least_squares(data, options, structure, map, fitter, start, result);
-  result.delay_s = best.delay_s;
-  result.delay_samples = static_cast<std::size_t>(std::lround(best.delay_s / h));
   const std::shared_ptr<const ceres::LossFunction> loss = robust_stage(data, options, map, fitter, scale, best, result);
   result.termination = detail::termination_of(best.summary.termination_type);
-  result.budget = result.termination == TerminationType::budget_reached ? Budget::iterations : Budget::none;
   result.message = best.summary.message;
   result.fits = fitter.fits;
   result.iterations = fitter.iterations;
@@ -336,8 +332,6 @@ IdentificationResult identify(const SampledRecord& data, const IdentificationOpt
   // The fit, the output, and its uncertainty.
   result.model.delay_s = best.delay_s;
   map.to_servo_model(best.p, result.model, result.initial_state);
-  result.lift_pole_rad_s = structure.order == ModelOrder::third ? 0.0 : default_lift_pole_rad_s(result.model);
-  result.plant = result.model.third_order_plant(result.lift_pole_rad_s);
   detail::complete_result(data, covariance_at_fit(data, options, map, best, scale, loss, result), result);
   if (result.noise_model.innovation_std_rad == 0.0) result.noise_model.innovation_std_rad = result.noise_std_rad;
 

@@ -40,7 +40,7 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
     if (from != nullptr && from->result.converged()) c.options.initial_model = from->result.model;
     if (delay_from != nullptr && delay_from->result.converged()) {
       c.options.estimate_delay = false;
-      c.options.delay_s = delay_from->result.delay_s;
+      c.options.delay_s = delay_from->result.model.delay_s;
     }
     c.result = identify(data, c.options);
     if (delay_from != nullptr && delay_from->result.converged()) {

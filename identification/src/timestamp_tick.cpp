@@ -34,7 +34,7 @@ std::string timestamp_lag_warning(const SampledRecord& data, const Identificatio
   ServoModel model;
   Eigen::Vector3d x0;
   fitter.map().to_servo_model(lagged.p, model, x0);
-  const ThirdOrderPlant moved = model.third_order_plant(result.lift_pole_rad_s);
+  const ThirdOrderPlant moved = model.third_order_plant(result.lift_pole_rad_s());
   const double values[] = {moved.a0, moved.a1, moved.a2, moved.b0};
   std::string shifts;
   bool material = false;

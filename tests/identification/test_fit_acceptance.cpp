@@ -31,8 +31,8 @@ TEST(FitAcceptance, AGoodFitIsAResult) {
 // the record that did), so the rule is held here.
 TEST(FitAcceptance, APlantStillAtTheAutomaticStartIsNotAResult) {
   IdentificationResult r = good_fit();
-  r.plant = r.initial_plant;
-  EXPECT_THAT(fit_defect(r), HasSubstr("never left its automatic start (" + r.start + ")"));
+  r.model = servo_model_of(r.start.plant);  // a third-order model is its own plant
+  EXPECT_THAT(fit_defect(r), HasSubstr("never left its automatic start (" + r.start.method + ")"));
 }
 
 TEST(FitAcceptance, AUsersGuessThatIsAlreadyTheOptimumIsAResult) {
@@ -40,7 +40,7 @@ TEST(FitAcceptance, AUsersGuessThatIsAlreadyTheOptimumIsAResult) {
   guessed.initial_plant = test::paper_plant();
   IdentificationResult r = identify_third_order(simulate_experiment(test::paper_plant(), test::prbs_plan(0.002), 4), guessed);
   ASSERT_TRUE(r.converged());
-  r.plant = r.initial_plant;
+  r.model = servo_model_of(r.start.plant);
   EXPECT_EQ(fit_defect(r), "");
 }
 
@@ -52,7 +52,7 @@ TEST(FitAcceptance, ACoefficientTheRecordDoesNotDetermineIsNamed) {
 
 TEST(FitAcceptance, NonFiniteNumbersAndAGainOfZeroAreNotAResult) {
   IdentificationResult r = good_fit();
-  r.plant.b0 = 0.0;
+  r.model.b0 = 0.0;
   EXPECT_THAT(fit_defect(r), HasSubstr("b0 = 0"));
   r = good_fit();
   r.fit_percent = std::numeric_limits<double>::quiet_NaN();

@@ -24,9 +24,10 @@ using test::input_error_of;
 using test::relative_error;
 
 void expect_coefficients_within(const IdentificationResult& r, const ThirdOrderPlant& truth, double tolerance) {
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), tolerance) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.a2, truth.a2), tolerance) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.b0, truth.b0), tolerance) << r.brief_report();
+  const ThirdOrderPlant fitted = r.plant();
+  EXPECT_LT(relative_error(fitted.a1, truth.a1), tolerance) << r.brief_report();
+  EXPECT_LT(relative_error(fitted.a2, truth.a2), tolerance) << r.brief_report();
+  EXPECT_LT(relative_error(fitted.b0, truth.b0), tolerance) << r.brief_report();
 }
 
 TEST(Identify, NoiseFreeStepFromTheAutomaticEstimateIsExact) {
@@ -35,9 +36,9 @@ TEST(Identify, NoiseFreeStepFromTheAutomaticEstimateIsExact) {
   const IdentificationResult r = identify_third_order(data);
   ASSERT_TRUE(r.converged()) << r.message;
   expect_coefficients_within(r, truth, 1e-6);
-  EXPECT_EQ(r.plant.a0, 0.0);
+  EXPECT_EQ(r.plant().a0, 0.0);
   EXPECT_GT(r.fit_percent, 99.99);
-  EXPECT_THAT(r.start, HasSubstr("state-variable filter"));
+  EXPECT_THAT(r.start.method, HasSubstr("state-variable filter"));
 }
 
 TEST(Identify, NoiseFreeStepFromAGuessFiveTimesOffIsExact) {
@@ -50,8 +51,8 @@ TEST(Identify, NoiseFreeStepFromAGuessFiveTimesOffIsExact) {
     ASSERT_TRUE(r.converged()) << r.message << " from " << guess.to_string();
     expect_coefficients_within(r, truth, 1e-6);
     EXPECT_GT(r.fit_percent, 99.99);
-    EXPECT_EQ(r.start, "given plant");
-    EXPECT_EQ(r.initial_plant.a1, guess.a1);
+    EXPECT_EQ(r.start.method, "given plant");
+    EXPECT_EQ(r.start.plant.a1, guess.a1);
   }
 }
 
@@ -120,13 +121,13 @@ TEST(Identify, PrbsWithAThreeSampleDelayFindsTheDelay) {
   const SampledRecord data = make_sampled_record(1e-3, u, y);
   const IdentificationResult r = identify_third_order(data, {.estimate_delay = true});
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_EQ(r.delay_samples, 3u);
+  EXPECT_EQ(r.delay_samples(), 3u);
   expect_coefficients_within(r, truth, 0.01);
   EXPECT_GE(r.fits, 4);  // 0, 1, 2, 3 and the two that fit worse
   // A known delay gives the same fit in one solver run.
   const IdentificationResult known = identify_third_order(data, {.delay_samples = 3});
   EXPECT_EQ(known.fits, 1);
-  EXPECT_NEAR(known.plant.a1, r.plant.a1, 1e-6 * truth.a1);
+  EXPECT_NEAR(known.plant().a1, r.plant().a1, 1e-6 * truth.a1);
 }
 
 TEST(Identify, RobustLossKeepsOutliersFromMovingTheCoefficients) {
@@ -136,7 +137,7 @@ TEST(Identify, RobustLossKeepsOutliersFromMovingTheCoefficients) {
   for (const std::size_t k : {150, 420, 777, 1200, 1650}) data.y[k] += (k % 2 ? spike : -spike);
   const IdentificationResult plain = identify_third_order(data);
   // The test bites: least squares is dragged away by the five samples.
-  EXPECT_GT(relative_error(plain.plant.a2, truth.a2), 0.02) << plain.brief_report();
+  EXPECT_GT(relative_error(plain.plant().a2, truth.a2), 0.02) << plain.brief_report();
   for (const RobustLoss loss : {RobustLoss::huber, RobustLoss::cauchy}) {
     const IdentificationResult r = identify_third_order(data, {.loss = loss});
     ASSERT_TRUE(r.converged()) << r.message;
@@ -157,7 +158,7 @@ TEST(Identify, FreeA0IsEstimated) {
   const IdentificationResult r =
       identify_third_order(simulate_experiment(test::moderate_plant, plan, 1), {.a0 = A0Mode::free});
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_LT(relative_error(r.plant.a0, 13.0), 1e-6);
+  EXPECT_LT(relative_error(r.plant().a0, 13.0), 1e-6);
   expect_coefficients_within(r, test::moderate_plant, 1e-6);
   EXPECT_EQ(r.combinations[0].name, "dc_gain");
   EXPECT_NEAR(r.combinations[0].value, 2.0 / 13.0, 1e-6);
@@ -181,7 +182,7 @@ TEST(Identify, FitFiguresAreThoseOfTheFittedOutput) {
   const SampledRecord data = simulate_experiment(test::paper_plant(), test::prbs_plan(0.01), 12);
   const IdentificationResult r = identify_third_order(data);
   ASSERT_EQ(r.fitted_output.size(), data.size());
-  const std::vector<double> again = simulate_output(r.plant, data.sample_time_s(), data.u);
+  const std::vector<double> again = simulate_output(r.plant(), data.sample_time_s(), data.u);
   double ssr = 0.0, sst = 0.0;
   const double mean = std::accumulate(data.y.begin(), data.y.end(), 0.0) / static_cast<double>(data.size());
   for (std::size_t k = 0; k < data.size(); ++k) {
@@ -203,7 +204,7 @@ TEST(Identify, TooFewIterationsEndsAsTheIterationBudgetWithCeresMessage) {
   const SampledRecord data = simulate_experiment(test::paper_plant(), test::unit_step_plan(0.001), 3);
   const IdentificationResult r = identify_third_order(data, {.max_iterations = 1});
   EXPECT_EQ(r.termination, TerminationType::budget_reached);
-  EXPECT_EQ(r.budget, Budget::iterations);
+  EXPECT_EQ(r.budget(), Budget::iterations);
   EXPECT_FALSE(r.converged());
   EXPECT_THAT(r.message, HasSubstr("Maximum number of iterations"));
   EXPECT_THAT(r.brief_report(), HasSubstr("solver: budget_reached (iterations) after"));

@@ -53,9 +53,9 @@ TEST(IdentifyRecords, AStepAppliedAtTheFirstSampleIsAStepFromRest) {
       record_of(servo_model_of(truth), uniform_times(1000, 1e-3), std::vector<double>(1000, 12.0), 0.0, 1);
   const IdentificationResult r = identify_third_order(clean);
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), 1e-6) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.a2, truth.a2), 1e-6);
-  EXPECT_LT(relative_error(r.plant.b0, truth.b0), 1e-6);
+  EXPECT_LT(relative_error(r.plant().a1, truth.a1), 1e-6) << r.brief_report();
+  EXPECT_LT(relative_error(r.plant().a2, truth.a2), 1e-6);
+  EXPECT_LT(relative_error(r.plant().b0, truth.b0), 1e-6);
   EXPECT_THAT(r.brief_report(), HasSubstr("initial state: at rest, u = 0 before the first sample"));
   // With 1 % noise the step determines the combinations only, and says so.
   const SampledRecord noisy =
@@ -80,9 +80,9 @@ TEST(IdentifyRecords, EventDrivenTimesAreFittedExactly) {
   ASSERT_FALSE(data.uniformly_sampled());
   const IdentificationResult r = identify_third_order(data);
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), 1e-6) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.a2, truth.a2), 1e-6);
-  EXPECT_LT(relative_error(r.plant.b0, truth.b0), 1e-6);
+  EXPECT_LT(relative_error(r.plant().a1, truth.a1), 1e-6) << r.brief_report();
+  EXPECT_LT(relative_error(r.plant().a2, truth.a2), 1e-6);
+  EXPECT_LT(relative_error(r.plant().b0, truth.b0), 1e-6);
   EXPECT_FALSE(r.uniformly_sampled);
   EXPECT_GT(r.distinct_intervals, 100u);
   EXPECT_THAT(r.brief_report(), HasSubstr("irregular"));
@@ -113,9 +113,9 @@ TEST(IdentifyRecords, ThePaperServosSpeedRecordGivesItsCoefficients) {
       record_of(servo_model_of(truth), uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 6, OutputKind::speed);
   const IdentificationResult r = identify_third_order(data, {.output = OutputKind::speed});
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), 0.01) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.a2, truth.a2), 0.01);
-  EXPECT_LT(relative_error(r.plant.b0, truth.b0), 0.01);
+  EXPECT_LT(relative_error(r.plant().a1, truth.a1), 0.01) << r.brief_report();
+  EXPECT_LT(relative_error(r.plant().a2, truth.a2), 0.01);
+  EXPECT_LT(relative_error(r.plant().b0, truth.b0), 0.01);
 }
 
 TEST(IdentifyRecords, ADeadZoneIsEstimatedAndLeftOutBiasesTheGain) {
@@ -143,13 +143,13 @@ TEST(IdentifyRecords, AFractionalDelayIsFoundToAFewPercentOfASample) {
   const SampledRecord data = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 8);
   const IdentificationResult r = identify_third_order(data, {.estimate_delay = true, .fractional_delay = true});
   ASSERT_TRUE(r.converged()) << r.message;
-  EXPECT_NEAR(r.delay_s, 2.4e-3, 0.05e-3) << r.brief_report();
-  EXPECT_EQ(r.delay_samples, 2u);
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), 0.01);
+  EXPECT_NEAR(r.model.delay_s, 2.4e-3, 0.05e-3) << r.brief_report();
+  EXPECT_EQ(r.delay_samples(), 2u);
+  EXPECT_LT(relative_error(r.plant().a1, truth.a1), 0.01);
   // A known fractional delay: the same fit in one run.
   const IdentificationResult known = identify_third_order(data, {.delay_s = 2.4e-3});
   EXPECT_EQ(known.fits, 1);
-  EXPECT_LT(relative_error(known.plant.a1, truth.a1), 0.01);
+  EXPECT_LT(relative_error(known.plant().a1, truth.a1), 0.01);
 }
 
 TEST(IdentifyRecords, AStartThatFailsIsRestartedFromOtherEstimates) {
@@ -169,9 +169,9 @@ TEST(IdentifyRecords, AStartThatFailsIsRestartedFromOtherEstimates) {
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_GE(r.restarts, 1);
   EXPECT_GT(r.fit_percent, 95.0) << r.brief_report();
-  EXPECT_LT(relative_error(r.plant.a1, truth.a1), 0.01);
-  EXPECT_LT(relative_error(r.plant.a2, truth.a2), 0.05);
-  EXPECT_THAT(r.start, HasSubstr("restart"));
+  EXPECT_LT(relative_error(r.plant().a1, truth.a1), 0.01);
+  EXPECT_LT(relative_error(r.plant().a2, truth.a2), 0.05);
+  EXPECT_THAT(r.start.method, HasSubstr("restart"));
 }
 
 TEST(IdentifyRecords, ACostTooFlatForTheTolerancesEndsAsConvergedNotAfterThousandsOfIterations) {
@@ -197,7 +197,7 @@ TEST(IdentifyRecords, WarnsAboutAPoorFitADelayAtItsLimitAndAStartNoPlantAtRestHa
   delayed.delay_s = 6e-3;
   const SampledRecord late = record_of(delayed, uniform_times(2000, 1e-3), prbs(2000, 1e-3, 5e-3), 0.001, 9);
   const IdentificationResult limited = identify_third_order(late, {.estimate_delay = true, .max_delay_samples = 3});
-  EXPECT_EQ(limited.delay_samples, 3u);
+  EXPECT_EQ(limited.delay_samples(), 3u);
   EXPECT_TRUE(any_warning_has(limited, "at the search limit")) << limited.brief_report();
 
   // Noise four times the signal: a fit far below 80 %.

@@ -35,7 +35,7 @@ TEST(MotorIdentification, ExtrasOffTheFitsEqualTheFormula) {
     ASSERT_EQ(m.fits.size(), 2u);
     for (const MotorExperimentFit& f : m.fits) {
       ASSERT_TRUE(f.result.converged()) << f.experiment << ": " << f.result.message;
-      expect_equal_plants(f.result.plant, m.formula, 1e-6);
+      expect_equal_plants(f.result.plant(), m.formula, 1e-6);
       EXPECT_GT(f.formula_fit_percent, 99.999);
       EXPECT_GT(f.result.fit_percent, 99.999);
     }
@@ -61,9 +61,9 @@ TEST(MotorIdentification, ViscousFrictionGivesTheLinearModelsTransferFunction) {
   const MotorIdentification m = identify_motor(ServoMotorParameters{}, friction);
   for (const MotorExperimentFit& f : m.fits) {
     ASSERT_TRUE(f.result.converged()) << f.result.message;
-    expect_equal_plants(f.result.plant, {.a1 = expected.a1, .a2 = expected.a2, .b0 = expected.b0}, 1e-6);
+    expect_equal_plants(f.result.plant(), {.a1 = expected.a1, .a2 = expected.a2, .b0 = expected.b0}, 1e-6);
     // And the formula, which leaves friction out, is measurably off.
-    EXPECT_GT(relative_error(m.formula.a1, f.result.plant.a1), 1e-3);
+    EXPECT_GT(relative_error(m.formula.a1, f.result.plant().a1), 1e-3);
   }
 }
 

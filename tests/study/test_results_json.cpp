@@ -157,7 +157,7 @@ TEST(ResultsJson, HoldsThePlantTheBudgetAndEachControllersTuningAndFrontsAsTheRe
     const json& f = j["plant"]["fits"].at(std::string(to_string(fit.experiment)));
     ASSERT_EQ(f.at("converged").get<bool>(), fit.result.converged());
     if (!fit.result.converged()) continue;
-    EXPECT_EQ(f.at("plant").at("b0").get<double>(), fit.result.plant.b0);
+    EXPECT_EQ(f.at("plant").at("b0").get<double>(), fit.result.plant().b0);
     EXPECT_EQ(f.at("fit_percent").get<double>(), fit.result.fit_percent);
     EXPECT_EQ(f.at("validation_fit_percent").get<double>(), fit.validation_fit_percent);
     for (const auto& c : fit.result.coefficients) EXPECT_EQ(f.at("standard_errors").at(c.name).get<double>(), c.standard_error);

@@ -108,16 +108,16 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
   for (Experiment fitted : {Experiment::step, Experiment::prbs}) {
     const ExperimentRecord& rec = out.records[index_of(fitted)];
     PlantFit fit{.experiment = rec.experiment, .result = identify_third_order(rec.data, options)};
-    if (fit.result.converged()) fit.validation_fit_percent = fit_percent_on(fit.result.plant, held_out);
+    if (fit.result.converged()) fit.validation_fit_percent = fit_percent_on(fit.result.plant(), held_out);
     out.fits.push_back(std::move(fit));
   }
   const PlantFit& from_prbs = out.fits[index_of(Experiment::prbs)];
   const PlantFit& from_step = out.fits[index_of(Experiment::step)];
   if (from_prbs.result.converged()) {
-    out.model = from_prbs.result.plant;
+    out.model = from_prbs.result.plant();
     out.model_source = "PRBS fit (automatic start)";
   } else if (from_step.result.converged()) {
-    out.model = from_step.result.plant;
+    out.model = from_step.result.plant();
     out.model_source = "step fit: the PRBS fit did not converge (" + from_prbs.result.message + ")";
   } else {
     throw SolverFailed("identification on the truth: neither the step nor the PRBS fit converged (" +

@@ -63,10 +63,11 @@ void plant_section(std::ostringstream& md, const StudyResult& r) {
   md << "\n(± one standard error, from the fit's residuals, which assume them white.) ";
   for (const PlantFit& fit : id.fits) {
     if (!fit.result.converged()) continue;
+    const ThirdOrderPlant fitted = fit.result.plant();
     md << "The " << to_string(fit.experiment) << " fit differs from the formula by "
-       << printed(100.0 * (fit.result.plant.b0 / f.b0 - 1.0), "%+.1f") << " % in b0, "
-       << printed(100.0 * (fit.result.plant.a1 / f.a1 - 1.0), "%+.1f") << " % in a1 and "
-       << printed(100.0 * (fit.result.plant.a2 / f.a2 - 1.0), "%+.1f") << " % in a2. ";
+       << printed(100.0 * (fitted.b0 / f.b0 - 1.0), "%+.1f") << " % in b0, "
+       << printed(100.0 * (fitted.a1 / f.a1 - 1.0), "%+.1f") << " % in a1 and "
+       << printed(100.0 * (fitted.a2 / f.a2 - 1.0), "%+.1f") << " % in a2. ";
     for (const std::string& w : fit.result.warnings) md << "Warning (" << to_string(fit.experiment) << "): " << w << " ";
   }
   if (r.scenario.truth.kind == TruthKind::mechanism)

@@ -28,7 +28,7 @@ nlohmann::json plant_json(const StudyResult& r) {
   for (const PlantFit& fit : id.fits) {
     nlohmann::json f = {{"converged", fit.result.converged()}, {"message", fit.result.message}};
     if (fit.result.converged()) {
-      f["plant"] = io::to_json(fit.result.plant);
+      f["plant"] = io::to_json(fit.result.plant());
       for (const identification::CoefficientEstimate& c : fit.result.coefficients) f["standard_errors"][c.name] = c.standard_error;
       f["fit_percent"] = fit.result.fit_percent;
       f["validation_fit_percent"] = fit.validation_fit_percent;

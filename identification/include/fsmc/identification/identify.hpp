@@ -201,18 +201,22 @@ struct ResidualNoiseModel {
   double innovation_std_rad = 0.0;      //!< of w
 };
 
+//! Where the final fit started (after a restart: the start that won).
+struct FitStart {
+  //! "given plant", "given model", or how the automatic estimate (or the restart) was made.
+  std::string method;
+  ThirdOrderPlant plant;  //!< the start's third-order form
+};
+
 struct IdentificationResult {
   // What was asked, and what was used.
-  IdentificationOptions options;                    //!< as given
-  std::string start;                                //!< "given plant" or the automatic estimate's method
-  ThirdOrderPlant initial_plant;                    //!< where the final fit started
-  std::size_t delay_samples = 0;                    //!< used (estimated with estimate_delay)
-  double loss_scale_rad = 0.0;                      //!< used; 0 without a robust loss
-  std::size_t samples = 0;
+  IdentificationOptions options;  //!< as given
+  FitStart start;
+  double loss_scale_rad = 0.0;    //!< used; 0 without a robust loss
   double sample_time_s = 0.0;
 
   // The fit.
-  ThirdOrderPlant plant;
+  ServoModel model;  //!< with the input delay used (estimated with estimate_delay); plant() is its third-order form
   std::array<CoefficientEstimate, 4> coefficients;  //!< a0, a1, a2, b0
   Eigen::Vector3d initial_state = Eigen::Vector3d::Zero();                 //!< (y, y', y'') at t_0, SI
   Eigen::Vector3d initial_state_standard_errors = Eigen::Vector3d::Zero();  //!< 0 when not estimated
@@ -223,28 +227,23 @@ struct IdentificationResult {
   //! For a0 = 0: velocity_gain b0/a1 (rad/s per V) and lag a2/a1 (s); for a0 free: dc_gain b0/a0
   //! (rad/V) and time_constant a1/a0 (s).
   std::vector<DerivedQuantity> combinations;
-  std::vector<double> fitted_output;  //!< y_sim at the record's samples, rad
+  std::vector<double> fitted_output;  //!< y_sim at each of the record's samples, rad
   //! \f$ 100 (1 - \|y - \hat y\| / \|y - \bar y\|) \f$, % (100: a perfect fit; 0: no better than the mean).
   double fit_percent = 0.0;
   double residual_rms_rad = 0.0;
   //! sqrt(sum r^2 / (n - p)), rad: the noise level the fit implies, which scales the standard errors.
   double noise_std_rad = 0.0;
-  bool covariance_available = false;
   std::vector<std::string> warnings;  //!< plain words; empty when the data support every coefficient
 
   // How it went.
   //! converged, budget_reached (max_iterations) or failure (core/termination.hpp).
   TerminationType termination = TerminationType::failure;
-  Budget budget = Budget::none;  //!< iterations when the budget was reached
   std::string message;  //!< the solver's own words (of the final fit)
   int iterations = 0;   //!< Levenberg-Marquardt iterations, all fits (delays, robust stage) together
   int fits = 0;         //!< solver runs: 1, plus one per extra delay candidate, plus the robust stage
   double time_s = 0.0;  //!< wall time of the whole identification, estimate included
 
   // Models other than the third order, records as they come, and the checks of the fit.
-  ServoModel model;             //!< the fitted model; `plant` is its third-order form
-  double lift_pole_rad_s = 0.0;  //!< the pole that lifted a lower order to `plant` (0: third order)
-  double delay_s = 0.0;         //!< the input delay used, s (delay_samples is its whole part, rounded)
   double input_offset_standard_error = 0.0;  //!< V; 0 when not estimated
   double dead_zone_standard_error = 0.0;     //!< V; 0 when not estimated
   bool uniformly_sampled = true;
@@ -262,6 +261,19 @@ struct IdentificationResult {
   std::string identifiability;
 
   [[nodiscard]] bool converged() const noexcept { return termination == TerminationType::converged; }
+  //! Iterations when the budget was reached: a fit has no other budget.
+  [[nodiscard]] Budget budget() const noexcept {
+    return termination == TerminationType::budget_reached ? Budget::iterations : Budget::none;
+  }
+  [[nodiscard]] std::size_t samples() const noexcept { return fitted_output.size(); }
+  //! The model's delay in whole samples, rounded.
+  [[nodiscard]] std::size_t delay_samples() const;
+  //! The pole that lifts a lower-order model to plant() (default_lift_pole_rad_s); 0 for the third order.
+  [[nodiscard]] double lift_pole_rad_s() const;
+  //! The model's third-order form, for the controllers (delay, offset and dead zone left out).
+  [[nodiscard]] ThirdOrderPlant plant() const;
+  //! The correlation is empty exactly when the covariance could not be computed.
+  [[nodiscard]] bool covariance_available() const noexcept { return correlation.size() > 0; }
   //! "third order, angle", "first order K/(s(tau s + 1)), speed, dead zone, delay" ...
   [[nodiscard]] std::string structure_name() const;
   //! A few lines: the coefficients with their standard errors, the combinations, the fit, how the
