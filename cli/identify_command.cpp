@@ -20,6 +20,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "option_flags.hpp"
 #include "identify_outputs.hpp"
 #include "identify_record.hpp"
 #include "run_limits.hpp"
@@ -46,9 +47,12 @@ using nlohmann::json;
 
 struct IdentifyArguments {
   std::string data, motor, make_sample, guess, plant, out, plot;
-  bool design = false, json = false, initial_state = false, delay = false;
-  std::string a0 = "zero", robust = "none", covariance = "jacobian";
-  int max_delay = 10, max_iterations = 200;
+  bool design = false, json = false;
+  //! The fit's options whose flags identification_option_fields binds (--a0, --initial-state,
+  //! --delay, --max-iterations, --covariance); the others are set from the flags below.
+  IdentificationOptions fit;
+  std::string robust = "none";
+  int max_delay = static_cast<int>(IdentificationOptions{}.max_delay_samples);
   // The experiment (--design, --make-sample, motor mode).
   std::string input = "step";
   double duration_s = 0.0;  // 0: 1 s for a step, 2 s otherwise
@@ -64,14 +68,10 @@ struct IdentifyArguments {
 // ---- arguments -> options ---------------------------------------------------------------------
 
 IdentificationOptions fit_options(const IdentifyArguments& a) {
-  IdentificationOptions o{.a0 = parse_enum<A0Mode>(a.a0, "--a0"),
-                          .estimate_initial_state = a.initial_state,
-                          .estimate_delay = a.delay,
-                          .loss = parse_enum<RobustLoss>(a.robust.empty() ? "huber" : a.robust, "--robust"),
-                          .max_iterations = a.max_iterations};
+  IdentificationOptions o = a.fit;
+  o.loss = parse_enum<RobustLoss>(a.robust.empty() ? "huber" : a.robust, "--robust");
   if (a.max_delay < 0) throw InputError("--max-delay: expected a whole number >= 0");
   o.max_delay_samples = static_cast<std::size_t>(a.max_delay);
-  o.covariance = parse_enum<CovarianceMethod>(a.covariance, "--covariance");
   if (!a.guess.empty()) o.initial_plant = io::load_plant(a.guess);
   validate(o, a.guess.empty() ? "options" : a.guess + ": options");
   return o;
@@ -87,8 +87,8 @@ ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_
                                 .seed = a.seed},
                       .sample_time_s = 1.0 / a.sample_rate_hz,
                       .rest_s = a.rest_s,
-                      .a0 = parse_enum<A0Mode>(a.a0, "--a0"),
-                      .estimate_initial_state = a.initial_state};
+                      .a0 = a.fit.a0,
+                      .estimate_initial_state = a.fit.estimate_initial_state};
   plan.duration_s = a.duration_s > 0.0 ? a.duration_s : plan.input.kind == InputKind::step ? 1.0 : 2.0;
   check_experiment_size(plan.rest_s + plan.duration_s, plan.sample_time_s, "--duration-s, --sample-rate-hz");
   plan.noise_fraction_of_peak = 0.01 * (a.noise_percent >= 0.0 ? a.noise_percent : default_noise_percent);
@@ -225,11 +225,7 @@ void run_make_sample(const IdentifyArguments& a) {
 
 //! The fit's flags: the model's structure, the solver, and where it starts.
 void add_fit_flags(CLI::App* c, IdentifyArguments* a) {
-  c->add_option("--a0", a->a0, "zero (an integrating plant, y the shaft angle) | free")->capture_default_str();
-  c->add_flag("--initial-state", a->initial_state, "Estimate the state (y, y', y'') at the first sample");
-  c->add_flag("--delay", a->delay,
-              "Estimate an input delay (whole samples from 0 to --max-delay, then --data refines it to a fraction of "
-              "a sample)");
+  add_option_flags(*c, a->fit, identification_option_fields);
   c->add_option("--max-delay", a->max_delay, "Largest delay tried by --delay, samples")
       ->capture_default_str()
       ->check(whole_in(0, 1000));
@@ -239,11 +235,6 @@ void add_fit_flags(CLI::App* c, IdentifyArguments* a) {
       ->expected(0, 1);
   c->add_option("--guess", a->guess, "Start the fit from this plant YAML instead of the automatic estimate")
       ->check(CLI::ExistingFile);
-  c->add_option("--max-iterations", a->max_iterations, "Levenberg-Marquardt iterations per fit")
-      ->capture_default_str()
-      ->check(whole_in(1, 1'000'000));
-  c->add_option("--covariance", a->covariance, "jacobian | ceres (ceres::Covariance, same result, slower)")
-      ->capture_default_str();
 }
 
 //! The flags of a planned or simulated experiment (--design, --make-sample, --motor).

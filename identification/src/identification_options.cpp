@@ -19,21 +19,11 @@ ModelStructure IdentificationOptions::structure() const {
           .estimate_dead_zone = estimate_dead_zone};
 }
 
-void validate(const IdentificationOptions& o, const std::string& field) {
+void validate(const IdentificationOptions& o, const std::string& field, FieldNames names) {
   const std::string at = field + ".";
-  if (o.max_iterations < 1) fsmc::reject(at + "max_iterations", ">= 1", o.max_iterations);
-  for (const auto& [name, value] : {std::pair{"function_tolerance", o.function_tolerance},
-                                    std::pair{"gradient_tolerance", o.gradient_tolerance},
-                                    std::pair{"parameter_tolerance", o.parameter_tolerance}})
-    fsmc::require_non_negative(value, at + name);
-  fsmc::require_positive(o.warn_relative_standard_error, at + "warn_relative_standard_error");
-  if (o.loss_scale_rad) fsmc::require_positive(*o.loss_scale_rad, at + "loss_scale_rad");
+  validate_options(o, identification_option_fields, names, field);
   if (o.estimate_delay && o.max_delay_samples > 1000)
     fsmc::reject(at + "max_delay_samples", "<= 1000", static_cast<double>(o.max_delay_samples));
-  if (o.delay_s) fsmc::require_non_negative(*o.delay_s, at + "delay_s");
-  fsmc::require_finite(o.restart_below_fit_percent, at + "restart_below_fit_percent");
-  fsmc::require_finite(o.warn_fit_percent, at + "warn_fit_percent");
-  if (o.residual_lags < 1) fsmc::reject(at + "residual_lags", ">= 1", static_cast<double>(o.residual_lags));
   if (o.initial_model) {
     const ServoModel& m = *o.initial_model;
     if (m.order != o.order || !(m.a1 > 0.0) || (m.degree() == 3 && !(m.a2 > 0.0)) || !std::isfinite(m.b0) ||

@@ -51,6 +51,7 @@
 
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/sampled_record.hpp"
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/termination.hpp"
 #include "fsmc/identification/feedback_test.hpp"
 #include "fsmc/identification/model_structure.hpp"
@@ -170,11 +171,68 @@ struct IdentificationOptions {
   [[nodiscard]] ModelStructure structure() const;
 };
 
-//! Throws InputError naming `field`.<member> unless max_iterations >= 1, the tolerances are finite
-//! and >= 0, warn_relative_standard_error and loss_scale_rad finite and > 0, max_delay_samples
-//! <= 1000 (with estimate_delay), delay_s finite and >= 0, the fit percentages finite,
-//! residual_lags >= 1, and initial_model and initial_plant (when given) servos (a1, a2 > 0, b0 != 0).
-void validate(const IdentificationOptions& options, const std::string& field = "options");
+//! IdentificationOptions field by field (core/option_fields.hpp): the check of each value and
+//! `identify`'s flags that bind one member as it is (their defaults the members' own). The flags
+//! that mean more than one member (--robust alone is huber; --max-delay's range; --output's
+//! default from the record's units; --delay-ms, --dead-zone, --offset with the record's reading)
+//! are bound by the command; the starts (initial_plant, initial_model) are no values of a table.
+using IdentificationOptionField =
+    OptionField<IdentificationOptions, A0Mode, RobustLoss, CovarianceMethod, ModelOrder, OutputKind, StandardErrors>;
+inline constexpr std::array<IdentificationOptionField, 25> identification_option_fields{{
+    {"a0", "--a0", "", OptionRule::any, "The plant's a0: zero (an integrating plant, y the shaft angle) or free (estimated)",
+     &IdentificationOptions::a0},
+    {"estimate_initial_state", "--initial-state", "", OptionRule::any, "Estimate the state (y, y', y'') at the first sample",
+     &IdentificationOptions::estimate_initial_state},
+    {"delay_samples", "", "samples", OptionRule::non_negative, "A known input delay", &IdentificationOptions::delay_samples},
+    {"estimate_delay", "--delay", "", OptionRule::any,
+     "Estimate an input delay (whole samples from 0 to --max-delay, then --data refines it to a fraction of a sample)",
+     &IdentificationOptions::estimate_delay},
+    {"max_delay_samples", "", "samples", OptionRule::non_negative, "Largest delay tried by estimate_delay (at most 1000)",
+     &IdentificationOptions::max_delay_samples},
+    {"loss", "", "", OptionRule::any, "Loss against outliers", &IdentificationOptions::loss},
+    {"loss_scale_rad", "", "rad", OptionRule::positive, "The robust loss's scale (default: from the residuals)",
+     &IdentificationOptions::loss_scale_rad},
+    {"max_iterations", "--max-iterations", "", OptionRule::at_least_one, "Levenberg-Marquardt iterations per fit",
+     &IdentificationOptions::max_iterations},
+    {"function_tolerance", "", "", OptionRule::non_negative, "Ceres' relative cost decrease to stop at",
+     &IdentificationOptions::function_tolerance},
+    {"gradient_tolerance", "", "", OptionRule::non_negative, "Ceres' scaled gradient to stop at",
+     &IdentificationOptions::gradient_tolerance},
+    {"parameter_tolerance", "", "", OptionRule::non_negative, "Ceres' relative step to stop at",
+     &IdentificationOptions::parameter_tolerance},
+    {"covariance", "--covariance", "", OptionRule::any,
+     "How the standard errors' (J^T J)^-1 is computed (ceres: ceres::Covariance, the same result, slower)",
+     &IdentificationOptions::covariance},
+    {"warn_relative_standard_error", "", "", OptionRule::positive, "A coefficient's relative error that draws a warning",
+     &IdentificationOptions::warn_relative_standard_error},
+    {"order", "", "", OptionRule::any, "The model's order", &IdentificationOptions::order},
+    {"output", "", "", OptionRule::any, "What y is", &IdentificationOptions::output},
+    {"delay_s", "", "s", OptionRule::non_negative, "A known input delay (overrides delay_samples)",
+     &IdentificationOptions::delay_s},
+    {"fractional_delay", "", "", OptionRule::any, "Refine the estimated delay to a fraction of a sample",
+     &IdentificationOptions::fractional_delay},
+    {"estimate_input_offset", "", "", OptionRule::any, "Estimate an offset of the input",
+     &IdentificationOptions::estimate_input_offset},
+    {"estimate_dead_zone", "", "", OptionRule::any, "Estimate a symmetric dead zone of the input",
+     &IdentificationOptions::estimate_dead_zone},
+    {"standard_errors", "", "", OptionRule::any, "What the standard errors assume of the residuals",
+     &IdentificationOptions::standard_errors},
+    {"restart", "", "", OptionRule::any, "Restart from other estimates after a poor fit", &IdentificationOptions::restart},
+    {"restart_below_fit_percent", "", "%", OptionRule::finite, "A fit below this restarts",
+     &IdentificationOptions::restart_below_fit_percent},
+    {"warn_fit_percent", "", "%", OptionRule::finite, "A fit below this draws a warning",
+     &IdentificationOptions::warn_fit_percent},
+    {"residual_lags", "", "", OptionRule::at_least_one, "Lags of the residual tests", &IdentificationOptions::residual_lags},
+    {"check_rest", "", "", OptionRule::any, "Tell whether the record starts at rest (one more fit)",
+     &IdentificationOptions::check_rest},
+}};
+
+//! Throws InputError naming `field`.<member> (or, with FieldNames::flag, the flag that sets it)
+//! for the first field that breaks its rule (identification_option_fields), then unless
+//! max_delay_samples <= 1000 (with estimate_delay) and initial_model and initial_plant (when
+//! given) are servos (a1, a2 > 0, b0 != 0).
+void validate(const IdentificationOptions& options, const std::string& field = "options",
+              FieldNames names = FieldNames::member);
 
 //! One coefficient of the plant: its estimate and standard error (0 when it was not estimated).
 struct CoefficientEstimate {
