@@ -11,6 +11,50 @@
 
 namespace fsmc::identification {
 
+namespace {
+
+//! The choice among the converged candidates: by the validation records' mean fit (ties within
+//! tie_percent broken by BIC) when they can choose, else by BIC; the chosen fit's warnings and the
+//! reason. SolverFailed when none converged.
+void choose_structure(StructureSelection& out, const SampledRecord& data, const IdentificationOptions& base,
+                      bool has_validation, const StructureSelectionOptions& selection) {
+  // The choice, among the converged fits.
+  double best_validation = -std::numeric_limits<double>::infinity();
+  for (const StructureCandidate& c : out.candidates)
+    if (c.result.converged() && has_validation) best_validation = std::max(best_validation, c.mean_validation_fit_percent);
+  // A validation that every candidate predicts worse than its mean (a negative fit) cannot choose
+  // between them: the choice falls back to BIC, and the chosen fit says why.
+  const bool validation_chooses = has_validation && best_validation >= 0.0;
+  bool found = false;
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+    const StructureCandidate& c = out.candidates[i];
+    if (!c.result.converged()) continue;
+    if (validation_chooses && c.mean_validation_fit_percent < best_validation - selection.tie_percent) continue;
+    if (!found || c.result.bic < out.candidates[out.chosen].result.bic) out.chosen = i;
+    found = true;
+  }
+  if (!found) throw SolverFailed("structure auto: no candidate structure converged on this record");
+  StructureCandidate& chosen = out.candidates[out.chosen];
+  if (base.check_rest)
+    if (const std::string moving = moving_start_warning(data, chosen.options, chosen.result); !moving.empty())
+      chosen.result.warnings.push_back(moving);
+  if (has_validation && !validation_chooses)
+    chosen.result.warnings.push_back(printf_string(
+        "Every candidate structure predicts the validation records worse than their own mean (the best validation "
+        "fit is %.1f %%): none carries over to them, so they cannot choose one; the structure is the lowest BIC's, and "
+        "no model here should be trusted beyond the fitted record.",
+        best_validation));
+  out.reason = !validation_chooses
+                   ? printf_string("lowest BIC (%.6g) of the %zu candidates%s", chosen.result.bic, out.candidates.size(),
+                                   !has_validation ? "" : " (every validation fit is negative: no choice by them)")
+                   : printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
+                                           "%.2g points broken by the lowest BIC, %.6g)",
+                                           chosen.mean_validation_fit_percent, best_validation, selection.tie_percent,
+                                           chosen.result.bic);
+}
+
+}  // namespace
+
 StructureSelection select_structure(const SampledRecord& data, const IdentificationOptions& base,
                                     std::span<const SampledRecord> validation,
                                     std::span<const std::string> validation_names,
@@ -80,39 +124,7 @@ StructureSelection select_structure(const SampledRecord& data, const Identificat
       }
   }
 
-  // The choice, among the converged fits.
-  double best_validation = -std::numeric_limits<double>::infinity();
-  for (const StructureCandidate& c : out.candidates)
-    if (c.result.converged() && !validation.empty()) best_validation = std::max(best_validation, c.mean_validation_fit_percent);
-  // A validation that every candidate predicts worse than its mean (a negative fit) cannot choose
-  // between them: the choice falls back to BIC, and the chosen fit says why.
-  const bool validation_chooses = !validation.empty() && best_validation >= 0.0;
-  bool found = false;
-  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
-    const StructureCandidate& c = out.candidates[i];
-    if (!c.result.converged()) continue;
-    if (validation_chooses && c.mean_validation_fit_percent < best_validation - selection.tie_percent) continue;
-    if (!found || c.result.bic < out.candidates[out.chosen].result.bic) out.chosen = i;
-    found = true;
-  }
-  if (!found) throw SolverFailed("structure auto: no candidate structure converged on this record");
-  StructureCandidate& chosen = out.candidates[out.chosen];
-  if (base.check_rest)
-    if (const std::string moving = moving_start_warning(data, chosen.options, chosen.result); !moving.empty())
-      chosen.result.warnings.push_back(moving);
-  if (!validation.empty() && !validation_chooses)
-    chosen.result.warnings.push_back(printf_string(
-        "Every candidate structure predicts the validation records worse than their own mean (the best validation "
-        "fit is %.1f %%): none carries over to them, so they cannot choose one; the structure is the lowest BIC's, and "
-        "no model here should be trusted beyond the fitted record.",
-        best_validation));
-  out.reason = !validation_chooses
-                   ? printf_string("lowest BIC (%.6g) of the %zu candidates%s", chosen.result.bic, out.candidates.size(),
-                                   validation.empty() ? "" : " (every validation fit is negative: no choice by them)")
-                   : printf_string("best mean validation fit (%.2f %%; %.2f %% for the best of all, ties within "
-                                           "%.2g points broken by the lowest BIC, %.6g)",
-                                           chosen.mean_validation_fit_percent, best_validation, selection.tie_percent,
-                                           chosen.result.bic);
+  choose_structure(out, data, base, !validation.empty(), selection);
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }
