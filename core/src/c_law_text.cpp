@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 
-#include "fsmc/core/sliding_mode.hpp"
 
 namespace fsmc {
 
