@@ -53,14 +53,18 @@ struct IdentifyArguments {
   IdentificationOptions fit;
   std::string robust = "none";
   int max_delay = static_cast<int>(IdentificationOptions{}.max_delay_samples);
-  // The experiment (--design, --make-sample, motor mode).
-  std::string input = "step";
-  double duration_s = 0.0;  // 0: 1 s for a step, 2 s otherwise
-  double sample_rate_hz = 1000.0, amplitude_v = 1.0, rest_s = 0.02, clock_ms = 5.0;
-  double chirp_start_hz = 1.0, chirp_end_hz = 100.0;
+  // The experiment (--design, --make-sample, motor mode). Its defaults are the library's:
+  // InputSignal's and ExperimentPlan's, and MotorExperimentOptions' lengths and noise seed (the
+  // plans the study runs), so that `identify --design` evaluates those plans. The flags in other
+  // units (Hz, ms, %) hold the same defaults converted.
+  InputSignal input;  // --input, --amplitude-v, --chirp-start-hz, --chirp-end-hz, --seed
+  double rest_s = ExperimentPlan{}.rest_s;
+  double sample_rate_hz = 1.0 / ExperimentPlan{}.sample_time_s;
+  double clock_ms = 1e3 * InputSignal{}.clock_period_s;
+  double duration_s = 0.0;      // 0: the motor experiment's length for the input (1 s step, 2 s otherwise)
   double noise_percent = -1.0;  // of the peak |y|; < 0: the mode's default
   double noise_rad = -1.0;      // absolute; < 0: not given
-  std::uint64_t seed = 1, noise_seed = 1;
+  std::uint64_t noise_seed = MotorExperimentOptions{}.noise_seed;
   std::string command_line;
   RecordArguments record;  // --data: how to read the record, which model, --validate
 };
@@ -77,19 +81,20 @@ IdentificationOptions fit_options(const IdentifyArguments& a) {
   return o;
 }
 
-ExperimentPlan experiment_plan(const IdentifyArguments& a, double default_noise_percent) {
+//! The record length of MotorExperimentOptions' plan for an input of this kind.
+double default_duration_s(InputKind kind) {
+  const MotorExperimentOptions plans;
+  return kind == InputKind::step ? plans.step.duration_s : plans.prbs.duration_s;
+}
+
+//! The experiment of the flags with the input `kind`; `default_noise_percent` is the mode's.
+ExperimentPlan experiment_plan(const IdentifyArguments& a, InputKind kind, double default_noise_percent) {
   if (!(a.sample_rate_hz > 0.0)) throw InputError("--sample-rate-hz: expected a number > 0");
-  ExperimentPlan plan{.input = {.kind = parse_enum<InputKind>(a.input, "--input"),
-                                .amplitude = a.amplitude_v,
-                                .clock_period_s = 1e-3 * a.clock_ms,
-                                .chirp_start_hz = a.chirp_start_hz,
-                                .chirp_end_hz = a.chirp_end_hz,
-                                .seed = a.seed},
-                      .sample_time_s = 1.0 / a.sample_rate_hz,
-                      .rest_s = a.rest_s,
-                      .a0 = a.fit.a0,
-                      .estimate_initial_state = a.fit.estimate_initial_state};
-  plan.duration_s = a.duration_s > 0.0 ? a.duration_s : plan.input.kind == InputKind::step ? 1.0 : 2.0;
+  ExperimentPlan plan{.input = a.input, .sample_time_s = 1.0 / a.sample_rate_hz, .rest_s = a.rest_s,
+                      .a0 = a.fit.a0, .estimate_initial_state = a.fit.estimate_initial_state};
+  plan.input.kind = kind;
+  plan.input.clock_period_s = 1e-3 * a.clock_ms;
+  plan.duration_s = a.duration_s > 0.0 ? a.duration_s : default_duration_s(kind);
   check_experiment_size(plan.rest_s + plan.duration_s, plan.sample_time_s, "--duration-s, --sample-rate-hz");
   plan.noise_fraction_of_peak = 0.01 * (a.noise_percent >= 0.0 ? a.noise_percent : default_noise_percent);
   if (a.noise_rad >= 0.0) plan.noise_std_rad = a.noise_rad;
@@ -161,12 +166,10 @@ void run_fit(const IdentifyArguments& a) {
 void run_motor(const IdentifyArguments& a) {
   const io::MotorModel model = motor_model(a);
   MotorExperimentOptions options{.noise_seed = a.noise_seed, .identification = fit_options(a)};
-  IdentifyArguments step = a, prbs = a;
-  step.input = "step";
-  prbs.input = "prbs";
-  step.duration_s = prbs.duration_s = 0.0;  // the default lengths: 1 s and 2 s
-  options.step = experiment_plan(step, 0.0);
-  options.prbs = experiment_plan(prbs, 0.0);
+  IdentifyArguments lengths = a;
+  lengths.duration_s = 0.0;  // each plan its own length
+  options.step = experiment_plan(lengths, InputKind::step, 100.0 * options.step.noise_fraction_of_peak);
+  options.prbs = experiment_plan(lengths, InputKind::prbs, 100.0 * options.prbs.noise_fraction_of_peak);
   options.start_from_formula = a.guess.empty();
   const MotorIdentification m = identify_motor(model.parameters, model.extras, options);
   const std::string source = a.motor.empty() ? "the paper's motor" : a.motor;
@@ -191,7 +194,8 @@ void run_motor(const IdentifyArguments& a) {
 
 void run_design(const IdentifyArguments& a) {
   const ThirdOrderPlant nominal = a.plant.empty() ? reduced_plant(motor_model(a).parameters) : io::load_plant(a.plant);
-  const ExperimentDesign d = design_experiment(nominal, experiment_plan(a, 1.0));
+  const ExperimentDesign d =
+      design_experiment(nominal, experiment_plan(a, a.input.kind, 100.0 * ExperimentPlan{}.noise_fraction_of_peak));
   if (!a.json) {
     std::cout << d.brief_report();
     return;
@@ -209,9 +213,12 @@ void run_design(const IdentifyArguments& a) {
             << "\n";
 }
 
+//! The sample's noise, % of the peak |y|: a record to try a fit on, with a little noise.
+constexpr double make_sample_noise_percent = 0.1;
+
 void run_make_sample(const IdentifyArguments& a) {
   const io::MotorModel model = motor_model(a);
-  const ExperimentPlan plan = experiment_plan(a, 0.1);
+  const ExperimentPlan plan = experiment_plan(a, a.input.kind, make_sample_noise_percent);
   const FullOrderMotor motor(model.parameters, model.extras);
   const SampledRecord data = simulate_motor_experiment(motor, plan, a.noise_seed);
   std::ostringstream comment;
@@ -241,31 +248,35 @@ void add_fit_flags(CLI::App* c, IdentifyArguments* a) {
 void add_experiment_flags(CLI::App* c, IdentifyArguments* a) {
   c->add_option("--plant", a->plant, "--design: the nominal plant YAML (default: the motor's formula)")
       ->check(CLI::ExistingFile);
-  c->add_option("--input", a->input, "--design, --make-sample: step | prbs | chirp")->capture_default_str();
-  c->add_option("--duration-s", a->duration_s, "Record length, s (default: 1 for a step, 2 otherwise)")
+  add_word_option(*c, "--input", a->input.kind, "--design, --make-sample: the input");
+  c->add_option("--duration-s", a->duration_s,
+                "Record length, s (default: " + format_number(default_duration_s(InputKind::step)) + " for a step, " +
+                    format_number(default_duration_s(InputKind::prbs)) + " otherwise)")
       ->check(finite_in(0.0, 1e6, Lowest::excluded));
   c->add_option("--sample-rate-hz", a->sample_rate_hz, "Sample rate, Hz")
       ->capture_default_str()
       ->check(finite_in(0.0, 1e7, Lowest::excluded));
-  c->add_option("--amplitude-v", a->amplitude_v, "Input amplitude, V")->capture_default_str()->check(finite_in(-1e6, 1e6));
+  c->add_option("--amplitude-v", a->input.amplitude, "Input amplitude, V")->capture_default_str()->check(finite_in(-1e6, 1e6));
   c->add_option("--rest-s", a->rest_s, "u = 0 for this long at the start of the record, s")
       ->capture_default_str()
       ->check(finite_in(0.0, 1e6));
   c->add_option("--clock-ms", a->clock_ms, "PRBS clock period, ms")
       ->capture_default_str()
       ->check(finite_in(0.0, 1e6, Lowest::excluded));
-  c->add_option("--chirp-start-hz", a->chirp_start_hz, "Chirp start frequency, Hz")
+  c->add_option("--chirp-start-hz", a->input.chirp_start_hz, "Chirp start frequency, Hz")
       ->capture_default_str()
       ->check(finite_in(0.0, 1e7, Lowest::excluded));
-  c->add_option("--chirp-end-hz", a->chirp_end_hz, "Chirp end frequency, Hz")
+  c->add_option("--chirp-end-hz", a->input.chirp_end_hz, "Chirp end frequency, Hz")
       ->capture_default_str()
       ->check(finite_in(0.0, 1e7, Lowest::excluded));
   c->add_option("--noise-percent", a->noise_percent,
-                "Output noise, % of the peak |y| (default: 1 for --design, 0.1 for --make-sample, 0 for --motor)")
+                "Output noise, % of the peak |y| (default: " + format_number(100.0 * ExperimentPlan{}.noise_fraction_of_peak) +
+                    " for --design, " + format_number(make_sample_noise_percent) + " for --make-sample, " +
+                    format_number(100.0 * MotorExperimentOptions{}.prbs.noise_fraction_of_peak) + " for --motor)")
       ->check(finite_in(0.0, 100.0));
   c->add_option("--noise-rad", a->noise_rad, "Output noise standard deviation, rad (instead of --noise-percent)")
       ->check(finite_in(0.0, 1e6));
-  c->add_option("--seed", a->seed, "PRBS seed")->capture_default_str()->check(seed_value());
+  c->add_option("--seed", a->input.seed, "PRBS seed")->capture_default_str()->check(seed_value());
   c->add_option("--noise-seed", a->noise_seed, "Noise seed")->capture_default_str()->check(seed_value());
 }
 

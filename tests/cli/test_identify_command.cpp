@@ -76,14 +76,18 @@ TEST(IdentifyCommand, RobustAloneMeansHuber) {
 TEST(IdentifyCommand, TheSampleIsReproducibleFromItsOwnCommand) {
   const test::ScratchFolder folder("identify-sample");
   const fs::path again = folder / "servo-step.csv";
-  const auto r = test::run_fuzzysmc("identify --make-sample " + again.string());
+  // The command the shipped record says made it, run again with the output elsewhere.
+  const std::string shipped = test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv");
+  const std::string made_by = "fuzzysmc identify --make-sample scenarios/servo-step.csv";
+  const auto at = shipped.find(made_by);
+  ASSERT_NE(at, std::string::npos);
+  const std::string flags = shipped.substr(at + made_by.size(), shipped.find('\n', at) - at - made_by.size());
+  const auto r = test::run_fuzzysmc("identify --make-sample " + again.string() + flags);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto data_lines = [](const std::string& text) { return text.substr(text.find("t_s,u_v,y_rad")); };
-  const std::string shipped = test::slurp(FSMC_SOURCE_DIR "/scenarios/servo-step.csv");
-  EXPECT_THAT(shipped, HasSubstr("fuzzysmc identify --make-sample scenarios/servo-step.csv"));
   EXPECT_EQ(data_lines(test::slurp(again)), data_lines(shipped));
   // Another noise seed gives another record.
-  const auto other = test::run_fuzzysmc("identify --make-sample " + again.string() + " --noise-seed 2");
+  const auto other = test::run_fuzzysmc("identify --make-sample " + again.string() + flags + " --noise-seed 2");
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_NE(data_lines(test::slurp(again)), data_lines(shipped));
 }
