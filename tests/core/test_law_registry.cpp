@@ -27,6 +27,28 @@ TEST(LawRegistry, EveryKindMakesTheControllerOfItsName) {
   }
 }
 
+// What a law says of its u (u_jumps_with_s, which the study's prose reads) is what its controller
+// does: u on either side of S = 0, by 1e-10 rad/s^2, from rest on a zero reference, differs by
+// 2 (epsilon + D/b0) (about 2 V with the defaults) for a law with sgn(S), by less than 1e-3 V for
+// one without (super-twisting's k1 |S|^(1/2) sgn(S) moves by 2 k1 1e-5 V there).
+TEST(LawRegistry, AJumpOfUWithTheSignOfSIsWhatTheLawSays) {
+  const Scenario scenario = Scenario::paper();
+  const auto u_at = [&](ControllerKind kind, double surface) {
+    ControlInput in;
+    in.state = Eigen::Vector3d(0.0, 0.0, surface);  // e = y on a zero reference: S = e''
+    return make_controller(kind, scenario)->compute(in).u;
+  };
+  for (const ControllerKind kind : all_controller_kinds) {
+    const double jump = std::abs(u_at(kind, 1e-10) - u_at(kind, -1e-10));
+    if (u_jumps_with_s(kind)) {
+      EXPECT_GT(jump, 1.0) << kind;
+    } else {
+      EXPECT_LT(jump, 1e-3) << kind;
+    }
+    EXPECT_FALSE(law_title(kind).empty()) << kind;
+  }
+}
+
 TEST(LawRegistry, TheDefaultsOfEveryLawAreValid) {
   EXPECT_NO_THROW(validate(ControllerGains{}));
   EXPECT_NO_THROW(validate(Scenario::paper().gains));

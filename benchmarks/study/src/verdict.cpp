@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
+#include "fsmc/core/law_registry.hpp"
 #include "fsmc/core/sliding_mode.hpp"
 #include "fsmc/study/comparison.hpp"
 #include "fsmc/study/summary.hpp"
@@ -130,6 +132,16 @@ struct ClaimContext {
   RunSummary classic_nominal;
 };
 
+//! The laws besides fuzzy SMC whose u does not jump with sgn(S), by title in the registry's order:
+//! "boundary layer, super-twisting, PID, integral SMC".
+std::string smooth_laws_text() {
+  std::string text;
+  for (ControllerKind kind : all_controller_kinds)
+    if (kind != ControllerKind::fuzzy && !u_jumps_with_s(kind))
+      text += (text.empty() ? "" : ", ") + std::string(law_title(kind));
+  return text;
+}
+
 ClaimCheck smooth_claim(const ClaimContext& x) {
   ClaimCheck smooth{.claim = "the output of the fuzzy variable structure controller is smooth, and has no obvious oscillation",
                     .measure = "chattering (total variation of u per second) relative to classic SMC's, nominal truth",
@@ -141,7 +153,7 @@ ClaimCheck smooth_claim(const ClaimContext& x) {
     std::ostringstream f;
     f << judgement(smooth) << " Fuzzy SMC's u varies by " << num(x.fuzzy_nominal.chattering) << " V/s against classic SMC's "
       << num(x.classic_nominal.chattering) << " V/s. Whether the fuzzy rules are what makes it smooth shows beside the "
-      << "other laws without sgn(S) in u (boundary layer, super-twisting, PID). From an encoder and an observer "
+      << "other laws without sgn(S) in u (" << smooth_laws_text() << "). From an encoder and an observer "
       << "(position_only) fuzzy SMC's chattering is "
       << num(summary_of(x.fuzzy, sensed).chattering) << " V/s and classic SMC's "
       << num(summary_of(x.classic, sensed).chattering)

@@ -8,6 +8,8 @@
 //   static constexpr std::array<GainField<Gains>, N> fields;  // every gain beside the surface
 //   static constexpr std::array<GainBox, M> boxes;            // the tuner's default boxes
 //   static constexpr std::string_view colour;                 // in every figure
+//   static constexpr std::string_view title;                  // in the study's prose: "boundary layer"
+//   static constexpr bool u_jumps_with_s;  // u holds sgn(S), so it jumps where S changes sign
 //   static constexpr std::array<StudyVariant, V> variants;    // more entries in the study
 //   using Classes = std::tuple<...>;  // final controller classes the simulation devirtualises
 //   static void validate(const Gains&, const std::string& field);

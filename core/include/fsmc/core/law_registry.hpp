@@ -114,6 +114,14 @@ using LawClasses = decltype(std::tuple_cat(std::tuple<>() FSMC_LAWS(FSMC_LAW_CLA
   return visit_law(kind, []<ControllerKind K>(LawTag<K>) { return Law<K>::colour; });
 }
 
+[[nodiscard]] constexpr std::string_view law_title(ControllerKind kind) {
+  return visit_law(kind, []<ControllerKind K>(LawTag<K>) { return Law<K>::title; });
+}
+
+[[nodiscard]] constexpr bool u_jumps_with_s(ControllerKind kind) {
+  return visit_law(kind, []<ControllerKind K>(LawTag<K>) { return Law<K>::u_jumps_with_s; });
+}
+
 [[nodiscard]] constexpr std::span<const StudyVariant> study_variants(ControllerKind kind) {
   return visit_law(kind, []<ControllerKind K>(LawTag<K>) { return std::span<const StudyVariant>(Law<K>::variants); });
 }

@@ -24,6 +24,8 @@ struct Law<ControllerKind::boundary> {
   static constexpr std::array<GainBox, 5> boxes{
       {c0_box, c1_box, k_box, epsilon_box, {"phi", 0.01, 100.0, ParameterScale::log}}};
   static constexpr std::string_view colour = "#ff7f0e";
+  static constexpr std::string_view title = "boundary layer";
+  static constexpr bool u_jumps_with_s = false;
   static constexpr std::array<StudyVariant, 0> variants{};
   using Classes = std::tuple<BoundaryLayerSmc>;
 

@@ -21,6 +21,8 @@ struct Law<ControllerKind::classic> {
   }};
   static constexpr std::array<GainBox, 4> boxes{{c0_box, c1_box, k_box, epsilon_box}};
   static constexpr std::string_view colour = "#d62728";
+  static constexpr std::string_view title = "classic SMC";
+  static constexpr bool u_jumps_with_s = true;
   static constexpr std::array<StudyVariant, 0> variants{};
   using Classes = std::tuple<ClassicSmc>;
 

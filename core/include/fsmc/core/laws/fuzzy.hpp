@@ -32,6 +32,8 @@ struct Law<ControllerKind::fuzzy> {
                                                  {"output_scale", 0.01, 100.0, ParameterScale::log},
                                                  {"spread_alpha", 1.0 / 3.0, 3.0, ParameterScale::log, 100.0}}};
   static constexpr std::string_view colour = "#1f77b4";
+  static constexpr std::string_view title = "fuzzy SMC";
+  static constexpr bool u_jumps_with_s = false;
   //! The fuzzy law tuned as the paper means it: its fuzzy term must reach D / b0 + epsilon, as
   //! the switching term of eq. (4) does (the study's tuning says how).
   static constexpr std::array<StudyVariant, 1> variants{{{"fuzzy_paper", "#17becf"}}};

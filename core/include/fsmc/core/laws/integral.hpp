@@ -32,6 +32,8 @@ struct Law<ControllerKind::integral> {
                                                  epsilon_box,
                                                  {"phi", 0.01, 100.0, ParameterScale::log}}};
   static constexpr std::string_view colour = "#8c564b";
+  static constexpr std::string_view title = "integral SMC";
+  static constexpr bool u_jumps_with_s = false;
   static constexpr std::array<StudyVariant, 0> variants{};
   using Classes = std::tuple<IntegralSmc>;
 

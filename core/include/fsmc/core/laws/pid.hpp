@@ -24,6 +24,8 @@ struct Law<ControllerKind::pid> {
                                                  {"ki", 10.0, 1e6, ParameterScale::log},
                                                  {"kd", 0.0, 100.0, ParameterScale::linear}}};
   static constexpr std::string_view colour = "#2ca02c";
+  static constexpr std::string_view title = "PID";
+  static constexpr bool u_jumps_with_s = false;
   static constexpr std::array<StudyVariant, 0> variants{};
   using Classes = std::tuple<Pid>;
 

@@ -25,6 +25,8 @@ struct Law<ControllerKind::super_twisting> {
   static constexpr std::array<GainBox, 4> boxes{
       {c0_box, c1_box, {"k1", 3e-3, 30.0, ParameterScale::log}, {"k2", 0.2, 2000.0, ParameterScale::log}}};
   static constexpr std::string_view colour = "#9467bd";
+  static constexpr std::string_view title = "super-twisting";
+  static constexpr bool u_jumps_with_s = false;
   static constexpr std::array<StudyVariant, 0> variants{};
   using Classes = std::tuple<SuperTwistingSmc>;
 
