@@ -311,7 +311,7 @@ void add_tune_command(CLI::App& app) {
   c->add_option("--flc", a->flc, flc_help)->check(CLI::ExistingFile);
   c->add_option("--weights", a->weights, "Cost weights error=W,chatter=W[,saturation=W], each >= 0")->capture_default_str();
   c->add_flag("--task-space", a->task_space, "Measure the end point's error |C - C_d| (mm) instead of the joints' (rad)");
-  c->add_flag("--robust", a->robust, "Tune on the robust set: nominal, model +-20 %, disturbance x2, sensor noise");
+  c->add_flag("--robust", a->robust, "Tune on the robust set: " + robust_set_text());
   add_option_flags(*c, a->objective, objective_option_fields);
   add_option_flags(*c, a->search, search_option_fields);
   c->add_option("--param", a->params, "Bounds and scale of a parameter, NAME=LOWER:UPPER[:log|linear] (repeatable)");

@@ -19,12 +19,10 @@
 namespace fsmc {
 
 void validate(const SimulationOptions& options, const std::string& field) {
-  require_positive(options.sample_time_s, field + ".sample_time_s");
-  require_positive_or_infinite(options.u_max_v, field + ".u_max_v");
-  require_positive(options.divergence_limit_rad, field + ".divergence_limit_rad");
+  validate_options(options, simulation_option_fields, FieldNames::member, field);
+  if (options.delay_samples > max_delay_samples)
+    reject(field + ".delay_samples", "<= " + std::to_string(max_delay_samples), options.delay_samples);
   for (int i = 0; i < 3; ++i) require_finite(options.initial_error[i], field + ".initial_error");
-  if (options.delay_samples < 0 || options.delay_samples > 1000)
-    reject(field + ".delay_samples", "an integer in [0, 1000]", options.delay_samples);
   if (options.sensing) validate(*options.sensing, field + ".sensing");
 }
 

@@ -14,7 +14,7 @@ namespace fsmc::identification {
 
 SampledRecord simulate_motor_experiment(const FullOrderMotor& motor, const ExperimentPlan& plan,
                                         std::uint64_t noise_seed, int substeps) {
-  if (substeps < 1) throw InputError("substeps must be >= 1, got " + std::to_string(substeps));
+  if (substeps < 1) reject("substeps", std::string(rule_text(OptionRule::at_least_one)), substeps);
   std::vector<double> u = planned_input(plan);
   // simulate() gives y at t_0..t_n for u_0..u_n-1: the record keeps the first n outputs.
   std::vector<double> y = motor.simulate(u, plan.sample_time_s, substeps);
@@ -25,15 +25,22 @@ SampledRecord simulate_motor_experiment(const FullOrderMotor& motor, const Exper
   return make_sampled_record(plan.sample_time_s, std::move(u), std::move(y));
 }
 
+void validate(const MotorExperimentOptions& options, const std::string& field) {
+  validate_options(options, motor_experiment_option_fields, FieldNames::member, field);
+  validate(options.step, field + ".step");
+  validate(options.prbs, field + ".prbs");
+  validate(options.identification, field + ".identification");
+}
+
 MotorIdentification identify_motor(const ServoMotorParameters& parameters, const MotorExtras& extras,
                                    const MotorExperimentOptions& options) {
+  validate(options);
   const FullOrderMotor motor(parameters, extras);  // validates both
   MotorIdentification out{.parameters = parameters, .extras = extras, .formula = reduced_plant(parameters)};
   IdentificationOptions identification = options.identification;
   if (options.start_from_formula) identification.initial_plant = out.formula;
 
   for (const auto& [name, plan] : {std::pair{"step", options.step}, std::pair{"prbs", options.prbs}}) {
-    validate(plan, std::string("motor_experiment.") + name);
     MotorExperimentFit fit{.experiment = name};
     fit.data = simulate_motor_experiment(motor, plan, options.noise_seed, options.substeps);
     fit.result = identify_third_order(fit.data, identification);

@@ -55,10 +55,15 @@ void choose_structure(StructureSelection& out, const SampledRecord& data, const 
 
 }  // namespace
 
+void validate(const StructureSelectionOptions& options, const std::string& field) {
+  validate_options(options, structure_selection_option_fields, FieldNames::member, field);
+}
+
 StructureSelection select_structure(const SampledRecord& data, const IdentificationOptions& base,
                                     std::span<const SampledRecord> validation,
                                     std::span<const std::string> validation_names,
                                     const StructureSelectionOptions& selection) {
+  validate(selection);
   const auto started = std::chrono::steady_clock::now();
   StructureSelection out;
   const std::vector<bool> delays = base.estimate_delay || !selection.try_delay ? std::vector<bool>{base.estimate_delay}

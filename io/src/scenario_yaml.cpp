@@ -6,6 +6,7 @@
 #include "fsmc/core/format_number.hpp"
 #include "fsmc/core/gain_fields.hpp"
 #include "fsmc/io/text_file.hpp"
+#include "fsmc/io/yaml_options.hpp"
 #include "fsmc/io/yaml_reader.hpp"
 
 namespace fsmc::io {
@@ -97,19 +98,12 @@ Disturbance read_disturbance(YamlSection& parent, const std::string& key) {
 
 SimulationOptions read_simulation(YamlSection section) {
   SimulationOptions s;
-  s.sample_time_s = section.number("sample_time_s", NumberRule::positive);
-  s.u_max_v = section.number("u_max_v", NumberRule::positive_or_infinite);
-  s.divergence_limit_rad = section.number("divergence_limit_rad", NumberRule::positive);
+  read_options(section, s, simulation_option_fields);
   if (section.has("initial_error")) {
     const auto e = section.numbers("initial_error", 3);
     s.initial_error = Eigen::Vector3d(e[0], e[1], e[2]);
   } else {
     section.allow("initial_error");
-  }
-  if (section.has("delay_samples")) {
-    s.delay_samples = section.integer("delay_samples");
-  } else {
-    section.allow("delay_samples");
   }
   section.finish();
   return s;

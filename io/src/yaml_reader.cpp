@@ -127,24 +127,20 @@ YamlSection parse_root(const std::string& text, const std::string& source, auto 
   return make(root);
 }
 
-const char* rule_text(NumberRule rule) {
+//! The rule as a file's message says it ("expected a finite number > 0, got 'x'"); the values are
+//! those of OptionRule's keeps(), the one definition of each rule.
+const char* yaml_rule_text(NumberRule rule) {
   switch (rule) {
+    case NumberRule::any: return "a number";
     case NumberRule::finite: return "a finite number";
     case NumberRule::positive: return "a finite number > 0";
     case NumberRule::non_negative: return "a finite number >= 0";
     case NumberRule::positive_or_infinite: return "a number > 0 (or .inf)";
+    case NumberRule::fraction: return "a number in [0, 1]";
+    case NumberRule::step_fraction: return "a number in (0, 1]";
+    case NumberRule::at_least_one: return "a number >= 1";
   }
   return "a number";
-}
-
-bool obeys(double value, NumberRule rule) {
-  switch (rule) {
-    case NumberRule::finite: return std::isfinite(value);
-    case NumberRule::positive: return std::isfinite(value) && value > 0.0;
-    case NumberRule::non_negative: return std::isfinite(value) && value >= 0.0;
-    case NumberRule::positive_or_infinite: return !std::isnan(value) && value > 0.0;
-  }
-  return false;
 }
 
 //! Levenshtein distance, to recognise a mistyped key.
@@ -278,9 +274,9 @@ double YamlSection::number(const std::string& key, NumberRule rule) {
   const YAML::Node value = require(key);
   double result = 0.0;
   if (!value.IsScalar() || !YAML::convert<double>::decode(value, result))
-    fail_at(value, key, std::string("expected ") + rule_text(rule) + ", got " + scalar_text(value));
-  if (!obeys(result, rule))
-    fail_at(value, key, std::string("expected ") + rule_text(rule) + ", got " + value.Scalar());
+    fail_at(value, key, std::string("expected ") + yaml_rule_text(rule) + ", got " + scalar_text(value));
+  if (!keeps(rule, result))
+    fail_at(value, key, std::string("expected ") + yaml_rule_text(rule) + ", got " + value.Scalar());
   return result;
 }
 

@@ -8,7 +8,10 @@
 #include <string>
 
 #include "fsmc/identification/identify.hpp"
+#include "fsmc/identification/motor_identification.hpp"
+#include "fsmc/identification/structure_selection.hpp"
 #include "support/input_error.hpp"
+#include "support/option_table_checks.hpp"
 
 namespace fsmc::identification {
 namespace {
@@ -50,6 +53,23 @@ TEST(IdentificationOptions, TheChecksAcrossMembersStayAfterTheTable) {
   EXPECT_EQ(input_error_of([&] { validate(o); }), "options.max_delay_samples must be <= 1000, got 1001");
   o.estimate_delay = false;  // without estimate_delay the bound does not apply
   EXPECT_NO_THROW(validate(o));
+}
+
+// The selection's and the motor experiment's tables against their validate().
+TEST(IdentificationOptions, TheSelectionAndTheMotorExperimentCheckEachFieldByItsRule) {
+  EXPECT_EQ(test::expect_each_field_refused_by_name(
+                structure_selection_option_fields, [](const StructureSelectionOptions& o) { validate(o); }, "selection"),
+            1);
+  EXPECT_EQ(test::expect_each_field_refused_by_name(
+                motor_experiment_option_fields, [](const MotorExperimentOptions& o) { validate(o); }, "motor_experiment"),
+            1);
+  MotorExperimentOptions short_step;
+  short_step.step.duration_s = 0.01;  // 10 samples: the plan's own check, under the plan's name
+  EXPECT_THAT(input_error_of([&] { validate(short_step); }), HasSubstr("motor_experiment.step.duration_s"));
+  StructureSelectionOptions never_tied;
+  never_tied.tie_percent = std::nan("");
+  EXPECT_THAT(input_error_of([&] { (void)select_structure(SampledRecord{}, IdentificationOptions{}, {}, {}, never_tied); }),
+              HasSubstr("selection.tie_percent"));
 }
 
 }  // namespace

@@ -200,5 +200,27 @@ TEST(ParseScenario, ADelayInSamplesIsRead) {
   EXPECT_EQ(parse_scenario(text, "d.yaml").simulation.delay_samples, 2);
 }
 
+// The `simulation:` keys come from SimulationOptions' table: one left out keeps the struct's
+// default, one out of its rule is named with its file and line as it is read.
+TEST(ParseScenario, SimulationKeysLeftOutKeepTheirDefaults) {
+  std::string text = read_text_file(kPaper);
+  const std::string period = "  sample_time_s: 0.001";
+  const std::string limit = "  divergence_limit_rad: 10";
+  text.replace(text.find(period), text.find('\n', text.find(period)) - text.find(period), "  # no sample time");
+  text.replace(text.find(limit), text.find('\n', text.find(limit)) - text.find(limit), "  # no divergence limit");
+  const SimulationOptions read = parse_scenario(text, "s.yaml").simulation;
+  EXPECT_EQ(read.sample_time_s, SimulationOptions{}.sample_time_s);
+  EXPECT_EQ(read.divergence_limit_rad, SimulationOptions{}.divergence_limit_rad);
+  EXPECT_EQ(read.u_max_v, 10.0);
+  std::string delayed = read_text_file(kPaper);
+  delayed.replace(delayed.find(limit), limit.size(), limit + "\n  delay_samples: -1");
+  const std::string message = input_error_of([&] { (void)parse_scenario(delayed, "d.yaml"); });
+  EXPECT_THAT(message, HasSubstr("d.yaml:72: simulation.delay_samples: expected a whole number >= 0, got -1"));
+  std::string slow = read_text_file(kPaper);
+  slow.replace(slow.find(period), period.size(), "  sample_time_s: 0");
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(slow, "p.yaml"); }),
+              HasSubstr("p.yaml:69: simulation.sample_time_s: expected a finite number > 0, got 0"));
+}
+
 }  // namespace
 }  // namespace fsmc::io

@@ -6,6 +6,7 @@
 #include "fsmc/core/errors.hpp"
 #include "fsmc/tuning/cases.hpp"
 #include "support/input_error.hpp"
+#include "support/option_table_checks.hpp"
 
 namespace fsmc::tuning {
 namespace {
@@ -93,6 +94,23 @@ TEST(RobustCases, RejectOptionsOutOfRange) {
   RobustSetOptions o;
   o.noise.velocity_rad_s = std::nan("");
   EXPECT_THAT(test::input_error_of([&] { (void)robust_cases(s, o); }), HasSubstr("robust.noise.velocity_rad_s"));
+}
+
+// The tables of the robust set and its noise against their validate(): each field by its rule.
+TEST(RobustCases, EveryOptionFieldIsCheckedByItsRule) {
+  EXPECT_EQ(test::expect_each_field_refused_by_name(
+                robust_set_option_fields, [](const RobustSetOptions& o) { validate(o); }, "robust"),
+            2);
+  EXPECT_EQ(test::expect_each_field_refused_by_name(
+                measurement_noise_fields, [](const MeasurementNoise& n) { validate(n); }, "noise"),
+            3);
+  RobustSetOptions small;
+  small.disturbance_factor = 0.5;  // keeps "> 0", not the set's ">= 1"
+  EXPECT_EQ(test::input_error_of([&] { validate(small); }), "robust.disturbance_factor must be finite and >= 1, got 0.5");
+  // The set in words follows the options: tune's --robust help says what it tunes on.
+  EXPECT_EQ(robust_set_text(), "nominal, model +-20 %, disturbance x2, sensor noise");
+  EXPECT_EQ(robust_set_text({.model_error = 0.1, .disturbance_factor = 3.0}),
+            "nominal, model +-10 %, disturbance x3, sensor noise");
 }
 
 }  // namespace

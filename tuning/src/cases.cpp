@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/format_number.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc::tuning {
@@ -17,17 +18,19 @@ ThirdOrderPlant perturbed_model(const ThirdOrderPlant& model, double error) {
 }
 
 void validate(const MeasurementNoise& noise, const std::string& field) {
-  require_non_negative(noise.position_rad, field + ".position_rad");
-  require_non_negative(noise.velocity_rad_s, field + ".velocity_rad_s");
-  require_non_negative(noise.acceleration_rad_s2, field + ".acceleration_rad_s2");
+  validate_options(noise, measurement_noise_fields, FieldNames::member, field);
 }
 
 void validate(const RobustSetOptions& options, const std::string& field) {
-  require_non_negative(options.model_error, field + ".model_error");
+  validate_options(options, robust_set_option_fields, FieldNames::member, field);
   if (options.model_error >= 1.0) reject(field + ".model_error", "< 1 (b0 would change sign)", options.model_error);
-  if (!(std::isfinite(options.disturbance_factor) && options.disturbance_factor >= 1.0))
-    reject(field + ".disturbance_factor", "finite and >= 1", options.disturbance_factor);
+  if (options.disturbance_factor < 1.0) reject(field + ".disturbance_factor", "finite and >= 1", options.disturbance_factor);
   validate(options.noise, field + ".noise");
+}
+
+std::string robust_set_text(const RobustSetOptions& options) {
+  return "nominal, model +-" + format_number(100.0 * options.model_error) + " %, disturbance x" +
+         format_number(options.disturbance_factor) + ", sensor noise";
 }
 
 Disturbance scaled_disturbance(const Disturbance& disturbance, double factor) {

@@ -21,6 +21,7 @@
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/sample_input.hpp"
 #include "fsmc/core/validation.hpp"
 
@@ -46,14 +47,19 @@ struct OdeSampleOptions {
   double first_step_fraction = 0.15;
 };
 
-//! Throws InputError naming `field`.<member> unless both tolerances are finite and > 0 and the
-//! first step fraction lies in (0, 1].
+//! OdeSampleOptions described once (option_fields.hpp): the rule of each tolerance.
+inline constexpr std::array<OptionField<OdeSampleOptions>, 3> ode_sample_option_fields{{
+    {"absolute_tolerance", "", "", OptionRule::positive, "floor of the tolerance, in the state's own units",
+     &OdeSampleOptions::absolute_tolerance},
+    {"relative_tolerance", "", "", OptionRule::positive, "local error per step relative to the component's size",
+     &OdeSampleOptions::relative_tolerance},
+    {"first_step_fraction", "", "", OptionRule::step_fraction, "first trial step, as a fraction of the piece",
+     &OdeSampleOptions::first_step_fraction},
+}};
+
+//! Throws InputError naming `field`.<member> for the first field that breaks its rule.
 inline void validate(const OdeSampleOptions& options, const std::string& field = "integration") {
-  require_positive(options.absolute_tolerance, field + ".absolute_tolerance");
-  require_positive(options.relative_tolerance, field + ".relative_tolerance");
-  if (!(options.first_step_fraction > 0.0 && options.first_step_fraction <= 1.0)) {
-    reject(field + ".first_step_fraction", "in (0, 1]", options.first_step_fraction);
-  }
+  validate_options(options, ode_sample_option_fields, FieldNames::member, field);
 }
 
 //! The disturbance of `input` at tau on the piece of the sample that starts at piece_start: the

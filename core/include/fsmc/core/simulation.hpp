@@ -25,6 +25,7 @@
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/disturbance_samples.hpp"
 #include "fsmc/core/kinematics.hpp"
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/state_observer.hpp"
 #include "fsmc/core/trajectory.hpp"
@@ -50,6 +51,26 @@ struct SimulationOptions {
   std::optional<PositionSensing> sensing;
 };
 
+//! SimulationOptions' scalar fields described once (option_fields.hpp): the scenario's
+//! `simulation:` keys (io reads them by this table; a key left out keeps the member's default)
+//! and their checks. initial_error and sensing are read and checked beside it.
+inline constexpr std::array<OptionField<SimulationOptions>, 4> simulation_option_fields{{
+    {"sample_time_s", "", "s", OptionRule::positive, "control period h: the controller runs at 1/h, its u held",
+     &SimulationOptions::sample_time_s},
+    {"u_max_v", "", "V", OptionRule::positive_or_infinite, "actuator limit |u| <= u_max (.inf for none)",
+     &SimulationOptions::u_max_v},
+    {"divergence_limit_rad", "", "rad", OptionRule::positive, "a run whose |e| exceeds this is divergent",
+     &SimulationOptions::divergence_limit_rad},
+    {"delay_samples", "", "samples", OptionRule::non_negative, "whole samples between a command and its application",
+     &SimulationOptions::delay_samples},
+}};
+
+//! The largest delay_samples accepted (a drive's delay is a few samples; this bounds the buffer).
+inline constexpr int max_delay_samples = 1000;
+
+//! Throws InputError naming `field`.<member> for the first field that breaks its rule
+//! (simulation_option_fields), a delay above max_delay_samples, a non-finite initial error or
+//! invalid sensing.
 void validate(const SimulationOptions& options, const std::string& field = "simulation");
 
 //! One leg's samples k = 0..n (the command at sample n is computed but never applied).

@@ -11,10 +11,12 @@
 // stand-in for that experiment, and the gap in fit percentage says what the formula misses.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/sampled_record.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/identification/experiment_design.hpp"
@@ -39,6 +41,20 @@ struct MotorExperimentOptions {
   bool start_from_formula = true;
   IdentificationOptions identification;
 };
+
+//! MotorExperimentOptions' own values described once (core/option_fields.hpp); the plans and the
+//! fit's options have their own checks.
+inline constexpr std::array<OptionField<MotorExperimentOptions>, 3> motor_experiment_option_fields{{
+    {"noise_seed", "", "", OptionRule::any, "seed of the measurement noise", &MotorExperimentOptions::noise_seed},
+    {"substeps", "", "", OptionRule::at_least_one, "RK4 sub-steps per sample of the full-order model",
+     &MotorExperimentOptions::substeps},
+    {"start_from_formula", "", "", OptionRule::any, "start each fit from the formula's plant",
+     &MotorExperimentOptions::start_from_formula},
+}};
+
+//! Throws InputError naming `field`.<member> (the plans as `field`.step and `field`.prbs, the fit's
+//! options as `field`.identification) for the first value out of its rule.
+void validate(const MotorExperimentOptions& options, const std::string& field = "motor_experiment");
 
 //! The record of the full-order motor for a plan: u as planned_input(), y = the output-shaft angle
 //! from rest, Gaussian noise of the plan's level (noise_fraction_of_peak of the noise-free peak |y|,

@@ -10,11 +10,13 @@
 // Only converged fits compete. The table of every candidate goes into the report.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/sampled_record.hpp"
 #include "fsmc/identification/identify.hpp"
 #include "fsmc/identification/validation.hpp"
@@ -51,6 +53,20 @@ struct StructureSelectionOptions {
   //! (a long selection says what it is doing).
   std::function<void(const std::string& name, std::size_t index, std::size_t count)> progress;
 };
+
+//! StructureSelectionOptions' values described once (core/option_fields.hpp; the callback is not
+//! a value).
+inline constexpr std::array<OptionField<StructureSelectionOptions>, 3> structure_selection_option_fields{{
+    {"tie_percent", "", "%", OptionRule::non_negative, "validation fits this close to the best are a tie, broken by BIC",
+     &StructureSelectionOptions::tie_percent},
+    {"try_delay", "", "", OptionRule::any, "also try each structure with an estimated delay",
+     &StructureSelectionOptions::try_delay},
+    {"try_dead_zone", "", "", OptionRule::any, "also try each structure with a dead zone",
+     &StructureSelectionOptions::try_dead_zone},
+}};
+
+//! Throws InputError naming `field`.<member> for the first field that breaks its rule.
+void validate(const StructureSelectionOptions& options, const std::string& field = "selection");
 
 //! Fits every candidate to `data` starting from `base` (its output, initial state, loss, limits),
 //! validates each on `validation` (names for the report, optional) and picks one. Throws what

@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/option_fields.hpp"
 
 namespace fsmc::io {
 
-//! Which numbers a key accepts.
-enum class NumberRule { finite, positive, non_negative, positive_or_infinite };
+//! Which numbers a key accepts: the options tables' rules (core/option_fields.hpp), one vocabulary.
+using NumberRule = OptionRule;
 
 class YamlSection {
 public:

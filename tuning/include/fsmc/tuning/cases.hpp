@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/scenario.hpp"
 
 namespace fsmc::tuning {
@@ -40,6 +41,17 @@ struct MeasurementNoise {
     return position_rad != 0.0 || velocity_rad_s != 0.0 || acceleration_rad_s2 != 0.0;
   }
 };
+
+//! MeasurementNoise described once (core/option_fields.hpp).
+inline constexpr std::array<OptionField<MeasurementNoise>, 4> measurement_noise_fields{{
+    {"position_rad", "", "rad", OptionRule::non_negative, "standard deviation of the noise on y",
+     &MeasurementNoise::position_rad},
+    {"velocity_rad_s", "", "rad/s", OptionRule::non_negative, "standard deviation of the noise on y'",
+     &MeasurementNoise::velocity_rad_s},
+    {"acceleration_rad_s2", "", "rad/s^2", OptionRule::non_negative, "standard deviation of the noise on y''",
+     &MeasurementNoise::acceleration_rad_s2},
+    {"seed", "", "", OptionRule::any, "the noise's generator, one stream per leg", &MeasurementNoise::seed},
+}};
 
 //! Throws InputError naming `field`.<member> unless every deviation is finite and >= 0.
 void validate(const MeasurementNoise& noise, const std::string& field = "noise");
@@ -62,8 +74,20 @@ struct RobustSetOptions {
   MeasurementNoise noise{.position_rad = 1e-6, .velocity_rad_s = 1e-5, .acceleration_rad_s2 = 5e-3, .seed = 7};
 };
 
+//! RobustSetOptions' own numbers described once (core/option_fields.hpp); the noise has its own
+//! table. The rules say the sign; validate() adds the ends (model_error < 1, factor >= 1).
+inline constexpr std::array<OptionField<RobustSetOptions>, 2> robust_set_option_fields{{
+    {"model_error", "", "", OptionRule::non_negative, "relative error of the controller's model, < 1 (0.2 is +-20 %)",
+     &RobustSetOptions::model_error},
+    {"disturbance_factor", "", "", OptionRule::positive, "factor on the disturbance of the larger-disturbance case, >= 1",
+     &RobustSetOptions::disturbance_factor},
+}};
+
 //! Throws InputError naming `field`.<member> unless the options are in range (see above).
 void validate(const RobustSetOptions& options, const std::string& field = "robust");
+
+//! The robust set in words, from the options: "nominal, model +-20 %, disturbance x2, sensor noise".
+[[nodiscard]] std::string robust_set_text(const RobustSetOptions& options = {});
 
 //! `model` off by `error` (|error| < 1): a0, a1, a2 x (1 + error) and b0 x (1 - error), the
 //! opposite directions that spoil the cancellation in u_eq (see above). Throws InputError otherwise.
