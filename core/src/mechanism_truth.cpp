@@ -2,25 +2,29 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 
-MechanismTruth::MechanismTruth(const ParallelRobot& robot, const std::array<ServoMotorParameters, 3>& motors,
-                               const std::array<MotorExtras, 3>& extras, const MechanismParameters& parameters,
+MechanismTruth::MechanismTruth(const ParallelRobot& robot, std::span<const ServoMotorParameters> motors,
+                               std::span<const MotorExtras> extras, const MechanismParameters& parameters,
                                double b0_ref, double sample_time_s)
-    : mechanism_(robot, motors, extras, parameters, {true, true, true}, integration), b0_ref_(b0_ref), h_(sample_time_s) {
+    : mechanism_(robot, three_legs(motors, "truth.motors"), three_legs(extras, "truth.extras"), parameters,
+                 {true, true, true}, integration),
+      b0_ref_(b0_ref), h_(sample_time_s) {
   require_positive(b0_ref, "truth.b0_ref");
   require_positive(sample_time_s, "simulation.sample_time_s");
 }
 
-void MechanismTruth::reset(const JointStates& start, const Vec2& start_point_m) {
+void MechanismTruth::reset(std::span<const Eigen::Vector3d> start, const Vec2& start_point_m) {
+  require_axes(*this, start.size(), "MechanismTruth::reset");
   state_ = mechanism_.rest(start_point_m);
   t_ = 0.0;
   observe();
-  const JointStates& at_rest = joint_states_;
+  const auto& at_rest = joint_states_;
   for (std::size_t leg = 0; leg < 3; ++leg) {
     const Eigen::Vector3d gap = start[leg] - at_rest[leg];
     if (std::abs(gap[0]) > 1e-9 || std::abs(gap[1]) > 1e-9 || std::abs(gap[2]) > 1e-6) {
@@ -32,8 +36,9 @@ void MechanismTruth::reset(const JointStates& start, const Vec2& start_point_m) 
   }
 }
 
-void MechanismTruth::advance(const std::array<SampleInput, 3>& inputs) {
-  state_ = mechanism_.advance(state_, inputs, h_, t_);
+void MechanismTruth::advance(std::span<const SampleInput> inputs) {
+  std::copy_n(inputs.begin(), inputs_.size(), inputs_.begin());
+  state_ = mechanism_.advance(state_, inputs_, h_, t_);
   t_ += h_;
   observe();
 }
@@ -43,10 +48,11 @@ void MechanismTruth::observe() {
   internal_ = mechanism_.internal_torque(state_);
 }
 
-void MechanismTruth::set_powered(const std::array<bool, 3>& powered) {
+void MechanismTruth::set_powered(std::span<const bool> powered) {
+  require_axes(*this, powered.size(), "MechanismTruth::set_powered");
   const Mechanism& m = mechanism_;
   mechanism_ = Mechanism(m.robot(), {m.motor(0), m.motor(1), m.motor(2)}, {m.extras(0), m.extras(1), m.extras(2)},
-                         m.parameters(), powered, integration);
+                         m.parameters(), {powered[0], powered[1], powered[2]}, integration);
 }
 
 }  // namespace fsmc

@@ -22,7 +22,7 @@ LegMetrics leg_metrics(const LegTrace& trace, double sample_time_s, double u_max
 
 Metrics compute_metrics(const Trace& trace, double u_max_v) {
   Metrics m;
-  for (int leg = 0; leg < 3; ++leg) m.legs[leg] = leg_metrics(trace.legs[leg], trace.sample_time_s, u_max_v);
+  for (const LegTrace& leg : trace.legs) m.legs.push_back(leg_metrics(leg, trace.sample_time_s, u_max_v));
   // The task error is fed to the accumulator as it is computed (error_metrics' operations in its
   // order), not stored first.
   const std::vector<Vec2>& desired = trace.task_desired_m();

@@ -1,23 +1,31 @@
 #include "fsmc/core/motor_truth.hpp"
 
 #include <cmath>
+#include <string>
 
+#include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
 
-MotorTruth::MotorTruth(const std::array<ServoMotorParameters, 3>& motors, const std::array<MotorExtras, 3>& extras,
+MotorTruth::MotorTruth(std::span<const ServoMotorParameters> motors, std::span<const MotorExtras> extras,
                        double b0_ref, double sample_time_s)
-    : motors_{FullOrderMotor(motors[0], extras[0]), FullOrderMotor(motors[1], extras[1]),
-              FullOrderMotor(motors[2], extras[2])},
-      b0_ref_(b0_ref), h_(sample_time_s) {
+    : b0_ref_(b0_ref), h_(sample_time_s) {
+  if (motors.empty()) throw InputError("truth.motors: a motor truth needs at least one motor");
+  if (extras.size() != motors.size())
+    throw InputError("truth.extras: " + std::to_string(extras.size()) + " entries for " + std::to_string(motors.size()) +
+                     " motors (one per axis)");
   require_positive(b0_ref, "truth.b0_ref");
   require_positive(sample_time_s, "simulation.sample_time_s");
+  motors_.reserve(motors.size());
+  for (std::size_t i = 0; i < motors.size(); ++i) motors_.emplace_back(motors[i], extras[i]);
+  state_.assign(motors.size(), Eigen::Vector3d::Zero());
 }
 
-void MotorTruth::reset(const JointStates& start, const Vec2& /*start_point_m*/) {
+void MotorTruth::reset(std::span<const Eigen::Vector3d> start, const Vec2& /*start_point_m*/) {
+  require_axes(*this, start.size(), "MotorTruth::reset");
   t_ = 0.0;
-  for (std::size_t leg = 0; leg < 3; ++leg) {
+  for (std::size_t leg = 0; leg < motors_.size(); ++leg) {
     const ServoMotorParameters& p = motors_[leg].parameters();
     const MotorExtras& e = motors_[leg].extras();
     const double w = p.gear_ratio * start[leg][1];
@@ -28,15 +36,14 @@ void MotorTruth::reset(const JointStates& start, const Vec2& /*start_point_m*/) 
   }
 }
 
-void MotorTruth::advance(const std::array<SampleInput, 3>& inputs) {
-  for (std::size_t leg = 0; leg < 3; ++leg) state_[leg] = motors_[leg].advance(state_[leg], inputs[leg], h_, t_);
+void MotorTruth::advance(std::span<const SampleInput> inputs) {
+  for (std::size_t leg = 0; leg < motors_.size(); ++leg)
+    state_[leg] = motors_[leg].advance(state_[leg], inputs[leg], h_, t_);
   t_ += h_;
 }
 
-JointStates MotorTruth::joint_states() const {
-  JointStates x;
-  for (std::size_t leg = 0; leg < 3; ++leg) x[leg] = motors_[leg].output_state(state_[leg]);
-  return x;
+void MotorTruth::read_joint_states(std::span<Eigen::Vector3d> out) const {
+  for (std::size_t leg = 0; leg < motors_.size(); ++leg) out[leg] = motors_[leg].output_state(state_[leg]);
 }
 
 }  // namespace fsmc

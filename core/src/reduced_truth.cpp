@@ -2,10 +2,15 @@
 
 namespace fsmc {
 
-ReducedTruth::ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s)
-    : plant_(DiscretePlant::discretise(plant, sample_time_s)) {}
+ReducedTruth::ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s, std::size_t axes)
+    : plant_(DiscretePlant::discretise(plant, sample_time_s)), x_(axes, Eigen::Vector3d::Zero()) {
+  if (axes == 0) throw std::logic_error("ReducedTruth: a truth of no axes");
+}
 
-void ReducedTruth::reset(const JointStates& start, const Vec2& /*start_point_m*/) { x_ = start; }
+void ReducedTruth::reset(std::span<const Eigen::Vector3d> start, const Vec2& /*start_point_m*/) {
+  require_axes(*this, start.size(), "ReducedTruth::reset");
+  std::copy(start.begin(), start.end(), x_.begin());
+}
 
 Eigen::Vector3d inner_step_response(const DiscretePlant& plant, const SampleInput& input) {
   // Rare (one sample per step of the disturbance): one more small matrix exponential. The
@@ -15,8 +20,8 @@ Eigen::Vector3d inner_step_response(const DiscretePlant& plant, const SampleInpu
   return (input.step_size / plant.continuous.b0) * tail.gamma_u;
 }
 
-void ReducedTruth::advance(const std::array<SampleInput, 3>& inputs) {
-  for (std::size_t leg = 0; leg < 3; ++leg) x_[leg] = reduced_step(plant_, x_[leg], inputs[leg]);
+void ReducedTruth::advance(std::span<const SampleInput> inputs) {
+  for (std::size_t leg = 0; leg < x_.size(); ++leg) x_[leg] = reduced_step(plant_, x_[leg], inputs[leg]);
 }
 
 }  // namespace fsmc

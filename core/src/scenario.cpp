@@ -37,10 +37,19 @@ void validate(const Scenario& scenario) {
     throw InputError("motion.duration_s: " + format_number(scenario.motion.duration_s) +
                      " s is shorter than one sample (simulation.sample_time_s = " +
                      format_number(scenario.simulation.sample_time_s) + " s)");
-  if (scenario.truth.motors)
-    for (std::size_t leg = 0; leg < 3; ++leg)
+  const std::size_t axes = scenario.axes();
+  const auto one_per_axis = [&](std::size_t size, const char* field) {
+    if (size != axes)
+      throw InputError(std::string(field) + ": " + std::to_string(size) + " entries for " + std::to_string(axes) +
+                       " axes (one per axis)");
+  };
+  if (scenario.truth.motors) {
+    one_per_axis(scenario.truth.motors->size(), "truth.motors");
+    for (std::size_t leg = 0; leg < axes; ++leg)
       validate((*scenario.truth.motors)[leg], "truth.motors[" + std::to_string(leg) + "]");
-  for (std::size_t leg = 0; leg < 3; ++leg)
+  }
+  one_per_axis(scenario.truth.extras.size(), "truth.extras");
+  for (std::size_t leg = 0; leg < axes; ++leg)
     validate(scenario.truth.extras[leg], "truth.extras[" + std::to_string(leg) + "]");
   validate(scenario.truth.mechanism, "truth.mechanism");
   require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
@@ -61,8 +70,8 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario&
   return visit_law(kind, [&]<ControllerKind K>(LawTag<K>) { return Law<K>::make(scenario, gains_of<K>(scenario.gains)); });
 }
 
-std::array<ServoMotorParameters, 3> Scenario::truth_motors() const {
-  return truth.motors.value_or(std::array<ServoMotorParameters, 3>{motor, motor, motor});
+std::vector<ServoMotorParameters> Scenario::truth_motors() const {
+  return truth.motors.value_or(std::vector<ServoMotorParameters>(axes(), motor));
 }
 
 double Scenario::encoder_quantum_rad() const {
@@ -72,7 +81,7 @@ double Scenario::encoder_quantum_rad() const {
 std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
   const double h = scenario.simulation.sample_time_s;
   switch (scenario.truth.kind) {
-    case TruthKind::reduced: return std::make_unique<ReducedTruth>(scenario.plant, h);
+    case TruthKind::reduced: return std::make_unique<ReducedTruth>(scenario.plant, h, scenario.axes());
     case TruthKind::motor:
       return std::make_unique<MotorTruth>(scenario.truth_motors(), scenario.truth.extras,
                                           reduced_plant(scenario.motor).b0, h);

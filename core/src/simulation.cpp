@@ -155,20 +155,22 @@ LegMetrics simulate_leg_metrics(const DiscretePlant& plant, const DisturbanceSam
 
 namespace {
 
-//! The robot's loop for a concrete law: every leg's own copy is a `Law` (clones of one law).
+//! The robot's loop for a concrete law: every axis's own copy is a `Law` (clones of one law).
+//! Its buffers are sized before the first sample; the samples allocate nothing.
 template <class Law>
 void run_robot(const ReferenceTable& references, Truth& truth, const DisturbanceSamples& d,
-               const std::array<std::unique_ptr<Controller>, 3>& own, const SimulationOptions& options,
+               const std::vector<std::unique_ptr<Controller>>& own, const SimulationOptions& options,
                Trace& trace) {
   const double h = options.sample_time_s;
   const std::size_t n = references.time_s.size();
+  const std::size_t axes = truth.axes();
   const double scale = truth.disturbance_scale();
   const bool coupled = truth.kind() == TruthKind::mechanism;
   using Loop = detail::LegLoop<Law, detail::TraceRecord>;
   std::vector<Loop> legs;
-  legs.reserve(3);
-  JointStates start;
-  for (std::size_t leg = 0; leg < 3; ++leg) {
+  legs.reserve(axes);
+  JointStates start(axes);
+  for (std::size_t leg = 0; leg < axes; ++leg) {
     legs.emplace_back(dynamic_cast<Law&>(*own[leg]), options,
                       options.sensing ? *options.sensing->model : ThirdOrderPlant{}, h, static_cast<int>(leg) + 1,
                       detail::TraceRecord(trace.legs[leg], n));
@@ -179,15 +181,16 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
   }
   truth.reset(start, references.task_position_m.front());
 
-  std::array<SampleInput, 3> inputs;
+  std::vector<SampleInput> inputs(axes);
+  JointStates x(axes);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * h;
-    const JointStates x = truth.joint_states();
+    truth.read_joint_states(x);
     if (coupled) {
       trace.internal_torque_nm.push_back(truth.internal_torque_nm());
       trace.internal_joule_power_w.push_back(truth.internal_joule_power_w());
     }
-    for (std::size_t leg = 0; leg < 3; ++leg) {
+    for (std::size_t leg = 0; leg < axes; ++leg) {
       const double u = legs[leg].sample(k, t, x[leg], references.legs[leg][k]);
       if (k + 1 < n) inputs[leg] = d.input(k, u, scale);
     }
@@ -220,9 +223,13 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
     detail::reserve_mapped(trace.internal_torque_nm, n);
     detail::reserve_mapped(trace.internal_joule_power_w, n);
   }
-  std::array<std::unique_ptr<Controller>, 3> own;
+  if (references.legs.size() != truth.axes())
+    throw InputError("simulation: " + std::to_string(references.legs.size()) + " references for a truth of " +
+                     std::to_string(truth.axes()) + " axes");
+  trace.legs.resize(truth.axes());
+  std::vector<std::unique_ptr<Controller>> own(truth.axes());
   for (auto& copy : own) copy = controller.clone();
-  // The law's kind is found once; the three copies are clones of one law, so of one class.
+  // The law's kind is found once; the copies are clones of one law, so of one class.
   detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, trace); });
 
   recover_end_points(robot, trace);
@@ -232,7 +239,7 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
 Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
                      const ThirdOrderPlant& plant, const Disturbance& disturbance, const Controller& controller,
                      const SimulationOptions& options) {
-  ReducedTruth truth(plant, options.sample_time_s);
+  ReducedTruth truth(plant, options.sample_time_s, references ? references->legs.size() : 0);
   SimulationOptions own = options;
   // The observer of a reduced truth believes the truth itself unless told otherwise.
   if (own.sensing && !own.sensing->model) own.sensing->model = plant;

@@ -158,6 +158,7 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   ReferenceTable table;
   table.sample_time_s = h;
   detail::reserve_mapped(table.time_s, n + 1);
+  table.legs.resize(3);
   for (auto& leg : table.legs) detail::reserve_mapped(leg, n + 1);
   detail::reserve_mapped(table.task_position_m, n + 1);
   detail::reserve_mapped(table.task_velocity_m_s, n + 1);

@@ -80,7 +80,7 @@ TEST(Truth, TheMechanismRefusesLegsThatStartApart) {
   const std::unique_ptr<Truth> truth = make_truth(short_paper(TruthKind::mechanism));
   const ParallelRobot robot(s.geometry);
   const Eigen::Vector3d theta = robot.inverse(s.motion.start_m);
-  JointStates start;
+  JointStates start(3);
   for (std::size_t leg = 0; leg < 3; ++leg) start[leg] = Eigen::Vector3d(theta[static_cast<int>(leg)], 0.0, 0.0);
   EXPECT_NO_THROW(truth->reset(start, s.motion.start_m));
   start[1][0] += 1e-3;

@@ -15,6 +15,7 @@ namespace {
 
 Trace small_trace() {
   Trace t;
+  t.legs.resize(3);
   t.sample_time_s = 0.5;
   ReferenceTable references{.sample_time_s = 0.5, .time_s = {0.0, 0.5}};
   references.task_position_m = {Vec2(0.25, 0.25), Vec2(0.26, 0.27)};
@@ -45,6 +46,7 @@ TEST(TraceCsv, HasOneRowPerSampleAndLegWithTaskSpaceInMillimetres) {
 
 TEST(MetricsJson, HoldsEveryMetricOfEveryLegAndTheTaskSpace) {
   Metrics m;
+  m.legs.resize(3);
   for (int i = 0; i < 3; ++i) {
     m.legs[i].error = {.iae = 1.0 + i, .ise = 2, .itae = 3, .rms = 4, .max_abs_error = 5};
     m.legs[i].chattering = 6;

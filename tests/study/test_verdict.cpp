@@ -25,6 +25,8 @@ double paper_excursion() {
 //! A run whose every leg has max |e| = max_error and the given chattering.
 ControllerRun run_with(const std::string& controller, double max_error, double chattering) {
   ControllerRun run{.controller = controller};
+  run.metrics.legs.resize(3);
+  run.trace.legs.resize(3);
   for (LegMetrics& leg : run.metrics.legs) {
     leg.error.max_abs_error = max_error;
     leg.chattering = chattering;
@@ -155,6 +157,7 @@ TEST(SummaryFields, ListEveryMemberOfTheSummaryOnceWithAUnitInItsKey) {
 
 TEST(Summarise, CombinesTheLegsAsTheTablesSay) {
   Metrics m;
+  m.legs.resize(3);
   for (int i = 0; i < 3; ++i) {
     LegMetrics& leg = m.legs[static_cast<std::size_t>(i)];
     leg.error = {.iae = 1.0 + i, .rms = 3.0 * (i == 0), .max_abs_error = 0.1 * (i + 1)};

@@ -20,10 +20,11 @@ constexpr std::size_t identified_leg = 0;
 SampledRecord record(const Scenario& scenario, const std::vector<double>& u, std::uint64_t noise_seed) {
   Scenario bench = scenario;
   const std::unique_ptr<Truth> truth = make_truth(bench);
-  truth->set_powered({true, false, false});
+  const std::array<bool, 3> powered{true, false, false};
+  truth->set_powered(powered);
   const ParallelRobot robot(scenario.geometry);
   const Eigen::Vector3d theta0 = robot.inverse(scenario.motion.start_m);
-  JointStates rest;
+  JointStates rest(3);
   for (std::size_t leg = 0; leg < 3; ++leg) rest[leg] = Eigen::Vector3d(theta0[static_cast<int>(leg)], 0.0, 0.0);
   truth->reset(rest, scenario.motion.start_m);
   Encoder encoder(PositionSensing{.quantisation_rad = scenario.encoder_quantum_rad(),

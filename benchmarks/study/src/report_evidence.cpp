@@ -19,7 +19,9 @@ std::string coefficient(const identification::IdentificationResult& r, std::size
 
 //! The paper's formula with the inertia the mechanism reflects onto leg 1 at the start point.
 ThirdOrderPlant formula_with_reflected_inertia(const Scenario& s, double* ratio) {
-  const Mechanism m(ParallelRobot(s.geometry), s.truth_motors(), s.truth.extras, s.truth.mechanism, {true, false, false});
+  const std::vector<ServoMotorParameters> motors = s.truth_motors();
+  const Mechanism m(ParallelRobot(s.geometry), three_legs<ServoMotorParameters>(motors, "truth.motors"),
+                    three_legs<MotorExtras>(s.truth.extras, "truth.extras"), s.truth.mechanism, {true, false, false});
   const double effective = m.effective_inertia(0, s.motion.start_m);
   ServoMotorParameters motor = s.motor;
   const double i2 = motor.gear_ratio * motor.gear_ratio;

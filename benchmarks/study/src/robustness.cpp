@@ -64,7 +64,7 @@ Disturbance another_realisation(const Disturbance& d, std::uint64_t seed, double
 }
 
 void scale_inertia(Scenario& scenario, double factor) {
-  std::array<ServoMotorParameters, 3> motors = scenario.truth_motors();
+  std::vector<ServoMotorParameters> motors = scenario.truth_motors();
   for (ServoMotorParameters& m : motors) {
     m.j_motor *= factor;
     m.j_load *= factor;
@@ -96,7 +96,7 @@ std::vector<StudyCase> robustness_cases(const Scenario& nominal, const ThirdOrde
   }
   for (const auto& [id, change] : {std::pair{JudgingCase::amplifier_up, 0.2}, std::pair{JudgingCase::amplifier_down, -0.2}}) {
     StudyCase c = plant_case(id, base, "the power amplifier's gain Ka x " + printed(1.0 + change, "%g"));
-    std::array<ServoMotorParameters, 3> motors = c.scenario.truth_motors();
+    std::vector<ServoMotorParameters> motors = c.scenario.truth_motors();
     for (ServoMotorParameters& m : motors) m.k_a *= 1.0 + change;
     c.scenario.truth.motors = motors;
     cases.push_back(std::move(c));
@@ -152,11 +152,11 @@ std::vector<StudyCase> monte_carlo_cases(const Scenario& nominal, const ThirdOrd
                                          std::uint64_t seed, const MonteCarloRanges& ranges) {
   std::vector<StudyCase> cases;
   std::mt19937_64 generator(seed ^ 0xC0FFEE5EEDULL);
-  const std::array<ServoMotorParameters, 3> nominal_motors = nominal.truth_motors();
+  const std::vector<ServoMotorParameters> nominal_motors = nominal.truth_motors();
   for (std::size_t i = 0; i < count; ++i) {
     Scenario s = nominal;
     s.controller_model = model;
-    std::array<ServoMotorParameters, 3> motors = nominal_motors;
+    std::vector<ServoMotorParameters> motors = nominal_motors;
     for (std::size_t leg = 0; leg < 3; ++leg) {
       ServoMotorParameters& m = motors[leg];
       const double inertia = uniform(generator, ranges.inertia_low, ranges.inertia_high);

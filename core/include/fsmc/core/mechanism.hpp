@@ -33,10 +33,12 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "fsmc/core/errors.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/ode_sample.hpp"
 #include "fsmc/core/sample_input.hpp"
@@ -54,6 +56,16 @@ struct MechanismParameters {
 
 //! Throws InputError naming `field`.<member>[i] unless every mass is finite and >= 0.
 void validate(const MechanismParameters& parameters, const std::string& field = "mechanism");
+
+//! The three legs' values of one-per-axis `values`, or InputError naming `field` (the mechanism
+//! takes one motor and one set of extras per leg).
+template <class T>
+[[nodiscard]] std::array<T, 3> three_legs(std::span<const T> values, const char* field) {
+  if (values.size() != 3)
+    throw InputError(std::string(field) + ": the planar robot has 3 legs, got " + std::to_string(values.size()) +
+                     " entries");
+  return {values[0], values[1], values[2]};
+}
 
 //! Energies integrated with the motion since the ledger was zero, J.
 struct EnergyLedger {

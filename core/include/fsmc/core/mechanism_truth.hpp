@@ -3,6 +3,8 @@
 // d / b0_ref volts, as for the motor truth.
 #pragma once
 
+#include <algorithm>
+
 #include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/truth.hpp"
 
@@ -15,16 +17,21 @@ public:
   //! for classic SMC (whose switching makes every run sensitive), at 60 % of the cost.
   static constexpr OdeSampleOptions integration{.absolute_tolerance = 1e-9, .relative_tolerance = 1e-7};
 
-  MechanismTruth(const ParallelRobot& robot, const std::array<ServoMotorParameters, 3>& motors,
-                 const std::array<MotorExtras, 3>& extras, const MechanismParameters& parameters, double b0_ref,
+  //! Three motors and three extras, one per leg (InputError naming truth.motors or truth.extras
+  //! otherwise).
+  MechanismTruth(const ParallelRobot& robot, std::span<const ServoMotorParameters> motors,
+                 std::span<const MotorExtras> extras, const MechanismParameters& parameters, double b0_ref,
                  double sample_time_s);
 
   [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::mechanism; }
+  [[nodiscard]] std::size_t axes() const noexcept override { return 3; }
   //! At rest at start_point_m; InputError unless `start` is that point's joint state at rest.
-  void reset(const JointStates& start, const Vec2& start_point_m) override;
-  void advance(const std::array<SampleInput, 3>& inputs) override;
-  [[nodiscard]] JointStates joint_states() const override { return joint_states_; }
-  void set_powered(const std::array<bool, 3>& powered) override;
+  void reset(std::span<const Eigen::Vector3d> start, const Vec2& start_point_m) override;
+  void advance(std::span<const SampleInput> inputs) override;
+  void read_joint_states(std::span<Eigen::Vector3d> out) const override {
+    std::copy(joint_states_.begin(), joint_states_.end(), out.begin());
+  }
+  void set_powered(std::span<const bool> powered) override;
   [[nodiscard]] double internal_torque_nm() const override { return internal_.torque_n_m; }
   [[nodiscard]] double internal_joule_power_w() const override { return internal_.joule_power_w; }
   [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0 / b0_ref_; }
@@ -39,7 +46,8 @@ private:
 
   Mechanism mechanism_;
   MechanismState state_;
-  JointStates joint_states_{};
+  std::array<Eigen::Vector3d, 3> joint_states_{};
+  std::array<SampleInput, 3> inputs_{};  // advance()'s, in the mechanism's own form
   InternalTorque internal_;
   double b0_ref_;
   double h_;

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <span>
+#include <vector>
 
 #include "fsmc/core/simulation.hpp"
 
@@ -31,7 +32,7 @@ struct LegMetrics {
 };
 
 struct Metrics {
-  std::array<LegMetrics, 3> legs;
+  std::vector<LegMetrics> legs;  //!< one per axis
   ErrorMetrics task_mm;  //!< of |C - C_d| in mm
   //! How well the three actual angles meet at one end point: the largest forward-kinematics
   //! residual, mm, and the samples where it did not converge (0 and 0 for one rigid mechanism).

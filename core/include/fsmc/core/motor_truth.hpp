@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <span>
+#include <vector>
 
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/core/truth.hpp"
@@ -14,20 +16,22 @@ namespace fsmc {
 class MotorTruth final : public Truth {
 public:
   //! b0_ref: the high-frequency gain (rad/s^3 per V) the disturbance is scaled by, > 0.
-  MotorTruth(const std::array<ServoMotorParameters, 3>& motors, const std::array<MotorExtras, 3>& extras,
-             double b0_ref, double sample_time_s);
+  //! One axis per motor; `extras` one per motor (InputError naming truth.extras otherwise).
+  MotorTruth(std::span<const ServoMotorParameters> motors, std::span<const MotorExtras> extras, double b0_ref,
+             double sample_time_s);
 
   [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::motor; }
+  [[nodiscard]] std::size_t axes() const noexcept override { return motors_.size(); }
   //! Each motor at (y, w = i y', I) with the current that gives y'' against the friction at w.
-  void reset(const JointStates& start, const Vec2& start_point_m) override;
-  void advance(const std::array<SampleInput, 3>& inputs) override;
-  [[nodiscard]] JointStates joint_states() const override;
+  void reset(std::span<const Eigen::Vector3d> start, const Vec2& start_point_m) override;
+  void advance(std::span<const SampleInput> inputs) override;
+  void read_joint_states(std::span<Eigen::Vector3d> out) const override;
   [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0 / b0_ref_; }
   [[nodiscard]] double sample_time_s() const noexcept override { return h_; }
 
 private:
-  std::array<FullOrderMotor, 3> motors_;
-  std::array<Eigen::Vector3d, 3> state_{};  // (y, w, I) of each motor
+  std::vector<FullOrderMotor> motors_;
+  std::vector<Eigen::Vector3d> state_;  // (y, w, I) of each motor
   double b0_ref_;
   double h_;
   double t_ = 0.0;

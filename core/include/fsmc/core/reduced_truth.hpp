@@ -5,6 +5,9 @@
 // = step * Gamma(h - tau_s) / b0, Gamma(delta) the input column of the plant discretised for delta.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/truth.hpp"
 
@@ -26,13 +29,15 @@ namespace fsmc {
 
 class ReducedTruth final : public Truth {
 public:
-  //! Validates the plant and h (InputError naming "plant" or "sample_time_s").
-  ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s);
+  //! `axes` legs of one plant. Validates the plant and h (InputError naming "plant" or
+  //! "sample_time_s").
+  ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s, std::size_t axes = 3);
 
   [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::reduced; }
-  void reset(const JointStates& start, const Vec2& start_point_m) override;
-  void advance(const std::array<SampleInput, 3>& inputs) override;
-  [[nodiscard]] JointStates joint_states() const override { return x_; }
+  [[nodiscard]] std::size_t axes() const noexcept override { return x_.size(); }
+  void reset(std::span<const Eigen::Vector3d> start, const Vec2& start_point_m) override;
+  void advance(std::span<const SampleInput> inputs) override;
+  void read_joint_states(std::span<Eigen::Vector3d> out) const override { std::copy(x_.begin(), x_.end(), out.begin()); }
   [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0; }
   [[nodiscard]] double sample_time_s() const noexcept override { return plant_.sample_time_s; }
 
@@ -40,7 +45,7 @@ public:
 
 private:
   DiscretePlant plant_;
-  JointStates x_{};
+  JointStates x_;
 };
 
 }  // namespace fsmc

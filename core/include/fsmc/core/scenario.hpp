@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/fuzzy_rule_base.hpp"
@@ -33,10 +34,12 @@ std::ostream& operator<<(std::ostream& os, ControllerKind kind);
 //! The robot being simulated (truth.hpp), apart from what the controllers believe.
 struct TruthSpec {
   TruthKind kind = TruthKind::reduced;
-  //! Each leg's servo (motor and mechanism truths); empty: the scenario's `motor` on every leg.
-  std::optional<std::array<ServoMotorParameters, 3>> motors;
-  //! What the reduced plant leaves out, per leg (motor and mechanism truths).
-  std::array<MotorExtras, 3> extras{};
+  //! Each axis's servo (motor and mechanism truths), one per axis; empty: the scenario's `motor`
+  //! on every axis.
+  std::optional<std::vector<ServoMotorParameters>> motors;
+  //! What the reduced plant leaves out, one per axis (motor and mechanism truths); the default is
+  //! none on each of the paper's three legs.
+  std::vector<MotorExtras> extras = std::vector<MotorExtras>(3);
   //! The links' and the end effector's masses (mechanism truth).
   MechanismParameters mechanism;
   //! The encoder on each motor shaft, for experiments and position-only sensing: counts per
@@ -65,8 +68,10 @@ struct Scenario {
 
   [[nodiscard]] static Scenario paper();
   [[nodiscard]] ThirdOrderPlant model() const { return controller_model.value_or(plant); }
-  //! The truth's servo of every leg: truth.motors, or `motor` three times.
-  [[nodiscard]] std::array<ServoMotorParameters, 3> truth_motors() const;
+  //! How many servo axes the mechanism has: the planar robot's three legs.
+  [[nodiscard]] std::size_t axes() const noexcept { return geometry.legs.size(); }
+  //! The truth's servo of every axis: truth.motors, or `motor` on each of axes().
+  [[nodiscard]] std::vector<ServoMotorParameters> truth_motors() const;
   //! The encoder's quantum at the joint, rad: 2 pi / (counts per revolution x the gear ratio).
   [[nodiscard]] double encoder_quantum_rad() const;
 };

@@ -90,7 +90,7 @@ struct Trace {
   double sample_time_s = 0.0;
   //! What the run followed; null for a trace built by hand without references (size() is then 0).
   std::shared_ptr<const ReferenceTable> references;
-  std::array<LegTrace, 3> legs;
+  std::vector<LegTrace> legs;  //!< one per axis
   //! The robot whose end points these are; empty for a trace built by hand.
   std::optional<ParallelRobot> robot;
   std::vector<Vec2> task_actual_m;

@@ -85,7 +85,7 @@ struct JointReference {
 struct ReferenceTable {
   double sample_time_s = 0.0;
   std::vector<double> time_s;
-  std::array<std::vector<JointReference>, 3> legs;
+  std::vector<std::vector<JointReference>> legs;  //!< one per axis, each k = 0..n
   std::vector<Vec2> task_position_m;
   std::vector<Vec2> task_velocity_m_s;
 };
