@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fuzzysmc_bench.hpp"
 
@@ -58,7 +58,7 @@ void BM_MechanismSample(benchmark::State& state) {
   // velocity (u_i ~ i g_i^T V) plus each leg's own disturbance, restarted every 2 s.
   const std::array<MotorExtras, 3> extras{MotorExtras{.viscous_friction = 0.5, .coulomb_friction = 1.0},
                                           MotorExtras{}, MotorExtras{}};
-  const Mechanism mech(ParallelRobot(RobotGeometry::paper()), {}, extras);
+  const PlanarDynamics mech(ParallelRobot(RobotGeometry::paper()), {}, extras);
   const Vec2 start{0.275, 0.275};
   const Eigen::Matrix<double, 3, 2> g = mech.robot().joint_jacobian(start);
   MechanismState s = mech.rest(start);

@@ -50,8 +50,8 @@ void MechanismTruth::observe() {
 
 void MechanismTruth::set_powered(std::span<const bool> powered) {
   require_axes(*this, powered.size(), "MechanismTruth::set_powered");
-  const Mechanism& m = mechanism_;
-  mechanism_ = Mechanism(m.robot(), {m.motor(0), m.motor(1), m.motor(2)}, {m.extras(0), m.extras(1), m.extras(2)},
+  const PlanarDynamics& m = mechanism_;
+  mechanism_ = PlanarDynamics(m.robot(), {m.motor(0), m.motor(1), m.motor(2)}, {m.extras(0), m.extras(1), m.extras(2)},
                          m.parameters(), {powered[0], powered[1], powered[2]}, integration);
 }
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/study/comparison.hpp"
 #include "printed.hpp"
 #include "report_parts.hpp"
@@ -20,7 +20,7 @@ std::string coefficient(const identification::IdentificationResult& r, std::size
 //! The paper's formula with the inertia the mechanism reflects onto leg 1 at the start point.
 ThirdOrderPlant formula_with_reflected_inertia(const Scenario& s, double* ratio) {
   const std::vector<ServoMotorParameters> motors = s.truth_motors();
-  const Mechanism m(ParallelRobot(s.geometry), three_legs<ServoMotorParameters>(motors, "truth.motors"),
+  const PlanarDynamics m(ParallelRobot(s.geometry), three_legs<ServoMotorParameters>(motors, "truth.motors"),
                     three_legs<MotorExtras>(s.truth.extras, "truth.extras"), s.truth.mechanism, {true, false, false});
   const double effective = m.effective_inertia(0, s.motion.start_m);
   ServoMotorParameters motor = s.motor;

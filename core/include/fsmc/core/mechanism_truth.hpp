@@ -1,11 +1,11 @@
-// The `mechanism` truth: the three legs as one rigid mechanism (mechanism.hpp) behind the Truth
+// The `mechanism` truth: the three legs as one rigid mechanism (planar_dynamics.hpp) behind the Truth
 // interface the sampled loop drives. The disturbance reaches every amplifier's input as
 // d / b0_ref volts, as for the motor truth.
 #pragma once
 
 #include <algorithm>
 
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/core/truth.hpp"
 
 namespace fsmc {
@@ -37,14 +37,14 @@ public:
   [[nodiscard]] double disturbance_scale() const noexcept override { return 1.0 / b0_ref_; }
   [[nodiscard]] double sample_time_s() const noexcept override { return h_; }
 
-  [[nodiscard]] const Mechanism& mechanism() const noexcept { return mechanism_; }
+  [[nodiscard]] const PlanarDynamics& mechanism() const noexcept { return mechanism_; }
   [[nodiscard]] const MechanismState& state() const noexcept { return state_; }
 
 private:
   //! The joint states and the internal torque at state_, computed once per sample.
   void observe();
 
-  Mechanism mechanism_;
+  PlanarDynamics mechanism_;
   MechanismState state_;
   std::array<Eigen::Vector3d, 3> joint_states_{};
   std::array<SampleInput, 3> inputs_{};  // advance()'s, in the mechanism's own form

@@ -18,7 +18,7 @@
 #include "fsmc/core/fuzzy_rule_base.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/law_registry.hpp"
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/core/metrics.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/servo_motor.hpp"

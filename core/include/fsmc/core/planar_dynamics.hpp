@@ -1,4 +1,4 @@
-// The `mechanism` truth: the robot's three legs as ONE rigid mechanism.
+// The planar robot's dynamics, behind the `mechanism` truth: its three legs as ONE rigid mechanism.
 //
 // The end point C = (X, Y) has two degrees of freedom and is the generalised coordinate; motor
 // i's output-shaft angle is theta_i = inverse_leg(i, C), so the legs meet at C by construction
@@ -92,10 +92,10 @@ struct InternalTorque {
   double joule_power_w = 0.0;
 };
 
-class Mechanism {
+class PlanarDynamics {
 public:
   //! Validates everything (fields motors[i], extras[i], mechanism, integration).
-  Mechanism(ParallelRobot robot, std::array<ServoMotorParameters, 3> motors, std::array<MotorExtras, 3> extras = {},
+  PlanarDynamics(ParallelRobot robot, std::array<ServoMotorParameters, 3> motors, std::array<MotorExtras, 3> extras = {},
             MechanismParameters parameters = {}, std::array<bool, 3> powered = {true, true, true},
             OdeSampleOptions integration = {});
 

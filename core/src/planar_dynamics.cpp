@@ -1,4 +1,4 @@
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include "fsmc/core/validation.hpp"
 
 namespace fsmc {
-// Named, not anonymous: the unity build joins core's sources, and Mechanism::Dynamics holds a
+// Named, not anonymous: the unity build joins core's sources, and PlanarDynamics::Dynamics holds a
 // LegMotion.
 namespace mechanism_detail {
 
@@ -94,7 +94,7 @@ void validate(const MechanismParameters& parameters, const std::string& field) {
   require_non_negative(parameters.end_effector_mass_kg, field + ".end_effector_mass_kg");
 }
 
-struct Mechanism::Dynamics {
+struct PlanarDynamics::Dynamics {
   std::array<LegMotion, 3> legs;
   std::array<double, 3> motor_speed{};  // w_i = i theta_i', motor side
   std::array<double, 3> friction{};     // f(w_i), motor side
@@ -104,7 +104,7 @@ struct Mechanism::Dynamics {
   Vec2 acceleration{0.0, 0.0};                          // C''
 };
 
-Mechanism::Mechanism(ParallelRobot robot, std::array<ServoMotorParameters, 3> motors,
+PlanarDynamics::PlanarDynamics(ParallelRobot robot, std::array<ServoMotorParameters, 3> motors,
                      std::array<MotorExtras, 3> extras, MechanismParameters parameters,
                      std::array<bool, 3> powered, OdeSampleOptions integration)
     : robot_(std::move(robot)),
@@ -126,14 +126,14 @@ Mechanism::Mechanism(ParallelRobot robot, std::array<ServoMotorParameters, 3> mo
   }
 }
 
-std::size_t Mechanism::index(int leg) {
+std::size_t PlanarDynamics::index(int leg) {
   if (leg < 0 || leg >= static_cast<int>(mechanism_leg_count)) {
     throw InputError("leg index " + std::to_string(leg) + " is outside 0..2");
   }
   return static_cast<std::size_t>(leg);
 }
 
-Mechanism::Dynamics Mechanism::evaluate(const Vec2& c, const Vec2& v, const std::array<double, 3>& current,
+PlanarDynamics::Dynamics PlanarDynamics::evaluate(const Vec2& c, const Vec2& v, const std::array<double, 3>& current,
                                         double time_s) const {
   Dynamics dyn;
   Eigen::Matrix2d mass = end_point_mass_ * Eigen::Matrix2d::Identity();
@@ -179,7 +179,7 @@ Mechanism::Dynamics Mechanism::evaluate(const Vec2& c, const Vec2& v, const std:
   return dyn;
 }
 
-MechanismState Mechanism::rest(const Vec2& c0) const {
+MechanismState PlanarDynamics::rest(const Vec2& c0) const {
   (void)robot_.inverse(c0);  // InputError naming the leg when c0 is unreachable or singular
   MechanismState state;
   state.position_m = c0;
@@ -187,7 +187,7 @@ MechanismState Mechanism::rest(const Vec2& c0) const {
   return state;
 }
 
-MechanismState Mechanism::advance(const MechanismState& state, const std::array<SampleInput, 3>& inputs,
+MechanismState PlanarDynamics::advance(const MechanismState& state, const std::array<SampleInput, 3>& inputs,
                                   double sample_time_s, double start_time_s) const {
   require_positive(sample_time_s, "sample_time_s");
   const double h = sample_time_s;
@@ -245,7 +245,7 @@ MechanismState Mechanism::advance(const MechanismState& state, const std::array<
   return next;
 }
 
-std::array<Eigen::Vector3d, 3> Mechanism::joint_states(const MechanismState& state) const {
+std::array<Eigen::Vector3d, 3> PlanarDynamics::joint_states(const MechanismState& state) const {
   const Eigen::Vector3d theta = robot_.inverse(state.position_m);  // InputError when unreachable
   const Dynamics dyn = evaluate(state.position_m, state.velocity_m_s, state.current_a, 0.0);
   std::array<Eigen::Vector3d, 3> joints;
@@ -256,7 +256,7 @@ std::array<Eigen::Vector3d, 3> Mechanism::joint_states(const MechanismState& sta
   return joints;
 }
 
-double Mechanism::kinetic_energy(const MechanismState& state) const {
+double PlanarDynamics::kinetic_energy(const MechanismState& state) const {
   (void)robot_.inverse(state.position_m);  // InputError when unreachable
   double t = 0.5 * end_point_mass_ * state.velocity_m_s.squaredNorm();
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
@@ -267,7 +267,7 @@ double Mechanism::kinetic_energy(const MechanismState& state) const {
   return t;
 }
 
-double Mechanism::magnetic_energy(const MechanismState& state) const noexcept {
+double PlanarDynamics::magnetic_energy(const MechanismState& state) const noexcept {
   double e = 0.0;
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
     if (powered_[i]) e += 0.5 * motors_[i].parameters().l_p * state.current_a[i] * state.current_a[i];
@@ -275,11 +275,11 @@ double Mechanism::magnetic_energy(const MechanismState& state) const noexcept {
   return e;
 }
 
-double Mechanism::stored_energy(const MechanismState& state) const {
+double PlanarDynamics::stored_energy(const MechanismState& state) const {
   return kinetic_energy(state) + magnetic_energy(state);
 }
 
-InternalTorque Mechanism::internal_torque(const MechanismState& state) const {
+InternalTorque PlanarDynamics::internal_torque(const MechanismState& state) const {
   (void)robot_.inverse(state.position_m);  // InputError when unreachable
   const Dynamics dyn = evaluate(state.position_m, state.velocity_m_s, state.current_a, 0.0);
   InternalTorque internal;
@@ -292,7 +292,7 @@ InternalTorque Mechanism::internal_torque(const MechanismState& state) const {
   return internal;
 }
 
-Eigen::Matrix2d Mechanism::mass_matrix(const Vec2& c) const {
+Eigen::Matrix2d PlanarDynamics::mass_matrix(const Vec2& c) const {
   const Eigen::Matrix<double, 3, 2> g = robot_.joint_jacobian(c);  // InputError when unreachable
   Eigen::Matrix2d mass = end_point_mass_ * Eigen::Matrix2d::Identity();
   for (std::size_t i = 0; i < mechanism_leg_count; ++i) {
@@ -302,7 +302,7 @@ Eigen::Matrix2d Mechanism::mass_matrix(const Vec2& c) const {
   return mass;
 }
 
-double Mechanism::effective_inertia(int leg, const Vec2& c) const {
+double PlanarDynamics::effective_inertia(int leg, const Vec2& c) const {
   const Vec2 g = robot_.joint_jacobian(c).row(static_cast<Eigen::Index>(index(leg))).transpose();
   const Eigen::Matrix2d mass = mass_matrix(c);
   // g^T M^-1 g by the 2x2 adjugate: (M11 gx^2 - 2 M01 gx gy + M00 gy^2) / det M.

@@ -4,7 +4,7 @@
 // (finite differences), the power balance with the energy computed from the state, one leg's
 // small-signal step against the reduced plant with the inertia the mechanism reflects onto it,
 // and the internal torque that moves nothing.
-#include "fsmc/core/mechanism.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ double hand_joint_inertia(const ServoMotorParameters& m, double p, double m_prox
   return m.gear_ratio * m.gear_ratio * m.j_motor + m.j_load + m_proximal * p * p / 3.0 + 0.5 * m_distal * p * p;
 }
 
-std::array<double, 3> hand_inertias(const Mechanism& mech) {
+std::array<double, 3> hand_inertias(const PlanarDynamics& mech) {
   std::array<double, 3> j{};
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -51,7 +51,7 @@ double hand_end_mass(const MechanismParameters& p) {
 }
 
 //! T + magnetic from the state: theta' = G C' by the kinematics' Jacobian, J and m_C by hand.
-double hand_stored_energy(const Mechanism& mech, const MechanismState& s) {
+double hand_stored_energy(const PlanarDynamics& mech, const MechanismState& s) {
   const Eigen::Vector3d speed = paper_robot.joint_jacobian(s.position_m) * s.velocity_m_s;
   const std::array<double, 3> j = hand_inertias(mech);
   double e = 0.5 * hand_end_mass(mech.parameters()) * s.velocity_m_s.squaredNorm();
@@ -81,17 +81,17 @@ std::array<SampleInput, 3> held(double u1, double u2, double u3) {
   return {SampleInput{.u = u1}, SampleInput{.u = u2}, SampleInput{.u = u3}};
 }
 
-TEST(Mechanism, JointInertiasAndEndMassAreTheLumpedRods) {
-  const Mechanism mech(paper_robot, paper_motors);
+TEST(PlanarDynamics, JointInertiasAndEndMassAreTheLumpedRods) {
+  const PlanarDynamics mech(paper_robot, paper_motors);
   // 40^2 * 0.39 + 0.1 + 0.5 * 0.244^2 / 3 + 0.25 * 0.244^2 = 624.1248..., 1 + 3 * 0.25 kg.
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(mech.joint_inertia(i), 624.1 + 0.244 * 0.244 * (0.5 / 3.0 + 0.25), 1e-12);
   EXPECT_DOUBLE_EQ(mech.end_point_mass(), 1.75);
 }
 
-TEST(Mechanism, AccelerationsAreLagrangesEquationsRebuiltFromTheKinematics) {
+TEST(PlanarDynamics, AccelerationsAreLagrangesEquationsRebuiltFromTheKinematics) {
   // M C'' = sum g_i (tau_i - J_i k_i), theta_i'' = g_i^T C'' + k_i with g from joint_jacobian and
   // k from the Taylor series of inverse_leg: a second route to what joint_states() reports.
-  const Mechanism mech(paper_robot, paper_motors);
+  const PlanarDynamics mech(paper_robot, paper_motors);
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
@@ -125,12 +125,12 @@ TEST(Mechanism, AccelerationsAreLagrangesEquationsRebuiltFromTheKinematics) {
   }
 }
 
-TEST(Mechanism, LegsMeetAtTheEndPointAndTheirSpeedsAreTheAnglesDerivatives) {
+TEST(PlanarDynamics, LegsMeetAtTheEndPointAndTheirSpeedsAreTheAnglesDerivatives) {
   // A driven run sampled at 0.1 ms with commands that change every 10 ms (the legs disagree, so
   // the mechanism fights itself): forward kinematics of the three angles must land on the end
   // point, and theta', theta'' must be the derivatives of the sampled theta, theta' (8th-order
   // central differences on stencils that stay inside one command's hold, where theta is smooth).
-  const Mechanism mech(paper_robot, paper_motors, {MotorExtras{.viscous_friction = 1.0}, MotorExtras{}, MotorExtras{}});
+  const PlanarDynamics mech(paper_robot, paper_motors, {MotorExtras{.viscous_friction = 1.0}, MotorExtras{}, MotorExtras{}});
   const double h = 1e-4;
   const int hold = 100;
   const int n = 30 * hold;
@@ -187,7 +187,7 @@ TEST(Mechanism, LegsMeetAtTheEndPointAndTheirSpeedsAreTheAnglesDerivatives) {
   RecordProperty("worst_forward_residual_m", printed(worst_residual));
 }
 
-TEST(Mechanism, PowerSuppliedIsLossesPlusStoredEnergyGained) {
+TEST(PlanarDynamics, PowerSuppliedIsLossesPlusStoredEnergyGained) {
   // Per leg, Ke = Ktp (SI) makes the back-EMF's electrical power the motor's mechanical power, so
   //   int sum v I dt = int sum Rp I^2 dt + int sum f(w) w dt + E(t) - E(0),
   // E = T + magnetic computed here from the state. Different motors per leg, friction, the
@@ -199,7 +199,7 @@ TEST(Mechanism, PowerSuppliedIsLossesPlusStoredEnergyGained) {
   const std::array<MotorExtras, 3> extras{
       MotorExtras{.voltage_limit_v = 120.0, .viscous_friction = 2.0, .coulomb_friction = 5.0},
       MotorExtras{.viscous_friction = 1.0}, MotorExtras{.coulomb_friction = 3.0, .coulomb_smoothing = 1e-2}};
-  const Mechanism mech(paper_robot, motors, extras, {.end_effector_mass_kg = 2.0});
+  const PlanarDynamics mech(paper_robot, motors, extras, {.end_effector_mass_kg = 2.0});
   const double h = 1e-3;
   MechanismState s = mech.rest({0.26, 0.27});
   const double e0 = hand_stored_energy(mech, s);
@@ -228,7 +228,7 @@ TEST(Mechanism, PowerSuppliedIsLossesPlusStoredEnergyGained) {
   RecordProperty("friction_share", printed(s.ledger.friction_j / s.ledger.supplied_j));
 }
 
-TEST(Mechanism, OneLegsSmallSignalStepIsTheReducedPlantWithTheReflectedInertia) {
+TEST(PlanarDynamics, OneLegsSmallSignalStepIsTheReducedPlantWithTheReflectedInertia) {
   // Leg k powered alone, the others open-circuit and free, no friction: for small motions the
   // leg is its reduced plant with the joint inertia 1 / (g_k^T M^-1 g_k), M built here from
   // joint_jacobian and the inertias by hand. The leg's own J_k would be tens of percent off.
@@ -240,7 +240,7 @@ TEST(Mechanism, OneLegsSmallSignalStepIsTheReducedPlantWithTheReflectedInertia) 
     for (int leg = 0; leg < 3; ++leg) {
       std::array<bool, 3> powered{false, false, false};
       powered[static_cast<std::size_t>(leg)] = true;
-      const Mechanism mech(paper_robot, paper_motors, {}, {}, powered);
+      const PlanarDynamics mech(paper_robot, paper_motors, {}, {}, powered);
       const Eigen::Matrix<double, 3, 2> g = paper_robot.joint_jacobian(pose);
       const std::array<double, 3> j = hand_inertias(mech);
       Eigen::Matrix2d m = hand_end_mass(mech.parameters()) * Eigen::Matrix2d::Identity();
@@ -285,10 +285,10 @@ TEST(Mechanism, OneLegsSmallSignalStepIsTheReducedPlantWithTheReflectedInertia) 
   RecordProperty("worst_relative_error", printed(worst));
 }
 
-TEST(Mechanism, EffectiveInertiaIsOneAndAQuarterToNearlyTwiceTheLegsOwnAlongThePapersMotion) {
+TEST(PlanarDynamics, EffectiveInertiaIsOneAndAQuarterToNearlyTwiceTheLegsOwnAlongThePapersMotion) {
   // DESIGN.md: 1.25-1.8x from (250, 250) to (300, 300) mm. Exact identity for any pose:
   // sum_i J_i / J_eff,i = tr(M^-1 (M - m_C 1)) = 2 - m_C tr(M^-1).
-  const Mechanism mech(paper_robot, paper_motors);
+  const PlanarDynamics mech(paper_robot, paper_motors);
   double lowest = 1e9;
   double highest = 0.0;
   for (int step = 0; step <= 50; ++step) {
@@ -308,8 +308,8 @@ TEST(Mechanism, EffectiveInertiaIsOneAndAQuarterToNearlyTwiceTheLegsOwnAlongTheP
   RecordProperty("effective_inertia_ratio_range", printed(lowest) + " .. " + printed(highest));
 }
 
-TEST(Mechanism, TheInternalTorqueMovesNothingAndCostsItsCopperLoss) {
-  const Mechanism mech(paper_robot, paper_motors);
+TEST(PlanarDynamics, TheInternalTorqueMovesNothingAndCostsItsCopperLoss) {
+  const PlanarDynamics mech(paper_robot, paper_motors);
   MechanismState s = mech.rest({0.28, 0.26});
   const InternalTorque probe = mech.internal_torque(s);
   const Eigen::Matrix<double, 3, 2> g = paper_robot.joint_jacobian(s.position_m);
@@ -330,8 +330,8 @@ TEST(Mechanism, TheInternalTorqueMovesNothingAndCostsItsCopperLoss) {
   EXPECT_NEAR(mech.internal_torque(s).torque_n_m, 0.0, 1e-12 * moving.norm());
 }
 
-TEST(Mechanism, AnUnpoweredLegCarriesNoCurrentAndIsMovedByTheOthers) {
-  const Mechanism mech(paper_robot, paper_motors, {}, {}, {true, false, true});
+TEST(PlanarDynamics, AnUnpoweredLegCarriesNoCurrentAndIsMovedByTheOthers) {
+  const PlanarDynamics mech(paper_robot, paper_motors, {}, {}, {true, false, true});
   MechanismState s = mech.rest({0.27, 0.27});
   s.current_a[1] = 3.0;  // an open winding: ignored
   for (int k = 0; k < 50; ++k) s = mech.advance(s, held(1.0, 5.0, -1.0), 1e-3);
@@ -341,8 +341,8 @@ TEST(Mechanism, AnUnpoweredLegCarriesNoCurrentAndIsMovedByTheOthers) {
   EXPECT_GT(std::abs(mech.joint_states(s)[1](1)), 1e-3);  // rad/s
 }
 
-TEST(Mechanism, AdvanceAndJointStatesAllocateNothing) {
-  const Mechanism mech(paper_robot, paper_motors,
+TEST(PlanarDynamics, AdvanceAndJointStatesAllocateNothing) {
+  const PlanarDynamics mech(paper_robot, paper_motors,
                        {MotorExtras{.voltage_limit_v = 100.0, .coulomb_friction = 1.0}, MotorExtras{}, MotorExtras{}});
   MechanismState s = mech.rest({0.27, 0.27});
   std::array<SampleInput, 3> inputs = held(0.5, -0.5, 0.2);
@@ -358,8 +358,8 @@ TEST(Mechanism, AdvanceAndJointStatesAllocateNothing) {
   EXPECT_TRUE(std::isfinite(sum));
 }
 
-TEST(Mechanism, SingularOrUnreachablePosesThrowNeverNaN) {
-  const Mechanism mech(paper_robot, paper_motors);
+TEST(PlanarDynamics, SingularOrUnreachablePosesThrowNeverNaN) {
+  const PlanarDynamics mech(paper_robot, paper_motors);
   EXPECT_THAT(test::input_error_of([&] { (void)mech.rest({0.6, 0.25}); }), HasSubstr("leg 1"));
   // Flung towards leg 1's full stretch (488 mm from A1): the integration stops at the pose.
   MechanismState s = mech.rest({0.47, 0.25});
@@ -375,21 +375,21 @@ TEST(Mechanism, SingularOrUnreachablePosesThrowNeverNaN) {
   EXPECT_THROW((void)mech.advance(s, held(0.0, 0.0, 0.0), 0.0), InputError);
 }
 
-TEST(Mechanism, ValidationNamesTheField) {
+TEST(PlanarDynamics, ValidationNamesTheField) {
   EXPECT_THAT(test::input_error_of([] { validate(MechanismParameters{.distal_mass_kg = {0.5, -1.0, 0.5}}); }),
               HasSubstr("mechanism.distal_mass_kg[1]"));
   EXPECT_THAT(test::input_error_of([] { validate(MechanismParameters{.end_effector_mass_kg = std::numeric_limits<double>::quiet_NaN()}, "truth"); }),
               HasSubstr("truth.end_effector_mass_kg"));
   std::array<ServoMotorParameters, 3> motors{};
   motors[2].r_p = 0.0;
-  EXPECT_THAT(test::input_error_of([&] { Mechanism m(paper_robot, motors); }), HasSubstr("motors[2].r_p"));
+  EXPECT_THAT(test::input_error_of([&] { PlanarDynamics m(paper_robot, motors); }), HasSubstr("motors[2].r_p"));
   EXPECT_THAT(test::input_error_of([] {
-                Mechanism m(paper_robot, paper_motors, {MotorExtras{}, MotorExtras{.viscous_friction = -1.0}, MotorExtras{}});
+                PlanarDynamics m(paper_robot, paper_motors, {MotorExtras{}, MotorExtras{.viscous_friction = -1.0}, MotorExtras{}});
               }),
               HasSubstr("extras[1].viscous_friction"));
-  EXPECT_THAT(test::input_error_of([] { Mechanism m(paper_robot, paper_motors, {}, {}, {true, true, true}, {.relative_tolerance = 0.0}); }),
+  EXPECT_THAT(test::input_error_of([] { PlanarDynamics m(paper_robot, paper_motors, {}, {}, {true, true, true}, {.relative_tolerance = 0.0}); }),
               HasSubstr("integration.relative_tolerance"));
-  EXPECT_THAT(test::input_error_of([] { (void)Mechanism(paper_robot, paper_motors).joint_inertia(3); }), HasSubstr("leg index 3"));
+  EXPECT_THAT(test::input_error_of([] { (void)PlanarDynamics(paper_robot, paper_motors).joint_inertia(3); }), HasSubstr("leg index 3"));
 }
 
 }  // namespace
