@@ -87,7 +87,7 @@ BENCHMARK(BM_ForwardKinematics);
 struct PaperLeg {
   Scenario scenario = Scenario::paper();
   ReferenceTable references =
-      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s);
+      sample_references(ParallelRobot(scenario.geometry()), scenario.task_motion(), scenario.simulation.sample_time_s);
   DiscretePlant plant = DiscretePlant::discretise(scenario.plant, scenario.simulation.sample_time_s);
   DisturbanceSamples disturbance =
       sample_disturbance(scenario.disturbance, scenario.simulation.sample_time_s, references.time_s.size());
@@ -188,13 +188,13 @@ void BM_RunPaperScenario(benchmark::State& state) {
   constexpr std::array<TruthKind, 3> truths{TruthKind::reduced, TruthKind::motor, TruthKind::mechanism};
   scenario.truth.kind = truths[static_cast<std::size_t>(state.range(0))];
   const auto factor = static_cast<double>(state.range(1));
-  scenario.motion.duration_s *= factor;
-  scenario.motion.rest_before_s *= factor;
-  scenario.motion.rest_after_s *= factor;
-  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy).metrics.task_mm.iae);
+  scenario.task_motion().duration_s *= factor;
+  scenario.task_motion().rest_before_s *= factor;
+  scenario.task_motion().rest_after_s *= factor;
+  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy).metrics.task_mm->iae);
   char label[64];
   std::snprintf(label, sizeof label, "%s, %g s", std::string(to_string(scenario.truth.kind)).c_str(),
-                scenario.motion.total_time_s());
+                total_time_s(scenario.motion));
   state.SetLabel(label);
 }
 BENCHMARK(BM_RunPaperScenario)->ArgsProduct({{0, 1, 2}, {1, 10}})->Unit(benchmark::kMillisecond);
@@ -205,8 +205,8 @@ void BM_RunPaperScenarioSharedReferences(benchmark::State& state) {
   Scenario scenario = Scenario::paper();
   scenario.truth.kind = state.range(0) == 0 ? TruthKind::reduced : TruthKind::mechanism;
   const auto references = std::make_shared<const ReferenceTable>(
-      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s));
-  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.task_mm.iae);
+      sample_references(ParallelRobot(scenario.geometry()), scenario.task_motion(), scenario.simulation.sample_time_s));
+  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.task_mm->iae);
   state.SetLabel(std::string(to_string(scenario.truth.kind)) + ", references shared");
 }
 BENCHMARK(BM_RunPaperScenarioSharedReferences)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
@@ -215,12 +215,12 @@ BENCHMARK(BM_RunPaperScenarioSharedReferences)->Arg(0)->Arg(2)->Unit(benchmark::
 //! three legs' inverse kinematics with three derivatives each).
 void BM_SampleReferences(benchmark::State& state) {
   const Scenario scenario = Scenario::paper();
-  const ParallelRobot robot(scenario.geometry);
+  const ParallelRobot robot(scenario.geometry());
   for (auto _ : state)
-    benchmark::DoNotOptimize(sample_references(robot, scenario.motion, scenario.simulation.sample_time_s).time_s.data());
+    benchmark::DoNotOptimize(sample_references(robot, scenario.task_motion(), scenario.simulation.sample_time_s).time_s.data());
   // Per run, not per sample (no per_sample counter): the ratio below compares two runs.
   state.SetItemsProcessed(state.iterations() *
-                          (std::llround(scenario.motion.total_time_s() / scenario.simulation.sample_time_s) + 1));
+                          (std::llround(total_time_s(scenario.motion) / scenario.simulation.sample_time_s) + 1));
 }
 BENCHMARK(BM_SampleReferences)->Unit(benchmark::kMillisecond);
 

@@ -20,9 +20,9 @@ using namespace fsmc::tuning;
 //! The paper scenario, or the robust set around it; every phase of the motion `factor` times longer.
 std::vector<TuningCase> paper_cases(bool robust, double factor = 1.0) {
   Scenario s = Scenario::paper();
-  s.motion.duration_s *= factor;
-  s.motion.rest_before_s *= factor;
-  s.motion.rest_after_s *= factor;
+  s.task_motion().duration_s *= factor;
+  s.task_motion().rest_before_s *= factor;
+  s.task_motion().rest_after_s *= factor;
   return robust ? robust_cases(s) : std::vector<TuningCase>{{.name = "nominal", .scenario = s}};
 }
 

@@ -29,7 +29,7 @@ std::string bytes_text(double bytes) {
 }
 
 double samples_of(const Scenario& scenario) {
-  return std::floor(scenario.motion.total_time_s() / scenario.simulation.sample_time_s) + 1.0;
+  return std::floor(total_time_s(scenario.motion) / scenario.simulation.sample_time_s) + 1.0;
 }
 
 void check_run_size(const Scenario& scenario, const std::string& source, std::size_t trace_every) {
@@ -37,7 +37,7 @@ void check_run_size(const Scenario& scenario, const std::string& source, std::si
   const double bytes =
       samples * (trace_bytes_per_sample + (trace_every > 0 ? csv_bytes_per_sample / static_cast<double>(trace_every) : 0.0));
   const std::string what = source + ": simulation: " + samples_text(samples) + " samples (" +
-                           format_number(scenario.motion.total_time_s()) + " s at " +
+                           format_number(total_time_s(scenario.motion)) + " s at " +
                            format_number(scenario.simulation.sample_time_s) + " s)";
   if (!(samples <= max_samples_per_run))
     throw InputError(what + ", above the limit of 10 million samples per run; nothing was run");

@@ -32,17 +32,19 @@ struct SimulateArguments {
 
 void print_table(const Scenario& scenario, ControllerKind kind, const Metrics& m) {
   std::printf("%s, %s controller, %.3f s at %.0f Hz\n", scenario.name.c_str(), std::string(to_string(kind)).c_str(),
-              scenario.motion.total_time_s(), 1.0 / scenario.simulation.sample_time_s);
+              total_time_s(scenario.motion), 1.0 / scenario.simulation.sample_time_s);
   std::printf("%-6s %12s %12s %12s %14s %12s %10s %8s\n", "", "iae", "rms", "max|e|", "chattering", "energy",
               "peak|u|", "at limit");
   std::printf("%-6s %12s %12s %12s %14s %12s %10s %8s\n", "", "rad s", "rad", "rad", "V/s", "V^2 s", "V", "%");
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     const LegMetrics& l = m.legs[i];
-    std::printf("leg %-2zu %12.4e %12.4e %12.4e %14.4e %12.4e %10.4f %8.2f\n", i + 1, l.error.iae, l.error.rms,
+    // The planar robot's legs; an independent axis is an axis.
+    std::printf("%s %-2zu %12.4e %12.4e %12.4e %14.4e %12.4e %10.4f %8.2f\n", m.task_mm ? "leg" : "axis", i + 1, l.error.iae, l.error.rms,
                 l.error.max_abs_error, l.chattering, l.energy, l.peak_u, 100.0 * l.saturated_fraction);
   }
+  if (!m.task_mm) return;  // no end point (independent axes)
   std::printf("%-6s %12s %12s %12s\n", "", "mm s", "mm", "mm");
-  std::printf("%-6s %12.4e %12.4e %12.4e\n", "C", m.task_mm.iae, m.task_mm.rms, m.task_mm.max_abs_error);
+  std::printf("%-6s %12.4e %12.4e %12.4e\n", "C", m.task_mm->iae, m.task_mm->rms, m.task_mm->max_abs_error);
 }
 
 void run_simulate(const SimulateArguments& args) {
@@ -60,7 +62,7 @@ void run_simulate(const SimulateArguments& args) {
   const bool long_run = !args.quiet && samples_of(scenario) > 2e5;
   if (long_run)
     std::fprintf(stderr, "simulate: %.0f samples of three legs (%.4g s at %.4g s)...\n", samples_of(scenario),
-                 scenario.motion.total_time_s(), scenario.simulation.sample_time_s);
+                 total_time_s(scenario.motion), scenario.simulation.sample_time_s);
   const RunResult result = [&] {
     try {
       return run(scenario, kind);

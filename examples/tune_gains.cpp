@@ -27,10 +27,10 @@ LegMeans simulate(fsmc::Scenario scenario, const fsmc::ControllerGains& gains) {
 
 int main() {
   fsmc::Scenario scenario = fsmc::Scenario::paper();  // the paper's robot, servo and disturbance
-  scenario.motion.end_m = fsmc::Vec2(0.26, 0.26);     // 10 mm in 1 s instead of 50 mm in 10 s: quick
-  scenario.motion.duration_s = 1.0;
-  scenario.motion.rest_before_s = 0.1;
-  scenario.motion.rest_after_s = 0.2;
+  scenario.task_motion().end_m = fsmc::Vec2(0.26, 0.26);     // 10 mm in 1 s instead of 50 mm in 10 s: quick
+  scenario.task_motion().duration_s = 1.0;
+  scenario.task_motion().rest_before_s = 0.1;
+  scenario.task_motion().rest_after_s = 0.2;
 
   fsmc::tuning::TuningOptions options;  // iae and chattering, weights 1 and 0.1; CRS2 then BOBYQA
   options.search.max_evaluations = 80;

@@ -4,7 +4,9 @@
 #
 # Units: lengths in mm (as in the paper; keys say so), everything else SI: s, rad, V.
 # Every key is required except `truth` (default: the reduced plant), `plant`, `controller_model`,
-# `simulation.initial_error` and `simulation.delay_samples`.
+# the `simulation` keys (their defaults: 1 ms, 10 V, 10 rad, no initial error, no delay) and the
+# mechanism: `geometry` is the planar_3rrr robot's (also `mechanism: {kind: planar_3rrr, legs:
+# [...]}`; scenarios/one-axis.yaml shows the `axes` kind).
 name: paper
 
 geometry:

@@ -24,11 +24,13 @@ Metrics compute_metrics(const Trace& trace, double u_max_v) {
   Metrics m;
   for (const LegTrace& leg : trace.legs) m.legs.push_back(leg_metrics(leg, trace.sample_time_s, u_max_v));
   // The task error is fed to the accumulator as it is computed (error_metrics' operations in its
-  // order), not stored first.
-  const std::vector<Vec2>& desired = trace.task_desired_m();
-  detail::ErrorAccumulator task(trace.sample_time_s);
-  for (std::size_t k = 0; k < trace.size(); ++k) task.add(k, 1e3 * (trace.task_actual_m[k] - desired[k]).norm());
-  m.task_mm = task.finish(trace.size());
+  // order), not stored first; a trace without end points (independent axes) has none.
+  if (!trace.task_actual_m.empty()) {
+    const std::vector<Vec2>& desired = trace.task_desired_m();
+    detail::ErrorAccumulator task(trace.sample_time_s);
+    for (std::size_t k = 0; k < trace.size(); ++k) task.add(k, 1e3 * (trace.task_actual_m[k] - desired[k]).norm());
+    m.task_mm = task.finish(trace.size());
+  }
   for (double r : trace.leg_mismatch_m) m.max_leg_mismatch_mm = std::max(m.max_leg_mismatch_mm, 1e3 * r);
   m.unconverged_end_points = trace.unconverged_end_points;
   if (!trace.internal_torque_nm.empty()) {

@@ -2,7 +2,6 @@
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
-#include "fsmc/core/mechanism_truth.hpp"
 #include "fsmc/core/motor_truth.hpp"
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
@@ -26,15 +25,16 @@ Scenario Scenario::paper() {
 }
 
 void validate(const Scenario& scenario) {
-  validate(scenario.geometry);
-  validate(scenario.motion);
+  const std::shared_ptr<const Mechanism> mechanism = make_mechanism(scenario.mechanism);  // checks its parameters
+  validate(scenario.motion, mechanism->axes());
   validate(scenario.plant, "plant");
   if (scenario.controller_model) validate(*scenario.controller_model, "controller_model");
   validate(scenario.simulation);
   // A move shorter than one sample is a jump of the reference between two samples, with
   // derivatives (up to d / T^3) that no sampled controller follows and that overflow for a tiny T.
-  if (scenario.motion.duration_s < scenario.simulation.sample_time_s)
-    throw InputError("motion.duration_s: " + format_number(scenario.motion.duration_s) +
+  const double move_s = std::visit([](const auto& m) { return m.duration_s; }, scenario.motion);
+  if (move_s < scenario.simulation.sample_time_s)
+    throw InputError("motion.duration_s: " + format_number(move_s) +
                      " s is shorter than one sample (simulation.sample_time_s = " +
                      format_number(scenario.simulation.sample_time_s) + " s)");
   const std::size_t axes = scenario.axes();
@@ -54,17 +54,31 @@ void validate(const Scenario& scenario) {
   validate(scenario.truth.mechanism, "truth.mechanism");
   require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
   require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
+  if (scenario.truth.kind == TruthKind::mechanism && !mechanism->has_coupled_truth())
+    throw InputError("truth.kind: mechanism: the " + std::string(to_string(kind_of(scenario.mechanism))) +
+                     " mechanism's axes move no common body, so it has no coupled truth; use reduced or motor");
   if (scenario.truth.kind == TruthKind::mechanism && !scenario.simulation.initial_error.isZero())
     throw InputError("simulation.initial_error: must be zero with the mechanism truth (its three legs cannot be "
                      "displaced independently)");
   validate(scenario.gains);
-  // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
-  try {
-    validate_path(ParallelRobot(scenario.geometry), scenario.motion);
-  } catch (const InputError& error) {
-    throw InputError(std::string("motion: ") + error.what());
-  }
+  mechanism->validate_motion(scenario.motion);
 }
+
+const RobotGeometry& Scenario::geometry() const {
+  if (const auto* planar = std::get_if<Planar3rrrSpec>(&mechanism)) return planar->geometry;
+  throw InputError("mechanism: this needs the planar_3rrr robot's geometry; the scenario's mechanism is " +
+                   std::string(to_string(kind_of(mechanism))));
+}
+
+RobotGeometry& Scenario::geometry() { return const_cast<RobotGeometry&>(std::as_const(*this).geometry()); }
+
+const PointToPointMotion& Scenario::task_motion() const {
+  if (const auto* move = std::get_if<PointToPointMotion>(&motion)) return *move;
+  throw InputError("motion: this needs a point-to-point move of the end point (start_mm, end_mm); the scenario's "
+                   "motion is in joint space");
+}
+
+PointToPointMotion& Scenario::task_motion() { return const_cast<PointToPointMotion&>(std::as_const(*this).task_motion()); }
 
 std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario& scenario) {
   return visit_law(kind, [&]<ControllerKind K>(LawTag<K>) { return Law<K>::make(scenario, gains_of<K>(scenario.gains)); });
@@ -85,10 +99,7 @@ std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
     case TruthKind::motor:
       return std::make_unique<MotorTruth>(scenario.truth_motors(), scenario.truth.extras,
                                           reduced_plant(scenario.motor).b0, h);
-    case TruthKind::mechanism:
-      return std::make_unique<MechanismTruth>(ParallelRobot(scenario.geometry), scenario.truth_motors(),
-                                              scenario.truth.extras, scenario.truth.mechanism,
-                                              reduced_plant(scenario.motor).b0, h);
+    case TruthKind::mechanism: return make_mechanism(scenario.mechanism)->coupled_truth(scenario);
   }
   throw InputError("truth.kind: " + std::string(to_string(scenario.truth.kind)) + " is not available");
 }
@@ -96,8 +107,8 @@ std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
 RunResult run(const Scenario& scenario, ControllerKind kind) {
   validate(scenario);
   return run(scenario, kind,
-             std::make_shared<const ReferenceTable>(sample_references(
-                 ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s)));
+             std::make_shared<const ReferenceTable>(
+                 make_mechanism(scenario.mechanism)->references(scenario.motion, scenario.simulation.sample_time_s)));
 }
 
 RunResult run(const Scenario& scenario, ControllerKind kind, std::shared_ptr<const ReferenceTable> references) {
@@ -105,14 +116,14 @@ RunResult run(const Scenario& scenario, ControllerKind kind, std::shared_ptr<con
   if (!references) throw InputError("run: no references");
   if (std::abs(references->sample_time_s - scenario.simulation.sample_time_s) > 1e-12 * references->sample_time_s)
     throw InputError("run: the references are sampled at another period than simulation.sample_time_s");
-  const ParallelRobot robot(scenario.geometry);
+  const std::shared_ptr<const Mechanism> mechanism = make_mechanism(scenario.mechanism);
   const auto controller = make_controller(kind, scenario);
   SimulationOptions options = scenario.simulation;
   // The observer knows what the controllers know.
   if (options.sensing && !options.sensing->model) options.sensing->model = scenario.model();
   RunResult result;
   const std::unique_ptr<Truth> truth = make_truth(scenario);
-  result.trace = simulate_robot(robot, std::move(references), *truth, scenario.disturbance, *controller, options);
+  result.trace = simulate_robot(mechanism, std::move(references), *truth, scenario.disturbance, *controller, options);
   result.metrics = compute_metrics(result.trace, scenario.simulation.u_max_v);
   return result;
 }

@@ -41,58 +41,8 @@ const std::vector<Vec2>& Trace::task_desired_velocity_m_s() const noexcept {
   return references ? references->task_velocity_m_s : no_points;
 }
 
-namespace {
-
-[[noreturn]] void no_common_end_point(double t, const std::string& why) {
-  // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
-  std::ostringstream message;
-  message << "at t = " << t << " s the legs' angles have no common end point (" << why << "): the run diverged";
-  throw SimulationDiverged(message.str(), t, 0);
-}
-
-//! C from the three joint angles, and how well the legs meet. The end point comes in closed form
-//! from the elbows (no guess, no iteration from afar); the Jacobian from the same sines and cosines
-//! says whether C' exists (no leg's links aligned), which Trace::task_actual_velocity_m_s relies on.
-void recover_end_points(const ParallelRobot& robot, Trace& trace) {
-  const std::size_t n = trace.size();
-  detail::reserve_mapped(trace.task_actual_m, n);
-  detail::reserve_mapped(trace.leg_mismatch_m, n);
-  trace.unconverged_end_points = 0;
-  const std::vector<double>& time = trace.time_s();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k], trace.legs[2].position[k]);
-    if (!theta.allFinite()) no_common_end_point(time[k], "an angle is not finite");
-    const ElbowPoints elbows = robot.elbows(theta);
-    const ForwardSolution c = robot.end_point(elbows);
-    if (!c.point_m.allFinite()) no_common_end_point(time[k], "the three elbows are collinear");
-    Eigen::Matrix<double, 3, 2> j;
-    const int aligned = robot.joint_jacobian(elbows, c.point_m, j);
-    if (aligned >= 0) {
-      no_common_end_point(time[k], "leg " + std::to_string(aligned + 1) + ": its links are aligned at (" +
-                                       printf_string("%.1f", 1e3 * c.point_m.x()) + ", " +
-                                       printf_string("%.1f", 1e3 * c.point_m.y()) + ") mm");
-    }
-    trace.task_actual_m.push_back(c.point_m);
-    trace.leg_mismatch_m.push_back(c.residual_m);
-    if (!c.converged) ++trace.unconverged_end_points;
-  }
-}
-
-}  // namespace
-
 std::vector<Vec2> Trace::task_actual_velocity_m_s() const {
-  std::vector<Vec2> velocity;
-  if (!robot) return velocity;
-  velocity.reserve(task_actual_m.size());
-  for (std::size_t k = 0; k < task_actual_m.size(); ++k) {
-    const Eigen::Vector3d theta(legs[0].position[k], legs[1].position[k], legs[2].position[k]);
-    Eigen::Matrix<double, 3, 2> j;
-    // The run checked that every leg has its row here (no links aligned).
-    (void)robot->joint_jacobian(robot->elbows(theta), task_actual_m[k], j);
-    const Eigen::Vector3d theta_dot(legs[0].velocity[k], legs[1].velocity[k], legs[2].velocity[k]);
-    velocity.push_back((j.transpose() * j).inverse() * (j.transpose() * theta_dot));
-  }
-  return velocity;
+  return mechanism ? mechanism->end_point_velocity(*this) : std::vector<Vec2>{};
 }
 
 namespace {
@@ -179,7 +129,9 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
     legs[leg].start(start[leg]);
     start[leg] += options.initial_error;
   }
-  truth.reset(start, references.task_position_m.front());
+  // The end point a coupled truth starts at (a mechanism without one has no such point).
+  const Vec2 start_point = references.task_position_m.empty() ? Vec2::Zero() : references.task_position_m.front();
+  truth.reset(start, start_point);
 
   std::vector<SampleInput> inputs(axes);
   JointStates x(axes);
@@ -200,8 +152,10 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
 
 }  // namespace
 
-Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> shared, Truth& truth,
-                     const Disturbance& disturbance, const Controller& controller, const SimulationOptions& options) {
+Trace simulate_robot(std::shared_ptr<const Mechanism> mechanism, std::shared_ptr<const ReferenceTable> shared,
+                     Truth& truth, const Disturbance& disturbance, const Controller& controller,
+                     const SimulationOptions& options) {
+  if (!mechanism) throw std::logic_error("simulate_robot: no mechanism");
   validate(options);
   if (!shared) throw InputError("simulation: no references");
   const ReferenceTable& references = *shared;
@@ -217,7 +171,7 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
   Trace trace;
   trace.sample_time_s = h;
   trace.references = std::move(shared);
-  trace.robot = robot;
+  trace.mechanism = mechanism;
   trace.truth = truth.kind();
   if (truth.kind() == TruthKind::mechanism) {
     detail::reserve_mapped(trace.internal_torque_nm, n);
@@ -232,18 +186,18 @@ Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const Reference
   // The law's kind is found once; the copies are clones of one law, so of one class.
   detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, trace); });
 
-  recover_end_points(robot, trace);
+  mechanism->recover_end_points(trace);
   return trace;
 }
 
-Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
+Trace simulate_robot(std::shared_ptr<const Mechanism> mechanism, std::shared_ptr<const ReferenceTable> references,
                      const ThirdOrderPlant& plant, const Disturbance& disturbance, const Controller& controller,
                      const SimulationOptions& options) {
   ReducedTruth truth(plant, options.sample_time_s, references ? references->legs.size() : 0);
   SimulationOptions own = options;
   // The observer of a reduced truth believes the truth itself unless told otherwise.
   if (own.sensing && !own.sensing->model) own.sensing->model = plant;
-  return simulate_robot(robot, std::move(references), truth, disturbance, controller, own);
+  return simulate_robot(std::move(mechanism), std::move(references), truth, disturbance, controller, own);
 }
 
 }  // namespace fsmc

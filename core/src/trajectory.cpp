@@ -135,11 +135,7 @@ void validate_path(const ParallelRobot& robot, const PointToPointMotion& motion)
   }
 }
 
-ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointMotion& motion,
-                                 double sample_time_s) {
-  validate(motion);
-  const double h = sample_time_s;
-  const double total = motion.total_time_s();
+std::size_t reference_sample_count(double total, double h) {
   if (!(std::isfinite(h) && h > 0.0)) {
     throw InputError("sample_time_s must be > 0 and finite (got " + printf_string("%g", h) + ")");
   }
@@ -152,9 +148,16 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
                      " samples over " + printf_string("%g", total) + " s, more than the " +
                      printf_string("%.0e", max_samples) + " allowed");
   }
+  return static_cast<std::size_t>(std::llround(total / h));
+}
+
+ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointMotion& motion,
+                                 double sample_time_s) {
+  validate(motion);
+  const double h = sample_time_s;
+  const std::size_t n = reference_sample_count(motion.total_time_s(), h);
   validate_path(robot, motion);
 
-  const auto n = static_cast<std::size_t>(std::llround(total / h));
   ReferenceTable table;
   table.sample_time_s = h;
   detail::reserve_mapped(table.time_s, n + 1);

@@ -8,47 +8,11 @@
 #include "fsmc/io/text_file.hpp"
 #include "fsmc/io/yaml_options.hpp"
 #include "fsmc/io/yaml_reader.hpp"
+#include "mechanism_yaml.hpp"
 
 namespace fsmc::io {
 
 namespace {
-
-constexpr double mm = 1e-3;
-
-Vec2 point_mm(YamlSection& section, const std::string& key) {
-  const auto xy = section.numbers(key, 2);
-  return {xy[0] * mm, xy[1] * mm};
-}
-
-RobotGeometry read_geometry(YamlSection section) {
-  auto legs = section.sections("legs");
-  if (legs.size() != 3) section.fail("legs", "expected 3 legs, got " + std::to_string(legs.size()));
-  RobotGeometry geometry;
-  for (std::size_t i = 0; i < 3; ++i) {
-    YamlSection& leg = legs[i];
-    LegGeometry& g = geometry.legs[i];
-    g.base_m = point_mm(leg, "base_mm");
-    g.proximal_m = leg.number("proximal_mm", NumberRule::positive) * mm;
-    g.distal_m = leg.number("distal_mm", NumberRule::positive) * mm;
-    g.elbow = leg.integer("elbow");
-    if (g.elbow != 1 && g.elbow != -1) leg.fail("elbow", "expected 1 or -1, got " + std::to_string(g.elbow));
-    leg.finish();
-  }
-  section.finish();
-  return geometry;
-}
-
-PointToPointMotion read_motion(YamlSection section) {
-  PointToPointMotion motion;
-  motion.start_m = point_mm(section, "start_mm");
-  motion.end_m = point_mm(section, "end_mm");
-  motion.duration_s = section.number("duration_s", NumberRule::positive);
-  motion.rest_before_s = section.number("rest_before_s", NumberRule::non_negative);
-  motion.rest_after_s = section.number("rest_after_s", NumberRule::non_negative);
-  motion.time_scaling = section.word("time_scaling", parse_enum<TimeScaling>);
-  section.finish();
-  return motion;
-}
 
 ThirdOrderPlant read_plant(YamlSection section) {
   ThirdOrderPlant p;
@@ -111,7 +75,7 @@ SimulationOptions read_simulation(YamlSection section) {
 
 //! The `truth:` section: what is simulated (truth.hpp); friction and the voltage limit apply to
 //! every leg's motor.
-TruthSpec read_truth(YamlSection section) {
+TruthSpec read_truth(YamlSection section, std::size_t axes) {
   TruthSpec t;
   t.kind = section.word("kind", parse_enum<TruthKind>);
   MotorExtras extras;
@@ -127,7 +91,7 @@ TruthSpec read_truth(YamlSection section) {
   } else {
     section.allow("voltage_limit_v");
   }
-  t.extras = {extras, extras, extras};
+  t.extras.assign(axes, extras);  // the same friction and limit on every axis
   if (auto mechanism = section.optional_section("mechanism")) {
     const double proximal = mechanism->number("proximal_mass_kg", NumberRule::non_negative);
     const double distal = mechanism->number("distal_mass_kg", NumberRule::non_negative);
@@ -218,7 +182,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
   with_source(source_name, [&] {
     YamlSection root = YamlSection::parse(yaml_text, source_name);
     scenario.name = root.text("name");
-    scenario.geometry = read_geometry(root.section("geometry"));
+    scenario.mechanism = read_mechanism(root);
     scenario.motion = read_motion(root.section("motion"));
     scenario.motor = read_motor_section(root.section("motor"));
     const auto plant = root.optional_section("plant");
@@ -230,7 +194,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
                              ", a2 = " + format_number(scenario.plant.a2) + ", b0 = " + format_number(scenario.plant.b0) +
                              "): check their magnitudes and units");
     if (auto model = root.optional_section("controller_model")) scenario.controller_model = read_plant(*model);
-    if (auto truth = root.optional_section("truth")) scenario.truth = read_truth(*truth);
+    if (auto truth = root.optional_section("truth")) scenario.truth = read_truth(*truth, scenario.axes());
+    else scenario.truth.extras.assign(scenario.axes(), MotorExtras{});
     scenario.disturbance = read_disturbance(root, "disturbance");
     scenario.simulation = read_simulation(root.section("simulation"));
     if (auto controllers = root.optional_section("controllers")) read_controllers(*controllers, scenario.gains);

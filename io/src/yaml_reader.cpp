@@ -313,6 +313,12 @@ std::vector<double> YamlSection::numbers(const std::string& key, std::size_t siz
   return result;
 }
 
+std::vector<double> YamlSection::number_list(const std::string& key) {
+  const YAML::Node value = require(key);
+  if (!value.IsSequence() || value.size() == 0) fail_at(value, key, "expected a list of one or more numbers");
+  return numbers(key, value.size());
+}
+
 YamlSection YamlSection::section(const std::string& key) {
   const YAML::Node value = require(key);
   // A whole section under a near name ("motr:") is a typo: its reader's errors would hide it.

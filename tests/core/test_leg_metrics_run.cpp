@@ -25,7 +25,7 @@ namespace {
 struct PaperLeg {
   Scenario scenario = Scenario::paper();
   ReferenceTable references =
-      sample_references(ParallelRobot(scenario.geometry), scenario.motion, scenario.simulation.sample_time_s);
+      sample_references(ParallelRobot(scenario.geometry()), scenario.task_motion(), scenario.simulation.sample_time_s);
   DiscretePlant plant = DiscretePlant::discretise(scenario.plant, scenario.simulation.sample_time_s);
   DisturbanceSamples disturbance =
       sample_disturbance(scenario.disturbance, scenario.simulation.sample_time_s, references.time_s.size());

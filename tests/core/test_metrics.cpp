@@ -70,8 +70,8 @@ TEST(Metrics, TaskSpaceErrorIsTheDistanceInMillimetres) {
   trace.legs.assign(3, trace_with_u({0.0, 0.0, 0.0}));
   trace.task_actual_m = {Vec2(0.25, 0.25), Vec2(0.253, 0.254), Vec2(0.25, 0.25)};
   const Metrics m = compute_metrics(trace, 10.0);
-  EXPECT_NEAR(m.task_mm.max_abs_error, 5.0, 1e-9);
-  EXPECT_NEAR(m.task_mm.iae, 0.5 * 0.5 * 5.0 * 2, 1e-9);
+  EXPECT_NEAR(m.task_mm->max_abs_error, 5.0, 1e-9);
+  EXPECT_NEAR(m.task_mm->iae, 0.5 * 0.5 * 5.0 * 2, 1e-9);
   EXPECT_EQ(m.legs.size(), 3u);  // one per leg of the trace
 }
 

@@ -32,7 +32,7 @@ TEST(Scenario, PaperCaseUsesThePaperMotorAndTheDisturbanceBound) {
   const Scenario s = Scenario::paper();
   EXPECT_NEAR(s.plant.b0, 3007.48, 0.01);
   EXPECT_DOUBLE_EQ(s.gains.classic.disturbance_bound, s.disturbance.bound());
-  EXPECT_DOUBLE_EQ(s.motion.duration_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.task_motion().duration_s, 10.0);
   EXPECT_DOUBLE_EQ(s.simulation.sample_time_s, 1e-3);
 }
 
@@ -41,16 +41,16 @@ class PaperScenario : public ::testing::TestWithParam<ControllerKind> {};
 TEST_P(PaperScenario, EveryControllerTracksTheMotionStably) {
   const RunResult r = run(Scenario::paper(), GetParam());
   const Scenario s = Scenario::paper();
-  const std::size_t n = static_cast<std::size_t>(std::llround(s.motion.total_time_s() / s.simulation.sample_time_s)) + 1;
+  const std::size_t n = static_cast<std::size_t>(std::llround(total_time_s(s.motion) / s.simulation.sample_time_s)) + 1;
   ASSERT_EQ(r.trace.size(), n);
   for (const LegMetrics& leg : r.metrics.legs) {
     // The whole motion sweeps ~0.2 rad per leg; hand-picked gains must track it to a small fraction.
     EXPECT_LT(leg.error.max_abs_error, 1e-3);
     EXPECT_LT(leg.peak_u, s.simulation.u_max_v);
   }
-  EXPECT_LT(r.metrics.task_mm.max_abs_error, 1.0);
+  EXPECT_LT(r.metrics.task_mm->max_abs_error, 1.0);
   // The recovered end point ends where the motion ends, and its speed follows the desired one.
-  EXPECT_LT((r.trace.task_actual_m.back() - s.motion.end_m).norm(), 1e-3);
+  EXPECT_LT((r.trace.task_actual_m.back() - s.task_motion().end_m).norm(), 1e-3);
   const std::vector<Vec2> actual_velocity = r.trace.task_actual_velocity_m_s();
   ASSERT_EQ(actual_velocity.size(), n);
   double peak_speed = 0.0, worst_speed_error = 0.0;

@@ -20,10 +20,10 @@ using ::testing::HasSubstr;
 
 Scenario short_paper(TruthKind kind) {
   Scenario s = Scenario::paper();
-  s.motion.end_m = Vec2(0.26, 0.262);
-  s.motion.duration_s = 1.0;
-  s.motion.rest_before_s = 0.1;
-  s.motion.rest_after_s = 0.2;
+  s.task_motion().end_m = Vec2(0.26, 0.262);
+  s.task_motion().duration_s = 1.0;
+  s.task_motion().rest_before_s = 0.1;
+  s.task_motion().rest_after_s = 0.2;
   s.truth.kind = kind;
   return s;
 }
@@ -78,13 +78,13 @@ TEST(Truth, TheMechanismRefusesLegsThatStartApart) {
   s.simulation.initial_error = Eigen::Vector3d(1e-3, 0.0, 0.0);
   EXPECT_THAT([&] { validate(s); }, ::testing::ThrowsMessage<InputError>(HasSubstr("simulation.initial_error")));
   const std::unique_ptr<Truth> truth = make_truth(short_paper(TruthKind::mechanism));
-  const ParallelRobot robot(s.geometry);
-  const Eigen::Vector3d theta = robot.inverse(s.motion.start_m);
+  const ParallelRobot robot(s.geometry());
+  const Eigen::Vector3d theta = robot.inverse(s.task_motion().start_m);
   JointStates start(3);
   for (std::size_t leg = 0; leg < 3; ++leg) start[leg] = Eigen::Vector3d(theta[static_cast<int>(leg)], 0.0, 0.0);
-  EXPECT_NO_THROW(truth->reset(start, s.motion.start_m));
+  EXPECT_NO_THROW(truth->reset(start, s.task_motion().start_m));
   start[1][0] += 1e-3;
-  EXPECT_THAT([&] { truth->reset(start, s.motion.start_m); }, ::testing::ThrowsMessage<InputError>(HasSubstr("leg 2")));
+  EXPECT_THAT([&] { truth->reset(start, s.task_motion().start_m); }, ::testing::ThrowsMessage<InputError>(HasSubstr("leg 2")));
 }
 
 TEST(Truth, TheDisturbanceReachesAMotorAsVoltsOfTheNominalServo) {

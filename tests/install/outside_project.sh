@@ -24,10 +24,11 @@ mkdir -p "$scratch"
   { cat "$scratch/install.log"; fail "cmake --install failed"; }
 
 # 1. The installed headers are exactly the libraries' public headers (core's with the two that
-# core/CMakeLists.txt generates from its list of laws).
+# core/CMakeLists.txt generates from its lists of laws and mechanism kinds).
 for library in core io identification tuning; do
   generated=""
-  [[ $library == core ]] && generated=$'./fsmc/core/law_headers.hpp\n./fsmc/core/law_list.hpp'
+  [[ $library == core ]] &&
+    generated=$'./fsmc/core/law_headers.hpp\n./fsmc/core/law_list.hpp\n./fsmc/core/mechanism_headers.hpp\n./fsmc/core/mechanism_list.hpp'
   diff <( (cd "$source/$library/include" && find . -name '*.hpp'; [[ -n $generated ]] && echo "$generated") | sort) \
        <(cd "$prefix/include" && find "./fsmc/$library" -name '*.hpp' | sort) ||
     fail "the installed headers of $library differ from $library/include (above)"

@@ -30,17 +30,17 @@ TEST(LoadScenario, PaperYamlSpellsOutThePaperScenarioOfTheCode) {
   const Scenario code = Scenario::paper();
   EXPECT_EQ(file.name, code.name);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR((file.geometry.legs[i].base_m - code.geometry.legs[i].base_m).norm(), 0.0, 1e-15);
-    EXPECT_DOUBLE_EQ(file.geometry.legs[i].proximal_m, code.geometry.legs[i].proximal_m);
-    EXPECT_DOUBLE_EQ(file.geometry.legs[i].distal_m, code.geometry.legs[i].distal_m);
-    EXPECT_EQ(file.geometry.legs[i].elbow, code.geometry.legs[i].elbow);
+    EXPECT_NEAR((file.geometry().legs[i].base_m - code.geometry().legs[i].base_m).norm(), 0.0, 1e-15);
+    EXPECT_DOUBLE_EQ(file.geometry().legs[i].proximal_m, code.geometry().legs[i].proximal_m);
+    EXPECT_DOUBLE_EQ(file.geometry().legs[i].distal_m, code.geometry().legs[i].distal_m);
+    EXPECT_EQ(file.geometry().legs[i].elbow, code.geometry().legs[i].elbow);
   }
-  EXPECT_NEAR((file.motion.start_m - code.motion.start_m).norm(), 0.0, 1e-15);
-  EXPECT_NEAR((file.motion.end_m - code.motion.end_m).norm(), 0.0, 1e-15);
-  EXPECT_DOUBLE_EQ(file.motion.duration_s, code.motion.duration_s);
-  EXPECT_DOUBLE_EQ(file.motion.rest_before_s, code.motion.rest_before_s);
-  EXPECT_DOUBLE_EQ(file.motion.rest_after_s, code.motion.rest_after_s);
-  EXPECT_EQ(file.motion.time_scaling, code.motion.time_scaling);
+  EXPECT_NEAR((file.task_motion().start_m - code.task_motion().start_m).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((file.task_motion().end_m - code.task_motion().end_m).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(file.task_motion().duration_s, code.task_motion().duration_s);
+  EXPECT_DOUBLE_EQ(file.task_motion().rest_before_s, code.task_motion().rest_before_s);
+  EXPECT_DOUBLE_EQ(file.task_motion().rest_after_s, code.task_motion().rest_after_s);
+  EXPECT_EQ(file.task_motion().time_scaling, code.task_motion().time_scaling);
   EXPECT_DOUBLE_EQ(file.plant.a0, code.plant.a0);
   EXPECT_DOUBLE_EQ(file.plant.a1, code.plant.a1);
   EXPECT_DOUBLE_EQ(file.plant.a2, code.plant.a2);
@@ -72,7 +72,7 @@ TEST(LoadScenario, PaperYamlSpellsOutThePaperScenarioOfTheCode) {
 
 TEST(LoadScenario, The600SecondPresetDiffersOnlyInTheDuration) {
   const Scenario long_run = load_scenario(std::string(FSMC_SOURCE_DIR) + "/scenarios/paper-600s.yaml");
-  EXPECT_DOUBLE_EQ(long_run.motion.duration_s, 600.0);
+  EXPECT_DOUBLE_EQ(long_run.task_motion().duration_s, 600.0);
   EXPECT_DOUBLE_EQ(long_run.gains.fuzzy.input_scale, Scenario::paper().gains.fuzzy.input_scale);
 }
 
@@ -220,6 +220,40 @@ TEST(ParseScenario, SimulationKeysLeftOutKeepTheirDefaults) {
   slow.replace(slow.find(period), period.size(), "  sample_time_s: 0");
   EXPECT_THAT(input_error_of([&] { (void)parse_scenario(slow, "p.yaml"); }),
               HasSubstr("p.yaml:69: simulation.sample_time_s: expected a finite number > 0, got 0"));
+}
+
+// The mechanism kinds in YAML: a `mechanism:` section names the kind and its keys; the paper's
+// `geometry:` still reads as the planar_3rrr kind; a motion of `start`/`end` lists is every axis's.
+TEST(ParseScenario, TheOneAxisScenarioIsOneIndependentAxisInJointSpace) {
+  const Scenario s = load_scenario(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
+  EXPECT_EQ(kind_of(s.mechanism), MechanismKind::axes);
+  EXPECT_EQ(s.axes(), 1u);
+  const auto& move = std::get<JointMotion>(s.motion);
+  EXPECT_EQ(move.start, std::vector<double>{0.0});
+  EXPECT_EQ(move.end, std::vector<double>{0.2});
+  EXPECT_EQ(move.duration_s, 2.0);
+  EXPECT_EQ(s.truth.extras.size(), 1u);
+  EXPECT_EQ(s.truth.extras[0].viscous_friction, 0.01);
+  EXPECT_EQ(kind_of(load_scenario(kPaper).mechanism), MechanismKind::planar_3rrr);
+}
+
+TEST(ParseScenario, AMechanismSectionIsCheckedWhereItIsWritten) {
+  const std::string text = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(), to);
+    return changed;
+  };
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(variant("count: 1}", "count: 0}"), "a.yaml"); }),
+              HasSubstr("a.yaml:10: mechanism.count: expected a whole number from 1 to 64, got 0"));
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(variant("{kind: axes, count: 1}", "{kind: gantry, count: 1}"), "a.yaml"); }),
+              HasSubstr("a.yaml:10: mechanism.kind: expected planar_3rrr or axes, got 'gantry'"));
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(variant("count: 1}", "count: 2}"), "a.yaml"); }),
+              HasSubstr("motion.start: 1 values for 2 axes"));
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(variant("start: [0]", "start: []"), "a.yaml"); }),
+              HasSubstr("a.yaml:13: motion.start: expected a list of one or more numbers"));
+  const std::string both = read_text_file(kPaper) + "mechanism: {kind: axes, count: 1}\n";
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(both, "b.yaml"); }), HasSubstr("give the robot once"));
 }
 
 }  // namespace

@@ -17,9 +17,9 @@ namespace fs = std::filesystem;
 //! The paper case shortened to a 1 s motion: enough for every figure, fast.
 std::vector<ControllerRun> short_runs() {
   Scenario s = Scenario::paper();
-  s.motion.duration_s = 1.0;
-  s.motion.rest_before_s = 0.1;
-  s.motion.rest_after_s = 0.1;
+  s.task_motion().duration_s = 1.0;
+  s.task_motion().rest_before_s = 0.1;
+  s.task_motion().rest_after_s = 0.1;
   std::vector<ControllerRun> runs;
   for (ControllerKind kind : {ControllerKind::classic, ControllerKind::fuzzy}) {
     RunResult r = run(s, kind);
@@ -54,7 +54,7 @@ TEST(StudyFigures, EveryFigureHasLabelledAxesWithUnitsAndRenders) {
       tracking_error_figure(runs),
       control_figure(runs, 0.5, 0.05),
       surface_figure(runs, 0.5, 0.05),
-      path_figure(runs, paper.geometry),
+      path_figure(runs, paper.geometry()),
       fuzzy_map_figure(paper.gains.fuzzy, paper.gains.classic, paper.plant.b0),
       pareto_figure({{.controller = "fuzzy", .error = {1e-3, 2e-3, 4e-3}, .chattering = {10, 3, 1}}}, "iae (rad s)")};
   const test::ScratchFolder dir("study-figures");

@@ -76,7 +76,7 @@ TEST(ResultsJson, HoldsEveryControllersMetricsAsTheResultHasThem) {
         EXPECT_EQ(l.at("peak_u").get<double>(), m.legs[leg].peak_u) << at;
         EXPECT_EQ(l.at("saturated_fraction").get<double>(), m.legs[leg].saturated_fraction) << at;
       }
-      expect_error_metrics(run.at("task_space_mm"), m.task_mm, where + " task space");
+      expect_error_metrics(run.at("task_space_mm"), *m.task_mm, where + " task space");
       EXPECT_EQ(run.at("max_leg_mismatch_mm").get<double>(), m.max_leg_mismatch_mm) << where;
       EXPECT_EQ(run.at("unconverged_end_points").get<std::size_t>(), m.unconverged_end_points) << where;
       EXPECT_EQ(run.at("internal_torque_rms_n_m").get<double>(), m.internal_torque_rms_nm) << where;
@@ -272,7 +272,7 @@ TEST(ResultsJson, WritesADivergedRunAsItsFailureAndNoMetrics) {
   const ControllerStudy& other = r.controllers.at(0);
   if (!other.runs[k].failure) {
     EXPECT_EQ(j["controllers"][other.name]["cases"][r.cases[k].name].at("task_space_mm").at("iae").get<double>(),
-              other.runs[k].metrics.task_mm.iae);
+              other.runs[k].metrics.task_mm->iae);
   }
 }
 

@@ -18,8 +18,8 @@ using ::testing::HasSubstr;
 //! (each joint moves monotonically along the straight path).
 double paper_excursion() {
   const Scenario s = Scenario::paper();
-  const ParallelRobot robot(s.geometry);
-  return (robot.inverse(s.motion.end_m) - robot.inverse(s.motion.start_m)).cwiseAbs().maxCoeff();
+  const ParallelRobot robot(s.geometry());
+  return (robot.inverse(s.task_motion().end_m) - robot.inverse(s.task_motion().start_m)).cwiseAbs().maxCoeff();
 }
 
 //! A run whose every leg has max |e| = max_error and the given chattering.
@@ -164,7 +164,7 @@ TEST(Summarise, CombinesTheLegsAsTheTablesSay) {
     leg.chattering = 10.0 * (i + 1);
     leg.peak_u = 1.0 + (i == 1);
   }
-  m.task_mm.max_abs_error = 7.0;
+  m.task_mm = ErrorMetrics{.max_abs_error = 7.0};
   const RunSummary s = summarise(m);
   EXPECT_DOUBLE_EQ(s.joint_iae, 2.0);  // mean
   EXPECT_DOUBLE_EQ(s.joint_rms, 3.0 / std::sqrt(3.0));  // root of the mean square

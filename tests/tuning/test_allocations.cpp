@@ -12,7 +12,7 @@ namespace {
 //! `duration_s` with the noisy case included.
 std::size_t allocations_of_an_evaluation(double duration_s) {
   Scenario s = test::short_scenario();
-  s.motion.duration_s = duration_s;
+  s.task_motion().duration_s = duration_s;
   std::vector<TuningCase> cases{{.name = "nominal", .scenario = s},
                                 {.name = "noise", .scenario = s, .noise = {.position_rad = 1e-6}}};
   Objective objective(ControllerKind::fuzzy, cases, s.gains, {.space = ErrorSpace::task, .threads = 1});

@@ -120,9 +120,9 @@ TEST(Objective, TaskSpaceMeasuresTheEndPointErrorInMillimetres) {
   Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains,
                       {.measure = ErrorMeasure::itae, .space = ErrorSpace::task});
   const RunResult expected = run(cases[0].scenario, ControllerKind::fuzzy);
-  EXPECT_EQ(objective.error_reference(), expected.metrics.task_mm.itae);
+  EXPECT_EQ(objective.error_reference(), expected.metrics.task_mm->itae);
   const Evaluation e = objective.evaluate(cases[0].scenario.gains);
-  EXPECT_EQ(e.max_abs_error, expected.metrics.task_mm.max_abs_error);
+  EXPECT_EQ(e.max_abs_error, expected.metrics.task_mm->max_abs_error);
 }
 
 TEST(Objective, SaturationIsPenalisedByItsShareOfTheRun) {

@@ -41,8 +41,8 @@ TEST(PreparedCase, TaskErrorIsTheEndPointErrorCoreComputes) {
   std::vector<double> task;
   prepared.task_error_mm(legs, task);
   const ErrorMetrics m = error_metrics(task, s.simulation.sample_time_s);
-  EXPECT_EQ(m.iae, expected.metrics.task_mm.iae);
-  EXPECT_EQ(m.max_abs_error, expected.metrics.task_mm.max_abs_error);
+  EXPECT_EQ(m.iae, expected.metrics.task_mm->iae);
+  EXPECT_EQ(m.max_abs_error, expected.metrics.task_mm->max_abs_error);
   EXPECT_THAT(test::input_error_of([&] { prepared.task_error_mm({}, task); }), HasSubstr("full traces"));
 }
 
@@ -104,7 +104,7 @@ TEST(PreparedCase, ReportsDivergenceLikeTheCoreLoopAndRejectsBadInput) {
   }
   EXPECT_THAT(test::input_error_of([&] { prepared.simulate_leg(3, *controller, trace); }), HasSubstr("outside 0..2"));
   Scenario bad = test::short_scenario();
-  bad.motion.duration_s = -1.0;
+  bad.task_motion().duration_s = -1.0;
   EXPECT_THAT(test::input_error_of([&] { (void)PreparedCase({.name = "odd", .scenario = bad}); }),
               HasSubstr("tuning case 'odd': "));
   EXPECT_THAT(test::input_error_of([&] {

@@ -14,10 +14,10 @@ namespace fsmc::test {
 inline Scenario short_scenario() {
   Scenario s = Scenario::paper();
   s.name = "short";
-  s.motion.end_m = Vec2(0.26, 0.26);
-  s.motion.duration_s = 1.0;
-  s.motion.rest_before_s = 0.1;
-  s.motion.rest_after_s = 0.2;
+  s.task_motion().end_m = Vec2(0.26, 0.26);
+  s.task_motion().duration_s = 1.0;
+  s.task_motion().rest_before_s = 0.1;
+  s.task_motion().rest_after_s = 0.2;
   return s;
 }
 

@@ -52,12 +52,12 @@ bool same_point(const Vec2& a, const Vec2& b) { return a.x() == b.x() && a.y() =
 //! Whether two scenarios' references are the same table: same legs, motion and sample time.
 bool same_references(const Scenario& a, const Scenario& b) {
   for (std::size_t i = 0; i < 3; ++i) {
-    const LegGeometry &p = a.geometry.legs[i], &q = b.geometry.legs[i];
+    const LegGeometry &p = a.geometry().legs[i], &q = b.geometry().legs[i];
     if (!same_point(p.base_m, q.base_m) || p.proximal_m != q.proximal_m || p.distal_m != q.distal_m ||
         p.elbow != q.elbow)
       return false;
   }
-  const PointToPointMotion &m = a.motion, &n = b.motion;
+  const PointToPointMotion &m = a.task_motion(), &n = b.task_motion();
   return same_point(m.start_m, n.start_m) && same_point(m.end_m, n.end_m) && m.duration_s == n.duration_s &&
          m.rest_before_s == n.rest_before_s && m.rest_after_s == n.rest_after_s &&
          m.time_scaling == n.time_scaling && a.simulation.sample_time_s == b.simulation.sample_time_s;
@@ -65,14 +65,14 @@ bool same_references(const Scenario& a, const Scenario& b) {
 
 ReferenceTable references_of(const TuningCase& c, const ParallelRobot& robot, const PreparedCase* sibling) {
   if (sibling && same_references(sibling->scenario(), c.scenario)) return sibling->references();
-  return sample_references(robot, c.scenario.motion, c.scenario.simulation.sample_time_s);
+  return sample_references(robot, c.scenario.task_motion(), c.scenario.simulation.sample_time_s);
 }
 
 }  // namespace
 
 PreparedCase::PreparedCase(TuningCase tuning_case, const PreparedCase* sibling)
     : case_(std::move(tuning_case)),
-      robot_(validated(case_).geometry),
+      robot_(validated(case_).geometry()),
       references_(references_of(case_, robot_, sibling)),
       plant_(DiscretePlant::discretise(case_.scenario.plant, case_.scenario.simulation.sample_time_s)),
       disturbance_(sample_disturbance(case_.scenario.disturbance, case_.scenario.simulation.sample_time_s, samples())) {

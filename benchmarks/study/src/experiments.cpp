@@ -22,11 +22,11 @@ SampledRecord record(const Scenario& scenario, const std::vector<double>& u, std
   const std::unique_ptr<Truth> truth = make_truth(bench);
   const std::array<bool, 3> powered{true, false, false};
   truth->set_powered(powered);
-  const ParallelRobot robot(scenario.geometry);
-  const Eigen::Vector3d theta0 = robot.inverse(scenario.motion.start_m);
+  const ParallelRobot robot(scenario.geometry());
+  const Eigen::Vector3d theta0 = robot.inverse(scenario.task_motion().start_m);
   JointStates rest(3);
   for (std::size_t leg = 0; leg < 3; ++leg) rest[leg] = Eigen::Vector3d(theta0[static_cast<int>(leg)], 0.0, 0.0);
-  truth->reset(rest, scenario.motion.start_m);
+  truth->reset(rest, scenario.task_motion().start_m);
   Encoder encoder(PositionSensing{.quantisation_rad = scenario.encoder_quantum_rad(),
                                   .noise_rad = scenario.truth.encoder_noise_rad,
                                   .seed = noise_seed},

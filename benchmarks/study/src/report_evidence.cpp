@@ -20,9 +20,9 @@ std::string coefficient(const identification::IdentificationResult& r, std::size
 //! The paper's formula with the inertia the mechanism reflects onto leg 1 at the start point.
 ThirdOrderPlant formula_with_reflected_inertia(const Scenario& s, double* ratio) {
   const std::vector<ServoMotorParameters> motors = s.truth_motors();
-  const PlanarDynamics m(ParallelRobot(s.geometry), three_legs<ServoMotorParameters>(motors, "truth.motors"),
+  const PlanarDynamics m(ParallelRobot(s.geometry()), three_legs<ServoMotorParameters>(motors, "truth.motors"),
                     three_legs<MotorExtras>(s.truth.extras, "truth.extras"), s.truth.mechanism, {true, false, false});
-  const double effective = m.effective_inertia(0, s.motion.start_m);
+  const double effective = m.effective_inertia(0, s.task_motion().start_m);
   ServoMotorParameters motor = s.motor;
   const double i2 = motor.gear_ratio * motor.gear_ratio;
   *ratio = effective / (i2 * motor.j_motor + motor.j_load);

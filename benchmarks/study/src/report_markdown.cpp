@@ -201,10 +201,10 @@ std::string report_markdown(const StudyResult& r, const std::vector<ClaimCheck>&
                             const std::vector<FigureEntry>& figures) {
   std::ostringstream md;
   md << "# Classic vs fuzzy sliding-mode control of the paper's parallel robot\n\n"
-     << "Scenario `" << r.scenario.name << "`: the end point moves from (" << printed(1e3 * r.scenario.motion.start_m.x(), "%g")
-     << ", " << printed(1e3 * r.scenario.motion.start_m.y(), "%g") << ") mm to (" << printed(1e3 * r.scenario.motion.end_m.x(), "%g")
-     << ", " << printed(1e3 * r.scenario.motion.end_m.y(), "%g") << ") mm in "
-     << printed(r.scenario.motion.duration_s) << " s under a disturbance of bound " << printed(r.scenario.disturbance.bound())
+     << "Scenario `" << r.scenario.name << "`: the end point moves from (" << printed(1e3 * r.scenario.task_motion().start_m.x(), "%g")
+     << ", " << printed(1e3 * r.scenario.task_motion().start_m.y(), "%g") << ") mm to (" << printed(1e3 * r.scenario.task_motion().end_m.x(), "%g")
+     << ", " << printed(1e3 * r.scenario.task_motion().end_m.y(), "%g") << ") mm in "
+     << printed(r.scenario.task_motion().duration_s) << " s under a disturbance of bound " << printed(r.scenario.disturbance.bound())
      << " rad/s^3 on every leg, each leg's controller at " << printed(1.0 / r.scenario.simulation.sample_time_s)
      << " Hz. Controllers: ";
   for (std::size_t i = 0; i < r.controllers.size(); ++i) md << (i ? ", " : "") << r.controllers[i].name;

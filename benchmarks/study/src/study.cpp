@@ -209,7 +209,7 @@ CaseReferences sample_case_references(const StudyResult& result) {
     if (found == by_step.end())
       found = by_step
                   .emplace(h, std::make_shared<const ReferenceTable>(
-                                  sample_references(ParallelRobot(c.scenario.geometry), c.scenario.motion, h)))
+                                  sample_references(ParallelRobot(c.scenario.geometry()), c.scenario.task_motion(), h)))
                   .first;
     return found->second;
   };

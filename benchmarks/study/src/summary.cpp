@@ -20,9 +20,11 @@ RunSummary summarise(const Metrics& m) {
     s.saturated_fraction += leg.saturated_fraction / legs;
   }
   s.joint_rms = std::sqrt(mean_square);
-  s.task_iae = m.task_mm.iae;
-  s.task_rms = m.task_mm.rms;
-  s.task_max = m.task_mm.max_abs_error;
+  if (m.task_mm) {  // a mechanism with an end point
+    s.task_iae = m.task_mm->iae;
+    s.task_rms = m.task_mm->rms;
+    s.task_max = m.task_mm->max_abs_error;
+  }
   s.leg_mismatch = m.max_leg_mismatch_mm;
   s.internal_torque = m.internal_torque_rms_nm;
   s.internal_joule = m.internal_joule_j;

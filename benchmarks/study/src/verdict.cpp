@@ -31,7 +31,7 @@ double ratio(double a, double b) { return std::isinf(b) ? std::numeric_limits<do
 //! nominal case itself, whatever the runs did.
 double joint_excursion(const StudyResult& r) {
   const Scenario& s = r.cases.front().scenario;
-  const ReferenceTable references = sample_references(ParallelRobot(s.geometry), s.motion, s.simulation.sample_time_s);
+  const ReferenceTable references = sample_references(ParallelRobot(s.geometry()), s.task_motion(), s.simulation.sample_time_s);
   double excursion = 0.0;
   for (const auto& leg : references.legs) {
     const auto [lo, hi] = std::minmax_element(leg.begin(), leg.end(), [](const JointReference& a, const JointReference& b) {

@@ -48,7 +48,7 @@ std::vector<std::string> write_study(const StudyResult& r, io::OutputFolder& out
                                         "classic SMC's), and the same zooms"},
        surface_figure(nominal, 5.0, 0.05)},
       {{"figures/path.png", "The end point's path in the workspace, and its distance from the desired point"},
-       path_figure(nominal, r.scenario.geometry)}};
+       path_figure(nominal, r.scenario.geometry())}};
   for (const ControllerStudy& c : r.controllers)
     if (c.name == "fuzzy")
       figures.push_back({{"figures/fuzzy_map.png", "The tuned fuzzy law: membership functions and u_fuzz(S)"},

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,7 +34,8 @@ struct LegMetrics {
 
 struct Metrics {
   std::vector<LegMetrics> legs;  //!< one per axis
-  ErrorMetrics task_mm;  //!< of |C - C_d| in mm
+  //! Of |C - C_d| in mm; empty for a mechanism without an end point (independent axes).
+  std::optional<ErrorMetrics> task_mm;
   //! How well the three actual angles meet at one end point: the largest forward-kinematics
   //! residual, mm, and the samples where it did not converge (0 and 0 for one rigid mechanism).
   double max_leg_mismatch_mm = 0.0;

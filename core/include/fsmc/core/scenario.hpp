@@ -18,8 +18,10 @@
 #include "fsmc/core/fuzzy_rule_base.hpp"
 #include "fsmc/core/kinematics.hpp"
 #include "fsmc/core/law_registry.hpp"
-#include "fsmc/core/planar_dynamics.hpp"
+#include "fsmc/core/mechanism_registry.hpp"
 #include "fsmc/core/metrics.hpp"
+#include "fsmc/core/motion.hpp"
+#include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/core/simulation.hpp"
@@ -50,8 +52,10 @@ struct TruthSpec {
 
 struct Scenario {
   std::string name = "paper";
-  RobotGeometry geometry = RobotGeometry::paper();
-  PointToPointMotion motion;
+  //! The mechanism's kind and parameters (mechanism_registry.hpp); the default is the paper's robot.
+  MechanismSpec mechanism;
+  //! What every axis follows; the default is the paper's move of the end point.
+  Motion motion;
   ServoMotorParameters motor;
   //! The simulated servo of every leg; by default the reduced plant of `motor`.
   ThirdOrderPlant plant = reduced_plant(motor);
@@ -68,8 +72,15 @@ struct Scenario {
 
   [[nodiscard]] static Scenario paper();
   [[nodiscard]] ThirdOrderPlant model() const { return controller_model.value_or(plant); }
-  //! How many servo axes the mechanism has: the planar robot's three legs.
-  [[nodiscard]] std::size_t axes() const noexcept { return geometry.legs.size(); }
+  //! How many servo axes the mechanism has.
+  [[nodiscard]] std::size_t axes() const { return axes_of(mechanism); }
+  //! The planar robot's geometry, for what only that kind has (the study's end-point analyses);
+  //! InputError naming `mechanism` for another kind.
+  [[nodiscard]] const RobotGeometry& geometry() const;
+  [[nodiscard]] RobotGeometry& geometry();
+  //! The motion as the end point's point-to-point move; InputError naming `motion` otherwise.
+  [[nodiscard]] const PointToPointMotion& task_motion() const;
+  [[nodiscard]] PointToPointMotion& task_motion();
   //! The truth's servo of every axis: truth.motors, or `motor` on each of axes().
   [[nodiscard]] std::vector<ServoMotorParameters> truth_motors() const;
   //! The encoder's quantum at the joint, rad: 2 pi / (counts per revolution x the gear ratio).

@@ -25,6 +25,7 @@
 #include "fsmc/core/disturbance.hpp"
 #include "fsmc/core/disturbance_samples.hpp"
 #include "fsmc/core/kinematics.hpp"
+#include "fsmc/core/mechanism.hpp"
 #include "fsmc/core/option_fields.hpp"
 #include "fsmc/core/plant.hpp"
 #include "fsmc/core/state_observer.hpp"
@@ -91,8 +92,8 @@ struct Trace {
   //! What the run followed; null for a trace built by hand without references (size() is then 0).
   std::shared_ptr<const ReferenceTable> references;
   std::vector<LegTrace> legs;  //!< one per axis
-  //! The robot whose end points these are; empty for a trace built by hand.
-  std::optional<ParallelRobot> robot;
+  //! The mechanism that ran (its end points below, when it has one); null for a trace built by hand.
+  std::shared_ptr<const Mechanism> mechanism;
   std::vector<Vec2> task_actual_m;
   //! How well the three actual angles meet at one end point: forward kinematics' rms residual
   //! |B_i C| - l_i, m, at every sample; and the samples where it did not converge.
@@ -111,10 +112,9 @@ struct Trace {
   //! C_d' at every sample (the references' task velocities).
   [[nodiscard]] const std::vector<Vec2>& task_desired_velocity_m_s() const noexcept;
   [[nodiscard]] std::size_t size() const noexcept { return time_s().size(); }
-  //! C' at every sample from the three joint speeds, least squares through the joint Jacobian at
-  //! the actual angles (theta' = J C'). No metric needs it, so the run does not store it: it is
-  //! computed when asked for (a figure, a test), from the stored angles, speeds and end points.
-  //! Empty without a robot.
+  //! C' at every sample (Mechanism::end_point_velocity: for the planar robot, least squares
+  //! through the joint Jacobian at the actual angles). No metric needs it, so the run does not
+  //! store it: it is computed when asked for (a figure, a test). Empty without an end point.
   [[nodiscard]] std::vector<Vec2> task_actual_velocity_m_s() const;
 };
 
@@ -136,18 +136,20 @@ void simulate_leg(const DiscretePlant& plant, const Disturbance& disturbance, Co
                   std::span<const JointReference> reference, const SimulationOptions& options,
                   int leg_number, LegTrace& trace);
 
-//! The whole robot on `truth` (reset at the references' start), every leg driven by its own copy
-//! of `controller`. The trace keeps `references` (shared, not copied); the actual end points are
-//! found by forward kinematics. Throws SimulationDiverged for a leg that diverges (or a mechanism
-//! that reaches a singular pose), and (leg 0) when the legs' angles no longer meet at any
-//! reachable end point.
-[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
-                                   Truth& truth, const Disturbance& disturbance, const Controller& controller,
+//! The whole mechanism on `truth` (reset at the references' start), every axis driven by its own
+//! copy of `controller`. The trace keeps `references` (shared, not copied) and the mechanism, which
+//! finds the actual end points (when it has one). Throws SimulationDiverged for an axis that
+//! diverges (or a mechanism that reaches a singular pose), and (leg 0) when the legs' angles no
+//! longer meet at any reachable end point.
+[[nodiscard]] Trace simulate_robot(std::shared_ptr<const Mechanism> mechanism,
+                                   std::shared_ptr<const ReferenceTable> references, Truth& truth,
+                                   const Disturbance& disturbance, const Controller& controller,
                                    const SimulationOptions& options);
 
-//! The same on the reduced truth of `plant` on every leg.
-[[nodiscard]] Trace simulate_robot(const ParallelRobot& robot, std::shared_ptr<const ReferenceTable> references,
-                                   const ThirdOrderPlant& plant, const Disturbance& disturbance,
-                                   const Controller& controller, const SimulationOptions& options);
+//! The same on the reduced truth of `plant` on every axis.
+[[nodiscard]] Trace simulate_robot(std::shared_ptr<const Mechanism> mechanism,
+                                   std::shared_ptr<const ReferenceTable> references, const ThirdOrderPlant& plant,
+                                   const Disturbance& disturbance, const Controller& controller,
+                                   const SimulationOptions& options);
 
 }  // namespace fsmc

@@ -61,6 +61,11 @@ struct TaskSample {
 
 //! C(t) as Taylor<N> series in t (x and y): the move on [rest_before_s, rest_before_s + T],
 //! constant series (all derivatives 0) before and after. Assumes a valid motion and finite t.
+//! s(t) of a motion's time scaling as a series in t (the k-th coefficient scaled by T^-k): 0
+//! before the move, 1 after it. Any motion with duration_s, rest_before_s and time_scaling.
+template <int N, class Timed>
+[[nodiscard]] Taylor<N> scaling_series(const Timed& motion, double t);
+
 template <int N>
 [[nodiscard]] std::array<Taylor<N>, 2> task_series(const PointToPointMotion& motion, double t);
 
@@ -97,6 +102,10 @@ struct ReferenceTable {
 //! "leg 1 at t = 5.500 s: point (30.0, 250.0) mm is 30.0 mm from A1, inside its minimum reach ...".
 void validate_path(const ParallelRobot& robot, const PointToPointMotion& motion);
 
+//! n for a motion of `total_s` sampled at h (samples k = 0..n): InputError unless h is finite,
+//! > 0, at most the motion's length and gives at most the samples a run may have.
+[[nodiscard]] std::size_t reference_sample_count(double total_s, double sample_time_s);
+
 //! Validates the motion, h (0 < h <= total time) and the path (validate_path), then samples.
 [[nodiscard]] ReferenceTable sample_references(const ParallelRobot& robot,
                                                const PointToPointMotion& motion,
@@ -115,27 +124,28 @@ Taylor<N> time_scaling(TimeScaling scaling, const Taylor<N>& tau) {
   return s;
 }
 
-template <int N>
-std::array<Taylor<N>, 2> task_series(const PointToPointMotion& motion, double t) {
+template <int N, class Timed>
+Taylor<N> scaling_series(const Timed& motion, double t) {
   const double t0 = motion.rest_before_s;
   const double t1 = motion.rest_before_s + motion.duration_s;
-  Taylor<N> s;
-  if (t < t0) {
-    s = Taylor<N>::constant(0.0);
-  } else if (t > t1) {
-    s = Taylor<N>::constant(1.0);
-  } else {
-    // Expand in tau = (t - t0) / T (clamped against rounding), then d^k/dt^k = T^-k d^k/dtau^k.
-    // Expanding in tau keeps every coefficient at tau = 0 and 1 an exact integer, so the
-    // boundary conditions hold exactly, not to rounding.
-    const double tau = std::clamp((t - t0) / motion.duration_s, 0.0, 1.0);
-    s = time_scaling(motion.time_scaling, Taylor<N>::variable(tau));
-    double scale = 1.0;
-    for (double& sk : s.c) {
-      sk *= scale;
-      scale /= motion.duration_s;
-    }
+  if (t < t0) return Taylor<N>::constant(0.0);
+  if (t > t1) return Taylor<N>::constant(1.0);
+  // Expand in tau = (t - t0) / T (clamped against rounding), then d^k/dt^k = T^-k d^k/dtau^k.
+  // Expanding in tau keeps every coefficient at tau = 0 and 1 an exact integer, so the
+  // boundary conditions hold exactly, not to rounding.
+  const double tau = std::clamp((t - t0) / motion.duration_s, 0.0, 1.0);
+  Taylor<N> s = time_scaling(motion.time_scaling, Taylor<N>::variable(tau));
+  double scale = 1.0;
+  for (double& sk : s.c) {
+    sk *= scale;
+    scale /= motion.duration_s;
   }
+  return s;
+}
+
+template <int N>
+std::array<Taylor<N>, 2> task_series(const PointToPointMotion& motion, double t) {
+  const Taylor<N> s = scaling_series<N>(motion, t);
   // (1 - s) start + s end is exact at both ends, unlike start + s (end - start).
   const Taylor<N> one_minus_s = 1.0 - s;
   return {one_minus_s * motion.start_m.x() + s * motion.end_m.x(),

@@ -49,6 +49,8 @@ public:
   }
   //! A sequence of exactly `size` finite numbers, e.g. `start_mm: [250, 250]`.
   [[nodiscard]] std::vector<double> numbers(const std::string& key, std::size_t size);
+  //! A sequence of one or more finite numbers, e.g. one per axis: `start: [0, 0.5]`.
+  [[nodiscard]] std::vector<double> number_list(const std::string& key);
   [[nodiscard]] YamlSection section(const std::string& key);
   [[nodiscard]] std::optional<YamlSection> optional_section(const std::string& key);
   //! The mappings of a sequence, e.g. the legs.

@@ -1,0 +1,35 @@
+#include "fsmc/core/mechanisms/axes.hpp"
+
+#include <string>
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/truth.hpp"
+
+namespace fsmc {
+
+std::shared_ptr<const Mechanism> AxesSpec::make() const {
+  if (count < 1 || count > max_axes)
+    throw InputError("mechanism.count: expected a whole number from 1 to " + std::to_string(max_axes) + ", got " +
+                     std::to_string(count));
+  return std::make_shared<const IndependentAxes>(count);
+}
+
+const JointMotion& IndependentAxes::joint_motion(const Motion& motion) const {
+  if (const auto* joint = std::get_if<JointMotion>(&motion)) return *joint;
+  throw InputError("motion: independent axes have no end point to move; give every axis its start and end "
+                   "(motion: {start: [...], end: [...]}, one value per axis)");
+}
+
+void IndependentAxes::validate_motion(const Motion& motion) const { validate(joint_motion(motion), count_); }
+
+ReferenceTable IndependentAxes::references(const Motion& motion, double sample_time_s) const {
+  validate_motion(motion);
+  return sample_joint_motion(joint_motion(motion), sample_time_s);
+}
+
+std::unique_ptr<Truth> IndependentAxes::coupled_truth(const Scenario& /*scenario*/) const {
+  throw InputError("truth.kind: mechanism: independent axes move no common body, so there is no coupled truth; use "
+                   "reduced or motor");
+}
+
+}  // namespace fsmc

@@ -1,0 +1,99 @@
+#include "fsmc/core/mechanisms/planar_3rrr.hpp"
+
+#include <string>
+
+#include <Eigen/LU>
+
+#include "fsmc/core/errors.hpp"
+#include "fsmc/core/mechanism_truth.hpp"
+#include "fsmc/core/printf_string.hpp"
+#include "fsmc/core/scenario.hpp"
+#include "fsmc/core/simulation.hpp"
+#include "../prefault.hpp"
+
+namespace fsmc {
+
+std::shared_ptr<const Mechanism> Planar3rrrSpec::make() const { return std::make_shared<const Planar3rrr>(geometry); }
+
+const PointToPointMotion& Planar3rrr::task_motion(const Motion& motion) const {
+  if (const auto* move = std::get_if<PointToPointMotion>(&motion)) return *move;
+  throw InputError("motion: the planar_3rrr mechanism follows a move of its end point (start_mm, end_mm); a motion "
+                   "in joint space is not available for it yet");
+}
+
+void Planar3rrr::validate_motion(const Motion& motion) const {
+  const PointToPointMotion& move = task_motion(motion);
+  // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
+  try {
+    validate_path(robot_, move);
+  } catch (const InputError& error) {
+    throw InputError(std::string("motion: ") + error.what());
+  }
+}
+
+ReferenceTable Planar3rrr::references(const Motion& motion, double sample_time_s) const {
+  return sample_references(robot_, task_motion(motion), sample_time_s);
+}
+
+namespace {
+
+[[noreturn]] void no_common_end_point(double t, const std::string& why) {
+  // Legs that no longer meet at a reachable end point are a run gone wrong, not bad input.
+  throw SimulationDiverged("at t = " + printf_string("%g", t) + " s the legs' angles have no common end point (" + why +
+                               "): the run diverged",
+                           t, 0);
+}
+
+}  // namespace
+
+// C from the three joint angles, and how well the legs meet. The end point comes in closed form
+// from the elbows (no guess, no iteration from afar); the Jacobian from the same sines and cosines
+// says whether C' exists (no leg's links aligned), which end_point_velocity relies on.
+void Planar3rrr::recover_end_points(Trace& trace) const {
+  const std::size_t n = trace.size();
+  detail::reserve_mapped(trace.task_actual_m, n);
+  detail::reserve_mapped(trace.leg_mismatch_m, n);
+  trace.unconverged_end_points = 0;
+  const std::vector<double>& time = trace.time_s();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d theta(trace.legs[0].position[k], trace.legs[1].position[k], trace.legs[2].position[k]);
+    if (!theta.allFinite()) no_common_end_point(time[k], "an angle is not finite");
+    const ElbowPoints elbows = robot_.elbows(theta);
+    const ForwardSolution c = robot_.end_point(elbows);
+    if (!c.point_m.allFinite()) no_common_end_point(time[k], "the three elbows are collinear");
+    Eigen::Matrix<double, 3, 2> j;
+    const int aligned = robot_.joint_jacobian(elbows, c.point_m, j);
+    if (aligned >= 0) {
+      no_common_end_point(time[k], "leg " + std::to_string(aligned + 1) + ": its links are aligned at (" +
+                                       printf_string("%.1f", 1e3 * c.point_m.x()) + ", " +
+                                       printf_string("%.1f", 1e3 * c.point_m.y()) + ") mm");
+    }
+    trace.task_actual_m.push_back(c.point_m);
+    trace.leg_mismatch_m.push_back(c.residual_m);
+    if (!c.converged) ++trace.unconverged_end_points;
+  }
+}
+
+// C' from the three joint speeds, least squares through the joint Jacobian at the actual angles
+// (theta' = J C'); the run checked that every leg has its row there (no links aligned).
+std::vector<Vec2> Planar3rrr::end_point_velocity(const Trace& trace) const {
+  std::vector<Vec2> velocity;
+  velocity.reserve(trace.task_actual_m.size());
+  const auto& legs = trace.legs;
+  for (std::size_t k = 0; k < trace.task_actual_m.size(); ++k) {
+    const Eigen::Vector3d theta(legs[0].position[k], legs[1].position[k], legs[2].position[k]);
+    Eigen::Matrix<double, 3, 2> j;
+    (void)robot_.joint_jacobian(robot_.elbows(theta), trace.task_actual_m[k], j);
+    const Eigen::Vector3d theta_dot(legs[0].velocity[k], legs[1].velocity[k], legs[2].velocity[k]);
+    velocity.push_back((j.transpose() * j).inverse() * (j.transpose() * theta_dot));
+  }
+  return velocity;
+}
+
+std::unique_ptr<Truth> Planar3rrr::coupled_truth(const Scenario& scenario) const {
+  return std::make_unique<MechanismTruth>(robot_, scenario.truth_motors(), scenario.truth.extras,
+                                          scenario.truth.mechanism, reduced_plant(scenario.motor).b0,
+                                          scenario.simulation.sample_time_s);
+}
+
+}  // namespace fsmc

@@ -1,0 +1,123 @@
+// The mechanism kinds (mechanism_registry.hpp) and the joint-space motion (motion.hpp):
+// - one independent axis run through the scenario (run) is the paper's leg run alone
+//   (simulate_leg, the leg loop without a mechanism) on the same references, to the bit;
+// - N axes are N such legs, each on its own motion;
+// - a joint move's references are the time scaling's closed forms (hand-derived values below);
+// - what a kind refuses (a task-space motion for axes, a coupled truth, a count of 0) is one line
+//   naming the key.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fsmc/core/scenario.hpp"
+#include "support/input_error.hpp"
+
+namespace fsmc {
+namespace {
+
+using ::testing::HasSubstr;
+using test::input_error_of;
+
+//! The paper's servo, disturbance and gains on `count` independent axes, each moving by its own
+//! amount in joint space.
+Scenario axes_scenario(std::size_t count) {
+  Scenario s = Scenario::paper();
+  s.name = "axes";
+  s.mechanism = AxesSpec{.count = count};
+  JointMotion move{.duration_s = 1.0, .rest_before_s = 0.1, .rest_after_s = 0.2};
+  move.start.assign(count, 0.0);
+  move.end.clear();
+  for (std::size_t i = 0; i < count; ++i) move.end.push_back(0.02 * static_cast<double>(i + 1));
+  s.motion = move;
+  s.truth.kind = TruthKind::reduced;
+  s.truth.extras.assign(count, MotorExtras{});
+  return s;
+}
+
+TEST(MechanismKinds, EveryKindHasItsWordAndItsDefaults) {
+  EXPECT_EQ(enum_word_list<MechanismKind>(), "planar_3rrr | axes");
+  for (const MechanismKind kind : all_mechanism_kinds) {
+    const MechanismSpec spec = default_spec(kind);
+    EXPECT_EQ(kind_of(spec), kind);
+    EXPECT_EQ(make_mechanism(spec)->kind(), kind);
+    EXPECT_EQ(make_mechanism(spec)->axes(), axes_of(spec));
+  }
+  EXPECT_EQ(kind_of(Scenario::paper().mechanism), MechanismKind::planar_3rrr);  // the paper's robot by default
+  EXPECT_EQ(Scenario::paper().axes(), 3u);
+}
+
+// Each axis of an `axes` scenario is the paper's leg alone: simulate_leg on the axis's
+// references, with the scenario's plant, disturbance and law, gives the same samples bit for bit.
+TEST(MechanismKinds, AnIndependentAxisIsTheReducedLegRunAlone) {
+  for (const std::size_t count : {std::size_t{1}, std::size_t{3}}) {
+    const Scenario s = axes_scenario(count);
+    ASSERT_NO_THROW(validate(s));
+    const RunResult r = run(s, ControllerKind::fuzzy);
+    ASSERT_EQ(r.trace.legs.size(), count);
+    EXPECT_TRUE(r.trace.task_actual_m.empty());
+    EXPECT_FALSE(r.metrics.task_mm.has_value());
+    const ReferenceTable references = sample_joint_motion(std::get<JointMotion>(s.motion), s.simulation.sample_time_s);
+    for (std::size_t axis = 0; axis < count; ++axis) {
+      LegTrace alone;
+      const auto law = make_controller(ControllerKind::fuzzy, s);
+      simulate_leg(DiscretePlant::discretise(s.plant, s.simulation.sample_time_s), s.disturbance, *law,
+                   references.legs[axis], s.simulation, static_cast<int>(axis) + 1, alone);
+      EXPECT_EQ(r.trace.legs[axis].position, alone.position) << count << " axes, axis " << axis + 1;
+      EXPECT_EQ(r.trace.legs[axis].u, alone.u) << count << " axes, axis " << axis + 1;
+    }
+    // The axes moved by their own amounts (0.02 rad apart): the last sample sits near each end,
+    // within the ~0.2 mrad the fuzzy law leaves under the paper's disturbance.
+    for (std::size_t axis = 0; axis < count; ++axis)
+      EXPECT_NEAR(r.trace.legs[axis].position.back(), 0.02 * static_cast<double>(axis + 1), 1e-3);
+  }
+}
+
+// The minimum-jerk move y = y0 + (y1 - y0)(10 s^3 - 15 s^4 + 6 s^5), s = (t - t0) / T: at the
+// middle y is halfway, y' = 15/8 (y1 - y0)/T, y'' = 0 and y''' = -30 (y1 - y0)/T^3 (by hand:
+// s'' = (60 s - 180 s^2 + 120 s^3)/T^2 = 0 at s = 1/2, s''' = (60 - 360 s + 360 s^2)/T^3 = -30/T^3).
+TEST(JointMotion, ItsReferencesAreTheTimeScalingsClosedForms) {
+  const JointMotion move{.start = {0.5, -1.0}, .end = {1.5, 1.0}, .duration_s = 2.0, .rest_before_s = 0.5,
+                         .rest_after_s = 0.5};
+  const ReferenceTable table = sample_joint_motion(move, 0.25);
+  ASSERT_EQ(table.legs.size(), 2u);
+  ASSERT_EQ(table.time_s.size(), 13u);  // 3 s at 0.25 s, both ends
+  EXPECT_TRUE(table.task_position_m.empty());
+  const std::size_t middle = 6;  // t = 1.5 s, s = 1/2
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    const double travel = move.end[axis] - move.start[axis];
+    const JointReference& r = table.legs[axis][middle];
+    EXPECT_NEAR(r.position, move.start[axis] + 0.5 * travel, 1e-15);
+    EXPECT_NEAR(r.velocity, 15.0 / 8.0 * travel / 2.0, 1e-14);
+    EXPECT_NEAR(r.acceleration, 0.0, 1e-13);
+    EXPECT_NEAR(r.jerk, -30.0 * travel / 8.0, 1e-12);
+    EXPECT_EQ(table.legs[axis].front().position, move.start[axis]);  // at rest, exactly
+    EXPECT_EQ(table.legs[axis].back().position, move.end[axis]);
+    EXPECT_EQ(table.legs[axis].back().velocity, 0.0);
+  }
+}
+
+TEST(MechanismKinds, WhatAKindCannotDoIsOneLineNamingTheKey) {
+  Scenario task_move = axes_scenario(2);
+  task_move.motion = PointToPointMotion{};
+  EXPECT_THAT(input_error_of([&] { validate(task_move); }), HasSubstr("motion: independent axes have no end point"));
+  Scenario short_list = axes_scenario(2);
+  std::get<JointMotion>(short_list.motion).end = {0.1};
+  EXPECT_EQ(input_error_of([&] { validate(short_list); }), "motion.end: 1 values for 2 axes (one per axis)");
+  Scenario coupled = axes_scenario(1);
+  coupled.truth.kind = TruthKind::mechanism;
+  EXPECT_THAT(input_error_of([&] { validate(coupled); }), HasSubstr("truth.kind: mechanism: the axes mechanism"));
+  Scenario none = axes_scenario(1);
+  none.mechanism = AxesSpec{.count = 0};
+  EXPECT_THAT(input_error_of([&] { validate(none); }), HasSubstr("mechanism.count: expected a whole number from 1"));
+  Scenario extras = axes_scenario(2);
+  extras.truth.extras.resize(3);
+  EXPECT_EQ(input_error_of([&] { validate(extras); }), "truth.extras: 3 entries for 2 axes (one per axis)");
+  // The study's end-point analyses need the planar robot, and say so.
+  EXPECT_THAT(input_error_of([&] { (void)axes_scenario(1).geometry(); }), HasSubstr("needs the planar_3rrr"));
+}
+
+}  // namespace
+}  // namespace fsmc
