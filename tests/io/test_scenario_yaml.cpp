@@ -215,11 +215,11 @@ TEST(ParseScenario, SimulationKeysLeftOutKeepTheirDefaults) {
   std::string delayed = read_text_file(kPaper);
   delayed.replace(delayed.find(limit), limit.size(), limit + "\n  delay_samples: -1");
   const std::string message = input_error_of([&] { (void)parse_scenario(delayed, "d.yaml"); });
-  EXPECT_THAT(message, HasSubstr("d.yaml:72: simulation.delay_samples: expected a whole number >= 0, got -1"));
+  EXPECT_THAT(message, HasSubstr("d.yaml:74: simulation.delay_samples: expected a whole number >= 0, got -1"));
   std::string slow = read_text_file(kPaper);
   slow.replace(slow.find(period), period.size(), "  sample_time_s: 0");
   EXPECT_THAT(input_error_of([&] { (void)parse_scenario(slow, "p.yaml"); }),
-              HasSubstr("p.yaml:69: simulation.sample_time_s: expected a finite number > 0, got 0"));
+              HasSubstr("p.yaml:71: simulation.sample_time_s: expected a finite number > 0, got 0"));
 }
 
 // The mechanism kinds in YAML: a `mechanism:` section names the kind and its keys; the paper's

@@ -115,6 +115,26 @@ TEST(Objective, MeasuresWhatCoreReportsForTheSameGains) {
   }
 }
 
+// On independent axes the tuner measures each axis as `run` does on the reduced truth: the
+// mean iae and chattering over the axes, to the bit. Task space needs an end point they lack.
+TEST(Objective, OnIndependentAxesMeasuresWhatCoreReports) {
+  Scenario s = test::short_scenario();
+  s.mechanism = AxesSpec{.count = 2};
+  s.motion = JointMotion{.start = {0.0, 0.1}, .end = {0.02, 0.05}, .duration_s = 0.5, .rest_before_s = 0.1,
+                         .rest_after_s = 0.1};
+  s.truth = TruthSpec{};
+  s.truth.extras.assign(2, MotorExtras{});
+  const std::vector<TuningCase> cases = {{.scenario = s}};
+  Objective objective(ControllerKind::classic, cases, s.gains, {.chatter_weight = 0.5});
+  const Evaluation e = objective.evaluate(s.gains);
+  const RunResult r = run(s, ControllerKind::classic);
+  ASSERT_EQ(r.metrics.legs.size(), 2u);
+  EXPECT_EQ(e.error, (r.metrics.legs[0].error.iae + r.metrics.legs[1].error.iae) / 2.0);
+  EXPECT_EQ(e.chattering, (r.metrics.legs[0].chattering + r.metrics.legs[1].chattering) / 2.0);
+  EXPECT_THAT(test::input_error_of([&] { Objective(ControllerKind::classic, cases, s.gains, {.space = ErrorSpace::task}); }),
+              HasSubstr("the task-space error needs an end point; the axes mechanism has none"));
+}
+
 TEST(Objective, TaskSpaceMeasuresTheEndPointErrorInMillimetres) {
   const auto cases = test::short_case();
   Objective objective(ControllerKind::fuzzy, cases, cases[0].scenario.gains,

@@ -43,7 +43,8 @@ TEST(PreparedCase, TaskErrorIsTheEndPointErrorCoreComputes) {
   const ErrorMetrics m = error_metrics(task, s.simulation.sample_time_s);
   EXPECT_EQ(m.iae, expected.metrics.task_mm->iae);
   EXPECT_EQ(m.max_abs_error, expected.metrics.task_mm->max_abs_error);
-  EXPECT_THAT(test::input_error_of([&] { prepared.task_error_mm({}, task); }), HasSubstr("full traces"));
+  // A caller's mistake, not the user's: a logic error.
+  EXPECT_THAT(test::logic_error_of([&] { prepared.task_error_mm({}, task); }), HasSubstr("every leg's trace"));
 }
 
 TEST(PreparedCase, MeasurementNoiseIsGaussianWithTheGivenDeviationsAndItsOwnPerLeg) {
@@ -102,7 +103,7 @@ TEST(PreparedCase, ReportsDivergenceLikeTheCoreLoopAndRejectsBadInput) {
     EXPECT_EQ(e.leg(), 2);
     EXPECT_THAT(e.what(), HasSubstr("leg 2 diverged at t = "));
   }
-  EXPECT_THAT(test::input_error_of([&] { prepared.simulate_leg(3, *controller, trace); }), HasSubstr("outside 0..2"));
+  EXPECT_THAT(test::logic_error_of([&] { prepared.simulate_leg(3, *controller, trace); }), HasSubstr("outside 0..2"));
   Scenario bad = test::short_scenario();
   bad.task_motion().duration_s = -1.0;
   EXPECT_THAT(test::input_error_of([&] { (void)PreparedCase({.name = "odd", .scenario = bad}); }),

@@ -90,11 +90,19 @@ Objective::Objective(ControllerKind kind, std::vector<TuningCase> cases, const C
   for (TuningCase& c : cases) cases_.emplace_back(std::move(c), cases_.empty() ? nullptr : &cases_.front());
   traces_.resize(cases_.size());
   outcomes_.resize(cases_.size());
+  for (std::size_t c = 0; c < cases_.size(); ++c) {
+    if (options_.space == ErrorSpace::task && !cases_[c].mechanism().has_end_point())
+      throw InputError("tuning case '" + cases_[c].name() + "': the task-space error needs an end point; the " +
+                       std::string(to_string(cases_[c].mechanism().kind())) + " mechanism has none (tune its joints)");
+    traces_[c].resize(cases_[c].axes());
+    outcomes_[c].resize(cases_[c].axes());
+    for (std::size_t leg = 0; leg < cases_[c].axes(); ++leg) legs_.emplace_back(c, static_cast<int>(leg));
+  }
   task_error_mm_.resize(cases_.size());
   task_metrics_.resize(cases_.size());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   pool_ = std::make_shared<ForkJoin>(
-      std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(3 * cases_.size())));
+      std::min(options_.threads == 0 ? cores : options_.threads, static_cast<int>(legs_.size())));
 
   // E_ref, C_ref: the reference gains on the first case, read with unit references.
   const Evaluation reference = evaluate(reference_gains);
@@ -130,9 +138,8 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
     run_cases(controllers);
     return;
   }
-  pool_->run(3 * cases_.size(), [&](std::size_t i, std::size_t) {
-    const std::size_t c = i / 3;
-    const int leg = static_cast<int>(i % 3);
+  pool_->run(legs_.size(), [&](std::size_t i, std::size_t) {
+    const auto [c, leg] = legs_[i];
     LegOutcome& out = outcomes_[c][static_cast<std::size_t>(leg)];
     out.diverged = false;
     out.divergence.clear();
@@ -158,23 +165,23 @@ void Objective::run_legs(const std::vector<std::unique_ptr<Controller>>& control
 
 void Objective::run_cases(const std::vector<std::unique_ptr<Controller>>& controllers) {
   // In joint space only the metrics are kept, accumulated as the legs run (no trace written or
-  // read back). The unit of work is the leg, not the case: the set's legs, every case's three in
+  // read back). The unit of work is the leg, not the case: the set's legs, every case's own in
   // case order, are cut into one contiguous share per thread, and each share runs in batches of
   // up to four legs interleaved (simulate_legs_metrics), so that five cases' fifteen legs split
   // 8 + 7 over two threads where five cases split 3 + 2. Each leg's outcome is its run alone's.
   std::vector<std::unique_ptr<Controller>> own;
   std::vector<LegRun> legs;
   std::vector<std::size_t> case_of;
-  own.reserve(3 * cases_.size());
-  legs.reserve(3 * cases_.size());
-  case_of.reserve(3 * cases_.size());
+  own.reserve(legs_.size());
+  legs.reserve(legs_.size());
+  case_of.reserve(legs_.size());
   for (std::size_t c = 0; c < cases_.size(); ++c) {
     for (LegOutcome& out : outcomes_[c]) {
       out.diverged = false;
       out.divergence.clear();
     }
     if (!controllers[c]) continue;
-    for (int leg = 0; leg < 3; ++leg) {
+    for (int leg = 0; leg < static_cast<int>(cases_[c].axes()); ++leg) {
       own.push_back(controllers[c]->clone());
       legs.push_back(cases_[c].leg_run(leg, *own.back()));
       case_of.push_back(c);
@@ -234,12 +241,13 @@ CaseCost Objective::score_case(std::size_t c, const std::string& controller_fail
   if (first) return diverge(first->diverged_at_s, first->divergence);
 
   double sum = 0.0, sum_squares = 0.0, worst = 0.0;
+  const auto count = static_cast<double>(legs.size());  // the means are over the mechanism's legs
   for (const LegOutcome& l : legs) {
     sum += pick(l.metrics.error, options_.measure);
     sum_squares += l.metrics.error.rms * l.metrics.error.rms;
     worst = std::max(worst, l.metrics.error.max_abs_error);
-    r.chattering += l.metrics.chattering / 3.0;
-    r.saturated_fraction += l.metrics.saturated_fraction / 3.0;
+    r.chattering += l.metrics.chattering / count;
+    r.saturated_fraction += l.metrics.saturated_fraction / count;
     r.peak_u = std::max(r.peak_u, l.metrics.peak_u);
   }
   if (options_.space == ErrorSpace::task) {
@@ -247,9 +255,9 @@ CaseCost Objective::score_case(std::size_t c, const std::string& controller_fail
     r.max_abs_error = task_metrics_[c].max_abs_error;
   } else {
     switch (options_.measure) {
-      case ErrorMeasure::rms: r.error = std::sqrt(sum_squares / 3.0); break;
+      case ErrorMeasure::rms: r.error = std::sqrt(sum_squares / count); break;
       case ErrorMeasure::max_abs_error: r.error = worst; break;
-      default: r.error = sum / 3.0; break;
+      default: r.error = sum / count; break;
     }
     r.max_abs_error = worst;
   }

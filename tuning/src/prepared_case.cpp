@@ -4,8 +4,11 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/mechanism_registry.hpp"
 #include "fsmc/core/uniform_draws.hpp"
 
 namespace fsmc::tuning {
@@ -49,39 +52,64 @@ std::vector<Eigen::Vector3d> noise_samples(const MeasurementNoise& noise, int le
 
 bool same_point(const Vec2& a, const Vec2& b) { return a.x() == b.x() && a.y() == b.y(); }
 
-//! Whether two scenarios' references are the same table: same legs, motion and sample time.
-bool same_references(const Scenario& a, const Scenario& b) {
-  for (std::size_t i = 0; i < 3; ++i) {
-    const LegGeometry &p = a.geometry().legs[i], &q = b.geometry().legs[i];
+bool same_mechanism(const MechanismSpec& a, const MechanismSpec& b) {
+  if (a.index() != b.index()) return false;
+  if (const auto* axes = std::get_if<AxesSpec>(&a)) return axes->count == std::get<AxesSpec>(b).count;
+  const RobotGeometry &g = std::get<Planar3rrrSpec>(a).geometry, &h = std::get<Planar3rrrSpec>(b).geometry;
+  for (std::size_t i = 0; i < g.legs.size(); ++i) {
+    const LegGeometry &p = g.legs[i], &q = h.legs[i];
     if (!same_point(p.base_m, q.base_m) || p.proximal_m != q.proximal_m || p.distal_m != q.distal_m ||
         p.elbow != q.elbow)
       return false;
   }
-  const PointToPointMotion &m = a.task_motion(), &n = b.task_motion();
-  return same_point(m.start_m, n.start_m) && same_point(m.end_m, n.end_m) && m.duration_s == n.duration_s &&
-         m.rest_before_s == n.rest_before_s && m.rest_after_s == n.rest_after_s &&
-         m.time_scaling == n.time_scaling && a.simulation.sample_time_s == b.simulation.sample_time_s;
+  return true;
 }
 
-ReferenceTable references_of(const TuningCase& c, const ParallelRobot& robot, const PreparedCase* sibling) {
+template <class Timed>
+bool same_timing(const Timed& m, const Timed& n) {
+  return m.duration_s == n.duration_s && m.rest_before_s == n.rest_before_s && m.rest_after_s == n.rest_after_s &&
+         m.time_scaling == n.time_scaling;
+}
+
+bool same_motion(const Motion& a, const Motion& b) {
+  if (a.index() != b.index()) return false;
+  if (const auto* joint = std::get_if<JointMotion>(&a)) {
+    const JointMotion& other = std::get<JointMotion>(b);
+    return joint->start == other.start && joint->end == other.end && same_timing(*joint, other);
+  }
+  const PointToPointMotion &m = std::get<PointToPointMotion>(a), &n = std::get<PointToPointMotion>(b);
+  return same_point(m.start_m, n.start_m) && same_point(m.end_m, n.end_m) && same_timing(m, n);
+}
+
+//! Whether two scenarios' references are the same table: same mechanism, motion and sample time.
+bool same_references(const Scenario& a, const Scenario& b) {
+  return same_mechanism(a.mechanism, b.mechanism) && same_motion(a.motion, b.motion) &&
+         a.simulation.sample_time_s == b.simulation.sample_time_s;
+}
+
+ReferenceTable references_of(const TuningCase& c, const Mechanism& mechanism, const PreparedCase* sibling) {
   if (sibling && same_references(sibling->scenario(), c.scenario)) return sibling->references();
-  return sample_references(robot, c.scenario.task_motion(), c.scenario.simulation.sample_time_s);
+  return mechanism.references(c.scenario.motion, c.scenario.simulation.sample_time_s);
 }
 
 }  // namespace
 
 PreparedCase::PreparedCase(TuningCase tuning_case, const PreparedCase* sibling)
     : case_(std::move(tuning_case)),
-      robot_(validated(case_).geometry()),
-      references_(references_of(case_, robot_, sibling)),
+      mechanism_(make_mechanism(validated(case_).mechanism)),
+      references_(references_of(case_, *mechanism_, sibling)),
       plant_(DiscretePlant::discretise(case_.scenario.plant, case_.scenario.simulation.sample_time_s)),
-      disturbance_(sample_disturbance(case_.scenario.disturbance, case_.scenario.simulation.sample_time_s, samples())) {
+      disturbance_(sample_disturbance(case_.scenario.disturbance, case_.scenario.simulation.sample_time_s, samples())),
+      noise_(mechanism_->axes()) {
   if (case_.noise.active())
-    for (int leg = 0; leg < 3; ++leg) noise_[static_cast<std::size_t>(leg)] = noise_samples(case_.noise, leg, samples());
+    for (std::size_t leg = 0; leg < noise_.size(); ++leg)
+      noise_[leg] = noise_samples(case_.noise, static_cast<int>(leg), samples());
 }
 
 const std::vector<Eigen::Vector3d>& PreparedCase::noise(int leg) const {
-  if (leg < 0 || leg > 2) throw InputError("tuning: leg index " + std::to_string(leg) + " is outside 0..2");
+  if (leg < 0 || static_cast<std::size_t>(leg) >= noise_.size())
+    throw std::logic_error("tuning: leg index " + std::to_string(leg) + " is outside 0.." +
+                           std::to_string(noise_.size() - 1));
   return noise_[static_cast<std::size_t>(leg)];
 }
 
@@ -114,16 +142,18 @@ LegRun PreparedCase::leg_run(int leg, Controller& controller) const {
           .leg_number = leg + 1};
 }
 
-void PreparedCase::task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const {
+void PreparedCase::task_error_mm(std::span<const LegTrace> legs, std::vector<double>& out) const {
   const std::size_t n = samples();
+  if (legs.size() != axes()) throw std::logic_error("tuning: task_error_mm needs every leg's trace");
   for (const LegTrace& leg : legs)
-    if (leg.position.size() != n) throw InputError("tuning: task_error_mm needs the three legs' full traces");
+    if (leg.position.size() != n) throw std::logic_error("tuning: task_error_mm needs every leg's full trace");
   out.resize(n);
+  std::vector<double> theta(legs.size());  // once a call, not once a sample
   for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector3d theta(legs[0].position[k], legs[1].position[k], legs[2].position[k]);
+    for (std::size_t leg = 0; leg < legs.size(); ++leg) theta[leg] = legs[leg].position[k];
     const Vec2& desired = references_.task_position_m[k];
     // The end point as core's simulate_robot finds it, so that the two task errors agree to the bit.
-    const Vec2 actual = robot_.end_point(robot_.elbows(theta)).point_m;
+    const Vec2 actual = mechanism_->end_point_of(theta);
     out[k] = 1e3 * (actual - desired).norm();
   }
 }

@@ -1,5 +1,6 @@
 #include "fsmc/core/mechanisms/axes.hpp"
 
+#include <stdexcept>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
@@ -25,6 +26,10 @@ void IndependentAxes::validate_motion(const Motion& motion) const { validate(joi
 ReferenceTable IndependentAxes::references(const Motion& motion, double sample_time_s) const {
   validate_motion(motion);
   return sample_joint_motion(joint_motion(motion), sample_time_s);
+}
+
+Vec2 IndependentAxes::end_point_of(std::span<const double> /*positions*/) const {
+  throw std::logic_error("IndependentAxes::end_point_of: independent axes have no end point");
 }
 
 std::unique_ptr<Truth> IndependentAxes::coupled_truth(const Scenario& /*scenario*/) const {

@@ -74,6 +74,11 @@ void Planar3rrr::recover_end_points(Trace& trace) const {
   }
 }
 
+Vec2 Planar3rrr::end_point_of(std::span<const double> positions) const {
+  const Eigen::Vector3d theta(positions[0], positions[1], positions[2]);
+  return robot_.end_point(robot_.elbows(theta)).point_m;
+}
+
 // C' from the three joint speeds, least squares through the joint Jacobian at the actual angles
 // (theta' = J C'); the run checked that every leg has its row there (no links aligned).
 std::vector<Vec2> Planar3rrr::end_point_velocity(const Trace& trace) const {

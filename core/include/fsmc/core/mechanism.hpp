@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "fsmc/core/kinematics.hpp"
@@ -56,6 +57,10 @@ public:
   //! The end point along a run from its joint angles (Trace::task_actual_m, leg_mismatch_m), or
   //! nothing without an end point. Throws SimulationDiverged where the joints meet at no end point.
   virtual void recover_end_points(Trace& trace) const = 0;
+  //! The end point of the joint positions (one per axis), as recover_end_points finds it, for a
+  //! kind with an end point (std::logic_error otherwise: the caller asked has_end_point() first).
+  //! Allocation-free: the tuner's task-space error at every sample.
+  [[nodiscard]] virtual Vec2 end_point_of(std::span<const double> positions) const = 0;
   //! C' at every sample of a run (figures), empty without an end point.
   [[nodiscard]] virtual std::vector<Vec2> end_point_velocity(const Trace& trace) const = 0;
   //! The `mechanism` truth of `scenario` on this mechanism; InputError (truth.kind) for a kind

@@ -32,6 +32,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fsmc/core/enum_names.hpp"
@@ -228,8 +229,10 @@ private:
   double chatter_reference_ = 1.0;
   // Scratch, sized once: every case's three leg traces (task space only; joint space keeps no
   // trace), the legs' outcomes, the task-space errors.
-  std::vector<std::array<LegTrace, 3>> traces_;
-  std::vector<std::array<LegOutcome, 3>> outcomes_;
+  std::vector<std::vector<LegTrace>> traces_;     // per case, per leg (task space only)
+  std::vector<std::vector<LegOutcome>> outcomes_;  // per case, per leg
+  //! Every (case, leg) of the set in case order: the units of work.
+  std::vector<std::pair<std::size_t, int>> legs_;
   std::vector<std::vector<double>> task_error_mm_;
   std::vector<ErrorMetrics> task_metrics_;
 };

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "fsmc/core/leg_metrics_run.hpp"
@@ -33,7 +34,9 @@ public:
   [[nodiscard]] const TuningCase& tuning_case() const noexcept { return case_; }
   [[nodiscard]] const std::string& name() const noexcept { return case_.name; }
   [[nodiscard]] const Scenario& scenario() const noexcept { return case_.scenario; }
-  [[nodiscard]] const ParallelRobot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const Mechanism& mechanism() const noexcept { return *mechanism_; }
+  //! The mechanism's servo axes (legs): every per-leg index below is 0..axes() - 1.
+  [[nodiscard]] std::size_t axes() const noexcept { return mechanism_->axes(); }
   [[nodiscard]] const ReferenceTable& references() const noexcept { return references_; }
   [[nodiscard]] const DiscretePlant& plant() const noexcept { return plant_; }
   //! Samples per leg, n + 1.
@@ -52,9 +55,10 @@ public:
   //! runs it as leg_metrics(leg, controller) does. It points into this case: keep the case alive.
   [[nodiscard]] LegRun leg_run(int leg, Controller& controller) const;
 
-  //! |C - C_d| in mm at every sample, C by forward kinematics from the three legs' positions
-  //! (guess: the desired point), as simulate_robot and compute_metrics do. `out` is resized once.
-  void task_error_mm(const std::array<LegTrace, 3>& legs, std::vector<double>& out) const;
+  //! |C - C_d| in mm at every sample, C the mechanism's end point of the legs' positions
+  //! (Mechanism::end_point_of), as simulate_robot and compute_metrics find it. `out` is resized
+  //! once. Only for a mechanism with an end point.
+  void task_error_mm(std::span<const LegTrace> legs, std::vector<double>& out) const;
 
   //! The disturbance at every half sample, shared by the legs and by every evaluation.
   [[nodiscard]] const DisturbanceSamples& disturbance() const noexcept { return disturbance_; }
@@ -63,11 +67,11 @@ public:
 
 private:
   TuningCase case_;
-  ParallelRobot robot_;
+  std::shared_ptr<const Mechanism> mechanism_;
   ReferenceTable references_;
   DiscretePlant plant_;
   DisturbanceSamples disturbance_;
-  std::array<std::vector<Eigen::Vector3d>, 3> noise_;  // empty without noise
+  std::vector<std::vector<Eigen::Vector3d>> noise_;  // one per leg, each empty without noise
 };
 
 }  // namespace fsmc::tuning

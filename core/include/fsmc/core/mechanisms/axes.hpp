@@ -36,6 +36,8 @@ public:
   void validate_motion(const Motion& motion) const override;
   [[nodiscard]] ReferenceTable references(const Motion& motion, double sample_time_s) const override;
   void recover_end_points(Trace& /*trace*/) const override {}
+  //! std::logic_error: there is no end point.
+  [[nodiscard]] Vec2 end_point_of(std::span<const double> positions) const override;
   [[nodiscard]] std::vector<Vec2> end_point_velocity(const Trace& /*trace*/) const override { return {}; }
   //! Always InputError: independent axes move no common body.
   [[nodiscard]] std::unique_ptr<Truth> coupled_truth(const Scenario& scenario) const override;
