@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/format_number.hpp"
+#include "fsmc/core/reference_checks.hpp"
 
 namespace fsmc::cli {
 
@@ -58,6 +60,15 @@ void check_experiment_size(double duration_s, double sample_time_s, const std::s
   if (!(samples <= max_samples_per_run))
     throw InputError(flags + ": the experiment has " + samples_text(samples) + " samples (" + format_number(duration_s) +
                      " s at " + format_number(sample_time_s) + " s), above the limit of 10 million; nothing was run");
+}
+
+void warn_beyond_the_actuator(const Scenario& scenario, const std::string& source) {
+  validate(scenario);
+  const std::shared_ptr<const Mechanism> mechanism = make_mechanism(scenario.mechanism);
+  const ReferenceTable references = mechanism->references(scenario.motion, scenario.simulation.sample_time_s);
+  if (const auto beyond = beyond_the_actuator(references, scenario.plant, scenario.simulation.u_max_v,
+                                              mechanism->axis_name()))
+    std::fprintf(stderr, "warning: %s: %s: the run will saturate there\n", source.c_str(), beyond->c_str());
 }
 
 }  // namespace fsmc::cli

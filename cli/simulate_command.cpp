@@ -54,6 +54,7 @@ void run_simulate(const SimulateArguments& args) {
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
   if (!args.flc.empty()) scenario.fuzzy_rule_base = load_flc(args.flc, kind);
   check_run_size(scenario, args.scenario, args.trace_every);
+  if (!args.quiet) warn_beyond_the_actuator(scenario, args.scenario);
   // Checked and locked before the run, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant, args.flc};
   io::OutputFolder output(args.out, inputs);
@@ -61,8 +62,8 @@ void run_simulate(const SimulateArguments& args) {
   // A run of more than about two seconds says what it is doing (the loop itself reports nothing).
   const bool long_run = !args.quiet && samples_of(scenario) > 2e5;
   if (long_run)
-    std::fprintf(stderr, "simulate: %.0f samples of three legs (%.4g s at %.4g s)...\n", samples_of(scenario),
-                 total_time_s(scenario.motion), scenario.simulation.sample_time_s);
+    std::fprintf(stderr, "simulate: %.0f samples of %zu axes (%.4g s at %.4g s)...\n", samples_of(scenario),
+                 scenario.axes(), total_time_s(scenario.motion), scenario.simulation.sample_time_s);
   const RunResult result = [&] {
     try {
       return run(scenario, kind);

@@ -205,6 +205,7 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
                          ParameterSetting{.name = "spread_alpha", .fixed = g.spread_alpha}});
   }
   check_run_size(s.scenario, a.scenario, 0);  // per evaluation (no trace is written)
+  if (!a.quiet) warn_beyond_the_actuator(s.scenario, a.scenario);
   if (a.robust)
     s.cases = robust_cases(s.scenario);
   else

@@ -150,5 +150,30 @@ TEST(SimulateCommand, AZeroTraceStrideIsRefusedInOneLine) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// One servo axis, the README's first scenario: the table, trace.csv and metrics.json are the
+// axis's own (no end point). A move faster than the actuator can follow still runs, with one
+// warning line that names the axis and the time.
+TEST(SimulateCommand, RunsOneIndependentAxisAndWarnsOfAReferenceBeyondTheActuator) {
+  const test::ScratchFolder scratch("simulate-axis");
+  const std::string one_axis = FSMC_SOURCE_DIR "/scenarios/one-axis.yaml";
+  const auto r = test::run_fuzzysmc("simulate --scenario " + one_axis + " --controller classic --out " +
+                                    (scratch / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_THAT(r.out, HasSubstr("axis 1 "));
+  EXPECT_THAT(test::slurp(scratch / "o" / "trace.csv"), StartsWith("t_s,axis,theta_d_rad,theta_rad,e_rad,s,u_v\n0,1,"));
+  const auto metrics = nlohmann::json::parse(test::slurp(scratch / "o" / "metrics.json"));
+  EXPECT_EQ(metrics["legs"].size(), 1u);
+  EXPECT_FALSE(metrics.contains("task_space_mm"));
+  std::string fast = test::slurp(one_axis);
+  fast.replace(fast.find("end: [0.2]"), 10, "end: [2.0]");
+  std::ofstream(scratch / "fast.yaml") << fast;
+  const auto f = test::run_fuzzysmc("simulate --scenario " + (scratch / "fast.yaml").string() + " --out " +
+                                    (scratch / "f").string());
+  EXPECT_EQ(f.exit_code, 0) << f.err;
+  EXPECT_THAT(f.err, ContainsRegex("^warning: .*fast.yaml: motion: axis 1 needs \\|u\\| = [0-9.]+ V at t = [0-9.]+ s"));
+  EXPECT_EQ(test::line_count(f.err), 1u) << f.err;
+}
+
 }  // namespace
 }  // namespace fsmc

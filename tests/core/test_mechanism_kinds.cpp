@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "fsmc/core/reference_checks.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "support/input_error.hpp"
 
@@ -117,6 +119,28 @@ TEST(MechanismKinds, WhatAKindCannotDoIsOneLineNamingTheKey) {
   EXPECT_EQ(input_error_of([&] { validate(extras); }), "truth.extras: 3 entries for 2 axes (one per axis)");
   // The study's end-point analyses need the planar robot, and say so.
   EXPECT_THAT(input_error_of([&] { (void)axes_scenario(1).geometry(); }), HasSubstr("needs the planar_3rrr"));
+}
+
+// The feedforward that makes the plant follow y_d exactly is its inverse; on a rate plant
+// (y''' + a1 y' = b0 u) it is (a1 v + y''') / b0. A minimum-jerk move of travel D over T has, at
+// its middle, v = 15/8 D/T and y''' = -30 D/T^3: with a1/b0 = 40 V per rad/s, D = 0.4 rad and
+// T = 2 s, u = 15 - 0.015 V. 10 V, two thirds of 15, is first reached where the speed is 2/3 of
+// its peak: 30 s^2 (1 - s)^2 = 5/4, s (1 - s) = 1/sqrt(24), s = 0.2858, t = 0.5716 s (the jerk
+// moves it by under a sample). The message names the axis, the first time and the peak.
+TEST(ReferenceChecks, AReferenceBeyondTheActuatorIsNamedByAxisAndTime) {
+  const ThirdOrderPlant rate{.a0 = 0.0, .a1 = 4000.0, .a2 = 0.0, .b0 = 100.0};
+  const JointMotion move{.start = {0.0, 0.0}, .end = {0.1, 0.4}, .duration_s = 2.0, .rest_before_s = 0.0,
+                         .rest_after_s = 0.0};
+  const ReferenceTable table = sample_joint_motion(move, 1e-3);
+  EXPECT_NEAR(feedforward_v(rate, table.legs[1][1000]), 40.0 * 15.0 / 8.0 * 0.4 / 2.0 - 30.0 * 0.4 / 8.0 / 100.0, 1e-9);
+  EXPECT_FALSE(beyond_the_actuator(table, rate, 16.0, "axis").has_value());
+  EXPECT_FALSE(beyond_the_actuator(table, rate, std::numeric_limits<double>::infinity(), "axis").has_value());
+  const auto beyond = beyond_the_actuator(table, rate, 10.0, "axis");
+  ASSERT_TRUE(beyond.has_value());
+  EXPECT_THAT(*beyond, HasSubstr("motion: axis 2 needs |u| = "));  // axis 1 peaks at 3.75 V
+  EXPECT_THAT(*beyond, HasSubstr("(and up to 14.985 V at t = 1 s)"));
+  const double first = std::stod(beyond->substr(beyond->find(" V at t = ") + 10));
+  EXPECT_NEAR(first, 0.5716, 1.5e-3);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "fsmc/core/kinematics.hpp"
@@ -42,6 +43,8 @@ public:
   [[nodiscard]] virtual MechanismKind kind() const noexcept = 0;
   //! The servo axes (legs, joints), fixed at construction: the size of every per-axis list.
   [[nodiscard]] virtual std::size_t axes() const noexcept = 0;
+  //! What its messages and reports call one servo axis: "leg" for a parallel robot, "axis".
+  [[nodiscard]] virtual std::string_view axis_name() const noexcept = 0;
   //! Whether an end point in the plane follows from the joints: then a motion may be given for
   //! it, and the end point's error (mm) and how well the legs meet are measured.
   [[nodiscard]] virtual bool has_end_point() const noexcept = 0;

@@ -30,6 +30,7 @@ public:
 
   [[nodiscard]] MechanismKind kind() const noexcept override { return MechanismKind::axes; }
   [[nodiscard]] std::size_t axes() const noexcept override { return count_; }
+  [[nodiscard]] std::string_view axis_name() const noexcept override { return "axis"; }
   [[nodiscard]] bool has_end_point() const noexcept override { return false; }
   [[nodiscard]] bool has_coupled_truth() const noexcept override { return false; }
   //! A JointMotion with one start and one end per axis (InputError naming motion otherwise).

@@ -29,6 +29,7 @@ public:
 
   [[nodiscard]] MechanismKind kind() const noexcept override { return MechanismKind::planar_3rrr; }
   [[nodiscard]] std::size_t axes() const noexcept override { return 3; }
+  [[nodiscard]] std::string_view axis_name() const noexcept override { return "leg"; }
   [[nodiscard]] bool has_end_point() const noexcept override { return true; }
   [[nodiscard]] bool has_coupled_truth() const noexcept override { return true; }
   //! A point-to-point move of the end point, reachable and away from singularities along the
