@@ -256,7 +256,47 @@ void BM_TouchMappedPages(benchmark::State& state) {
 }
 BENCHMARK(BM_TouchMappedPages)->Arg(4)->Unit(benchmark::kMillisecond);
 
+//! The step of one leg in a whole run on the paper's three legs, references shared (the reduced
+//! truth, fuzzy SMC, the end point's kinematics and the metrics included): the reference the
+//! independent axes are held to.
+void BM_PaperRunLegStep(benchmark::State& state) {
+  const Scenario scenario = Scenario::paper();
+  const auto references = std::make_shared<const ReferenceTable>(
+      make_mechanism(scenario.mechanism)->references(scenario.motion, scenario.simulation.sample_time_s));
+  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.legs[0].error.iae);
+  per_sample(state, static_cast<double>(references->time_s.size() * references->legs.size()));
+}
+BENCHMARK(BM_PaperRunLegStep)->Unit(benchmark::kMillisecond);
+
+//! The same on N independent axes (the `axes` mechanism, Arg N), each its own joint move over the
+//! paper's timing: the cost of one axis's step, which the run's sizes set at construction.
+void BM_AxesRunLegStep(benchmark::State& state) {
+  const auto count = static_cast<std::size_t>(state.range(0));
+  Scenario scenario = Scenario::paper();
+  const PointToPointMotion paper = scenario.task_motion();
+  scenario.mechanism = AxesSpec{.count = count};
+  JointMotion move{.duration_s = paper.duration_s, .rest_before_s = paper.rest_before_s,
+                   .rest_after_s = paper.rest_after_s};
+  move.start.assign(count, 0.0);
+  move.end.clear();
+  for (std::size_t i = 0; i < count; ++i) move.end.push_back(0.05 * static_cast<double>(i + 1) / static_cast<double>(count));
+  scenario.motion = move;
+  scenario.truth = TruthSpec{};
+  scenario.truth.extras.assign(count, MotorExtras{});
+  const auto references = std::make_shared<const ReferenceTable>(
+      make_mechanism(scenario.mechanism)->references(scenario.motion, scenario.simulation.sample_time_s));
+  for (auto _ : state) benchmark::DoNotOptimize(run(scenario, ControllerKind::fuzzy, references).metrics.legs[0].error.iae);
+  per_sample(state, static_cast<double>(references->time_s.size() * count));
+}
+BENCHMARK(BM_AxesRunLegStep)->Arg(1)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond);
+
 [[maybe_unused]] const int ratios = bench::report_ratios({
+    {.item = "BM_AxesRunLegStep/1", .reference = "BM_PaperRunLegStep",
+     .what = "leg step of a run: 1 independent axis / the paper's three legs (target <= 1.2)"},
+    {.item = "BM_AxesRunLegStep/3", .reference = "BM_PaperRunLegStep",
+     .what = "leg step of a run: 3 independent axes / the paper's three legs (target <= 1.2)"},
+    {.item = "BM_AxesRunLegStep/6", .reference = "BM_PaperRunLegStep",
+     .what = "leg step of a run: 6 independent axes / the paper's three legs (target <= 1.2)"},
     {.item = "BM_TouchFreshPages/4", .reference = "BM_TouchMappedPages/4",
      .what = "writing 4 MB: into new pages / into mapped pages (the page faults a fresh run pays)"},
     {.item = "BM_RunPaperScenario/0/1", .reference = "BM_TouchFreshPages/4",

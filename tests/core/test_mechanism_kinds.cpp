@@ -10,11 +10,14 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/reference_checks.hpp"
 #include "fsmc/core/scenario.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/input_error.hpp"
 
 namespace fsmc {
@@ -74,6 +77,27 @@ TEST(MechanismKinds, AnIndependentAxisIsTheReducedLegRunAlone) {
     // within the ~0.2 mrad the fuzzy law leaves under the paper's disturbance.
     for (std::size_t axis = 0; axis < count; ++axis)
       EXPECT_NEAR(r.trace.legs[axis].position.back(), 0.02 * static_cast<double>(axis + 1), 1e-3);
+  }
+}
+
+// The robot loop on N axes sizes its buffers before the first sample: a run ten times longer
+// allocates exactly as often, for N = 1, 3 and 6.
+TEST(MechanismKinds, TheLoopOnAnyNumberOfAxesAllocatesNothingPerSample) {
+  for (const std::size_t count : {std::size_t{1}, std::size_t{3}, std::size_t{6}}) {
+    auto allocations_for = [&](double duration) {
+      Scenario s = axes_scenario(count);
+      std::get<JointMotion>(s.motion).duration_s = duration;
+      const auto mechanism = make_mechanism(s.mechanism);
+      const auto references =
+          std::make_shared<const ReferenceTable>(mechanism->references(s.motion, s.simulation.sample_time_s));
+      const auto law = make_controller(ControllerKind::fuzzy, s);
+      ReducedTruth truth(s.plant, s.simulation.sample_time_s, count);
+      test::AllocationCounter counter;
+      const Trace trace = simulate_robot(mechanism, references, truth, s.disturbance, *law, s.simulation);
+      EXPECT_EQ(trace.legs.size(), count);
+      return counter.allocations();
+    };
+    EXPECT_EQ(allocations_for(10.0), allocations_for(1.0)) << count << " axes";
   }
 }
 
