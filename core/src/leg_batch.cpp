@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <exception>
+#include <stdexcept>
 #include <typeinfo>
 #include <utility>
 #include <vector>
@@ -105,14 +106,14 @@ std::size_t batch_size(std::span<const LegRun> legs, std::span<const LegRunOutco
 }  // namespace
 
 void simulate_legs_metrics(std::span<const LegRun> legs, std::span<LegRunOutcome> outcomes) {
-  if (outcomes.size() != legs.size()) throw InputError("simulation: one outcome per leg is needed");
+  if (outcomes.size() != legs.size()) throw std::logic_error("simulate_legs_metrics: one outcome per leg is needed");  // the caller's mistake
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const LegRun& leg = legs[i];
     LegRunOutcome& out = outcomes[i];
     out = {};
     try {
       if (!leg.plant || !leg.disturbance || !leg.options || !leg.controller)
-        throw InputError("simulation: a leg of the batch lacks its plant, disturbance, options or controller");
+        throw std::logic_error("simulation: a leg of the batch lacks its plant, disturbance, options or controller");
       detail::check_leg_inputs(*leg.plant, *leg.disturbance, leg.reference, *leg.options);
     } catch (const std::exception& error) {
       record_failure(error, out);

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "fsmc/core/leg_metrics_run.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/input_error.hpp"
 
 namespace fsmc {
 namespace {
@@ -220,11 +222,13 @@ TEST(SimulateLegsMetrics, NeedsOneOutcomePerLeg) {
                                           .reference = p.references.legs[0], .leg_number = 1},
                                    LegRun{}};
   std::array<LegRunOutcome, 1> too_few;
-  EXPECT_THROW(simulate_legs_metrics(legs, too_few), InputError);
+  // The caller's mistake, never the user's: a logic error, not an InputError.
+  EXPECT_THAT(test::logic_error_of([&] { simulate_legs_metrics(legs, too_few); }), ::testing::HasSubstr("one outcome per leg"));
   std::array<LegRunOutcome, 2> outcomes;
   simulate_legs_metrics(legs, outcomes);
   EXPECT_FALSE(outcomes[0].failed);
   EXPECT_TRUE(outcomes[1].failed);  // a leg with nothing to run on is refused, not run
+  EXPECT_THAT(outcomes[1].message, ::testing::HasSubstr("lacks its plant"));
   EXPECT_FALSE(outcomes[1].diverged);
 }
 
