@@ -62,10 +62,14 @@ void check_experiment_size(double duration_s, double sample_time_s, const std::s
                      " s at " + format_number(sample_time_s) + " s), above the limit of 10 million; nothing was run");
 }
 
-void warn_beyond_the_actuator(const Scenario& scenario, const std::string& source) {
+std::shared_ptr<const ReferenceTable> checked_references(const Scenario& scenario) {
   validate(scenario);
+  return std::make_shared<const ReferenceTable>(
+      make_mechanism(scenario.mechanism)->references(scenario.motion, scenario.simulation.sample_time_s));
+}
+
+void warn_beyond_the_actuator(const Scenario& scenario, const ReferenceTable& references, const std::string& source) {
   const std::shared_ptr<const Mechanism> mechanism = make_mechanism(scenario.mechanism);
-  const ReferenceTable references = mechanism->references(scenario.motion, scenario.simulation.sample_time_s);
   if (const auto beyond = beyond_the_actuator(references, scenario.plant, scenario.simulation.u_max_v,
                                               mechanism->axis_name()))
     std::fprintf(stderr, "warning: %s: %s: the run will saturate there\n", source.c_str(), beyond->c_str());

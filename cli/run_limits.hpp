@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "fsmc/core/scenario.hpp"
@@ -28,11 +29,14 @@ void check_run_size(const Scenario& scenario, const std::string& source, std::si
 //! InputError naming `flags` when an experiment of `duration_s` at `sample_time_s` passes the limit.
 void check_experiment_size(double duration_s, double sample_time_s, const std::string& flags);
 
+//! The scenario validated and its references sampled, once, for the checks and the run after them.
+[[nodiscard]] std::shared_ptr<const ReferenceTable> checked_references(const Scenario& scenario);
+
 //! "warning: <source>: motion: leg 2 needs |u| = ... V at t = ... s ..., above ... V: the run
-//! will saturate there" on stderr when the scenario's reference asks more of an axis than its
+//! will saturate there" on stderr when the scenario's `references` ask more of an axis than its
 //! actuator limit allows (fsmc::beyond_the_actuator on the scenario's plant). A run may mean to
-//! saturate, so it is a warning; the scenario is validated first.
-void warn_beyond_the_actuator(const Scenario& scenario, const std::string& source);
+//! saturate, so it is a warning.
+void warn_beyond_the_actuator(const Scenario& scenario, const ReferenceTable& references, const std::string& source);
 
 //! The limits as --help states them (every command's footer).
 inline constexpr const char* limits_footer =

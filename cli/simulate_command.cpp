@@ -54,7 +54,9 @@ void run_simulate(const SimulateArguments& args) {
   if (!args.plant.empty()) scenario.plant = io::load_plant(args.plant);
   if (!args.flc.empty()) scenario.fuzzy_rule_base = load_flc(args.flc, kind);
   check_run_size(scenario, args.scenario, args.trace_every);
-  if (!args.quiet) warn_beyond_the_actuator(scenario, args.scenario);
+  // Sampled once: for the warning and for the run.
+  const std::shared_ptr<const ReferenceTable> references = checked_references(scenario);
+  if (!args.quiet) warn_beyond_the_actuator(scenario, *references, args.scenario);
   // Checked and locked before the run, so that a refused folder costs nothing.
   const std::filesystem::path inputs[] = {args.scenario, args.gains, args.plant, args.flc};
   io::OutputFolder output(args.out, inputs);
@@ -66,7 +68,7 @@ void run_simulate(const SimulateArguments& args) {
                  scenario.axes(), total_time_s(scenario.motion), scenario.simulation.sample_time_s);
   const RunResult result = [&] {
     try {
-      return run(scenario, kind);
+      return run(scenario, kind, references);
     } catch (const SimulationDiverged& error) {
       // The run is the scenario with what replaced parts of it: the message names them all.
       std::string source = args.scenario;

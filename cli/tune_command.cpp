@@ -205,7 +205,8 @@ Setup set_up(const TuneArguments& a, const CLI::App& command) {
                          ParameterSetting{.name = "spread_alpha", .fixed = g.spread_alpha}});
   }
   check_run_size(s.scenario, a.scenario, 0);  // per evaluation (no trace is written)
-  if (!a.quiet) warn_beyond_the_actuator(s.scenario, a.scenario);
+  // The tuner samples its cases' references itself; the warning costs one sampling more.
+  if (!a.quiet) warn_beyond_the_actuator(s.scenario, *checked_references(s.scenario), a.scenario);
   if (a.robust)
     s.cases = robust_cases(s.scenario);
   else
