@@ -1,11 +1,12 @@
 #include "fsmc/core/motion.hpp"
 
 #include <cmath>
+#include <span>
+#include <stdexcept>
 #include <string>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/validation.hpp"
-#include "prefault.hpp"
 
 namespace fsmc {
 
@@ -18,7 +19,31 @@ void require_axis_values(const std::vector<double>& values, std::size_t axes, co
   for (std::size_t i = 0; i < values.size(); ++i) require_finite(values[i], field + "[" + std::to_string(i) + "]");
 }
 
+//! References of `axes` axes at t_k = k h, k = 0..n, from series(t, out): every axis's Taylor<3>.
+template <class Series>
+ReferenceTable sample_joint_series(std::size_t axes, double total_s, double h, Series&& series) {
+  const std::size_t n = reference_sample_count(total_s, h);
+  ReferenceTable table = reserved_reference_table(axes, n + 1, h, false);
+  std::vector<Taylor<3>> y(axes);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * h;  // k h, not a running sum: no drift over long runs
+    series(t, std::span<Taylor<3>>(y));
+    table.time_s.push_back(t);
+    for (std::size_t i = 0; i < axes; ++i)
+      table.legs[i].push_back({.position = y[i].c[0], .velocity = y[i].c[1], .acceleration = 2.0 * y[i].c[2], .jerk = 6.0 * y[i].c[3]});
+  }
+  return table;
+}
+
 }  // namespace
+
+void validate(const RecordedMotion& motion, std::size_t columns) {
+  if (!motion.curve) throw InputError("motion: the recorded reference was not read");
+  if (motion.curve->dimension() != columns)
+    throw InputError("motion: " + motion.source + " gives " + std::to_string(motion.curve->dimension()) +
+                     " columns besides t for " + std::to_string(columns) +
+                     (motion.task_space ? " coordinates of the end point (x and y)" : " axes (one per axis)"));
+}
 
 void validate(const JointMotion& motion, std::size_t axes) {
   require_axis_values(motion.start, axes, "motion.start");
@@ -35,6 +60,8 @@ double total_time_s(const Motion& motion) {
 void validate(const Motion& motion, std::size_t axes) {
   if (const auto* joint = std::get_if<JointMotion>(&motion)) {
     validate(*joint, axes);
+  } else if (const auto* recorded = std::get_if<RecordedMotion>(&motion)) {
+    validate(*recorded, recorded->task_space ? 2 : axes);
   } else {
     validate(std::get<PointToPointMotion>(motion));
   }
@@ -42,26 +69,20 @@ void validate(const Motion& motion, std::size_t axes) {
 
 ReferenceTable sample_joint_motion(const JointMotion& motion, double sample_time_s) {
   validate(motion, motion.start.size());
-  const double h = sample_time_s;
-  const std::size_t n = reference_sample_count(motion.total_time_s(), h);
-  const std::size_t axes = motion.start.size();
-  ReferenceTable table;
-  table.sample_time_s = h;
-  detail::reserve_mapped(table.time_s, n + 1);
-  table.legs.resize(axes);
-  for (auto& leg : table.legs) detail::reserve_mapped(leg, n + 1);
-  for (std::size_t k = 0; k <= n; ++k) {
-    const double t = static_cast<double>(k) * h;  // k h, not a running sum: no drift over long runs
-    const Taylor<3> s = scaling_series<3>(motion, t);
-    const Taylor<3> one_minus_s = 1.0 - s;
-    table.time_s.push_back(t);
-    for (std::size_t i = 0; i < axes; ++i) {
-      // (1 - s) start + s end is exact at both ends, unlike start + s (end - start).
-      const Taylor<3> y = one_minus_s * motion.start[i] + s * motion.end[i];
-      table.legs[i].push_back({.position = y.c[0], .velocity = y.c[1], .acceleration = 2.0 * y.c[2], .jerk = 6.0 * y.c[3]});
-    }
-  }
-  return table;
+  return sample_joint_series(motion.start.size(), motion.total_time_s(), sample_time_s,
+                             [&](double t, std::span<Taylor<3>> y) {
+                               const Taylor<3> s = scaling_series<3>(motion, t);
+                               // (1 - s) start + s end is exact at both ends, unlike start + s (end - start).
+                               const Taylor<3> one_minus_s = 1.0 - s;
+                               for (std::size_t i = 0; i < y.size(); ++i) y[i] = one_minus_s * motion.start[i] + s * motion.end[i];
+                             });
+}
+
+ReferenceTable sample_joint_motion(const RecordedMotion& motion, double sample_time_s) {
+  if (motion.task_space) throw std::logic_error("sample_joint_motion: " + motion.source + " is a path of the end point");
+  validate(motion, motion.curve ? motion.curve->dimension() : 0);
+  return sample_joint_series(motion.curve->dimension(), motion.total_time_s(), sample_time_s,
+                             [&](double t, std::span<Taylor<3>> y) { motion.curve->series(t, y); });
 }
 
 }  // namespace fsmc

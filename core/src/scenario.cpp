@@ -7,6 +7,7 @@
 #include "fsmc/core/validation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <ostream>
 #include <utility>
@@ -32,7 +33,14 @@ void validate(const Scenario& scenario) {
   validate(scenario.simulation);
   // A move shorter than one sample is a jump of the reference between two samples, with
   // derivatives (up to d / T^3) that no sampled controller follows and that overflow for a tiny T.
-  const double move_s = std::visit([](const auto& m) { return m.duration_s; }, scenario.motion);
+  // (A record has no move time: its spline's derivatives are what they are, checked against the
+  // actuator before a run, reference_checks.hpp.)
+  const double move_s = std::visit(
+      [](const auto& m) {
+        if constexpr (requires { m.duration_s; }) return m.duration_s;
+        else return std::numeric_limits<double>::infinity();
+      },
+      scenario.motion);
   if (move_s < scenario.simulation.sample_time_s)
     throw InputError("motion.duration_s: " + format_number(move_s) +
                      " s is shorter than one sample (simulation.sample_time_s = " +

@@ -135,6 +135,59 @@ void validate_path(const ParallelRobot& robot, const PointToPointMotion& motion)
   }
 }
 
+std::array<JointReference, 3> joint_references_at(const ParallelRobot& robot, const Taylor<3>& x, const Taylor<3>& y,
+                                                  double t) {
+  std::array<JointReference, 3> joints;
+  for (int i = 0; i < 3; ++i) {
+    Taylor<3> theta;
+    try {
+      theta = robot.inverse_leg(i, x, y);
+    } catch (const InputError&) {
+      const Vec2 c{x.c[0], y.c[0]};
+      throw_unreachable(robot, i, t, c, robot.leg_reach(i, c));
+    }
+    joints[static_cast<std::size_t>(i)] = {
+        .position = theta.c[0], .velocity = theta.c[1], .acceleration = 2.0 * theta.c[2], .jerk = 6.0 * theta.c[3]};
+  }
+  return joints;
+}
+
+void validate_point(const ParallelRobot& robot, const Vec2& c, double t) {
+  for (int leg = 0; leg < 3; ++leg)
+    if (const LegReach reach = robot.leg_reach(leg, c); reach.status != LegStatus::reachable)
+      throw_unreachable(robot, leg, t, c, reach);
+}
+
+ReferenceTable sample_task_path(const ParallelRobot& robot, double total_s, double h, const TaskPath& path) {
+  const std::size_t n = reference_sample_count(total_s, h);
+  ReferenceTable table = reserved_reference_table(3, n + 1, h, true);
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const auto [x, y] = path(t);
+    const Vec2 c{x.c[0], y.c[0]};
+    validate_point(robot, c, t);  // a general path has no closed-form worst point: every sample
+    const std::array<JointReference, 3> joints = joint_references_at(robot, x, y, t);
+    table.time_s.push_back(t);
+    table.task_position_m.push_back(c);
+    table.task_velocity_m_s.push_back({x.c[1], y.c[1]});
+    for (std::size_t i = 0; i < 3; ++i) table.legs[i].push_back(joints[i]);
+  }
+  return table;
+}
+
+ReferenceTable reserved_reference_table(std::size_t axes, std::size_t samples, double h, bool end_point) {
+  ReferenceTable table;
+  table.sample_time_s = h;
+  detail::reserve_mapped(table.time_s, samples);
+  table.legs.resize(axes);
+  for (auto& leg : table.legs) detail::reserve_mapped(leg, samples);
+  if (end_point) {
+    detail::reserve_mapped(table.task_position_m, samples);
+    detail::reserve_mapped(table.task_velocity_m_s, samples);
+  }
+  return table;
+}
+
 std::size_t reference_sample_count(double total, double h) {
   if (!(std::isfinite(h) && h > 0.0)) {
     throw InputError("sample_time_s must be > 0 and finite (got " + printf_string("%g", h) + ")");
@@ -158,13 +211,7 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   const std::size_t n = reference_sample_count(motion.total_time_s(), h);
   validate_path(robot, motion);
 
-  ReferenceTable table;
-  table.sample_time_s = h;
-  detail::reserve_mapped(table.time_s, n + 1);
-  table.legs.resize(3);
-  for (auto& leg : table.legs) detail::reserve_mapped(leg, n + 1);
-  detail::reserve_mapped(table.task_position_m, n + 1);
-  detail::reserve_mapped(table.task_velocity_m_s, n + 1);
+  ReferenceTable table = reserved_reference_table(3, n + 1, h, true);
   // A sample of the references at t, from the series of C(t).
   struct Sample {
     Vec2 position;
@@ -173,21 +220,8 @@ ReferenceTable sample_references(const ParallelRobot& robot, const PointToPointM
   };
   const auto sample_at = [&](double t) {
     const auto [x, y] = task_series<3>(motion, t);
-    Sample sample{.position = {x.c[0], y.c[0]}, .velocity = {x.c[1], y.c[1]}, .joints = {}};
-    for (int i = 0; i < 3; ++i) {
-      Taylor<3> theta;
-      try {
-        theta = robot.inverse_leg(i, x, y);
-      } catch (const InputError&) {
-        // validate_path covered the segment; this guards the rounding at a limit, with the time.
-        throw_unreachable(robot, i, t, sample.position, robot.leg_reach(i, sample.position));
-      }
-      sample.joints[static_cast<std::size_t>(i)] = {.position = theta.c[0],
-                                                    .velocity = theta.c[1],
-                                                    .acceleration = 2.0 * theta.c[2],
-                                                    .jerk = 6.0 * theta.c[3]};
-    }
-    return sample;
+    // validate_path covered the segment; joint_references_at guards the rounding at a limit.
+    return Sample{.position = {x.c[0], y.c[0]}, .velocity = {x.c[1], y.c[1]}, .joints = joint_references_at(robot, x, y, t)};
   };
   // While the robot rests (before the move and after it) every sample is the same constant series,
   // so it is evaluated once per rest, not once per sample: the same values, bit for bit.

@@ -3,8 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "fsmc/core/errors.hpp"
 
 #include "trimmed.hpp"
 
@@ -44,6 +48,19 @@ inline std::vector<std::string_view> split_fields(std::string_view line, char de
     if (end == npos) return fields;
     from = end + 1;
   }
+}
+
+//! "key=value" items of a comma-separated list (--columns, --units), each trimmed; InputError
+//! naming `field` for an item of another form.
+inline std::vector<std::pair<std::string_view, std::string_view>> key_values(std::string_view text, const std::string& field) {
+  std::vector<std::pair<std::string_view, std::string_view>> items;
+  for (const std::string_view item : split_fields(text, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string_view::npos || trimmed(item.substr(0, eq)).empty() || trimmed(item.substr(eq + 1)).empty())
+      throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");
+    items.emplace_back(trimmed(item.substr(0, eq)), trimmed(item.substr(eq + 1)));
+  }
+  return items;
 }
 
 }  // namespace fsmc::io::detail

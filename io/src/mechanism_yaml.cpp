@@ -1,10 +1,14 @@
 #include "mechanism_yaml.hpp"
 
+#include <filesystem>
+#include <memory>
 #include <string>
+#include <system_error>
 
 #include "fsmc/core/enum_names.hpp"
 #include "fsmc/core/mechanisms/axes.hpp"
 #include "fsmc/core/mechanisms/planar_3rrr.hpp"
+#include "fsmc/io/reference_csv.hpp"
 
 namespace fsmc::io {
 
@@ -84,7 +88,40 @@ MechanismSpec read_mechanism(YamlSection& root) {
   return Planar3rrrSpec{.geometry = read_legs(geometry)};
 }
 
-Motion read_motion(YamlSection section) {
+namespace {
+
+//! `motion: {file: ...}`: a recorded reference, its path relative to the scenario's folder.
+RecordedMotion read_recorded(YamlSection& section, const MechanismSpec& spec) {
+  namespace fs = std::filesystem;
+  fs::path file = section.text("file");
+  if (file.is_relative()) file = fs::path(section.source()).parent_path() / file;
+  std::error_code ignored;
+  if (!fs::is_regular_file(file, ignored))
+    section.fail("file", "no file '" + file.string() + "' (a relative path is the scenario's folder's)");
+  ReferenceRecordOptions options;
+  const auto optional_text = [&](const std::string& key, std::string& value) {
+    if (section.has(key)) value = section.text(key);
+    else section.allow(key);
+  };
+  optional_text("columns", options.columns);
+  optional_text("units", options.units);
+  options.quantum = section.optional_number("quantum", NumberRule::non_negative).value_or(0.0);
+  options.noise_rms = section.optional_number("noise_rms", NumberRule::non_negative).value_or(0.0);
+  section.finish();
+  const std::shared_ptr<const Mechanism> mechanism = make_mechanism(spec);
+  try {
+    return load_reference_csv(file.string(), mechanism->axes(), mechanism->has_end_point(), options);
+  } catch (const InputError& error) {
+    if (error.place().key.rfind("motion.", 0) == 0) section.rethrow_at_path(error);  // an option: at its line here
+    throw;  // the record's own line, in the record
+  }
+}
+
+}  // namespace
+
+Motion read_motion(YamlSection section, const MechanismSpec& spec) {
+  if (section.has("file")) return read_recorded(section, spec);
+  section.allow("file");
   if (section.has("start") || section.has("end")) {
     JointMotion motion;
     motion.start = section.number_list("start");

@@ -4,6 +4,8 @@
 //   geometry: {legs: [...]}                          the same robot, as scenarios said it before kinds
 //   motion: {start_mm: [x, y], end_mm: [x, y], ...}  the end point's move
 //   motion: {start: [..], end: [..], ...}            every axis's move, one value per axis
+//   motion: {file: ref.csv, columns: ..., units: ..., quantum: ...}
+//                                                    a recorded reference (reference_csv.hpp)
 #pragma once
 
 #include "fsmc/core/mechanism_registry.hpp"
@@ -15,6 +17,8 @@ namespace fsmc::io {
 //! From `mechanism:` or `geometry:` (one of the two; neither: the paper's robot).
 [[nodiscard]] MechanismSpec read_mechanism(YamlSection& root);
 
-[[nodiscard]] Motion read_motion(YamlSection section);
+//! The motion of a scenario whose mechanism is `spec` (which says how many columns a record has,
+//! and whether they are the end point's).
+[[nodiscard]] Motion read_motion(YamlSection section, const MechanismSpec& spec);
 
 }  // namespace fsmc::io

@@ -14,6 +14,7 @@
 #include "fsmc/core/word_list.hpp"
 #include "fsmc/io/record_csv.hpp"
 #include "csv_fields.hpp"
+#include "unit_words.hpp"
 #include "trimmed.hpp"
 
 namespace fsmc::io {
@@ -22,31 +23,6 @@ namespace fsmc::io {
 // helpers (trim among them) live in its unnamed namespace.
 namespace record_format {
 namespace {
-
-//! "key=value" items of a comma-separated list, each trimmed.
-std::vector<std::pair<std::string_view, std::string_view>> key_values(std::string_view text, const std::string& field) {
-  std::vector<std::pair<std::string_view, std::string_view>> items;
-  for (const std::string_view item : detail::split_fields(text, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string_view::npos || detail::trimmed(item.substr(0, eq)).empty() || detail::trimmed(item.substr(eq + 1)).empty())
-      throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");
-    items.emplace_back(detail::trimmed(item.substr(0, eq)), detail::trimmed(item.substr(eq + 1)));
-  }
-  return items;
-}
-
-//! counts per revolution of "counts:N" or "counts:N/s"; 0 when `unit` is not of that form.
-double counts_per_revolution(std::string_view unit, bool speed) {
-  constexpr std::string_view prefix = "counts:";
-  if (unit.substr(0, prefix.size()) != prefix) return 0.0;
-  std::string_view number = unit.substr(prefix.size());
-  if (speed) {
-    if (number.size() < 2 || number.substr(number.size() - 2) != "/s") return 0.0;
-    number.remove_suffix(2);
-  }
-  const double n = to_number(number).value_or(0.0);
-  return n > 0.0 && std::isfinite(n) ? n : 0.0;
-}
 
 //! Volts per count of "counts:N@V" (N counts are V volts, e.g. a PWM duty of 255 at 12 V); 0
 //! when `unit` is not of that form.
@@ -64,7 +40,7 @@ double volts_per_count(std::string_view unit) {
 
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
   using namespace record_format;
-  for (const auto& item : key_values(text, field)) {
+  for (const auto& item : detail::key_values(text, field)) {
     std::string_view key = item.first, name = item.second;  // (not a structured binding: a lambda reads them)
     // "1=t": a field number for a column, instead of "t=NAME".
     std::optional<std::size_t> number;
@@ -89,17 +65,12 @@ void parse_record_columns(std::string_view text, RecordFormat& format, const std
 
 void parse_record_units(std::string_view text, RecordFormat& format, const std::string& field) {
   using namespace record_format;
-  constexpr double pi = 3.14159265358979323846;
-  for (const auto& [key, unit] : key_values(text, field)) {
+  using detail::pi;
+  for (const auto& [key, unit] : detail::key_values(text, field)) {
     if (key == "t") {
-      if (unit == "s")
-        format.seconds_per_t = 1.0;
-      else if (unit == "ms")
-        format.seconds_per_t = 1e-3;
-      else if (unit == "us" || unit == "\xC2\xB5s")
-        format.seconds_per_t = 1e-6;
-      else
-        throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
+      const std::optional<double> seconds = detail::seconds_per(unit);
+      if (!seconds) throw InputError(field + ": t: expected s, ms or us, got '" + std::string(unit) + "'");
+      format.seconds_per_t = *seconds;
       format.t_unit = unit;
     } else if (key == "u") {
       if (unit == "V")
@@ -112,19 +83,14 @@ void parse_record_units(std::string_view text, RecordFormat& format, const std::
         throw InputError(field + ": u: expected V, mV or counts:N@V (N counts are V volts), got '" + quoted_excerpt(unit) + "'");
       format.u_unit = unit;
     } else if (key == "y") {
-      const std::array<std::pair<std::string_view, double>, 4> angles = {
-          std::pair{"rad", 1.0}, std::pair{"deg", pi / 180.0}, std::pair{"rev", 2.0 * pi}, std::pair{"", 0.0}};
       const std::array<std::pair<std::string_view, double>, 4> speeds = {
           std::pair{"rad/s", 1.0}, std::pair{"deg/s", pi / 180.0}, std::pair{"rpm", pi / 30.0},
           std::pair{"rev/s", 2.0 * pi}};
-      double scale = 0.0;
+      double scale = detail::radians_per(unit).value_or(0.0);
       OutputKind kind = OutputKind::angle;
-      for (const auto& [name, value] : angles)
-        if (!name.empty() && unit == name) scale = value;
       for (const auto& [name, value] : speeds)
         if (unit == name) scale = value, kind = OutputKind::speed;
-      if (const double n = counts_per_revolution(unit, false); n > 0.0) scale = 2.0 * pi / n;
-      if (const double n = counts_per_revolution(unit, true); n > 0.0) scale = 2.0 * pi / n, kind = OutputKind::speed;
+      if (const double n = detail::counts_per_revolution(unit, true); n > 0.0) scale = 2.0 * pi / n, kind = OutputKind::speed;
       if (scale == 0.0)
         throw InputError(field +
                          ": y: expected an angle (rad, deg, rev, counts:N) or a speed (rad/s, deg/s, rpm, "

@@ -183,7 +183,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     YamlSection root = YamlSection::parse(yaml_text, source_name);
     scenario.name = root.text("name");
     scenario.mechanism = read_mechanism(root);
-    scenario.motion = read_motion(root.section("motion"));
+    scenario.motion = read_motion(root.section("motion"), scenario.mechanism);
     scenario.motor = read_motor_section(root.section("motor"));
     const auto plant = root.optional_section("plant");
     scenario.plant = plant ? read_plant(*plant) : reduced_plant(scenario.motor);

@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -173,6 +175,49 @@ TEST(SimulateCommand, RunsOneIndependentAxisAndWarnsOfAReferenceBeyondTheActuato
   EXPECT_EQ(f.exit_code, 0) << f.err;
   EXPECT_THAT(f.err, ContainsRegex("^warning: .*fast.yaml: motion: axis 1 needs \\|u\\| = [0-9.]+ V at t = [0-9.]+ s"));
   EXPECT_EQ(test::line_count(f.err), 1u) << f.err;
+}
+
+// A record of a 12-bit encoder (4096 counts per revolution, at 1 kHz) of the 0.2 rad minimum-jerk
+// move: interpolated, its counts become jerk of about q / h^3 = 1.5e6 rad/s^3, which the paper's
+// servo cannot give (a warning that says what to state); smoothed to the stated quantum, the run
+// follows it within a few counts and warns of nothing.
+TEST(SimulateCommand, FollowsARecordedReferenceSmoothedToTheQuantumItStates) {
+  const test::ScratchFolder scratch("simulate-recorded");
+  std::string record = "# 12-bit encoder, counts\nt_ms,position\n";
+  for (int k = 0; k <= 3000; ++k) {
+    const double s = std::clamp((k - 500) / 2000.0, 0.0, 1.0);
+    const double y = 0.2 * (10 * std::pow(s, 3) - 15 * std::pow(s, 4) + 6 * std::pow(s, 5));
+    record += std::to_string(k) + "," + std::to_string(static_cast<long>(std::lround(y * 4096.0 / (2.0 * 3.141592653589793)))) + "\n";
+  }
+  std::ofstream(scratch / "move.csv") << record;
+  std::string yaml = test::slurp(FSMC_SOURCE_DIR "/scenarios/one-axis.yaml");
+  const auto at = yaml.find("motion:");
+  yaml.replace(at, yaml.find("\n\n", at) - at,
+               "motion: {file: move.csv, columns: \"t=t_ms,y=position\", units: \"t=ms,y=counts:4096\"}");
+  std::ofstream(scratch / "raw.yaml") << yaml;
+  const auto raw = test::run_fuzzysmc("simulate --scenario " + (scratch / "raw.yaml").string() + " --out " + (scratch / "r").string());
+  EXPECT_EQ(raw.exit_code, 0) << raw.err;
+  EXPECT_THAT(raw.err, ContainsRegex("^warning: .*raw.yaml: motion: axis 1 needs \\|u\\| = [0-9.e+]+ V at t = [0-9.]+ s"));
+  EXPECT_THAT(raw.err, HasSubstr("give motion.quantum or motion.noise_rms"));
+
+  yaml.replace(yaml.find("}", yaml.find("motion:")), 1, ", quantum: 1}");
+  std::ofstream(scratch / "smooth.yaml") << yaml;
+  const auto smooth = test::run_fuzzysmc("simulate --scenario " + (scratch / "smooth.yaml").string() + " --controller fuzzy --out " +
+                                         (scratch / "s").string());
+  ASSERT_EQ(smooth.exit_code, 0) << smooth.err;
+  EXPECT_EQ(smooth.err, "");
+  // Against the same move in closed form (one-axis.yaml's, with the record's rests of 0.5 s): the
+  // smoothed record is followed as closely, within half as much again.
+  std::string closed = test::slurp(FSMC_SOURCE_DIR "/scenarios/one-axis.yaml");
+  closed.replace(closed.find("rest_before_s: 0.2"), 18, "rest_before_s: 0.5");
+  std::ofstream(scratch / "closed.yaml") << closed;
+  const auto exact = test::run_fuzzysmc("simulate --scenario " + (scratch / "closed.yaml").string() + " --controller fuzzy --out " +
+                                        (scratch / "c").string());
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  const auto error_of = [&](const char* run) {
+    return nlohmann::json::parse(test::slurp(scratch / run / "metrics.json"))["legs"][0]["max_abs_error"].get<double>();
+  };
+  EXPECT_LT(error_of("s"), 1.5 * error_of("c"));
 }
 
 }  // namespace

@@ -8,12 +8,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "fsmc/core/mechanisms/axes.hpp"
+#include "fsmc/core/mechanisms/planar_3rrr.hpp"
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/reference_checks.hpp"
 #include "fsmc/core/scenario.hpp"
@@ -165,6 +169,72 @@ TEST(ReferenceChecks, AReferenceBeyondTheActuatorIsNamedByAxisAndTime) {
   EXPECT_THAT(*beyond, HasSubstr("(and up to 14.985 V at t = 1 s)"));
   const double first = std::stod(beyond->substr(beyond->find(" V at t = ") + 10));
   EXPECT_NEAR(first, 0.5716, 1.5e-3);
+}
+
+//! The record a planner would write of `move` (rests of zero): C at 1 kHz, from t = 0 to T.
+RecordedMotion record_of(const PointToPointMotion& move) {
+  std::vector<double> t;
+  std::vector<std::vector<double>> xy(2);
+  for (std::size_t k = 0; static_cast<double>(k) * 1e-3 <= move.duration_s + 1e-12; ++k) {
+    t.push_back(static_cast<double>(k) * 1e-3);
+    const TaskSample c = task_sample(move, t.back());
+    xy[0].push_back(c.position_m.x());
+    xy[1].push_back(c.position_m.y());
+  }
+  return {.curve = std::make_shared<const ReferenceSpline>(t, xy, ReferenceSmoothing{}, "path.csv"), .task_space = true,
+          .source = "path.csv"};
+}
+
+// The paper's move without rests is a quintic in x and y: recorded at 1 kHz and read back through
+// the spline, its references are those of the closed form (trajectory.hpp's Taylor<3> IK on the
+// time scaling), to each derivative's 1e-6 of its largest value. Two computations: one exact in
+// the scaling, one from samples only. Within 10 ms of either end the jerk's floor is higher: the
+// record's own rounding (1e-16 of C's 0.3 m) reaches y''' there multiplied by about 100 / h^3, as
+// the not-a-knot end pieces span three intervals; there the bound is 3e-5.
+TEST(RecordedMotion, ARecordOfThePapersMoveGivesTheLegsTheMovesOwnReferences) {
+  // In 1 s, not the study's 10: rounding's floor (about 2e-7 m/s^3 on C''' inside) is then 1e-6
+  // of a jerk of 3 m/s^3; over 2 s it would be 2e-6 of the eighth of that.
+  const PointToPointMotion move{.duration_s = 1.0, .rest_before_s = 0.0, .rest_after_s = 0.0};
+  const Planar3rrr robot(RobotGeometry::paper());
+  const ReferenceTable exact = robot.references(move, 1e-3);
+  const ReferenceTable recorded = robot.references(record_of(move), 1e-3);
+  ASSERT_EQ(recorded.time_s.size(), exact.time_s.size());
+  const std::size_t n = exact.time_s.size();
+  for (std::size_t leg = 0; leg < 3; ++leg) {
+    std::array<double, 4> peak{}, inside{}, ends{};
+    for (std::size_t k = 0; k < n; ++k) {
+      const JointReference &a = exact.legs[leg][k], &b = recorded.legs[leg][k];
+      const std::array<double, 4> va{a.position - exact.legs[leg][0].position, a.velocity, a.acceleration, a.jerk};
+      const std::array<double, 4> vb{b.position - exact.legs[leg][0].position, b.velocity, b.acceleration, b.jerk};
+      std::array<double, 4>& error = k >= 10 && k + 10 < n ? inside : ends;
+      for (std::size_t d = 0; d < 4; ++d) {
+        peak[d] = std::max(peak[d], std::abs(va[d]));
+        error[d] = std::max(error[d], std::abs(va[d] - vb[d]));
+      }
+    }
+    for (std::size_t d = 0; d < 4; ++d) {
+      EXPECT_LT(inside[d], 1e-6 * peak[d]) << "leg " << leg + 1 << ", derivative " << d;
+      EXPECT_LT(ends[d], (d == 3 ? 3e-5 : 1e-6) * peak[d]) << "leg " << leg + 1 << ", derivative " << d << " near the ends";
+    }
+  }
+  EXPECT_NEAR(recorded.task_position_m[500].x(), exact.task_position_m[500].x(), 1e-12);
+}
+
+TEST(RecordedMotion, AnUnreachablePointOfARecordIsOneLineNamingTheLegAndTheTime) {
+  // Through (600, 600) mm, beyond every leg's reach, at the move's middle.
+  const Planar3rrr robot(RobotGeometry::paper());
+  const PointToPointMotion far{.start_m = {0.25, 0.25}, .end_m = {0.95, 0.95}, .duration_s = 1.0, .rest_before_s = 0.0,
+                               .rest_after_s = 0.0};
+  const std::string message = input_error_of([&] { robot.validate_motion(record_of(far)); });
+  EXPECT_THAT(message, HasSubstr("motion: leg "));
+  EXPECT_THAT(message, HasSubstr(" s: point ("));
+  // A record per leg is refused on a mechanism whose legs must meet at one end point.
+  RecordedMotion joints = record_of(PointToPointMotion{.duration_s = 1.0, .rest_before_s = 0.0, .rest_after_s = 0.0});
+  joints.task_space = false;
+  EXPECT_THAT(input_error_of([&] { robot.validate_motion(joints); }), HasSubstr("three legs drive two coordinates"));
+  // And an end point's path on independent axes.
+  const IndependentAxes axes(2);
+  EXPECT_THAT(input_error_of([&] { axes.validate_motion(record_of(far)); }), HasSubstr("independent axes have no end point"));
 }
 
 }  // namespace

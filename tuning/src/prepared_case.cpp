@@ -65,20 +65,16 @@ bool same_mechanism(const MechanismSpec& a, const MechanismSpec& b) {
   return true;
 }
 
-template <class Timed>
-bool same_timing(const Timed& m, const Timed& n) {
-  return m.duration_s == n.duration_s && m.rest_before_s == n.rest_before_s && m.rest_after_s == n.rest_after_s &&
-         m.time_scaling == n.time_scaling;
-}
-
 bool same_motion(const Motion& a, const Motion& b) {
-  if (a.index() != b.index()) return false;
-  if (const auto* joint = std::get_if<JointMotion>(&a)) {
-    const JointMotion& other = std::get<JointMotion>(b);
-    return joint->start == other.start && joint->end == other.end && same_timing(*joint, other);
+  if (const auto* m = std::get_if<PointToPointMotion>(&a)) {
+    const auto* n = std::get_if<PointToPointMotion>(&b);
+    return n && same_point(m->start_m, n->start_m) && same_point(m->end_m, n->end_m) &&
+           m->duration_s == n->duration_s && m->rest_before_s == n->rest_before_s &&
+           m->rest_after_s == n->rest_after_s && m->time_scaling == n->time_scaling;
   }
-  const PointToPointMotion &m = std::get<PointToPointMotion>(a), &n = std::get<PointToPointMotion>(b);
-  return same_point(m.start_m, n.start_m) && same_point(m.end_m, n.end_m) && same_timing(m, n);
+  if (const auto* joint = std::get_if<JointMotion>(&a)) return std::holds_alternative<JointMotion>(b) && *joint == std::get<JointMotion>(b);
+  // A record: the same fit of the same file, shared by the scenario's copies.
+  return std::holds_alternative<RecordedMotion>(b) && std::get<RecordedMotion>(a) == std::get<RecordedMotion>(b);
 }
 
 //! Whether two scenarios' references are the same table: same mechanism, motion and sample time.

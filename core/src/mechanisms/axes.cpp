@@ -15,17 +15,18 @@ std::shared_ptr<const Mechanism> AxesSpec::make() const {
   return std::make_shared<const IndependentAxes>(count);
 }
 
-const JointMotion& IndependentAxes::joint_motion(const Motion& motion) const {
-  if (const auto* joint = std::get_if<JointMotion>(&motion)) return *joint;
-  throw InputError("motion: independent axes have no end point to move; give every axis its start and end "
-                   "(motion: {start: [...], end: [...]}, one value per axis)");
+void IndependentAxes::validate_motion(const Motion& motion) const {
+  const auto* recorded = std::get_if<RecordedMotion>(&motion);
+  if (std::holds_alternative<PointToPointMotion>(motion) || (recorded && recorded->task_space))
+    throw InputError("motion: independent axes have no end point to move; give every axis its start and end "
+                     "(motion: {start: [...], end: [...]}, one value per axis), or a record with one column per axis");
+  validate(motion, count_);
 }
-
-void IndependentAxes::validate_motion(const Motion& motion) const { validate(joint_motion(motion), count_); }
 
 ReferenceTable IndependentAxes::references(const Motion& motion, double sample_time_s) const {
   validate_motion(motion);
-  return sample_joint_motion(joint_motion(motion), sample_time_s);
+  if (const auto* recorded = std::get_if<RecordedMotion>(&motion)) return sample_joint_motion(*recorded, sample_time_s);
+  return sample_joint_motion(std::get<JointMotion>(motion), sample_time_s);
 }
 
 Vec2 IndependentAxes::end_point_of(std::span<const double> /*positions*/) const {

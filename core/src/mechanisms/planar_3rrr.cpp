@@ -15,24 +15,50 @@ namespace fsmc {
 
 std::shared_ptr<const Mechanism> Planar3rrrSpec::make() const { return std::make_shared<const Planar3rrr>(geometry); }
 
-const PointToPointMotion& Planar3rrr::task_motion(const Motion& motion) const {
-  if (const auto* move = std::get_if<PointToPointMotion>(&motion)) return *move;
-  throw InputError("motion: the planar_3rrr mechanism follows a move of its end point (start_mm, end_mm); a motion "
-                   "in joint space is not available for it yet");
+namespace {
+
+//! The recorded path of C as series in t.
+TaskPath path_of(const RecordedMotion& recorded) {
+  return [curve = recorded.curve](double t) {
+    std::array<Taylor<3>, 2> c;
+    curve->series(t, c);
+    return c;
+  };
 }
 
+}  // namespace
+
 void Planar3rrr::validate_motion(const Motion& motion) const {
-  const PointToPointMotion& move = task_motion(motion);
+  const auto* recorded = std::get_if<RecordedMotion>(&motion);
+  if (std::holds_alternative<JointMotion>(motion) || (recorded && !recorded->task_space))
+    throw InputError("motion: the planar_3rrr mechanism's three legs drive two coordinates, so its joint "
+                     "references must meet at one end point, which a motion given per leg does not; give the "
+                     "end point's move (start_mm, end_mm) or a record of its x and y");
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
-    validate_path(robot_, move);
+    if (recorded) {
+      validate(*recorded, 2);
+      // At the record's own samples; references() checks every sample of the run as well.
+      const TaskPath path = path_of(*recorded);
+      const std::vector<double>& times = recorded->curve->time_s();
+      for (const double t : times) {
+        const auto [x, y] = path(t - times.front());
+        validate_point(robot_, {x.c[0], y.c[0]}, t - times.front());
+      }
+    } else {
+      validate_path(robot_, std::get<PointToPointMotion>(motion));
+    }
   } catch (const InputError& error) {
-    throw InputError(std::string("motion: ") + error.what());
+    const std::string what = error.what();
+    throw InputError(what.rfind("motion", 0) == 0 ? what : "motion: " + what);
   }
 }
 
 ReferenceTable Planar3rrr::references(const Motion& motion, double sample_time_s) const {
-  return sample_references(robot_, task_motion(motion), sample_time_s);
+  validate_motion(motion);
+  if (const auto* recorded = std::get_if<RecordedMotion>(&motion))
+    return sample_task_path(robot_, recorded->total_time_s(), sample_time_s, path_of(*recorded));
+  return sample_references(robot_, std::get<PointToPointMotion>(motion), sample_time_s);
 }
 
 namespace {

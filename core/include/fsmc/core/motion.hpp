@@ -1,13 +1,17 @@
 // What a run follows: a motion, in the end point's space (the planar robot's point-to-point move
 // of C, trajectory.hpp) or in joint space (each axis from its start to its end with the same time
-// scalings). A mechanism turns a motion into every axis's references (mechanism.hpp); which
-// motions a kind accepts, it says.
+// scalings), or a reference recorded elsewhere (a CSV of t and one column per axis or per
+// coordinate of the end point) made smooth to y''' (reference_spline.hpp). A mechanism turns a
+// motion into every axis's references (mechanism.hpp); which motions a kind accepts, it says.
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <string>
 #include <variant>
 #include <vector>
 
+#include "fsmc/core/reference_spline.hpp"
 #include "fsmc/core/trajectory.hpp"
 
 namespace fsmc {
@@ -24,13 +28,30 @@ struct JointMotion {
 
   //! rest_before_s + duration_s + rest_after_s.
   [[nodiscard]] double total_time_s() const { return rest_before_s + duration_s + rest_after_s; }
+  [[nodiscard]] bool operator==(const JointMotion&) const = default;
 };
 
 //! Throws InputError naming motion.<member> unless start and end are `axes` finite values each and
 //! the times are as for PointToPointMotion (T > 0, rests >= 0, all finite).
 void validate(const JointMotion& motion, std::size_t axes);
 
-using Motion = std::variant<PointToPointMotion, JointMotion>;
+//! A reference recorded elsewhere, followed from its first sample (t = 0 of the run) to its last:
+//! one column per axis (joint space) or the end point's x and y in m (task space). The curve is
+//! fitted once, when the record is read, and shared by every copy of the scenario.
+struct RecordedMotion {
+  std::shared_ptr<const ReferenceSpline> curve;
+  bool task_space = false;  //!< the columns are the end point's x and y, not the axes
+  std::string source;       //!< the record's file, as messages and reports name it
+
+  [[nodiscard]] double total_time_s() const { return curve->duration_s(); }
+  //! The same record and fit (the curve shared, not two equal fits).
+  [[nodiscard]] bool operator==(const RecordedMotion&) const = default;
+};
+
+//! Throws InputError naming motion unless the curve exists and has `columns` columns.
+void validate(const RecordedMotion& motion, std::size_t columns);
+
+using Motion = std::variant<PointToPointMotion, JointMotion, RecordedMotion>;
 
 [[nodiscard]] double total_time_s(const Motion& motion);
 
@@ -41,5 +62,7 @@ void validate(const Motion& motion, std::size_t axes);
 //! The joint references of `motion` at t_k = k h, k = 0..n (n = round(total / h)), one table per
 //! axis; no end point (task_position_m and task_velocity_m_s stay empty).
 [[nodiscard]] ReferenceTable sample_joint_motion(const JointMotion& motion, double sample_time_s);
+//! The same for a record in joint space: every axis's f, f', f'', f''' of its column.
+[[nodiscard]] ReferenceTable sample_joint_motion(const RecordedMotion& motion, double sample_time_s);
 
 }  // namespace fsmc

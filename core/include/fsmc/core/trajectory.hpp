@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "fsmc/core/enum_names.hpp"
@@ -105,6 +106,26 @@ void validate_path(const ParallelRobot& robot, const PointToPointMotion& motion)
 //! n for a motion of `total_s` sampled at h (samples k = 0..n): InputError unless h is finite,
 //! > 0, at most the motion's length and gives at most the samples a run may have.
 [[nodiscard]] std::size_t reference_sample_count(double total_s, double sample_time_s);
+
+//! Every leg's reference at t from the series of C(t) (inverse kinematics on Taylor<3>);
+//! InputError "leg i at t = ... s: ..." where a leg cannot reach C. Allocation-free.
+[[nodiscard]] std::array<JointReference, 3> joint_references_at(const ParallelRobot& robot, const Taylor<3>& x,
+                                                                const Taylor<3>& y, double t);
+
+//! InputError "leg i at t = ... s: ..." unless every leg reaches c away from its singularities.
+void validate_point(const ParallelRobot& robot, const Vec2& c, double t);
+
+//! C(t) as series in t (m): a path of the end point known only pointwise (a record's spline).
+using TaskPath = std::function<std::array<Taylor<3>, 2>(double)>;
+
+//! The references of `path` at t_k = k h, k = 0..round(total / h), C's and every leg's; every
+//! sample checked with validate_point (a general path has no closed form for its worst point).
+[[nodiscard]] ReferenceTable sample_task_path(const ParallelRobot& robot, double total_s, double sample_time_s,
+                                              const TaskPath& path);
+
+//! An empty table for `samples` samples of `axes` axes at h (and of the end point's position and
+//! velocity), its storage reserved and its pages touched, so that filling it moves nothing.
+[[nodiscard]] ReferenceTable reserved_reference_table(std::size_t axes, std::size_t samples, double h, bool end_point);
 
 //! Validates the motion, h (0 < h <= total time) and the path (validate_path), then samples.
 [[nodiscard]] ReferenceTable sample_references(const ParallelRobot& robot,

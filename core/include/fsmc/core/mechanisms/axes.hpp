@@ -1,7 +1,8 @@
 // N >= 1 independent servo axes in joint space: one motor, a turntable, a stacked XY gantry (each
 // axis its own motor on its own carriage). Nothing couples them, so there is no end point to
 // measure, no internal torque and no coupled truth: each axis is the servo loop of the paper's
-// leg, alone. Its motion is given per axis (a JointMotion: start and end of every axis).
+// leg, alone. Its motion is given per axis: a JointMotion (start and end of every axis) or a
+// record with one column per axis.
 #pragma once
 
 #include <memory>
@@ -33,7 +34,8 @@ public:
   [[nodiscard]] std::string_view axis_name() const noexcept override { return "axis"; }
   [[nodiscard]] bool has_end_point() const noexcept override { return false; }
   [[nodiscard]] bool has_coupled_truth() const noexcept override { return false; }
-  //! A JointMotion with one start and one end per axis (InputError naming motion otherwise).
+  //! A JointMotion with one start and one end per axis, or a record of one column per axis
+  //! (InputError naming motion otherwise).
   void validate_motion(const Motion& motion) const override;
   [[nodiscard]] ReferenceTable references(const Motion& motion, double sample_time_s) const override;
   void recover_end_points(Trace& /*trace*/) const override {}
@@ -44,8 +46,6 @@ public:
   [[nodiscard]] std::unique_ptr<Truth> coupled_truth(const Scenario& scenario) const override;
 
 private:
-  [[nodiscard]] const JointMotion& joint_motion(const Motion& motion) const;
-
   std::size_t count_;
 };
 

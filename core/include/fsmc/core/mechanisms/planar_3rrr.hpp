@@ -1,5 +1,6 @@
 // The paper's robot as a mechanism kind: three RRR legs in the plane meeting at the end point
-// C(X, Y) (kinematics.hpp), any geometry. Its motion is the end point's point-to-point move; its
+// C(X, Y) (kinematics.hpp), any geometry. Its motion is the end point's: a point-to-point move or
+// a recorded path; its
 // references are every leg's inverse kinematics (trajectory.hpp), its end point along a run comes
 // from the three angles in closed form, and its coupled truth is the rigid mechanism of three
 // motors on two degrees of freedom (mechanism_truth.hpp).
@@ -33,7 +34,8 @@ public:
   [[nodiscard]] bool has_end_point() const noexcept override { return true; }
   [[nodiscard]] bool has_coupled_truth() const noexcept override { return true; }
   //! A point-to-point move of the end point, reachable and away from singularities along the
-  //! whole path (validate_path; the message starts "motion: ").
+  //! whole path (validate_path), or a record of C's x and y, checked at its samples (the message
+  //! starts "motion: "). Not a motion per leg: three legs on two coordinates must agree.
   void validate_motion(const Motion& motion) const override;
   [[nodiscard]] ReferenceTable references(const Motion& motion, double sample_time_s) const override;
   void recover_end_points(Trace& trace) const override;
@@ -44,9 +46,6 @@ public:
   [[nodiscard]] const ParallelRobot& robot() const noexcept { return robot_; }
 
 private:
-  //! The motion as the end point's move, or InputError naming motion.
-  [[nodiscard]] const PointToPointMotion& task_motion(const Motion& motion) const;
-
   ParallelRobot robot_;
 };
 
