@@ -6,6 +6,7 @@
 #include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -38,6 +39,7 @@ void validate(const Scenario& scenario) {
   const double move_s = std::visit(
       [](const auto& m) {
         if constexpr (requires { m.duration_s; }) return m.duration_s;
+        else if constexpr (requires { m.durations_s; }) return *std::min_element(m.durations_s.begin(), m.durations_s.end());
         else return std::numeric_limits<double>::infinity();
       },
       scenario.motion);

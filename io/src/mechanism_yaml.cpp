@@ -117,11 +117,40 @@ RecordedMotion read_recorded(YamlSection& section, const MechanismSpec& spec) {
   }
 }
 
+//! `motion: {waypoints: [[...], ...]}` per axis, or `waypoints_mm: [[x, y], ...]` for the end point,
+//! with one duration for every segment (duration_s) or one each (durations_s).
+WaypointMotion read_waypoints(YamlSection& section) {
+  WaypointMotion motion;
+  motion.task_space = section.has("waypoints_mm");
+  if (motion.task_space && section.has("waypoints"))
+    section.fail("waypoints", "give the waypoints once: per axis (waypoints) or of the end point (waypoints_mm)");
+  section.allow("waypoints");
+  section.allow("waypoints_mm");
+  motion.points = section.number_lists(motion.task_space ? "waypoints_mm" : "waypoints");
+  if (motion.task_space)
+    for (auto& point : motion.points)
+      for (double& v : point) v *= millimetre;
+  const std::size_t segments = motion.points.size() > 1 ? motion.points.size() - 1 : 1;
+  if (section.has("duration_s") == section.has("durations_s"))
+    section.fail("durations_s", "give duration_s (every segment's) or durations_s (one per segment), one of the two");
+  section.allow("duration_s");
+  section.allow("durations_s");
+  if (section.has("duration_s")) motion.durations_s.assign(segments, section.number("duration_s", NumberRule::positive));
+  else motion.durations_s = section.number_list("durations_s");
+  motion.dwell_s = section.optional_number("dwell_s", NumberRule::non_negative).value_or(0.0);
+  motion.rest_before_s = section.number("rest_before_s", NumberRule::non_negative);
+  motion.rest_after_s = section.number("rest_after_s", NumberRule::non_negative);
+  motion.time_scaling = section.word("time_scaling", parse_enum<TimeScaling>);
+  section.finish();
+  return motion;
+}
+
 }  // namespace
 
 Motion read_motion(YamlSection section, const MechanismSpec& spec) {
   if (section.has("file")) return read_recorded(section, spec);
   section.allow("file");
+  if (section.has("waypoints") || section.has("waypoints_mm")) return read_waypoints(section);
   if (section.has("start") || section.has("end")) {
     JointMotion motion;
     motion.start = section.number_list("start");

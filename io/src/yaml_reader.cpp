@@ -319,6 +319,22 @@ std::vector<double> YamlSection::number_list(const std::string& key) {
   return numbers(key, value.size());
 }
 
+std::vector<std::vector<double>> YamlSection::number_lists(const std::string& key) {
+  const YAML::Node value = require(key);
+  if (!value.IsSequence() || value.size() == 0) fail_at(value, key, "expected a list of lists of numbers");
+  std::vector<std::vector<double>> result;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node row = value[i];
+    if (!row.IsSequence() || row.size() == 0)
+      fail_at(row, key, "item " + std::to_string(i + 1) + ": expected a list of one or more numbers, got " + scalar_text(row));
+    std::vector<double>& numbers = result.emplace_back(row.size());
+    for (std::size_t j = 0; j < row.size(); ++j)
+      if (!row[j].IsScalar() || !YAML::convert<double>::decode(row[j], numbers[j]) || !std::isfinite(numbers[j]))
+        fail_at(row[j], key, "expected finite numbers, got " + scalar_text(row[j]));
+  }
+  return result;
+}
+
 YamlSection YamlSection::section(const std::string& key) {
   const YAML::Node value = require(key);
   // A whole section under a near name ("motr:") is a typo: its reader's errors would hide it.

@@ -171,6 +171,59 @@ TEST(ReferenceChecks, AReferenceBeyondTheActuatorIsNamedByAxisAndTime) {
   EXPECT_NEAR(first, 0.5716, 1.5e-3);
 }
 
+// Waypoints [0] -> [0.1] -> [-0.05] in 1 s and 2 s with a dwell of 0.3 s after 0.5 s of rest:
+// each segment is the minimum-jerk move between its points (at its middle y is the mean of its
+// ends and v = 15/8 D/T), the dwell holds the waypoint, and the motion ends after 0.5 + 1 + 0.3
+// + 2 + 0.4 = 4.2 s.
+TEST(WaypointMotion, EachSegmentIsTheTimeScalingsMoveBetweenItsPoints) {
+  const WaypointMotion motion{.points = {{0.0}, {0.1}, {-0.05}}, .durations_s = {1.0, 2.0}, .dwell_s = 0.3,
+                              .rest_before_s = 0.5, .rest_after_s = 0.4};
+  EXPECT_DOUBLE_EQ(motion.total_time_s(), 4.2);
+  const ReferenceTable table = sample_joint_motion(motion, 1e-3);
+  ASSERT_EQ(table.time_s.size(), 4201U);
+  const auto at = [&](double t) { return table.legs[0][static_cast<std::size_t>(std::lround(t * 1e3))]; };
+  EXPECT_NEAR(at(1.0).position, 0.05, 1e-15);
+  EXPECT_NEAR(at(1.0).velocity, 15.0 / 8.0 * 0.1, 1e-12);
+  EXPECT_NEAR(at(1.65).position, 0.1, 1e-15);  // dwelling
+  EXPECT_EQ(at(1.65).velocity, 0.0);
+  EXPECT_NEAR(at(2.8).position, 0.025, 1e-15);
+  EXPECT_NEAR(at(2.8).velocity, 15.0 / 8.0 * -0.15 / 2.0, 1e-12);
+  EXPECT_NEAR(at(4.2).position, -0.05, 1e-15);
+  // Speed and acceleration are zero where a segment ends (1.5 s) and the next starts (1.8 s).
+  for (const double t : {1.5, 1.501, 1.799, 1.8}) {
+    EXPECT_NEAR(at(t).velocity, 0.0, 1e-12) << t;
+    EXPECT_NEAR(at(t).acceleration, 0.0, 1e-12) << t;
+  }
+  EXPECT_THAT(input_error_of([&] { validate(WaypointMotion{.points = {{0.0}, {1.0}}, .durations_s = {1.0, 2.0}}, 1); }),
+              HasSubstr("motion.durations_s: 2 durations for 1 segments"));
+  EXPECT_THAT(input_error_of([&] { validate(WaypointMotion{.points = {{0.0}}, .durations_s = {}}, 1); }),
+              HasSubstr("motion.waypoints: 1 points; a motion needs two or more"));
+  EXPECT_THAT(input_error_of([&] { validate(WaypointMotion{.points = {{0.0}, {1.0, 2.0}}}, 1); }),
+              HasSubstr("motion.waypoints[1]: 2 values for 1 axes"));
+}
+
+// The end point's waypoints on the paper's robot: inside each segment its references are those of
+// that segment as a point-to-point move (trajectory.hpp's closed form), to rounding; a waypoint
+// out of reach is one line naming the leg and the time it is reached.
+TEST(WaypointMotion, TheEndPointsWaypointsAreItsPointToPointMovesInTurn) {
+  const Planar3rrr robot(RobotGeometry::paper());
+  const WaypointMotion square{.points = {{0.25, 0.25}, {0.30, 0.25}, {0.30, 0.30}}, .durations_s = {1.0, 1.0},
+                              .dwell_s = 0.2, .rest_before_s = 0.1, .rest_after_s = 0.1, .task_space = true};
+  robot.validate_motion(square);
+  const ReferenceTable table = robot.references(square, 1e-3);
+  const PointToPointMotion second{.start_m = {0.30, 0.25}, .end_m = {0.30, 0.30}, .duration_s = 1.0,
+                                  .rest_before_s = 1.3, .rest_after_s = 0.1};
+  const ReferenceTable alone = robot.references(second, 1e-3);
+  for (const std::size_t k : {1300U, 1650U, 2300U, 2400U})
+    for (std::size_t leg = 0; leg < 3; ++leg) {
+      EXPECT_NEAR(table.legs[leg][k].position, alone.legs[leg][k].position, 1e-14);
+      EXPECT_NEAR(table.legs[leg][k].jerk, alone.legs[leg][k].jerk, 1e-9 * std::abs(alone.legs[leg][k].jerk) + 1e-12);
+    }
+  WaypointMotion far = square;
+  far.points[2] = {0.30, 0.95};
+  EXPECT_THAT(input_error_of([&] { robot.validate_motion(far); }), ::testing::ContainsRegex("^motion: leg [123] at t = 2\\.[0-9]+ s: "));
+}
+
 //! The record a planner would write of `move` (rests of zero): C at 1 kHz, from t = 0 to T.
 RecordedMotion record_of(const PointToPointMotion& move) {
   std::vector<double> t;

@@ -237,6 +237,55 @@ TEST(ParseScenario, TheOneAxisScenarioIsOneIndependentAxisInJointSpace) {
   EXPECT_EQ(kind_of(load_scenario(kPaper).mechanism), MechanismKind::planar_3rrr);
 }
 
+// Waypoints in YAML: per axis (`waypoints`) or of the end point in mm (`waypoints_mm`), one
+// duration for every segment or one each; a problem is one line at its key.
+TEST(ParseScenario, WaypointsArePerAxisOrOfTheEndPoint) {
+  const std::string axis = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
+  const auto with_motion = [](std::string text, const std::string& motion) {
+    const auto at = text.find("motion:");
+    text.replace(at, text.find("\n\n", at) - at, motion);
+    return text;
+  };
+  const Scenario s = parse_scenario(
+      with_motion(axis, "motion: {waypoints: [[0], [0.1], [0.05]], duration_s: 1, dwell_s: 0.2, rest_before_s: 0.1,\n"
+                        "         rest_after_s: 0.3, time_scaling: minimum_snap}"),
+      "w.yaml");
+  const auto& w = std::get<WaypointMotion>(s.motion);
+  EXPECT_FALSE(w.task_space);
+  EXPECT_EQ(w.points, (std::vector<std::vector<double>>{{0.0}, {0.1}, {0.05}}));
+  EXPECT_EQ(w.durations_s, (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(w.time_scaling, TimeScaling::minimum_snap);
+  EXPECT_DOUBLE_EQ(w.total_time_s(), 0.1 + 1 + 0.2 + 1 + 0.3);
+
+  const Scenario paper = parse_scenario(
+      with_motion(read_text_file(kPaper), "motion: {waypoints_mm: [[250, 250], [300, 250], [300, 300]], durations_s: [2, 3],\n"
+                                          "         rest_before_s: 0.5, rest_after_s: 1, time_scaling: minimum_jerk}"),
+      "p.yaml");
+  const auto& c = std::get<WaypointMotion>(paper.motion);
+  EXPECT_TRUE(c.task_space);
+  EXPECT_DOUBLE_EQ(c.points[1][0], 0.300);
+  EXPECT_EQ(c.durations_s, (std::vector<double>{2.0, 3.0}));
+
+  EXPECT_THAT(input_error_of([&] {
+                (void)parse_scenario(with_motion(axis, "motion: {waypoints: [[0], [0.1]], durations_s: [1, 2], rest_before_s: 0,\n"
+                                                       "         rest_after_s: 0, time_scaling: minimum_jerk}"),
+                                     "w.yaml");
+              }),
+              HasSubstr("w.yaml:12: motion.durations_s: 2 durations for 1 segments"));
+  EXPECT_THAT(input_error_of([&] {
+                (void)parse_scenario(with_motion(axis, "motion: {waypoints: [[0], [0.1]], rest_before_s: 0, rest_after_s: 0,\n"
+                                                       "         time_scaling: minimum_jerk}"),
+                                     "w.yaml");
+              }),
+              HasSubstr("give duration_s (every segment's) or durations_s (one per segment)"));
+  EXPECT_THAT(input_error_of([&] {
+                (void)parse_scenario(with_motion(axis, "motion: {waypoints_mm: [[0, 0], [1, 1]], duration_s: 1, rest_before_s: 0,\n"
+                                                       "         rest_after_s: 0, time_scaling: minimum_jerk}"),
+                                     "w.yaml");
+              }),
+              HasSubstr("independent axes have no end point"));
+}
+
 TEST(ParseScenario, AMechanismSectionIsCheckedWhereItIsWritten) {
   const std::string text = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
   auto variant = [&](const std::string& from, const std::string& to) {

@@ -73,6 +73,8 @@ bool same_motion(const Motion& a, const Motion& b) {
            m->rest_after_s == n->rest_after_s && m->time_scaling == n->time_scaling;
   }
   if (const auto* joint = std::get_if<JointMotion>(&a)) return std::holds_alternative<JointMotion>(b) && *joint == std::get<JointMotion>(b);
+  if (const auto* waypoints = std::get_if<WaypointMotion>(&a))
+    return std::holds_alternative<WaypointMotion>(b) && *waypoints == std::get<WaypointMotion>(b);
   // A record: the same fit of the same file, shared by the scenario's copies.
   return std::holds_alternative<RecordedMotion>(b) && std::get<RecordedMotion>(a) == std::get<RecordedMotion>(b);
 }

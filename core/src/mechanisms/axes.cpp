@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/truth.hpp"
@@ -17,7 +18,9 @@ std::shared_ptr<const Mechanism> AxesSpec::make() const {
 
 void IndependentAxes::validate_motion(const Motion& motion) const {
   const auto* recorded = std::get_if<RecordedMotion>(&motion);
-  if (std::holds_alternative<PointToPointMotion>(motion) || (recorded && recorded->task_space))
+  const auto* waypoints = std::get_if<WaypointMotion>(&motion);
+  if (std::holds_alternative<PointToPointMotion>(motion) || (recorded && recorded->task_space) ||
+      (waypoints && waypoints->task_space))
     throw InputError("motion: independent axes have no end point to move; give every axis its start and end "
                      "(motion: {start: [...], end: [...]}, one value per axis), or a record with one column per axis");
   validate(motion, count_);
@@ -25,8 +28,12 @@ void IndependentAxes::validate_motion(const Motion& motion) const {
 
 ReferenceTable IndependentAxes::references(const Motion& motion, double sample_time_s) const {
   validate_motion(motion);
-  if (const auto* recorded = std::get_if<RecordedMotion>(&motion)) return sample_joint_motion(*recorded, sample_time_s);
-  return sample_joint_motion(std::get<JointMotion>(motion), sample_time_s);
+  return std::visit(
+      [&](const auto& m) -> ReferenceTable {
+        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, PointToPointMotion>) throw std::logic_error("validated above");
+        else return sample_joint_motion(m, sample_time_s);
+      },
+      motion);
 }
 
 Vec2 IndependentAxes::end_point_of(std::span<const double> /*positions*/) const {

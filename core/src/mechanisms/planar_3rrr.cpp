@@ -26,14 +26,34 @@ TaskPath path_of(const RecordedMotion& recorded) {
   };
 }
 
+//! C through its waypoints as series in t.
+TaskPath path_of(const WaypointMotion& waypoints) {
+  return [&waypoints](double t) {
+    std::array<Taylor<3>, 2> c;
+    waypoints.series(t, c);
+    return c;
+  };
+}
+
+//! Segment i of the waypoints as the point-to-point move validate_path checks exactly: the robot
+//! waits at its start until the segment starts, so the times it reports are the motion's.
+PointToPointMotion segment(const WaypointMotion& waypoints, std::size_t i) {
+  const auto& a = waypoints.points[i];
+  const auto& b = waypoints.points[i + 1];
+  return {.start_m = {a[0], a[1]}, .end_m = {b[0], b[1]}, .duration_s = waypoints.durations_s[i],
+          .rest_before_s = waypoints.segment_start_s(i), .rest_after_s = 0.0, .time_scaling = waypoints.time_scaling};
+}
+
 }  // namespace
 
 void Planar3rrr::validate_motion(const Motion& motion) const {
   const auto* recorded = std::get_if<RecordedMotion>(&motion);
-  if (std::holds_alternative<JointMotion>(motion) || (recorded && !recorded->task_space))
+  const auto* waypoints = std::get_if<WaypointMotion>(&motion);
+  if (std::holds_alternative<JointMotion>(motion) || (recorded && !recorded->task_space) ||
+      (waypoints && !waypoints->task_space))
     throw InputError("motion: the planar_3rrr mechanism's three legs drive two coordinates, so its joint "
                      "references must meet at one end point, which a motion given per leg does not; give the "
-                     "end point's move (start_mm, end_mm) or a record of its x and y");
+                     "end point's move (start_mm, end_mm), its waypoints (waypoints_mm) or a record of its x and y");
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
     if (recorded) {
@@ -45,6 +65,9 @@ void Planar3rrr::validate_motion(const Motion& motion) const {
         const auto [x, y] = path(t - times.front());
         validate_point(robot_, {x.c[0], y.c[0]}, t - times.front());
       }
+    } else if (waypoints) {
+      validate(*waypoints, 2);
+      for (std::size_t i = 0; i < waypoints->durations_s.size(); ++i) validate_path(robot_, segment(*waypoints, i));
     } else {
       validate_path(robot_, std::get<PointToPointMotion>(motion));
     }
@@ -58,6 +81,8 @@ ReferenceTable Planar3rrr::references(const Motion& motion, double sample_time_s
   validate_motion(motion);
   if (const auto* recorded = std::get_if<RecordedMotion>(&motion))
     return sample_task_path(robot_, recorded->total_time_s(), sample_time_s, path_of(*recorded));
+  if (const auto* waypoints = std::get_if<WaypointMotion>(&motion))
+    return sample_task_path(robot_, waypoints->total_time_s(), sample_time_s, path_of(*waypoints));
   return sample_references(robot_, std::get<PointToPointMotion>(motion), sample_time_s);
 }
 

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -35,6 +36,34 @@ struct JointMotion {
 //! the times are as for PointToPointMotion (T > 0, rests >= 0, all finite).
 void validate(const JointMotion& motion, std::size_t axes);
 
+//! Through waypoints p_0 .. p_m, stopping at each: segment i moves from p_i to p_i+1 in
+//! durations_s[i] on the time scaling (so that speed and acceleration are zero at every waypoint),
+//! then dwells there for dwell_s (not after the last, where rest_after_s holds). In joint space
+//! every point has one value per axis; in task space (task_space) it is the end point's (x, y) in
+//! m, each segment the straight line between its points. Point-to-point is the case m = 1.
+struct WaypointMotion {
+  std::vector<std::vector<double>> points{{0.0}, {1.0}};
+  std::vector<double> durations_s{1.0};  //!< one per segment: points.size() - 1
+  double dwell_s = 0.0;
+  double rest_before_s = 0.5;
+  double rest_after_s = 1.0;
+  TimeScaling time_scaling = TimeScaling::minimum_jerk;
+  bool task_space = false;
+
+  [[nodiscard]] double total_time_s() const;
+  //! Segment i's start time: rest_before_s + sum_{j<i} (durations_s[j] + dwell_s).
+  [[nodiscard]] double segment_start_s(std::size_t i) const;
+  //! The segment that moves, or holds, at t: the first before the motion, the last after it.
+  [[nodiscard]] std::size_t segment_at(double t) const;
+  //! Every coordinate's Taylor<3> at t (points[0].size() of them), into out.
+  void series(double t, std::span<Taylor<3>> out) const;
+  [[nodiscard]] bool operator==(const WaypointMotion&) const = default;
+};
+
+//! Throws InputError naming motion.<member>: at least two points, each of `coordinates` finite
+//! values, one duration > 0 per segment, dwell and rests >= 0.
+void validate(const WaypointMotion& motion, std::size_t coordinates);
+
 //! A reference recorded elsewhere, followed from its first sample (t = 0 of the run) to its last:
 //! one column per axis (joint space) or the end point's x and y in m (task space). The curve is
 //! fitted once, when the record is read, and shared by every copy of the scenario.
@@ -51,7 +80,7 @@ struct RecordedMotion {
 //! Throws InputError naming motion unless the curve exists and has `columns` columns.
 void validate(const RecordedMotion& motion, std::size_t columns);
 
-using Motion = std::variant<PointToPointMotion, JointMotion, RecordedMotion>;
+using Motion = std::variant<PointToPointMotion, JointMotion, WaypointMotion, RecordedMotion>;
 
 [[nodiscard]] double total_time_s(const Motion& motion);
 
@@ -62,6 +91,8 @@ void validate(const Motion& motion, std::size_t axes);
 //! The joint references of `motion` at t_k = k h, k = 0..n (n = round(total / h)), one table per
 //! axis; no end point (task_position_m and task_velocity_m_s stay empty).
 [[nodiscard]] ReferenceTable sample_joint_motion(const JointMotion& motion, double sample_time_s);
+//! The same through joint-space waypoints.
+[[nodiscard]] ReferenceTable sample_joint_motion(const WaypointMotion& motion, double sample_time_s);
 //! The same for a record in joint space: every axis's f, f', f'', f''' of its column.
 [[nodiscard]] ReferenceTable sample_joint_motion(const RecordedMotion& motion, double sample_time_s);
 

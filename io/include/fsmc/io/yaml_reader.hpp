@@ -51,6 +51,8 @@ public:
   [[nodiscard]] std::vector<double> numbers(const std::string& key, std::size_t size);
   //! A sequence of one or more finite numbers, e.g. one per axis: `start: [0, 0.5]`.
   [[nodiscard]] std::vector<double> number_list(const std::string& key);
+  //! A list of one or more such lists ([[0, 0], [0.1, 0.2]]), each of any length >= 1.
+  [[nodiscard]] std::vector<std::vector<double>> number_lists(const std::string& key);
   [[nodiscard]] YamlSection section(const std::string& key);
   [[nodiscard]] std::optional<YamlSection> optional_section(const std::string& key);
   //! The mappings of a sequence, e.g. the legs.
