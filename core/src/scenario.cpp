@@ -62,6 +62,14 @@ void validate(const Scenario& scenario) {
   for (std::size_t leg = 0; leg < axes; ++leg)
     validate(scenario.truth.extras[leg], "truth.extras[" + std::to_string(leg) + "]");
   validate(scenario.truth.mechanism, "truth.mechanism");
+  validate(scenario.truth.plant_input, "truth");
+  if (!scenario.motor && !scenario.truth.motors && scenario.truth.kind != TruthKind::reduced)
+    throw InputError("truth.kind: " + std::string(to_string(scenario.truth.kind)) +
+                         ": this truth is built from the servo's parameters (motor:), which the scenario does not give; "
+                         "with its plant alone the truth is reduced (the plant plus what truth: states)",
+                     "truth.kind");
+  if (scenario.truth.kind != TruthKind::reduced && scenario.truth.plant_input.delay_s > 0.0)
+    throw InputError("truth.delay_s: a delay of the plant's input is the reduced truth's", "truth.delay_s");
   require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
   require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
   if (scenario.truth.kind == TruthKind::mechanism && !mechanism->has_coupled_truth())
@@ -94,21 +102,28 @@ std::unique_ptr<Controller> make_controller(ControllerKind kind, const Scenario&
   return visit_law(kind, [&]<ControllerKind K>(LawTag<K>) { return Law<K>::make(scenario, gains_of<K>(scenario.gains)); });
 }
 
+const ServoMotorParameters& Scenario::servo() const {
+  if (motor) return *motor;
+  throw InputError("motor: this needs the servo's parameters (a motor: section); the scenario gives only its plant", "motor");
+}
+
 std::vector<ServoMotorParameters> Scenario::truth_motors() const {
-  return truth.motors.value_or(std::vector<ServoMotorParameters>(axes(), motor));
+  if (truth.motors) return *truth.motors;
+  return std::vector<ServoMotorParameters>(axes(), servo());
 }
 
 double Scenario::encoder_quantum_rad() const {
-  return 2.0 * std::numbers::pi / (truth.encoder_counts_per_rev * motor.gear_ratio);
+  return 2.0 * std::numbers::pi / (truth.encoder_counts_per_rev * servo().gear_ratio);
 }
 
 std::unique_ptr<Truth> make_truth(const Scenario& scenario) {
   const double h = scenario.simulation.sample_time_s;
   switch (scenario.truth.kind) {
-    case TruthKind::reduced: return std::make_unique<ReducedTruth>(scenario.plant, h, scenario.axes());
+    case TruthKind::reduced:
+      return std::make_unique<ReducedTruth>(scenario.plant, h, scenario.axes(), scenario.truth.plant_input);
     case TruthKind::motor:
       return std::make_unique<MotorTruth>(scenario.truth_motors(), scenario.truth.extras,
-                                          reduced_plant(scenario.motor).b0, h);
+                                          scenario.nominal_b0(), h);
     case TruthKind::mechanism: return make_mechanism(scenario.mechanism)->coupled_truth(scenario);
   }
   throw InputError("truth.kind: " + std::string(to_string(scenario.truth.kind)) + " is not available");

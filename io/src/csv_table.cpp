@@ -1,8 +1,12 @@
 #include "csv_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/parse_number.hpp"

@@ -92,6 +92,9 @@ TruthSpec read_truth(YamlSection section, std::size_t axes) {
     section.allow("voltage_limit_v");
   }
   t.extras.assign(axes, extras);  // the same friction and limit on every axis
+  // The reduced truth's: the same limit, and a delay of the plant's input.
+  t.plant_input.voltage_limit_v = extras.voltage_limit_v;
+  t.plant_input.delay_s = section.optional_number("delay_s", NumberRule::non_negative).value_or(0.0);
   if (auto mechanism = section.optional_section("mechanism")) {
     const double proximal = mechanism->number("proximal_mass_kg", NumberRule::non_negative);
     const double distal = mechanism->number("distal_mass_kg", NumberRule::non_negative);
@@ -184,9 +187,13 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source_
     scenario.name = root.text("name");
     scenario.mechanism = read_mechanism(root);
     scenario.motion = read_motion(root.section("motion"), scenario.mechanism);
-    scenario.motor = read_motor_section(root.section("motor"));
+    // A servo known only by its plant (identify's) has no motor: section.
+    const auto motor = root.optional_section("motor");
+    scenario.motor.reset();
+    if (motor) scenario.motor = read_motor_section(*motor);
     const auto plant = root.optional_section("plant");
-    scenario.plant = plant ? read_plant(*plant) : reduced_plant(scenario.motor);
+    if (!plant && !motor) root.fail("plant", "give the servo: its plant (plant: a0, a1, a2, b0, as identify --out writes it) or its motor (motor:)");
+    scenario.plant = plant ? read_plant(*plant) : reduced_plant(*scenario.motor);
     // The plant derived from the motor is not in the file: a failure there is the motor's.
     if (!plant && !(std::isfinite(scenario.plant.a1) && std::isfinite(scenario.plant.a2) &&
                     std::isfinite(scenario.plant.b0) && scenario.plant.b0 != 0.0))

@@ -5,11 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "support/enum_table_checks.hpp"
 #include "fsmc/core/errors.hpp"
 #include "fsmc/core/mechanism_truth.hpp"
+#include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/scenario.hpp"
 #include "support/input_error.hpp"
 
@@ -89,8 +93,51 @@ TEST(Truth, TheMechanismRefusesLegsThatStartApart) {
 
 TEST(Truth, TheDisturbanceReachesAMotorAsVoltsOfTheNominalServo) {
   const Scenario s = short_paper(TruthKind::motor);
-  EXPECT_DOUBLE_EQ(make_truth(s)->disturbance_scale(), 1.0 / reduced_plant(s.motor).b0);
+  EXPECT_DOUBLE_EQ(make_truth(s)->disturbance_scale(), 1.0 / reduced_plant(s.servo()).b0);
   EXPECT_EQ(make_truth(short_paper(TruthKind::reduced))->disturbance_scale(), 1.0);
+}
+
+// What a plant-only truth adds (PlantInputExtras), each against its closed form.
+namespace plant_input {
+
+//! A rate plant (y''' + a2 y'' + a1 y' = b0 u) and inputs for `samples` samples of h = 1 ms.
+const ThirdOrderPlant rate{.a0 = 0.0, .a1 = 400.0, .a2 = 40.0, .b0 = 4000.0};
+
+std::vector<double> speeds(ReducedTruth& truth, const std::vector<double>& u) {
+  const std::array<Eigen::Vector3d, 1> rest{Eigen::Vector3d::Zero()};
+  truth.reset(rest, Vec2::Zero());
+  std::vector<double> out;
+  for (const double uk : u) {
+    const std::array<SampleInput, 1> input{SampleInput{.u = uk}};
+    truth.advance(input);
+    out.push_back(truth.joint_states()[0][1]);
+  }
+  return out;
+}
+
+}  // namespace plant_input
+
+TEST(PlantInputExtras, ADelayShiftsTheResponseByItsSamplesExactly) {
+  using namespace plant_input;
+  std::vector<double> u(300);
+  for (std::size_t k = 0; k < u.size(); ++k) u[k] = std::sin(0.05 * static_cast<double>(k)) + (k > 100 ? 0.5 : 0.0);
+  ReducedTruth plain(rate, 1e-3, 1);
+  ReducedTruth late(rate, 1e-3, 1, PlantInputExtras{.delay_s = 3e-3});
+  const std::vector<double> a = speeds(plain, u), b = speeds(late, u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(b[k], 0.0);  // nothing has arrived yet
+  for (std::size_t k = 3; k < u.size(); ++k) EXPECT_EQ(b[k], a[k - 3]) << k;
+  // A second run starts from an empty line again.
+  EXPECT_EQ(speeds(late, u), b);
+  EXPECT_THAT(test::input_error_of([] { (void)ReducedTruth(rate, 1e-3, 1, PlantInputExtras{.delay_s = 2.5e-3}); }),
+              HasSubstr("truth.delay_s: 0.0025 s is not a whole number of samples of 0.001 s"));
+}
+
+TEST(PlantInputExtras, TheLimitClipsTheInput) {
+  using namespace plant_input;
+  // 20 V against a 12 V limit is 12 V.
+  ReducedTruth limited(rate, 1e-3, 1, PlantInputExtras{.voltage_limit_v = 12.0});
+  ReducedTruth twelve(rate, 1e-3, 1);
+  EXPECT_EQ(speeds(limited, std::vector<double>(200, 20.0)), speeds(twelve, std::vector<double>(200, 12.0)));
 }
 
 }  // namespace

@@ -286,6 +286,32 @@ TEST(ParseScenario, WaypointsArePerAxisOrOfTheEndPoint) {
               HasSubstr("independent axes have no end point"));
 }
 
+// A servo known only by its plant: no motor: section, the truth the plant plus a stated limit and
+// delay; a truth built from motor parameters is then refused, naming what is missing.
+TEST(ParseScenario, AServoKnownOnlyByItsPlantNeedsNoMotor) {
+  std::string text = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
+  const auto motor = text.find("motor:");
+  text.replace(motor, text.find("\n\n", motor) - motor, "plant: {a0: 0, a1: 132.6, a2: 132.7, b0: 15950}");
+  const auto truth = text.find("truth:");
+  text.replace(truth, text.find("\n\n", truth) - truth, "truth: {kind: reduced, voltage_limit_v: 12, delay_s: 0.002}");
+  const Scenario s = parse_scenario(text, "p.yaml");
+  EXPECT_FALSE(s.motor.has_value());
+  EXPECT_EQ(s.plant.b0, 15950.0);
+  EXPECT_EQ(s.truth.plant_input.delay_s, 0.002);
+  EXPECT_EQ(s.truth.plant_input.voltage_limit_v, 12.0);
+  EXPECT_EQ(s.nominal_b0(), 15950.0);
+  EXPECT_NO_THROW((void)run(s, ControllerKind::fuzzy));
+  EXPECT_THAT(input_error_of([&] { (void)s.servo(); }), HasSubstr("motor: this needs the servo's parameters"));
+
+  std::string motor_truth = text;
+  motor_truth.replace(motor_truth.find("kind: reduced"), 13, "kind: motor");
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(motor_truth, "p.yaml"); }),
+              HasSubstr("truth.kind: motor: this truth is built from the servo's parameters (motor:)"));
+  std::string neither = text;
+  neither.replace(neither.find("plant: {"), 6, "plont:");
+  EXPECT_THAT(input_error_of([&] { (void)parse_scenario(neither, "p.yaml"); }), HasSubstr("plant"));
+}
+
 TEST(ParseScenario, AMechanismSectionIsCheckedWhereItIsWritten) {
   const std::string text = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
   auto variant = [&](const std::string& from, const std::string& to) {

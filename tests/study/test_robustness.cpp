@@ -54,7 +54,7 @@ TEST(RobustnessCases, PlantCasesChangeTheTruthAndModelCasesOnlyTheModel) {
       if (c.name == name) return c.scenario;
     throw std::logic_error(name);
   };
-  const ServoMotorParameters& motor = paper.motor;
+  const ServoMotorParameters& motor = paper.servo();
   EXPECT_DOUBLE_EQ(by_name("inertia_x2").truth_motors()[1].j_motor, 2.0 * motor.j_motor);
   EXPECT_DOUBLE_EQ(by_name("inertia_x0.5").truth.mechanism.end_effector_mass_kg, 0.5 * paper.truth.mechanism.end_effector_mass_kg);
   EXPECT_DOUBLE_EQ(by_name("friction_x3").truth.extras[2].coulomb_friction, 0.3);
@@ -64,7 +64,7 @@ TEST(RobustnessCases, PlantCasesChangeTheTruthAndModelCasesOnlyTheModel) {
   EXPECT_DOUBLE_EQ(by_name("disturbance_x2").disturbance.bound(), 2.0 * paper.disturbance.bound());
   // The encoder's quantum comes from the scenario: 2 pi / (counts x its own gear ratio).
   Scenario geared = paper;
-  geared.motor.gear_ratio = 80.0;
+  geared.motor->gear_ratio = 80.0;
   const auto sensed = robustness_cases(geared, model);
   const Scenario& position_only = sensed[index_of(JudgingCase::position_only)].scenario;
   EXPECT_NEAR(position_only.simulation.sensing->quantisation_rad, 2.0 * 3.141592653589793 / 131072.0 / 80.0, 1e-15);
@@ -88,13 +88,13 @@ TEST(MonteCarloCases, DrawEveryLegInItsRangeReproducibly) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const auto motors = a[i].scenario.truth_motors();
     for (std::size_t leg = 0; leg < 3; ++leg) {
-      const double inertia = motors[leg].j_motor / paper.motor.j_motor;
+      const double inertia = motors[leg].j_motor / paper.servo().j_motor;
       EXPECT_GE(inertia, ranges.inertia_low);
       EXPECT_LT(inertia, ranges.inertia_high);
-      const double gain = motors[leg].k_a / paper.motor.k_a;
+      const double gain = motors[leg].k_a / paper.servo().k_a;
       EXPECT_GE(gain, ranges.amplifier_low);
       EXPECT_LT(gain, ranges.amplifier_high);
-      EXPECT_DOUBLE_EQ(motors[leg].k_e / motors[leg].k_tp, paper.motor.k_e / paper.motor.k_tp);  // Ke follows Ktp
+      EXPECT_DOUBLE_EQ(motors[leg].k_e / motors[leg].k_tp, paper.servo().k_e / paper.servo().k_tp);  // Ke follows Ktp
       EXPECT_EQ(motors[leg].j_motor, b[i].scenario.truth_motors()[leg].j_motor);  // the same seed, the same truths
     }
     legs_differ = legs_differ || motors[0].j_motor != motors[1].j_motor;

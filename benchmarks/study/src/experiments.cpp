@@ -88,7 +88,7 @@ PlantIdentification identify_on_truth(const Scenario& scenario, std::uint64_t se
                       : "legs 2 and 3 at rest (independent legs)";
   out.encoder_quantum_rad = scenario.encoder_quantum_rad();
   out.encoder_noise_rad = scenario.truth.encoder_noise_rad;
-  out.formula = reduced_plant(scenario.motor);
+  out.formula = reduced_plant(scenario.servo());
 
   // The plans `identify --design` evaluates by default, at the scenario's sample time.
   const identification::MotorExperimentOptions defaults;

@@ -23,7 +23,7 @@ ThirdOrderPlant formula_with_reflected_inertia(const Scenario& s, double* ratio)
   const PlanarDynamics m(ParallelRobot(s.geometry()), three_legs<ServoMotorParameters>(motors, "truth.motors"),
                     three_legs<MotorExtras>(s.truth.extras, "truth.extras"), s.truth.mechanism, {true, false, false});
   const double effective = m.effective_inertia(0, s.task_motion().start_m);
-  ServoMotorParameters motor = s.motor;
+  ServoMotorParameters motor = s.servo();
   const double i2 = motor.gear_ratio * motor.gear_ratio;
   *ratio = effective / (i2 * motor.j_motor + motor.j_load);
   motor.j_load = effective - i2 * motor.j_motor;
@@ -155,9 +155,9 @@ void assumptions_section(std::ostringstream& md, const StudyResult& r) {
      << printed(e.coulomb_friction, "%g") << " N m smoothed over " << printed(e.coulomb_smoothing, "%g")
      << " rad/s; amplifier voltage limit: " << (e.voltage_limit_v ? printed(*e.voltage_limit_v, "%g") + " V" : std::string("none"))
      << ".\n- The disturbance d(t) of eq. (2) reaches every motor's amplifier input as d / b0 volts, b0 = "
-     << printed(reduced_plant(s.motor).b0, "%.6g") << " of the scenario's servo: exactly eq. (2) for a servo alone.\n"
-     << "- The paper gives neither Kv nor Ke: Kv = " << printed(s.motor.k_v, "%g") << " V/(rad/s), Ke = "
-     << printed(s.motor.k_e, "%g") << " V/(rad/s) (= Ktp in SI).\n"
+     << printed(reduced_plant(s.servo()).b0, "%.6g") << " of the scenario's servo: exactly eq. (2) for a servo alone.\n"
+     << "- The paper gives neither Kv nor Ke: Kv = " << printed(s.servo().k_v, "%g") << " V/(rad/s), Ke = "
+     << printed(s.servo().k_e, "%g") << " V/(rad/s) (= Ktp in SI).\n"
      << "- The scenario's `controller_model:` is replaced by the identified fit in every run (the controllers know only "
         "what the experiments gave), and its `plant:` is used "
      << (s.truth.kind == TruthKind::reduced ? std::string("as the truth, since the truth is `reduced`")

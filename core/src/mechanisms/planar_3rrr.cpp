@@ -148,7 +148,7 @@ std::vector<Vec2> Planar3rrr::end_point_velocity(const Trace& trace) const {
 
 std::unique_ptr<Truth> Planar3rrr::coupled_truth(const Scenario& scenario) const {
   return std::make_unique<MechanismTruth>(robot_, scenario.truth_motors(), scenario.truth.extras,
-                                          scenario.truth.mechanism, reduced_plant(scenario.motor).b0,
+                                          scenario.truth.mechanism, scenario.nominal_b0(),
                                           scenario.simulation.sample_time_s);
 }
 

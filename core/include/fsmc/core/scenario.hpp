@@ -23,6 +23,7 @@
 #include "fsmc/core/motion.hpp"
 #include "fsmc/core/planar_dynamics.hpp"
 #include "fsmc/core/plant.hpp"
+#include "fsmc/core/reduced_truth.hpp"
 #include "fsmc/core/servo_motor.hpp"
 #include "fsmc/core/simulation.hpp"
 #include "fsmc/core/trajectory.hpp"
@@ -42,6 +43,9 @@ struct TruthSpec {
   //! What the reduced plant leaves out, one per axis (motor and mechanism truths); the default is
   //! none on each of the paper's three legs.
   std::vector<MotorExtras> extras = std::vector<MotorExtras>(3);
+  //! What the reduced truth (the plant) adds on every axis: a limit and a delay of the plant's
+  //! input (reduced_truth.hpp); nothing by default.
+  PlantInputExtras plant_input;
   //! The links' and the end effector's masses (mechanism truth).
   MechanismParameters mechanism;
   //! The encoder on each motor shaft, for experiments and position-only sensing: counts per
@@ -56,9 +60,11 @@ struct Scenario {
   MechanismSpec mechanism;
   //! What every axis follows; the default is the paper's move of the end point.
   Motion motion;
-  ServoMotorParameters motor;
+  //! The servo's parameters, the paper's by default; none for a servo known only by its plant
+  //! (an identified one): its truth is then the plant plus what truth: states (reduced_truth.hpp).
+  std::optional<ServoMotorParameters> motor = ServoMotorParameters{};
   //! The simulated servo of every leg; by default the reduced plant of `motor`.
-  ThirdOrderPlant plant = reduced_plant(motor);
+  ThirdOrderPlant plant = reduced_plant(*motor);
   //! What the controllers believe the plant is; empty means they know it exactly.
   std::optional<ThirdOrderPlant> controller_model;
   //! The simulated robot; the default is the reduced plant `plant` on every leg.
@@ -81,6 +87,11 @@ struct Scenario {
   //! The motion as the end point's point-to-point move; InputError naming `motion` otherwise.
   [[nodiscard]] const PointToPointMotion& task_motion() const;
   [[nodiscard]] PointToPointMotion& task_motion();
+  //! The servo's parameters; InputError naming `motor` for a scenario that has only its plant.
+  [[nodiscard]] const ServoMotorParameters& servo() const;
+  //! b0 of the nominal servo, by which the motors' truths scale d(t) into volts: the reduced
+  //! plant's of `motor`, or the plant's without one.
+  [[nodiscard]] double nominal_b0() const { return motor ? reduced_plant(*motor).b0 : plant.b0; }
   //! The truth's servo of every axis: truth.motors, or `motor` on each of axes().
   [[nodiscard]] std::vector<ServoMotorParameters> truth_motors() const;
   //! The encoder's quantum at the joint, rad: 2 pi / (counts per revolution x the gear ratio).
