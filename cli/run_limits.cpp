@@ -1,6 +1,5 @@
 #include "run_limits.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -76,8 +75,7 @@ void warn_beyond_the_actuator(const Scenario& scenario, const ReferenceTable& re
   {
     // A record's y''' is its spline's: a quantum it was not told of becomes jerk of about q / h^3.
     const auto* recorded = std::get_if<RecordedMotion>(&scenario.motion);
-    const bool interpolated = recorded && std::all_of(recorded->curve->fits().begin(), recorded->curve->fits().end(),
-                                                      [](const ReferenceColumnFit& f) { return f.tolerance == 0.0; });
+    const bool interpolated = recorded && recorded->curve->interpolated();
     std::fprintf(stderr, "warning: %s: %s: the run will saturate there%s\n", source.c_str(), beyond->c_str(),
                  interpolated ? " (if the record is quantised or noisy, give motion.quantum or motion.noise_rms: "
                                 "interpolated, a quantum q becomes jerk of about q / h^3)"

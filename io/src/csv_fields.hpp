@@ -3,12 +3,16 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
+#include "fsmc/core/parse_number.hpp"
+#include "fsmc/core/word_list.hpp"
 
 #include "trimmed.hpp"
 
@@ -59,6 +63,29 @@ inline std::vector<std::pair<std::string_view, std::string_view>> key_values(std
     if (eq == std::string_view::npos || trimmed(item.substr(0, eq)).empty() || trimmed(item.substr(eq + 1)).empty())
       throw InputError(field + ": expected key=value items separated by commas, got '" + std::string(item) + "'");
     items.emplace_back(trimmed(item.substr(0, eq)), trimmed(item.substr(eq + 1)));
+  }
+  return items;
+}
+
+//! One item of a --columns list: the role a column plays and either the header name it has
+//! ("y=position") or its 1-based field number ("3=y").
+struct ColumnItem {
+  std::string_view role;
+  std::string_view name;              //!< empty when given by number
+  std::optional<std::size_t> number;  //!< the field number, 1 to 10000
+};
+
+//! The items of a --columns list, "role=NAME" and "N=role" mixed; InputError naming `field`.
+inline std::vector<ColumnItem> column_items(std::string_view text, const std::string& field) {
+  std::vector<ColumnItem> items;
+  for (const auto& [key, value] : key_values(text, field)) {
+    if (key.find_first_not_of("0123456789") != std::string_view::npos) {
+      items.push_back({key, value, std::nullopt});
+      continue;
+    }
+    const std::uint64_t n = to_whole_number(key).value_or(0);
+    if (n == 0 || n > 10'000) throw InputError(field + ": field number '" + quoted_excerpt(key) + "': expected 1 to 10000", field);
+    items.push_back({value, {}, static_cast<std::size_t>(n)});
   }
   return items;
 }

@@ -40,22 +40,12 @@ double volts_per_count(std::string_view unit) {
 
 void parse_record_columns(std::string_view text, RecordFormat& format, const std::string& field) {
   using namespace record_format;
-  for (const auto& item : detail::key_values(text, field)) {
-    std::string_view key = item.first, name = item.second;  // (not a structured binding: a lambda reads them)
-    // "1=t": a field number for a column, instead of "t=NAME".
-    std::optional<std::size_t> number;
-    if (key.find_first_not_of("0123456789") == std::string_view::npos) {
-      const std::uint64_t n = to_whole_number(key).value_or(0);
-      if (n == 0 || n > 10'000)
-        throw InputError(field + ": field number '" + quoted_excerpt(key) + "': expected 1 to 10000", field);
-      number = static_cast<std::size_t>(n);
-      std::swap(key, name);
-    }
+  for (const detail::ColumnItem& item : detail::column_items(text, field)) {
     auto set = [&](std::string& column, std::optional<std::size_t>& column_field) {
-      if (number) column_field = number;
-      else column = name;
+      if (item.number) column_field = item.number;
+      else column = item.name;
     };
-    switch (parse_enum<RecordColumn>(key, field + ": the column")) {
+    switch (parse_enum<RecordColumn>(item.role, field + ": the column")) {
       case RecordColumn::t: set(format.t_column, format.t_field); break;
       case RecordColumn::u: set(format.u_column, format.u_field); break;
       case RecordColumn::y: set(format.y_column, format.y_field); break;

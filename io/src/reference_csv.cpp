@@ -59,20 +59,13 @@ std::vector<detail::TableColumn*> named(std::vector<detail::TableColumn>& column
 
 //! --columns: "role=NAME" or "N=role" items.
 void apply_columns(std::vector<detail::TableColumn>& columns, std::string_view text, bool task_space, const std::string& field) {
-  for (auto [key, name] : detail::key_values(text, field)) {
-    std::optional<std::size_t> number;
-    if (key.find_first_not_of("0123456789") == std::string_view::npos) {
-      const std::uint64_t n = to_whole_number(key).value_or(0);
-      if (n == 0 || n > 10'000) throw InputError(field + ": field number '" + quoted_excerpt(key) + "': expected 1 to 10000", field);
-      number = static_cast<std::size_t>(n);
-      std::swap(key, name);
-    }
-    const std::vector<detail::TableColumn*> targets = named(columns, key, task_space, field);
+  for (const detail::ColumnItem& item : detail::column_items(text, field)) {
+    const std::vector<detail::TableColumn*> targets = named(columns, item.role, task_space, field);
     if (targets.size() != 1)
-      throw InputError(field + ": '" + std::string(key) + "' stands for " + std::to_string(targets.size()) +
+      throw InputError(field + ": '" + std::string(item.role) + "' stands for " + std::to_string(targets.size()) +
                            " columns; name each (y1=..., y2=...)", field);
-    if (number) targets.front()->number = number;
-    else targets.front()->mapped = name;
+    if (item.number) targets.front()->number = item.number;
+    else targets.front()->mapped = item.name;
   }
 }
 

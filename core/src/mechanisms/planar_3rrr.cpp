@@ -46,7 +46,10 @@ PointToPointMotion segment(const WaypointMotion& waypoints, std::size_t i) {
 
 }  // namespace
 
-void Planar3rrr::validate_motion(const Motion& motion) const {
+namespace {
+
+//! InputError unless the motion is the end point's: three legs on two coordinates must agree.
+void require_task_space(const Motion& motion) {
   const auto* recorded = std::get_if<RecordedMotion>(&motion);
   const auto* waypoints = std::get_if<WaypointMotion>(&motion);
   if (std::holds_alternative<JointMotion>(motion) || (recorded && !recorded->task_space) ||
@@ -54,11 +57,19 @@ void Planar3rrr::validate_motion(const Motion& motion) const {
     throw InputError("motion: the planar_3rrr mechanism's three legs drive two coordinates, so its joint "
                      "references must meet at one end point, which a motion given per leg does not; give the "
                      "end point's move (start_mm, end_mm), its waypoints (waypoints_mm) or a record of its x and y");
+}
+
+}  // namespace
+
+void Planar3rrr::validate_motion(const Motion& motion) const {
+  require_task_space(motion);
+  const auto* recorded = std::get_if<RecordedMotion>(&motion);
+  const auto* waypoints = std::get_if<WaypointMotion>(&motion);
   // An unreachable or singular point anywhere on the path makes the scenario invalid, not the run.
   try {
     if (recorded) {
       validate(*recorded, 2);
-      // At the record's own samples; references() checks every sample of the run as well.
+      // At the record's own samples; references() checks every sample of the run instead.
       const TaskPath path = path_of(*recorded);
       const std::vector<double>& times = recorded->curve->time_s();
       for (const double t : times) {
@@ -78,9 +89,13 @@ void Planar3rrr::validate_motion(const Motion& motion) const {
 }
 
 ReferenceTable Planar3rrr::references(const Motion& motion, double sample_time_s) const {
-  validate_motion(motion);
-  if (const auto* recorded = std::get_if<RecordedMotion>(&motion))
+  if (const auto* recorded = std::get_if<RecordedMotion>(&motion)) {
+    require_task_space(motion);
+    validate(*recorded, 2);
+    // Every sample of the run is checked as it is sampled: the record's own samples need no scan.
     return sample_task_path(robot_, recorded->total_time_s(), sample_time_s, path_of(*recorded));
+  }
+  validate_motion(motion);
   if (const auto* waypoints = std::get_if<WaypointMotion>(&motion))
     return sample_task_path(robot_, waypoints->total_time_s(), sample_time_s, path_of(*waypoints));
   return sample_references(robot_, std::get<PointToPointMotion>(motion), sample_time_s);

@@ -84,6 +84,12 @@ public:
   //! The record's own times and values (as read, in SI units), for figures and reports.
   [[nodiscard]] const std::vector<double>& time_s() const noexcept { return time_s_; }
   [[nodiscard]] const std::vector<ReferenceColumnFit>& fits() const noexcept { return fits_; }
+  //! Whether every column was interpolated (no quantum or noise stated).
+  [[nodiscard]] bool interpolated() const noexcept {
+    for (const ReferenceColumnFit& f : fits_)
+      if (f.tolerance > 0.0) return false;
+    return true;
+  }
 
   //! Every column's f, f', f''/2, f'''/6 at t seconds after the first sample (Taylor<3>: the
   //! series coefficients), into out (dimension() long). Beyond the record the end pieces extend.
