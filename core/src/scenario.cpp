@@ -68,8 +68,6 @@ void validate(const Scenario& scenario) {
                          ": this truth is built from the servo's parameters (motor:), which the scenario does not give; "
                          "with its plant alone the truth is reduced (the plant plus what truth: states)",
                      "truth.kind");
-  if (scenario.truth.kind != TruthKind::reduced && scenario.truth.plant_input.delay_s > 0.0)
-    throw InputError("truth.delay_s: a delay of the plant's input is the reduced truth's", "truth.delay_s");
   require_positive(scenario.truth.encoder_counts_per_rev, "truth.encoder_counts_per_rev");
   require_non_negative(scenario.truth.encoder_noise_rad, "truth.encoder_noise_rad");
   if (scenario.truth.kind == TruthKind::mechanism && !mechanism->has_coupled_truth())

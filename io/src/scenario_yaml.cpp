@@ -92,9 +92,7 @@ TruthSpec read_truth(YamlSection section, std::size_t axes) {
     section.allow("voltage_limit_v");
   }
   t.extras.assign(axes, extras);  // the same friction and limit on every axis
-  // The reduced truth's: the same limit, and a delay of the plant's input.
-  t.plant_input.voltage_limit_v = extras.voltage_limit_v;
-  t.plant_input.delay_s = section.optional_number("delay_s", NumberRule::non_negative).value_or(0.0);
+  t.plant_input.voltage_limit_v = extras.voltage_limit_v;  // the reduced truth's amplifier too
   if (auto mechanism = section.optional_section("mechanism")) {
     const double proximal = mechanism->number("proximal_mass_kg", NumberRule::non_negative);
     const double distal = mechanism->number("distal_mass_kg", NumberRule::non_negative);

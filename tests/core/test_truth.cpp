@@ -117,21 +117,6 @@ std::vector<double> speeds(ReducedTruth& truth, const std::vector<double>& u) {
 
 }  // namespace plant_input
 
-TEST(PlantInputExtras, ADelayShiftsTheResponseByItsSamplesExactly) {
-  using namespace plant_input;
-  std::vector<double> u(300);
-  for (std::size_t k = 0; k < u.size(); ++k) u[k] = std::sin(0.05 * static_cast<double>(k)) + (k > 100 ? 0.5 : 0.0);
-  ReducedTruth plain(rate, 1e-3, 1);
-  ReducedTruth late(rate, 1e-3, 1, PlantInputExtras{.delay_s = 3e-3});
-  const std::vector<double> a = speeds(plain, u), b = speeds(late, u);
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(b[k], 0.0);  // nothing has arrived yet
-  for (std::size_t k = 3; k < u.size(); ++k) EXPECT_EQ(b[k], a[k - 3]) << k;
-  // A second run starts from an empty line again.
-  EXPECT_EQ(speeds(late, u), b);
-  EXPECT_THAT(test::input_error_of([] { (void)ReducedTruth(rate, 1e-3, 1, PlantInputExtras{.delay_s = 2.5e-3}); }),
-              HasSubstr("truth.delay_s: 0.0025 s is not a whole number of samples of 0.001 s"));
-}
-
 TEST(PlantInputExtras, TheLimitClipsTheInput) {
   using namespace plant_input;
   // 20 V against a 12 V limit is 12 V.

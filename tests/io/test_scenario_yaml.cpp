@@ -286,18 +286,17 @@ TEST(ParseScenario, WaypointsArePerAxisOrOfTheEndPoint) {
               HasSubstr("independent axes have no end point"));
 }
 
-// A servo known only by its plant: no motor: section, the truth the plant plus a stated limit and
-// delay; a truth built from motor parameters is then refused, naming what is missing.
+// A servo known only by its plant: no motor: section, the truth the plant plus a stated limit
+// (and the loop's delay, simulation.delay_samples, as for every truth); a truth built from motor parameters is then refused, naming what is missing.
 TEST(ParseScenario, AServoKnownOnlyByItsPlantNeedsNoMotor) {
   std::string text = read_text_file(std::string(FSMC_SOURCE_DIR) + "/scenarios/one-axis.yaml");
   const auto motor = text.find("motor:");
   text.replace(motor, text.find("\n\n", motor) - motor, "plant: {a0: 0, a1: 132.6, a2: 132.7, b0: 15950}");
   const auto truth = text.find("truth:");
-  text.replace(truth, text.find("\n\n", truth) - truth, "truth: {kind: reduced, voltage_limit_v: 12, delay_s: 0.002}");
+  text.replace(truth, text.find("\n\n", truth) - truth, "truth: {kind: reduced, voltage_limit_v: 12}");
   const Scenario s = parse_scenario(text, "p.yaml");
   EXPECT_FALSE(s.motor.has_value());
   EXPECT_EQ(s.plant.b0, 15950.0);
-  EXPECT_EQ(s.truth.plant_input.delay_s, 0.002);
   EXPECT_EQ(s.truth.plant_input.voltage_limit_v, 12.0);
   EXPECT_EQ(s.nominal_b0(), 15950.0);
   EXPECT_NO_THROW((void)run(s, ControllerKind::fuzzy));

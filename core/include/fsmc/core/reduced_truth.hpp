@@ -31,28 +31,24 @@ namespace fsmc {
 }
 
 //! What a user who knows only an identified plant can state about the servo beyond it, in the
-//! plant's own input (V), since that is all the plant knows of the servo:
-//!  - the amplifier's limit, |u| <= voltage_limit_v;
-//!  - a transport delay of whole samples (the drive's computation, a field bus): the input
-//!    applied is the one commanded delay_s earlier, 0 before the first command arrives.
-//! Friction is not among them: a friction torque enters the mechanics after the current loop,
+//! plant's own input (V), since that is all the plant knows of the servo: the amplifier's limit,
+//! |u| <= voltage_limit_v. (A transport delay is every truth's: simulation.delay_samples, in the
+//! loop.) Friction is not among them: a friction torque enters the mechanics after the current loop,
 //! and a plant alone does not say where that is (stated as a voltage at its input it would close
 //! an artificial loop through the electrical pole, lightly damped for any stiff Coulomb term).
 struct PlantInputExtras {
   std::optional<double> voltage_limit_v;
-  double delay_s = 0.0;
 
-  [[nodiscard]] bool any() const noexcept { return voltage_limit_v || delay_s > 0.0; }
+  [[nodiscard]] bool any() const noexcept { return voltage_limit_v.has_value(); }
 };
 
-//! InputError naming `field`.<member>: a limit > 0, a delay >= 0.
+//! InputError naming `field`.voltage_limit_v unless the limit is > 0.
 void validate(const PlantInputExtras& extras, const std::string& field = "truth");
 
 class ReducedTruth final : public Truth {
 public:
   //! `axes` legs of one plant, with what `extras` states on each. Validates the plant and h
-  //! (InputError naming "plant" or "sample_time_s"), the extras (naming truth.<member>) and a
-  //! delay of a whole number of samples.
+  //! (InputError naming "plant" or "sample_time_s") and the extras (naming truth.<member>).
   ReducedTruth(const ThirdOrderPlant& plant, double sample_time_s, std::size_t axes = 3, const PlantInputExtras& extras = {});
 
   [[nodiscard]] TruthKind kind() const noexcept override { return TruthKind::reduced; }
@@ -68,15 +64,9 @@ public:
   [[nodiscard]] const PlantInputExtras& extras() const noexcept { return extras_; }
 
 private:
-  //! The input the plant of `leg` receives this sample: delayed, then limited.
-  [[nodiscard]] double applied_input(std::size_t leg, double commanded);
-
   DiscretePlant plant_;
   JointStates x_;
   PlantInputExtras extras_;
-  std::size_t delay_samples_ = 0;
-  std::vector<double> delay_line_;  //!< delay_samples_ past inputs of every leg, a ring
-  std::size_t delay_head_ = 0;
 };
 
 }  // namespace fsmc

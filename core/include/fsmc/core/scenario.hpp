@@ -43,8 +43,8 @@ struct TruthSpec {
   //! What the reduced plant leaves out, one per axis (motor and mechanism truths); the default is
   //! none on each of the paper's three legs.
   std::vector<MotorExtras> extras = std::vector<MotorExtras>(3);
-  //! What the reduced truth (the plant) adds on every axis: a limit and a delay of the plant's
-  //! input (reduced_truth.hpp); nothing by default.
+  //! What the reduced truth (the plant) adds on every axis: the amplifier's limit
+  //! (reduced_truth.hpp); none by default.
   PlantInputExtras plant_input;
   //! The links' and the end effector's masses (mechanism truth).
   MechanismParameters mechanism;
