@@ -19,6 +19,7 @@
 #include <span>
 #include <tuple>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "fsmc/core/errors.hpp"
@@ -33,10 +34,10 @@ namespace fsmc::detail {
 //! Why the loop stopped, in the order it checks: the state, the command, the error; each
 //! message says the one that failed (a command that is not a number is not an error past the
 //! limit, whatever |e| is then).
-[[noreturn]] inline void report_divergence(int leg_number, double t, const Eigen::Vector3d& x, double u,
-                                           double error, double limit) {
+[[noreturn]] inline void report_divergence(std::string_view axis_name, int leg_number, double t, const Eigen::Vector3d& x,
+                                           double u, double error, double limit) {
   std::ostringstream message;
-  message << (leg_number > 0 ? "leg " + std::to_string(leg_number) : std::string("the leg"))
+  message << (leg_number > 0 ? std::string(axis_name) + " " + std::to_string(leg_number) : "the " + std::string(axis_name))
           << " diverged at t = " << t << " s: ";
   if (!x.allFinite())
     message << "the state is no longer finite";
@@ -158,7 +159,7 @@ public:
     const double u = std::clamp(out.u, -options_->u_max_v, options_->u_max_v);
     const double e = x[0] - r.position;
     if (!std::isfinite(u) || !x.allFinite() || !(std::abs(e) <= options_->divergence_limit_rad))
-      report_divergence(leg_number_, t, x, u, e, options_->divergence_limit_rad);
+      report_divergence(axis_name_, leg_number_, t, x, u, e, options_->divergence_limit_rad);
     // The observer predicts with the command as the controller computed it: an unmodelled
     // delay is unknown to it, as on a bench.
     if (observer_) observer_->predict(u);
@@ -173,11 +174,15 @@ public:
   }
 
   [[nodiscard]] const Record& record() const noexcept { return record_; }
+  //! What a divergence message calls this loop's servo: "leg" (the default), or the mechanism's
+  //! word for it (Mechanism::axis_name, a string with static storage).
+  void set_axis_name(std::string_view name) noexcept { axis_name_ = name; }
 
 private:
   Law* controller_;
   const SimulationOptions* options_;
   int leg_number_;
+  std::string_view axis_name_ = "leg";
   Record record_;
   std::span<const Eigen::Vector3d> noise_;
   std::optional<Encoder> encoder_;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "fsmc/core/errors.hpp"
@@ -110,7 +111,7 @@ namespace {
 template <class Law>
 void run_robot(const ReferenceTable& references, Truth& truth, const DisturbanceSamples& d,
                const std::vector<std::unique_ptr<Controller>>& own, const SimulationOptions& options,
-               Trace& trace) {
+               std::string_view axis_name, Trace& trace) {
   const double h = options.sample_time_s;
   const std::size_t n = references.time_s.size();
   const std::size_t axes = truth.axes();
@@ -124,6 +125,7 @@ void run_robot(const ReferenceTable& references, Truth& truth, const Disturbance
     legs.emplace_back(dynamic_cast<Law&>(*own[leg]), options,
                       options.sensing ? *options.sensing->model : ThirdOrderPlant{}, h, static_cast<int>(leg) + 1,
                       detail::TraceRecord(trace.legs[leg], n));
+    legs[leg].set_axis_name(axis_name);
     const JointReference& r = references.legs[leg][0];
     start[leg] = Eigen::Vector3d(r.position, r.velocity, r.acceleration);
     legs[leg].start(start[leg]);
@@ -184,7 +186,8 @@ Trace simulate_robot(std::shared_ptr<const Mechanism> mechanism, std::shared_ptr
   std::vector<std::unique_ptr<Controller>> own(truth.axes());
   for (auto& copy : own) copy = controller.clone();
   // The law's kind is found once; the copies are clones of one law, so of one class.
-  detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, trace); });
+  detail::with_law(*own[0], [&]<class Law>(Law&) { run_robot<Law>(references, truth, d, own, options, mechanism->axis_name(), trace);
+  });
 
   mechanism->recover_end_points(trace);
   return trace;

@@ -145,6 +145,15 @@ TEST(MechanismKinds, WhatAKindCannotDoIsOneLineNamingTheKey) {
   Scenario extras = axes_scenario(2);
   extras.truth.extras.resize(3);
   EXPECT_EQ(input_error_of([&] { validate(extras); }), "truth.extras: 3 entries for 2 axes (one per axis)");
+  // A run that diverges names the servo as its mechanism does: an axis, not a leg.
+  Scenario diverging = axes_scenario(2);
+  diverging.simulation.divergence_limit_rad = 1e-9;
+  try {
+    (void)run(diverging, ControllerKind::classic);
+    ADD_FAILURE() << "expected the run to diverge";
+  } catch (const SimulationDiverged& error) {
+    EXPECT_THAT(error.what(), ::testing::StartsWith("axis "));
+  }
   // The study's end-point analyses need the planar robot, and say so.
   EXPECT_THAT(input_error_of([&] { (void)axes_scenario(1).geometry(); }), HasSubstr("needs the planar_3rrr"));
 }
