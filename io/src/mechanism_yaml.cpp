@@ -112,8 +112,12 @@ RecordedMotion read_recorded(YamlSection& section, const MechanismSpec& spec) {
   try {
     return load_reference_csv(file.string(), mechanism->axes(), mechanism->has_end_point(), options);
   } catch (const InputError& error) {
-    if (error.place().key.rfind("motion.", 0) == 0) section.rethrow_at_path(error);  // an option: at its line here
-    throw;  // the record's own line, in the record
+    // An option's value ("motion.units: y: ..."): at its line here; else the record's own line.
+    const std::string& key = error.place().key;
+    const std::string what = error.what();
+    if (key.rfind("motion.", 0) == 0 && what.rfind(key + ": ", 0) == 0)
+      section.fail(key.substr(7), what.substr(key.size() + 2));
+    throw;
   }
 }
 

@@ -141,6 +141,12 @@ TEST(ReferenceCsv, AScenarioReadsItsRecordFromItsOwnFolder) {
   EXPECT_NEAR(references.legs[0][1000].position, 0.05, 1e-12);
   EXPECT_NEAR(references.legs[1][1000].velocity, move(0.0, 0.05, 2.0, 1.0)[1], 1e-9);
 
+  std::string bad_unit = yaml;
+  bad_unit.replace(bad_unit.find("y=mm"), 4, "y=parsec");
+  std::ofstream(folder / "gantry.yaml", std::ios::trunc) << bad_unit;
+  EXPECT_THAT(input_error_of([&] { (void)load_scenario((folder / "gantry.yaml").string()); }),
+              ::testing::ContainsRegex("gantry.yaml:[0-9]+: motion.units: y: expected an angle"));
+
   yaml.replace(yaml.find("gantry-reference.csv"), 20, "missing.csv");
   std::ofstream(folder / "gantry.yaml", std::ios::trunc) << yaml;
   EXPECT_THAT(input_error_of([&] { (void)load_scenario((folder / "gantry.yaml").string()); }),
